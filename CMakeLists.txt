@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(mocapkf VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MOCAPKF_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MOCAPKF_BENCHMARKS "Build the Google Benchmark micro-benchmarks" OFF)
+option(MOCAPKF_TESTS "Build the GoogleTest suite" ON)
+
+find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SQLite3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+# Warnings and sanitizers for every target of ours, through one interface target.
+add_library(mocapkf_options INTERFACE)
+target_compile_options(mocapkf_options INTERFACE -Wall -Wextra -Wpedantic)
+if(MOCAPKF_SANITIZE)
+  target_compile_options(mocapkf_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(mocapkf_options INTERFACE -fsanitize=address,undefined)
+endif()
+target_compile_definitions(mocapkf_options INTERFACE
+  MOCAPKF_VERSION="${PROJECT_VERSION}"
+  MOCAPKF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+include(cmake/Embed.cmake)
+add_subdirectory(src)      # libmocapkf_core: one clip, no threads, no SQL, no printing
+add_subdirectory(db)       # libmocapkf_db: the SQLite index
+add_subdirectory(batch)    # libmocapkf_batch: the oneTBB flow graph
+add_subdirectory(src/cli)  # the mocapkf executable
+
+if(MOCAPKF_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MOCAPKF_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

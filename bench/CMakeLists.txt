@@ -1,0 +1,10 @@
+find_package(benchmark REQUIRED)
+# One benchmark binary per *_bench.cpp file.
+file(GLOB MOCAPKF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+foreach(src ${MOCAPKF_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mocapkf_core mocapkf_db benchmark::benchmark mocapkf_options)
+  target_compile_definitions(${name} PRIVATE MOCAPKF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+endforeach()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Configures and builds mocapkf into build/ (or build-asan/ with --sanitize). Prints the binary's path.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+"./scripts/setup.sh"
+
+dir=build
+args=(-DCMAKE_BUILD_TYPE=Release)
+for a in "$@"; do
+  case "$a" in
+    --sanitize) dir=build-asan; args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOCAPKF_SANITIZE=ON) ;;
+    --bench)    args+=(-DMOCAPKF_BENCHMARKS=ON) ;;
+    *) echo "build.sh: unknown option $a" >&2; exit 2 ;;
+  esac
+done
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B "$dir" "${args[@]}" >/dev/null
+cmake --build "$dir" -j "$jobs" >&2
+echo "$PWD/$dir/mocapkf"

@@ -1,0 +1,34 @@
+#pragma once
+// How good a key-frame set is: compression ratio and reconstruction errors.
+#include <limits>
+#include <vector>
+
+#include "eval/reconstruct.hpp"
+#include "motion/clip.hpp"
+#include "motion/fk.hpp"
+
+namespace mocapkf::eval {
+
+struct Metrics {
+  int frames = 0;
+  int k = 0;
+  double ratio_pct = 0.0;    // 100 · k / frames
+  double paper_error = 0.0;  // eq. 2: Σ (F − F′)² / (T · C), degrees and file units as stored
+  double paper_rmse = 0.0;   // √paper_error
+  double pos_mean = 0.0;     // joint-position error after FK, file length units
+  double pos_max = 0.0;
+  double pos_mean_pct = 0.0; // the same as % of the skeleton height
+  double pos_max_pct = 0.0;
+  double pos_mean_cm = std::numeric_limits<double>::quiet_NaN();  // NaN when the unit is unknown
+  double pos_max_cm = std::numeric_limits<double>::quiet_NaN();
+};
+
+// Eq. 2 between two T × C matrices; rotation differences wrapped into (−180°, 180°].
+double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed);
+
+// Reconstructs the clip from `keys` and measures it against the original (whose FK positions
+// the caller already has, so they are computed once per clip, not once per method).
+Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions,
+                const std::vector<int>& keys, Interpolation interpolation, double height);
+
+}  // namespace mocapkf::eval

@@ -1,0 +1,21 @@
+#pragma once
+// Rebuilding every frame of a clip from its key frames.
+#include <string_view>
+#include <vector>
+
+#include "motion/clip.hpp"
+
+namespace mocapkf::eval {
+
+enum class Interpolation { Linear, Slerp };
+std::string_view to_string(Interpolation interpolation);          // "linear", "slerp"
+bool parse_interpolation(std::string_view text, Interpolation& out);
+
+// T × C channel values rebuilt from `keys` (sorted, unique, first 0 and last T − 1).
+// Linear: per channel, linear in time between the surrounding key frames; rotation channels are
+// unwrapped first so a 179° → −179° step is 2°. Slerp: each joint's rotation (3 channels) as a
+// quaternion, spherical interpolation, back to the joint's Euler order; positions linear.
+motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys,
+                                  Interpolation interpolation);
+
+}  // namespace mocapkf::eval

@@ -1,0 +1,25 @@
+#pragma once
+// One entry point for every motion file: picks the reader by extension, pairs AMC with ASF.
+#include <filesystem>
+#include <optional>
+
+#include "motion/clip.hpp"
+
+namespace mocapkf::io {
+
+struct LoadOptions {
+  std::optional<std::filesystem::path> asf;  // explicit skeleton for an .amc (else paired)
+};
+
+// .bvh or .amc (case-insensitive). Throws ParseError; Kind::UnknownFormat for other files.
+motion::Clip load_clip(const std::filesystem::path& path, const LoadOptions& options = {});
+
+// The ASF that goes with `amc`: in the same folder, the .asf whose subject number matches the
+// AMC's (NN_MM[-suffix].amc → NN.asf or NN-anything.asf), else the only .asf there.
+// Throws ParseError(Kind::MissingSkeleton) naming the AMC and what was looked for.
+std::filesystem::path find_asf_for(const std::filesystem::path& amc);
+
+// The format a path's extension names: .bvh → Bvh, .amc → AsfAmc, anything else → Unknown.
+motion::Format format_of(const std::filesystem::path& path);
+
+}  // namespace mocapkf::io

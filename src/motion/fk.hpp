@@ -1,0 +1,48 @@
+#pragma once
+// Forward kinematics: world positions of every joint and end site.
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "motion/clip.hpp"
+#include "motion/skeleton.hpp"
+
+namespace mocapkf::motion {
+
+// Positions of one frame: column j is joint j (end sites included), file length units.
+using FramePositions = Eigen::Matrix3Xd;
+// Positions of a whole clip: row t is frame t; columns 3j, 3j+1, 3j+2 are joint j's x, y, z.
+using ClipPositions = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The local rotation of joint `joint` for one frame's channel values (degrees in the file),
+// including the ASF axis conjugation.
+Eigen::Matrix3d local_rotation(const Joint& joint, const double* frame_values);
+Eigen::Quaterniond local_quaternion(const Joint& joint, const double* frame_values);
+
+class ForwardKinematics {
+ public:
+  explicit ForwardKinematics(const Skeleton& skeleton);
+
+  // One frame; `frame_values` points at C channel values. Allocates nothing.
+  void frame(const double* frame_values, Eigen::Ref<FramePositions> positions);
+  // Every frame of `values` (T × C) into `positions` (resized to T × 3J on first use).
+  void clip(const ChannelMatrix& values, ClipPositions& positions);
+
+  int joint_count() const { return static_cast<int>(skeleton_->joints.size()); }
+
+ private:
+  const Skeleton* skeleton_;
+  std::vector<Eigen::Matrix3d> global_;  // workspace: world rotation of each joint
+};
+
+ClipPositions forward_kinematics(const Clip& clip);
+
+// Rest pose: offsets only, no rotations and no position channels.
+FramePositions rest_positions(const Skeleton& skeleton);
+
+// Vertical (Y) extent of the rest pose: head top to lowest foot for the Y-up skeletons of
+// mocap files. 0 for a degenerate skeleton.
+double skeleton_height(const Skeleton& skeleton);
+
+}  // namespace mocapkf::motion

@@ -1,0 +1,224 @@
+// Rotations, skeleton bookkeeping and forward kinematics, against answers worked out by hand.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "motion/clip.hpp"
+#include "motion/fk.hpp"
+#include "motion/rotation.hpp"
+
+using namespace mocapkf::motion;
+
+namespace {
+
+constexpr double kTol = 1e-12;
+
+Eigen::Vector3d v(double x, double y, double z) { return {x, y, z}; }
+
+Joint make_joint(std::string name, int parent, Eigen::Vector3d offset, std::vector<ChannelKind> channels) {
+  Joint j;
+  j.name = std::move(name);
+  j.parent = parent;
+  j.offset = offset;
+  j.channels = std::move(channels);
+  for (std::size_t c = 0; c < j.channels.size(); ++c)
+    if (is_rotation(j.channels[c])) j.rotation_order.push_back(static_cast<std::uint8_t>(c));
+  return j;
+}
+
+using CK = ChannelKind;
+
+}  // namespace
+
+TEST(Rotation, AxisRotationsTurnUnitVectorsTheRightWay) {
+  const double q = deg_to_rad(90);
+  EXPECT_TRUE((axis_rotation(Axis::Z, q) * v(1, 0, 0)).isApprox(v(0, 1, 0), kTol));
+  EXPECT_TRUE((axis_rotation(Axis::X, q) * v(0, 1, 0)).isApprox(v(0, 0, 1), kTol));
+  EXPECT_TRUE((axis_rotation(Axis::Y, q) * v(0, 0, 1)).isApprox(v(1, 0, 0), kTol));
+}
+
+TEST(Rotation, EveryOrderMatchesAxisByAxisQuaternionProduct) {
+  const Eigen::Vector3d angles(0.3, -0.7, 1.1);
+  for (const EulerOrder& order : all_euler_orders()) {
+    Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+    for (int i = 0; i < 3; ++i)
+      q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angles[i], Eigen::Vector3d::Unit(static_cast<int>(order.axes[i]))));
+    EXPECT_TRUE(euler_to_matrix(angles, order).isApprox(q.toRotationMatrix(), 1e-12)) << to_string(order);
+    EXPECT_TRUE(euler_to_quaternion(angles, order).toRotationMatrix().isApprox(q.toRotationMatrix(), 1e-12)) << to_string(order);
+  }
+}
+
+TEST(Rotation, EulerRoundTripsAwayFromGimbalLockForEveryOrder) {
+  const std::vector<Eigen::Vector3d> samples{{0.3, -0.7, 1.1}, {-2.5, 0.2, 3.0}, {1.0, 1.2, -0.4}, {0.0, 0.5, 0.0}};
+  for (const EulerOrder& order : all_euler_orders()) {
+    const bool proper = order.axes[0] == order.axes[2];
+    for (Eigen::Vector3d a : samples) {
+      if (proper) a[1] = std::abs(a[1]) + 0.1;  // proper orders put the middle angle in (0, pi)
+      const Eigen::Vector3d back = quaternion_to_euler(euler_to_quaternion(a, order), order);
+      EXPECT_TRUE(back.isApprox(a, 1e-9)) << to_string(order) << " " << a.transpose() << " -> " << back.transpose();
+    }
+  }
+}
+
+TEST(Rotation, GimbalLockStillReproducesTheMatrix) {
+  for (const EulerOrder& order : all_euler_orders()) {
+    const bool proper = order.axes[0] == order.axes[2];
+    const Eigen::Vector3d a(0.4, proper ? 0.0 : kPi / 2, -0.9);
+    const Eigen::Matrix3d m = euler_to_matrix(a, order);
+    EXPECT_TRUE(euler_to_matrix(matrix_to_euler(m, order), order).isApprox(m, 1e-9)) << to_string(order);
+  }
+}
+
+TEST(Rotation, ParseOrderAndQuaternionAngle) {
+  EulerOrder o;
+  ASSERT_TRUE(parse_euler_order("zxy", o));
+  EXPECT_EQ(to_string(o), "ZXY");
+  EXPECT_FALSE(parse_euler_order("ZZY", o));
+  EXPECT_FALSE(parse_euler_order("XY", o));
+  const auto a = axis_quaternion(Axis::Y, 0.25);
+  const auto b = axis_quaternion(Axis::Y, 1.0);
+  EXPECT_NEAR(quaternion_angle(a, b), 0.75, 1e-12);
+  EXPECT_NEAR(quaternion_angle(a, Eigen::Quaterniond(-a.coeffs())), 0.0, 1e-7);  // q and −q: same rotation
+}
+
+TEST(Skeleton, ChannelColumnsCountsAndLookup) {
+  Skeleton s;
+  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(make_joint("Spine", 0, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  Joint end = make_joint("Spine_End", 1, v(0, 1, 0), {});
+  end.end_site = true;
+  s.joints.push_back(end);
+  s.assign_channel_columns();
+  EXPECT_EQ(s.channel_count(), 9);
+  EXPECT_EQ(s.joint_count(), 2);
+  EXPECT_EQ(s.end_site_count(), 1);
+  EXPECT_EQ(s.joints[1].first_channel, 6);
+  EXPECT_EQ(s.joints[2].first_channel, 9);
+  EXPECT_EQ(s.find("Spine"), 1);
+  EXPECT_EQ(s.find("spine"), -1);
+  EXPECT_EQ(s.children(0), std::vector<int>{1});
+  EXPECT_EQ(parse_channel_kind("Yrotation"), CK::Yrotation);
+  EXPECT_FALSE(parse_channel_kind("Wrotation").has_value());
+}
+
+// A three-bone arm along +X: shoulder at the root, elbow 2 units out, wrist 1.5 further, tip 0.5.
+class ArmChain : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    s.joints.push_back(make_joint("Root", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}));
+    s.joints.push_back(make_joint("Elbow", 0, v(2, 0, 0), {CK::Zrotation, CK::Yrotation, CK::Xrotation}));
+    s.joints.push_back(make_joint("Wrist", 1, v(1.5, 0, 0), {CK::Zrotation, CK::Yrotation, CK::Xrotation}));
+    Joint tip = make_joint("Wrist_End", 2, v(0.5, 0, 0), {});
+    tip.end_site = true;
+    s.joints.push_back(tip);
+    s.assign_channel_columns();
+  }
+  FramePositions run(std::vector<double> values) {
+    ForwardKinematics fk(s);
+    FramePositions p(3, 4);
+    fk.frame(values.data(), p);
+    return p;
+  }
+  Skeleton s;
+};
+
+TEST_F(ArmChain, RestPoseIsTheSumOfOffsets) {
+  const auto p = run({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  EXPECT_TRUE(p.col(1).isApprox(v(2, 0, 0), kTol));
+  EXPECT_TRUE(p.col(2).isApprox(v(3.5, 0, 0), kTol));
+  EXPECT_TRUE(p.col(3).isApprox(v(4, 0, 0), kTol));
+}
+
+TEST_F(ArmChain, NinetyDegreeTurnsCompose) {
+  // Root moved to (1, 2, 3); root turns 90° about Z (arm now along +Y); elbow 90° about Z again
+  // (forearm along −X); wrist 90° about Y (hand: local +X → −Z turned by the two Z turns → ... ).
+  const auto p = run({1, 2, 3, 90, 0, 0, 90, 0, 0, 0, 90, 0});
+  EXPECT_TRUE(p.col(0).isApprox(v(1, 2, 3), kTol));
+  EXPECT_TRUE(p.col(1).isApprox(v(1, 4, 3), kTol));
+  EXPECT_TRUE(p.col(2).isApprox(v(-0.5, 4, 3), kTol));
+  // Global rotation at the wrist: Rz(180)·Ry(90); its +X axis: Ry(90)·x = −z, Rz(180)·(−z) = −z.
+  EXPECT_TRUE(p.col(3).isApprox(v(-0.5, 4, 2.5), kTol));
+}
+
+TEST_F(ArmChain, ChannelOrderDecidesComposition) {
+  // Elbow channels Z Y X with Z = 90 and Y = 90: R = Rz(90)·Ry(90); applied to the wrist offset
+  // (1.5, 0, 0): Ry(90)·x = −z, Rz(90)·(−z) = −z → wrist at (2, 0, −1.5).
+  const auto p = run({0, 0, 0, 0, 0, 0, 90, 90, 0, 0, 0, 0});
+  EXPECT_TRUE(p.col(2).isApprox(v(2, 0, -1.5), kTol));
+  // The same values with the elbow's order reversed (X Y Z list, so R = Ry(90)·Rz(90)): x → y → y.
+  s.joints[1].channels = {CK::Xrotation, CK::Yrotation, CK::Zrotation};
+  const auto q = run({0, 0, 0, 0, 0, 0, 0, 90, 90, 0, 0, 0});
+  EXPECT_TRUE(q.col(2).isApprox(v(2, 1.5, 0), kTol));
+}
+
+TEST_F(ArmChain, AxisConjugationRotatesAboutTheBoneAxis) {
+  // An ASF-style bone axis C = Rz(90): a local X rotation then turns about the world Y axis.
+  s.joints[1].axis = axis_quaternion(Axis::Z, deg_to_rad(90));
+  s.joints[1].channels = {CK::Xrotation};
+  s.joints[1].rotation_order = {0};
+  s.joints[2].channels.clear();
+  s.joints[2].rotation_order.clear();
+  s.assign_channel_columns();
+  ForwardKinematics fk(s);
+  FramePositions p(3, 4);
+  const std::vector<double> values{0, 0, 0, 0, 0, 0, 90};
+  fk.frame(values.data(), p);
+  // C·Rx(90)·C⁻¹ = Ry(−90)... worked out: C⁻¹ x = −y, Rx(90)(−y) = −z, C(−z) = −z.
+  EXPECT_TRUE(p.col(2).isApprox(v(2, 0, -1.5), kTol));
+}
+
+TEST_F(ArmChain, PositionChannelsReplaceTheOffset) {
+  s.joints[1].channels.insert(s.joints[1].channels.begin(), CK::Yposition);
+  s.joints[1].rotation_order = {1, 2, 3};
+  s.assign_channel_columns();
+  // Elbow Yposition = 5 replaces offset.y (0): elbow at (2, 5, 0).
+  const auto p = run({0, 0, 0, 0, 0, 0, 5, 0, 0, 0, 0, 0, 0});
+  EXPECT_TRUE(p.col(1).isApprox(v(2, 5, 0), kTol));
+  EXPECT_TRUE(p.col(3).isApprox(v(4, 5, 0), kTol));
+}
+
+TEST_F(ArmChain, WholeClipEqualsFrameByFrame) {
+  Clip clip;
+  clip.skeleton = s;
+  clip.values.resize(3, 12);
+  for (int t = 0; t < 3; ++t)
+    for (int c = 0; c < 12; ++c) clip.values(t, c) = 10.0 * t + c;
+  const ClipPositions all = forward_kinematics(clip);
+  ASSERT_EQ(all.rows(), 3);
+  ASSERT_EQ(all.cols(), 12);
+  for (int t = 0; t < 3; ++t) {
+    std::vector<double> row(clip.values.row(t).data(), clip.values.row(t).data() + 12);
+    const auto p = run(row);
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(all.block(t, 3 * j, 1, 3).transpose().isApprox(p.col(j), 1e-12));
+  }
+}
+
+TEST_F(ArmChain, HeightIsTheVerticalExtentOfTheRestPose) {
+  EXPECT_DOUBLE_EQ(skeleton_height(s), 0.0);  // a horizontal arm has no height
+  s.joints[1].offset = v(0, -2, 0);
+  s.joints[2].offset = v(0, -1.5, 0);
+  EXPECT_DOUBLE_EQ(skeleton_height(s), 3.5);  // the tip points along +X: no extra height
+}
+
+TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
+  Clip clip;
+  Skeleton& s = clip.skeleton;
+  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  for (int j = 1; j <= 4; ++j) {
+    std::string name = "J";
+    name += std::to_string(j);  // (not "J" + ...: GCC 12 raises a false -Wrestrict there)
+    s.joints.push_back(make_joint(name, j - 1, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  }
+  s.assign_channel_columns();
+  clip.values = ChannelMatrix::Zero(5, s.channel_count());
+  for (int t = 1; t < 5; ++t)
+    for (int c = 3; c < s.channel_count(); ++c) clip.values(t, c) = 20.0 + t + c;
+  EXPECT_TRUE(has_inserted_tpose(clip));
+  clip.values(0, 4) = 17.0;  // one leg at 17° in the T-pose, as cgspeed MB files have: still a T-pose
+  EXPECT_TRUE(has_inserted_tpose(clip));
+  clip.values.row(0) = clip.values.row(1);  // frame 0 a real pose
+  EXPECT_FALSE(has_inserted_tpose(clip));
+  const Clip two = select_frames(clip, {4, 0});
+  EXPECT_EQ(two.frames(), 2);
+  EXPECT_EQ(two.values(0, 5), clip.values(4, 5));
+}
