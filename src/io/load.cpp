@@ -1,0 +1,120 @@
+// The loader: picks the reader by extension and pairs an AMC with its subject's ASF.
+#include "io/load.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+#include "io/asf_amc.hpp"
+#include "io/bvh.hpp"
+#include "io/parse_error.hpp"
+
+namespace mocapkf::io {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Kind = ParseError::Kind;
+
+std::string lower_extension(const fs::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
+}
+
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// The subject number a CMU-style name starts with: "09" of "09_06-run" (with `terminator` '_'),
+// or of "09" / "09-run" (terminator '-'); leading zeros dropped so 9 and 09 match. Empty if none.
+std::string subject_number(const std::string& stem, char terminator, bool allow_whole) {
+  std::size_t n = 0;
+  while (n < stem.size() && is_digit(stem[n])) ++n;
+  if (n == 0) return {};
+  if (n == stem.size() ? !allow_whole : stem[n] != terminator) return {};
+  std::size_t first = 0;
+  while (first + 1 < n && stem[first] == '0') ++first;
+  return stem.substr(first, n - first);
+}
+
+std::string join_names(const std::vector<fs::path>& paths) {
+  std::string out;
+  for (const fs::path& p : paths) out += (out.empty() ? "" : ", ") + p.filename().string();
+  return out;
+}
+
+}  // namespace
+
+motion::Format format_of(const fs::path& path) {
+  const std::string ext = lower_extension(path);
+  if (ext == ".bvh") return motion::Format::Bvh;
+  if (ext == ".amc") return motion::Format::AsfAmc;
+  return motion::Format::Unknown;
+}
+
+fs::path find_asf_for(const fs::path& amc) {
+  const fs::path folder = amc.has_parent_path() ? amc.parent_path() : fs::path(".");
+  std::vector<fs::path> asfs;
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::error_code type_ec;
+    if (lower_extension(it->path()) == ".asf" && !it->is_directory(type_ec)) asfs.push_back(it->path());
+  }
+  if (ec)
+    throw ParseError(Kind::MissingSkeleton, amc.string(), 0, 0,
+                     "cannot list " + folder.string() + " to find its skeleton (.asf): " + ec.message());
+  std::sort(asfs.begin(), asfs.end());
+
+  // 1. The ASF of the same name (walk.amc → walk.asf).
+  const std::string stem = amc.stem().string();
+  for (const fs::path& asf : asfs)
+    if (asf.stem().string() == stem) return asf;
+
+  // 2. The subject's ASF: NN_MM[-suffix].amc → NN.asf or NN-anything.asf (NN.asf preferred).
+  const std::string subject = subject_number(stem, '_', false);
+  std::vector<fs::path> matches;
+  if (!subject.empty()) {
+    for (const fs::path& asf : asfs) {
+      const std::string asf_stem = asf.stem().string();
+      if (subject_number(asf_stem, '-', true) != subject) continue;
+      if (std::all_of(asf_stem.begin(), asf_stem.end(), is_digit)) return asf;  // exactly NN.asf
+      matches.push_back(asf);
+    }
+    if (matches.size() == 1) return matches.front();
+    if (matches.size() > 1)
+      throw ParseError(Kind::MissingSkeleton, amc.string(), 0, 0,
+                       "ambiguous skeleton: several .asf files in " + folder.string() + " match subject " + subject +
+                           " (" + join_names(matches) + "); name one with --asf");
+  }
+
+  // 3. The only ASF in the folder.
+  if (asfs.size() == 1) return asfs.front();
+
+  const std::string looked_for =
+      subject.empty() ? stem + ".asf or a single .asf" : stem + ".asf, " + subject + ".asf, " + subject + "-*.asf or a single .asf";
+  throw ParseError(Kind::MissingSkeleton, amc.string(), 0, 0,
+                   "no skeleton (.asf) for this motion: looked for " + looked_for + " in " + folder.string() + " and found " +
+                       (asfs.empty() ? std::string("no .asf files") : std::to_string(asfs.size()) + " others (" + join_names(asfs) + ")") +
+                       "; name one with --asf");
+}
+
+motion::Clip load_clip(const fs::path& path, const LoadOptions& options) {
+  const std::string ext = lower_extension(path);
+  const bool motion_file = ext == ".bvh" || ext == ".amc";
+  std::error_code ec;
+  if (motion_file && !fs::exists(path, ec))
+    throw ParseError(Kind::Unreadable, path.string(), 0, 0, "no such file");
+  if (ext == ".bvh") return read_bvh(path);
+  if (ext == ".amc") {
+    const fs::path asf = options.asf ? *options.asf : find_asf_for(path);
+    const motion::Skeleton skeleton = read_asf(asf);
+    return read_amc(path, skeleton);
+  }
+  if (ext == ".asf")
+    throw ParseError(Kind::UnknownFormat, path.string(), 0, 0,
+                     "an .asf file is a skeleton without motion: load one of its .amc files (the .asf is found automatically)");
+  throw ParseError(Kind::UnknownFormat, path.string(), 0, 0,
+                   "not a motion file: expected a .bvh or .amc extension, found '" + path.extension().string() + "'");
+}
+
+}  // namespace mocapkf::io
