@@ -281,8 +281,10 @@ class AsfParser {
       bool finite = false;
       if (limits_left_ == 0) fail(Kind::Syntax, column, "more limits than dofs at '" + std::string(t) + "'");
       if (!parse_number(t, value, finite))
-        fail(Kind::BadNumber, column, "expected a limit value, found '" + std::string(t) + "' (" +
-                                          std::to_string(limits_left_) + " limit values still missing)");
+        // A word opening a continuation line means the limits list simply stopped early.
+        fail(have ? Kind::Syntax : Kind::BadNumber, column,
+             "expected a limit value, found '" + std::string(t) + "' (" + std::to_string(limits_left_) +
+                 " limit values of bone '" + current().name + "' still missing)");
       --limits_left_;
     }
   }

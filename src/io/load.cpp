@@ -25,16 +25,20 @@ std::string lower_extension(const fs::path& path) {
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-// The subject number a CMU-style name starts with: "09" of "09_06-run" (with `terminator` '_'),
-// or of "09" / "09-run" (terminator '-'); leading zeros dropped so 9 and 09 match. Empty if none.
+// The subject number a CMU-style name starts with, as written: "09" of "09_06-run" (with
+// `terminator` '_'), or of "09" / "09-run" (terminator '-'). Empty if there is none.
 std::string subject_number(const std::string& stem, char terminator, bool allow_whole) {
   std::size_t n = 0;
   while (n < stem.size() && is_digit(stem[n])) ++n;
   if (n == 0) return {};
   if (n == stem.size() ? !allow_whole : stem[n] != terminator) return {};
-  std::size_t first = 0;
-  while (first + 1 < n && stem[first] == '0') ++first;
-  return stem.substr(first, n - first);
+  return stem.substr(0, n);
+}
+
+// Subject numbers compare as numbers, so 9.asf serves 09_01.amc.
+bool same_number(const std::string& a, const std::string& b) {
+  const auto strip = [](const std::string& s) { return s.substr(std::min(s.find_first_not_of('0'), s.size() - 1)); };
+  return strip(a) == strip(b);
 }
 
 std::string join_names(const std::vector<fs::path>& paths) {
@@ -76,7 +80,8 @@ fs::path find_asf_for(const fs::path& amc) {
   if (!subject.empty()) {
     for (const fs::path& asf : asfs) {
       const std::string asf_stem = asf.stem().string();
-      if (subject_number(asf_stem, '-', true) != subject) continue;
+      const std::string asf_subject = subject_number(asf_stem, '-', true);
+      if (asf_subject.empty() || !same_number(asf_subject, subject)) continue;
       if (std::all_of(asf_stem.begin(), asf_stem.end(), is_digit)) return asf;  // exactly NN.asf
       matches.push_back(asf);
     }

@@ -1,0 +1,198 @@
+// The loader: extension dispatch and AMC ↔ ASF pairing, in throw-away directories.
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "io/load.hpp"
+#include "io/parse_error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace mocapkf;
+using io::ParseError;
+using Kind = ParseError::Kind;
+
+const fs::path kData = MOCAPKF_TEST_DATA;
+
+// A fresh directory under the system temp dir, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() / ("mocapkf_load_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+
+  const fs::path& path() const { return path_; }
+  fs::path touch(const std::string& name, const std::string& content = "") const {
+    std::ofstream(path_ / name, std::ios::binary) << content;
+    return path_ / name;
+  }
+  fs::path copy(const fs::path& from, const std::string& name) const {
+    fs::copy_file(from, path_ / name);
+    return path_ / name;
+  }
+
+ private:
+  fs::path path_;
+};
+
+template <typename F>
+ParseError error_of(F&& f) {
+  try {
+    f();
+  } catch (const ParseError& e) {
+    return e;
+  }
+  throw std::runtime_error("expected a ParseError, none was thrown");
+}
+
+TEST(PairingTest, SubjectNumberAsf) {
+  TempDir dir;
+  dir.touch("07.asf");
+  dir.touch("08.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "07_03.amc"), dir.path() / "07.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "08_11-jump.amc"), dir.path() / "08.asf");
+}
+
+TEST(PairingTest, SubjectNumberWithSuffixAsf) {
+  TempDir dir;
+  dir.touch("09-run.asf");
+  dir.touch("10-walk.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "09_06-run.amc"), dir.path() / "09-run.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "10_01.amc"), dir.path() / "10-walk.asf");
+}
+
+TEST(PairingTest, ExactSubjectBeatsSuffixedAndLeadingZerosMatch) {
+  TempDir dir;
+  dir.touch("09-run.asf");
+  dir.touch("09.asf");
+  dir.touch("5.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "09_06.amc"), dir.path() / "09.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "05_01.amc"), dir.path() / "5.asf");
+}
+
+TEST(PairingTest, SameNameAsfComesFirst) {
+  TempDir dir;
+  dir.touch("walk.asf");
+  dir.touch("other.asf");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "walk.amc"), dir.path() / "walk.asf");
+}
+
+TEST(PairingTest, OnlyAsfInTheFolder) {
+  TempDir dir;
+  dir.touch("skeleton.ASF");  // extension case does not matter
+  EXPECT_EQ(io::find_asf_for(dir.path() / "05_01.amc"), dir.path() / "skeleton.ASF");
+  EXPECT_EQ(io::find_asf_for(dir.path() / "walk.amc"), dir.path() / "skeleton.ASF");
+}
+
+TEST(PairingTest, NoAsfIsMissingSkeleton) {
+  TempDir dir;
+  dir.touch("07_01.amc");
+  const ParseError e = error_of([&] { io::find_asf_for(dir.path() / "07_01.amc"); });
+  EXPECT_EQ(e.kind(), Kind::MissingSkeleton);
+  const std::string what = e.what();
+  EXPECT_NE(what.find("07_01.amc"), std::string::npos) << what;
+  EXPECT_NE(what.find("07.asf"), std::string::npos) << what;
+  EXPECT_NE(what.find("07-*.asf"), std::string::npos) << what;
+}
+
+TEST(PairingTest, SeveralUnrelatedAsfIsMissingSkeleton) {
+  TempDir dir;
+  dir.touch("a.asf");
+  dir.touch("b.asf");
+  const ParseError e = error_of([&] { io::find_asf_for(dir.path() / "07_01.amc"); });
+  EXPECT_EQ(e.kind(), Kind::MissingSkeleton);
+  EXPECT_NE(std::string(e.what()).find("a.asf, b.asf"), std::string::npos) << e.what();
+}
+
+TEST(PairingTest, AmbiguousSubjectIsMissingSkeleton) {
+  TempDir dir;
+  dir.touch("09-a.asf");
+  dir.touch("09-b.asf");
+  const ParseError e = error_of([&] { io::find_asf_for(dir.path() / "09_01.amc"); });
+  EXPECT_EQ(e.kind(), Kind::MissingSkeleton);
+  EXPECT_NE(std::string(e.what()).find("ambiguous"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("09-a.asf, 09-b.asf"), std::string::npos) << e.what();
+}
+
+TEST(PairingTest, RealFixtureFolder) {
+  const fs::path folder = kData / "cmu_asfamc";
+  EXPECT_EQ(io::find_asf_for(folder / "01_01.amc"), folder / "01.asf");
+  EXPECT_EQ(io::find_asf_for(folder / "09_06-run.amc"), folder / "09-run.asf");
+}
+
+TEST(FormatTest, ByExtensionCaseInsensitive) {
+  EXPECT_EQ(io::format_of("a/b.bvh"), motion::Format::Bvh);
+  EXPECT_EQ(io::format_of("B.BVH"), motion::Format::Bvh);
+  EXPECT_EQ(io::format_of("01_01.amc"), motion::Format::AsfAmc);
+  EXPECT_EQ(io::format_of("01_01.Amc"), motion::Format::AsfAmc);
+  EXPECT_EQ(io::format_of("01.asf"), motion::Format::Unknown);
+  EXPECT_EQ(io::format_of("notes.txt"), motion::Format::Unknown);
+  EXPECT_EQ(io::format_of("noext"), motion::Format::Unknown);
+}
+
+TEST(LoadTest, AmcIsPairedAndRead) {
+  const motion::Clip clip = io::load_clip(kData / "cmu_asfamc" / "09_06-run.amc");
+  EXPECT_EQ(clip.format, motion::Format::AsfAmc);
+  EXPECT_EQ(clip.frames(), 141);
+  EXPECT_EQ(clip.channels(), 62);
+}
+
+TEST(LoadTest, UppercaseAmcExtension) {
+  TempDir dir;
+  dir.copy(kData / "cmu_asfamc" / "09-run.asf", "09-run.asf");
+  const fs::path amc = dir.copy(kData / "cmu_asfamc" / "09_06-run.amc", "09_06.AMC");
+  EXPECT_EQ(io::load_clip(amc).frames(), 141);
+}
+
+TEST(LoadTest, ExplicitAsfOverridesPairing) {
+  TempDir dir;  // no .asf here: pairing alone would fail
+  const fs::path amc = dir.touch("motion.amc", ":DEGREES\n1\nroot 0 0 0 0 0 0\nup 5\nside 1 2\n2\nroot 0 0 0 0 0 0\nup 6\nside 1 2\n");
+  EXPECT_EQ(error_of([&] { io::load_clip(amc); }).kind(), Kind::MissingSkeleton);
+  io::LoadOptions options;
+  options.asf = kData / "bad" / "asfamc" / "tiny.asf";
+  const motion::Clip clip = io::load_clip(amc, options);
+  EXPECT_EQ(clip.frames(), 2);
+  EXPECT_EQ(clip.values(1, 6), 6.0);
+}
+
+TEST(LoadTest, AsfAloneIsUnknownFormatSayingWhy) {
+  const ParseError e = error_of([] { io::load_clip(kData / "cmu_asfamc" / "01.asf"); });
+  EXPECT_EQ(e.kind(), Kind::UnknownFormat);
+  EXPECT_NE(std::string(e.what()).find("skeleton"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find(".amc"), std::string::npos) << e.what();
+}
+
+TEST(LoadTest, OtherExtensionIsUnknownFormat) {
+  EXPECT_EQ(error_of([] { io::load_clip(kData / "README.md"); }).kind(), Kind::UnknownFormat);
+}
+
+TEST(LoadTest, MissingFileIsUnreadable) {
+  const ParseError e = error_of([] { io::load_clip(kData / "cmu_asfamc" / "99_99.amc"); });
+  EXPECT_EQ(e.kind(), Kind::Unreadable);
+  EXPECT_NE(std::string(e.what()).find("99_99.amc"), std::string::npos);
+  EXPECT_EQ(error_of([] { io::load_clip(kData / "nowhere.bvh"); }).kind(), Kind::Unreadable);
+}
+
+TEST(LoadTest, BvhGoesToTheBvhReader) {
+  const motion::Clip clip = io::load_clip(kData / "cmu_mb" / "01_01.bvh");
+  EXPECT_EQ(clip.format, motion::Format::Bvh);
+  EXPECT_EQ(clip.frames(), 2752);  // 2752 data lines (fixture README)
+  EXPECT_EQ(clip.channels(), 96);
+}
+
+}  // namespace
