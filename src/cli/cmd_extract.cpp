@@ -1,16 +1,99 @@
-// Placeholder until the 'extract' subcommand lands; it says so instead of pretending to work.
+// mocapkf extract FILE: one clip's key frames and metrics for one method.
+#include <cmath>
+#include <iomanip>
 #include <iostream>
+#include <optional>
+#include <sstream>
 
+#include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "io/load.hpp"
 
 namespace mocapkf::cli {
 
+namespace {
+
+struct ExtractArgs {
+  std::string file;
+  std::string method = "amplitude";
+  std::optional<std::string> asf;
+  bool json = false;
+  AnalysisCli analysis;
+};
+
+std::string join(const std::vector<int>& v) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < v.size(); ++i) out << (i ? " " : "") << v[i];
+  return out.str();
+}
+
+int run_extract(ExtractArgs& args) {
+  finish_analysis_options(args.analysis);
+  if (args.method == "budget" && !args.analysis.budget)
+    throw CLI::ValidationError("--budget", "--method budget needs --budget X (cm, or % of height when the unit is unknown)");
+  args.analysis.options.methods = {args.method};
+  io::LoadOptions load;
+  if (args.asf) load.asf = *args.asf;
+  const motion::Clip clip = io::load_clip(args.file, load);
+  const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args.analysis.options);
+  const analysis::MethodResult& m = result.methods.front();
+
+  if (args.json) {
+    nlohmann::json j = metrics_json(m.metrics);
+    j["file"] = args.file;
+    j["frames"] = result.frames;
+    j["method"] = m.method;
+    j["keyframes"] = m.keyframes;
+    j["first_frame"] = result.first_frame;
+    j["file_frames"] = result.file_frames;
+    j["explained_variance"] = json_number(result.explained_variance);
+    j["approximated_roles"] = result.approximated_roles;
+    j["params"] = m.params;
+    std::cout << j.dump() << '\n';
+    return kExitOk;
+  }
+  const eval::Metrics& e = m.metrics;
+  std::cout << args.file << ": " << result.frames << " frames";
+  if (result.first_frame) std::cout << " (inserted T-pose frame 0 left out; indices below start at file frame 1)";
+  std::cout << '\n'
+            << std::fixed << std::setprecision(2) << "method " << m.method << ": K = " << e.k << " key frames, ratio "
+            << e.ratio_pct << " %\n"
+            << "key frames: " << join(m.keyframes) << '\n'
+            << std::setprecision(4) << "paper error (eq. 2): " << e.paper_error << "   rmse " << e.paper_rmse << '\n'
+            << "position error: mean " << e.pos_mean_pct << " %, max " << e.pos_max_pct << " % of height";
+  if (std::isfinite(e.pos_max_cm)) std::cout << "  (mean " << e.pos_mean_cm << " cm, max " << e.pos_max_cm << " cm)";
+  std::cout << '\n' << std::setprecision(3) << "feature curve: first component explains " << 100 * result.explained_variance << " %";
+  for (const auto& r : result.approximated_roles) std::cout << "\n  approximated role: " << r;
+  std::cout << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
 void add_extract_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("extract", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "mocapkf extract: not available in this build yet\n";
-    exit_code = kExitFatal;
+  auto args = std::make_shared<ExtractArgs>();
+  auto* cmd = app.add_subcommand("extract", "Key frames and reconstruction metrics of one clip");
+  cmd->add_option("file", args->file, "A .bvh or .amc file")->required()->check(CLI::ExistingFile);
+  std::string methods;
+  for (const auto& n : keyframes::selector_names()) methods += (methods.empty() ? "" : ", ") + n;
+  cmd->add_option("--method,-m", args->method, "Key-frame method: " + methods)
+      ->check(CLI::IsMember(keyframes::selector_names()))
+      ->capture_default_str();
+  cmd->add_option("--asf", args->asf, "Skeleton for an .amc (default: paired by subject number)")->check(CLI::ExistingFile);
+  cmd->add_flag("--json", args->json,
+                "One JSON object: file, frames, method, k, ratio_pct, keyframes, paper_error, pos_mean, pos_max "
+                "(pos_* in % of height), plus paper_rmse, pos_*_cm, first_frame, params, ...");
+  add_analysis_options(cmd, args->analysis);
+  cmd->callback([args, &exit_code] {
+    try {
+      exit_code = run_extract(*args);
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (args->json) std::cout << nlohmann::json{{"file", args->file}, {"error", e.what()}}.dump() << '\n';
+      std::cerr << "mocapkf extract: " << e.what() << '\n';
+      exit_code = kExitInputFailed;
+    }
   });
 }
 

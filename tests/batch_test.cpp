@@ -1,0 +1,237 @@
+// The batch: scanning a tree, and the flow graph's guarantees (every job once, results
+// independent of thread count, bounded jobs in flight, cancellation).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <mutex>
+
+#include "batch/indexer.hpp"
+#include "batch/scan.hpp"
+
+namespace fs = std::filesystem;
+using namespace mocapkf;
+
+namespace {
+
+const fs::path kData = MOCAPKF_TEST_DATA;
+
+class TempDir {
+ public:
+  TempDir() {
+    path_ = fs::temp_directory_path() / ("mocapkf_batch_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::permissions(path_, fs::perms::all, fs::perm_options::add, ec);
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  static inline int counter_ = 0;
+  fs::path path_;
+};
+
+void write_file(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+}
+
+// Records in a vector; counts how many jobs were between "started" and "written" at most.
+class VectorSink : public batch::RecordSink {
+ public:
+  explicit VectorSink(std::atomic<int>* started = nullptr) : started_(started) {}
+  void write(const db::ClipRecord& r) override {
+    records.push_back(r);
+    if (started_) max_in_flight = std::max(max_in_flight, started_->load() - static_cast<int>(records.size()) + 1);
+  }
+  void commit() override { ++commits; }
+  std::vector<db::ClipRecord> records;
+  int commits = 0;
+  int max_in_flight = 0;
+
+ private:
+  std::atomic<int>* started_;
+};
+
+std::map<std::string, std::vector<int>> keyframes_by_path(const std::vector<db::ClipRecord>& records) {
+  std::map<std::string, std::vector<int>> out;
+  for (const auto& r : records) {
+    if (r.analysis)
+      for (const auto& m : r.analysis->methods) out[r.meta.path + "#" + m.method] = m.keyframes;
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(Scan, FindsMotionFilesSortedCaseInsensitiveAndIgnoresOthers) {
+  TempDir dir;
+  write_file(dir.path() / "b/Second.BVH", "");
+  write_file(dir.path() / "a/first.bvh", "");
+  write_file(dir.path() / "a/notes.txt", "not motion");
+  write_file(dir.path() / "a/09.asf", "");
+  write_file(dir.path() / "c/deep/er/third.bvh", "");
+  const batch::ScanReport report = batch::scan_library(dir.path());
+  ASSERT_EQ(report.jobs.size(), 3u);
+  EXPECT_EQ(report.jobs[0].relative, "a/first.bvh");
+  EXPECT_EQ(report.jobs[1].relative, "b/Second.BVH");
+  EXPECT_EQ(report.jobs[2].relative, "c/deep/er/third.bvh");
+  EXPECT_EQ(report.ignored, 2);
+  EXPECT_TRUE(report.jobs[2].file.is_absolute());
+}
+
+TEST(Scan, SymlinkLoopsAndUnpairedAmcDoNotStopTheWalk) {
+  TempDir dir;
+  write_file(dir.path() / "x/a.bvh", "");
+  fs::create_directory_symlink(dir.path(), dir.path() / "x/loop");
+  write_file(dir.path() / "lonely/05_01.amc", ":FULLY-SPECIFIED\n");
+  const batch::ScanReport report = batch::scan_library(dir.path());
+  ASSERT_EQ(report.jobs.size(), 2u);
+  EXPECT_EQ(report.jobs[0].relative, "lonely/05_01.amc");
+  ASSERT_TRUE(report.jobs[0].error.has_value());
+  EXPECT_NE(report.jobs[0].error->find("05_01.amc"), std::string::npos) << *report.jobs[0].error;
+  EXPECT_EQ(report.jobs[1].relative, "x/a.bvh");
+  EXPECT_FALSE(report.jobs[1].error.has_value());
+}
+
+TEST(Scan, MissingRootIsAnError) {
+  EXPECT_THROW(batch::scan_library("/nonexistent/mocapkf/library"), std::runtime_error);
+}
+
+TEST(Scan, AmcTakesTheLaterMtimeOfItselfAndItsAsf) {
+  TempDir dir;
+  fs::copy_file(kData / "cmu_asfamc/09-run.asf", dir.path() / "09-run.asf");
+  fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", dir.path() / "09_06-run.amc");
+  const auto t = fs::last_write_time(dir.path() / "09_06-run.amc");
+  fs::last_write_time(dir.path() / "09-run.asf", t + std::chrono::hours(1));
+  const batch::ScanReport report = batch::scan_library(dir.path());
+  ASSERT_EQ(report.jobs.size(), 1u);
+  ASSERT_TRUE(report.jobs[0].asf.has_value());
+  EXPECT_EQ(report.jobs[0].asf_relative, "09-run.asf");
+  std::int64_t size = 0, asf_mtime = 0;
+  ASSERT_TRUE(batch::file_fingerprint(dir.path() / "09-run.asf", size, asf_mtime));
+  EXPECT_EQ(report.jobs[0].mtime_ns, asf_mtime);
+  EXPECT_EQ(report.ignored, 1);  // the .asf itself is not a job
+}
+
+class IndexGraph : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    // Twelve good clips (copies of small real fixtures) and three broken ones.
+    for (int i = 0; i < 4; ++i) {
+      fs::copy_file(kData / "other/bandai2_run_normal_001.bvh", dir.path() / ("run_" + std::to_string(i) + ".bvh"));
+      fs::copy_file(kData / "cmu_daz/09_06.bvh", dir.path() / ("09_0" + std::to_string(i) + ".bvh"));
+      fs::copy_file(kData / "other/test_mocapbank_crlf.bvh", dir.path() / ("bank_" + std::to_string(i) + ".bvh"));
+    }
+    write_file(dir.path() / "empty.bvh", "");
+    write_file(dir.path() / "junk.bvh", std::string("\x01\x02\x00\xff garbage", 13));
+    write_file(dir.path() / "sub/05_01.amc", ":FULLY-SPECIFIED\n");
+    jobs = batch::scan_library(dir.path()).jobs;
+    ASSERT_EQ(jobs.size(), 15u);
+  }
+  TempDir dir;
+  std::vector<batch::Job> jobs;
+};
+
+TEST_F(IndexGraph, EveryJobIsWrittenOnceAndFailuresAreRecords) {
+  VectorSink sink;
+  batch::IndexOptions options;
+  options.threads = 2;
+  const batch::Summary summary = batch::run_index(jobs, options, "{}", sink, {});
+  EXPECT_EQ(summary.indexed, 12);
+  EXPECT_EQ(summary.failed, 3);
+  EXPECT_FALSE(summary.cancelled);
+  ASSERT_EQ(sink.records.size(), 15u);
+  std::vector<std::string> paths;
+  for (const auto& r : sink.records) paths.push_back(r.meta.path);
+  std::sort(paths.begin(), paths.end());
+  EXPECT_EQ(std::unique(paths.begin(), paths.end()), paths.end());
+  for (const auto& r : sink.records) {
+    const bool bad = r.meta.path == "empty.bvh" || r.meta.path == "junk.bvh" || r.meta.path == "sub/05_01.amc";
+    EXPECT_EQ(r.error.has_value(), bad) << r.meta.path;
+    EXPECT_EQ(r.analysis.has_value(), !bad) << r.meta.path;
+    if (bad) {
+      EXPECT_NE(r.error->find(fs::path(r.meta.path).filename().string()), std::string::npos) << *r.error;
+    }
+    if (!bad) {
+      EXPECT_GT(r.meta.frames, 0);
+      EXPECT_GT(r.meta.height, 0.0);
+      ASSERT_EQ(r.analysis->methods.size(), 2u);  // amplitude + uniform by default
+      EXPECT_EQ(r.analysis->methods[0].keyframes.size(), r.analysis->methods[1].keyframes.size());
+    }
+  }
+  EXPECT_GE(sink.commits, 1);
+  EXPECT_EQ(summary.frames, 4 * (68 + 142 + 455));
+}
+
+TEST_F(IndexGraph, ResultsDoNotDependOnTheThreadCount) {
+  VectorSink one, two;
+  batch::IndexOptions options;
+  options.threads = 1;
+  batch::run_index(jobs, options, "{}", one, {});
+  options.threads = 2;
+  batch::run_index(jobs, options, "{}", two, {});
+  EXPECT_EQ(keyframes_by_path(one.records), keyframes_by_path(two.records));
+}
+
+TEST_F(IndexGraph, JobsInFlightStayWithinTheLimit) {
+  std::atomic<int> started{0};
+  VectorSink sink(&started);
+  batch::IndexOptions options;
+  options.threads = 2;
+  options.max_in_flight = 3;
+  const batch::Annotator count_start = [&](db::ClipMeta&) { ++started; };
+  batch::run_index(jobs, options, "{}", sink, count_start);
+  EXPECT_EQ(sink.records.size(), 15u);
+  EXPECT_LE(sink.max_in_flight, 3);
+  EXPECT_GE(sink.max_in_flight, 1);
+}
+
+TEST_F(IndexGraph, CancellingStopsFeedingAndKeepsWhatWasDone) {
+  std::atomic<bool> cancel{false};
+  VectorSink sink;
+  batch::IndexOptions options;
+  options.threads = 1;
+  options.max_in_flight = 1;
+  int seen = 0;
+  const batch::ProgressCallback on_progress = [&](const batch::Progress& p) { seen = p.done; };
+  options.commit_every = 1;
+  // Cancel from the sink side after the second record: the graph stops feeding new jobs.
+  class CancellingSink : public VectorSink {
+   public:
+    explicit CancellingSink(std::atomic<bool>& c) : cancel_(c) {}
+    void write(const db::ClipRecord& r) override {
+      VectorSink::write(r);
+      if (records.size() == 2) cancel_ = true;
+    }
+   private:
+    std::atomic<bool>& cancel_;
+  } cancelling(cancel);
+  const batch::Summary summary = batch::run_index(jobs, options, "{}", cancelling, {}, on_progress, &cancel);
+  EXPECT_TRUE(summary.cancelled);
+  EXPECT_LT(cancelling.records.size(), jobs.size());
+  EXPECT_GE(cancelling.records.size(), 2u);
+  EXPECT_EQ(seen, static_cast<int>(cancelling.records.size()));
+}
+
+TEST(ParamsKey, ChangesWithEveryParameterAndIsStable) {
+  analysis::AnalysisOptions a;
+  const std::string base = batch::params_key(a);
+  EXPECT_EQ(base, batch::params_key(a));
+  analysis::AnalysisOptions b = a;
+  b.params.tau = 0.75;
+  EXPECT_NE(batch::params_key(b), base);
+  b = a;
+  b.methods = {"amplitude"};
+  EXPECT_NE(batch::params_key(b), base);
+  b = a;
+  b.params.k = 10;
+  EXPECT_NE(batch::params_key(b), base);
+}
