@@ -1,16 +1,70 @@
-// Placeholder until the 'plot' subcommand lands; it says so instead of pretending to work.
+// mocapkf plot FILE --out curve.svg: the paper's Fig. 2 for one clip (and a key-pose strip).
+#include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <optional>
 
+#include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "io/load.hpp"
+#include "report/svg.hpp"
 
 namespace mocapkf::cli {
 
+namespace {
+
+struct PlotArgs {
+  std::string file;
+  std::string out;
+  std::optional<std::string> poses_out;
+  std::string method = "amplitude";
+  bool distances = false;
+  AnalysisCli analysis;
+};
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace
+
 void add_plot_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("plot", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "mocapkf plot: not available in this build yet\n";
-    exit_code = kExitFatal;
+  auto args = std::make_shared<PlotArgs>();
+  auto* cmd = app.add_subcommand("plot", "SVG of a clip's feature curve with candidates and key frames (the paper's Fig. 2)");
+  cmd->add_option("file", args->file, "A .bvh or .amc file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--out,-o", args->out, "SVG file to write")->required();
+  cmd->add_option("--method,-m", args->method, "Whose key frames to mark")
+      ->check(CLI::IsMember(keyframes::selector_names()))
+      ->capture_default_str();
+  cmd->add_flag("--distances", args->distances, "Also draw the nine raw distances under the curve");
+  cmd->add_option("--poses", args->poses_out, "Also write a strip of the key poses (stick figures) to this SVG");
+  add_analysis_options(cmd, args->analysis);
+  cmd->callback([args, &exit_code] {
+    finish_analysis_options(args->analysis);
+    args->analysis.options.methods = {args->method};
+    args->analysis.options.keep_curve = true;
+    try {
+      const motion::Clip clip = io::load_clip(args->file);
+      const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args->analysis.options);
+      report::CurvePlotOptions plot;
+      plot.title = std::filesystem::path(args->file).filename().string();
+      plot.with_distances = args->distances;
+      write_text(args->out, report::feature_curve_svg(result, 0, clip.frame_time, plot));
+      std::cerr << "wrote " << args->out << '\n';
+      if (args->poses_out) {
+        std::vector<int> frames;  // key frames are indices into the analysed frames
+        for (int f : result.methods.front().keyframes) frames.push_back(f + result.first_frame);
+        write_text(*args->poses_out, report::key_poses_svg(clip, frames, plot.title + " — key poses"));
+        std::cerr << "wrote " << *args->poses_out << '\n';
+      }
+      exit_code = kExitOk;
+    } catch (const std::exception& e) {
+      std::cerr << "mocapkf plot: " << e.what() << '\n';
+      exit_code = kExitInputFailed;
+    }
   });
 }
 
