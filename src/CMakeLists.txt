@@ -6,7 +6,8 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/keyframes/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
 target_include_directories(mocapkf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mocapkf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE mocapkf_options)

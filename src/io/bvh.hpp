@@ -22,6 +22,7 @@ motion::Skeleton parse_bvh_header(std::string_view text, std::string_view file_n
 struct BvhWriteOptions {
   const std::vector<int>* frames = nullptr;  // write only these frames (in this order); all if null
   double frame_time = 0.0;                   // 0: the clip's own
+  int decimals = -1;  // fixed digits after the point (CMU files use 4-6); -1: shortest exact round trip
 };
 
 // Writes the clip in the standard layout Blender and MotionBuilder import (tab indentation,
