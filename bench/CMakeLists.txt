@@ -8,3 +8,8 @@ foreach(src ${MOCAPKF_BENCH_SOURCES})
   target_compile_definitions(${name} PRIVATE MOCAPKF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()
+
+# The parse floor of scripts/bench.sh: a tiny program on its own, no library of ours.
+add_executable(parse_floor parse_floor.cpp)
+target_link_libraries(parse_floor PRIVATE mocapkf_options Threads::Threads)
+set_target_properties(parse_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
