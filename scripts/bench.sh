@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# Throughput benchmark on a CMU-sized synthetic library (see README "Performance").
+#   scripts/bench.sh [--small] [--clips N] [--frames-total F] [--keep DIR] [--runs R] [--micro]
+# Measures, on the same files in one run: the parse floor (1 and 2 threads), `mocapkf index`
+# with 1 and 2 threads (default methods, then --methods amplitude), each the median of R runs
+# (default 3) with a fresh index; prints a table and writes bench/results.json.
+# --micro runs the Google Benchmark micro-benchmarks instead.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+clips=2534
+frames_total=4250000
+keep=""
+runs=3
+micro=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --small) clips=253; frames_total=425000 ;;
+    --clips) clips=$2; frames_total=$(( $2 * 1677 )); shift ;;
+    --frames-total) frames_total=$2; shift ;;
+    --keep) keep=$2; shift ;;
+    --runs) runs=$2; shift ;;
+    --micro) micro=1 ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "bench.sh: unknown option $1" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+bin=$(./scripts/build.sh --bench)
+build=$(dirname "$bin")
+
+if [ "$micro" -eq 1 ]; then
+  for b in "$build"/bench/*_bench; do
+    echo "== $(basename "$b")"
+    "$b" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true --benchmark_min_time=0.2
+  done
+  exit 0
+fi
+
+lib=${keep:-$(mktemp -d /tmp/mocapkf-bench-lib.XXXXXX)}
+work=$(mktemp -d /tmp/mocapkf-bench-work.XXXXXX)
+cleanup() { rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"; }
+trap cleanup EXIT
+
+stamp="$lib/.synth-$clips-$frames_total"
+if [ ! -f "$stamp" ]; then
+  rm -rf "$lib"; mkdir -p "$lib"
+  echo "synthesising $clips clips (~$frames_total frames) into $lib ..." >&2
+  "$bin" synth --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 --json > "$work/synth.json"
+  touch "$stamp"
+fi
+bytes=$(du -sb --apparent-size "$lib" | cut -f1)
+nfiles=$(find "$lib" -name '*.bvh' | wc -l)
+
+median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
+
+# Warm the page cache once so every measured run reads from memory alike.
+"$build/bench/parse_floor" "$lib" 2 > /dev/null
+
+# run_timed NAME CMD... : R runs; records median wall seconds and max peak RSS (KB).
+declare -A wall rss frames
+run_timed() {
+  local name=$1; shift
+  : > "$work/$name.times"
+  for _ in $(seq "$runs"); do
+    rm -f "$work"/idx.sqlite*
+    /usr/bin/time -f "%e %M" -o "$work/time.txt" "$@" > "$work/$name.out"
+    cat "$work/time.txt" >> "$work/$name.times"
+  done
+  wall[$name]=$(cut -d' ' -f1 "$work/$name.times" | median)
+  rss[$name]=$(cut -d' ' -f2 "$work/$name.times" | sort -n | tail -1)
+}
+
+run_timed floor1 "$build/bench/parse_floor" "$lib" 1
+run_timed floor2 "$build/bench/parse_floor" "$lib" 2
+for t in 1 2; do
+  run_timed "index$t" "$bin" index "$lib" --db "$work/idx.sqlite" --threads "$t" --json --stats
+  run_timed "amp$t" "$bin" index "$lib" --db "$work/idx.sqlite" --threads "$t" --methods amplitude --json --stats
+done
+total_frames=$(grep -o '"frames":[0-9]*' "$work/index2.out" | head -1 | cut -d: -f2)
+busy=$(grep -o '"writer_busy_s":[0-9.e+-]*' "$work/index2.out" | head -1 | cut -d: -f2)
+
+row() {  # name label
+  local n=$1 w=${wall[$1]}
+  awk -v label="$2" -v w="$w" -v files="$nfiles" -v fr="$total_frames" -v by="$bytes" -v rss="${rss[$1]}" \
+      -v f1="${wall[floor1]}" -v f2="${wall[floor2]}" -v t="${n: -1}" 'BEGIN {
+    floor = (t == "1") ? f1 : f2;
+    printf "| %-34s | %8.2f | %8.1f | %10.0f | %7.1f | %7.1f | %6.2f |\n", label, w, files/w, fr/w, by/w/1e6, rss/1024, w/floor }'
+}
+
+{
+  echo "library: $nfiles clips, $total_frames frames, $(( bytes / 1000000 )) MB of BVH; median of $runs runs; $(date -u +%Y-%m-%d), $(nproc) cores"
+  echo
+  echo "| run                                | wall s   | clips/s  | frames/s   | MB/s    | RSS MB  | × floor |"
+  echo "|------------------------------------|----------|----------|------------|---------|---------|---------|"
+  row floor1 "parse floor, 1 thread"
+  row floor2 "parse floor, 2 threads"
+  row index1 "index, default methods, 1 thread"
+  row index2 "index, default methods, 2 threads"
+  row amp1 "index, amplitude only, 1 thread"
+  row amp2 "index, amplitude only, 2 threads"
+  awk -v a="${wall[index1]}" -v b="${wall[index2]}" -v c="${wall[amp1]}" -v d="${wall[amp2]}" -v busy="$busy" -v w2="${wall[index2]}" 'BEGIN {
+    printf "\n1→2-thread speed-up: default methods %.2f×, amplitude only %.2f×; SQLite writer busy %.1f%% of the 2-thread run\n", a/b, c/d, 100*busy/w2 }'
+} | tee "$work/table.txt"
+
+mkdir -p bench
+{
+  printf '{"date":"%s","cores":%s,"clips":%s,"frames":%s,"bytes":%s,"runs":%s,"runs_median_s":{' \
+    "$(date -u +%Y-%m-%dT%H:%M:%SZ)" "$(nproc)" "$nfiles" "$total_frames" "$bytes" "$runs"
+  first=1
+  for n in floor1 floor2 index1 index2 amp1 amp2; do
+    [ $first -eq 1 ] || printf ','
+    first=0
+    printf '"%s":{"wall_s":%s,"peak_rss_kb":%s}' "$n" "${wall[$n]}" "${rss[$n]}"
+  done
+  printf '},"writer_busy_s":%s}\n' "${busy:-null}"
+} > bench/results.json
+echo "wrote bench/results.json" >&2
