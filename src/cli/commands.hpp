@@ -12,6 +12,7 @@ enum ExitCode : int {
   kExitUsage = 2,       // bad command line
   kExitPartial = 3,     // index: completed, some files failed (recorded in the index)
   kExitFatal = 4,       // index/query: cannot proceed (DIR missing, database not writable, ...)
+  kExitInterrupted = 130,  // index: stopped by SIGINT/SIGTERM; what was written is committed
 };
 
 void add_info_command(CLI::App& app, int& exit_code);
