@@ -56,6 +56,11 @@ ClipSummary summarise(const std::string& file, const motion::Clip& clip) {
   return s;
 }
 
+// File names need not be UTF-8: replace invalid bytes instead of throwing.
+std::string json_line(const nlohmann::ordered_json& object) {
+  return object.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
 std::string fixed(double value, int decimals) {
   char buffer[64];
   std::snprintf(buffer, sizeof buffer, "%.*f", decimals, value);
@@ -110,7 +115,7 @@ int run_info(const InfoOptions& options) {
     }
     if (!summary) {
       failed = true;
-      if (options.json) std::cout << nlohmann::ordered_json{{"file", file}, {"error", error}}.dump() << '\n';
+      if (options.json) std::cout << json_line({{"file", file}, {"error", error}}) << '\n';
       else std::cerr << "mocapkf info: " << error << '\n';
       continue;
     }
@@ -119,7 +124,7 @@ int run_info(const InfoOptions& options) {
       const nlohmann::ordered_json line = {{"file", s.file},         {"format", s.format},   {"joints", s.joints},
                                    {"channels", s.channels}, {"frames", s.frames},   {"frame_time", s.frame_time},
                                    {"fps", s.fps},           {"duration_s", s.duration_s}, {"height", s.height}};
-      std::cout << line.dump() << '\n';
+      std::cout << json_line(line) << '\n';
     } else {
       rows.push_back(*summary);
     }
