@@ -90,6 +90,8 @@ struct BadFile {
   const char* message_part;  // a phrase the message must contain
 };
 
+void PrintTo(const BadFile& b, std::ostream* os) { *os << b.name; }
+
 class BadFileTest : public ::testing::TestWithParam<BadFile> {};
 
 TEST_P(BadFileTest, ReportsKindAndPosition) {
