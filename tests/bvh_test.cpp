@@ -420,6 +420,20 @@ TEST(BvhWriter, WritesTheStandardLayout) {
   EXPECT_EQ(write_to_string(clip), expected);
 }
 
+TEST(BvhWriter, FixedDecimalsRoundMotionValuesOnly) {
+  Clip clip = io::parse_bvh(kClean, "clean.bvh");
+  clip.values(1, 3) = 5.123456;   // a rotation
+  clip.values(2, 0) = -0.004999;  // a position that rounds to -0.00
+  io::BvhWriteOptions options;
+  options.decimals = 2;
+  const std::string text = write_to_string(clip, options);
+  EXPECT_NE(text.find("\tOFFSET 0 5.25 0\n"), std::string::npos);  // offsets keep full precision
+  EXPECT_NE(text.find("\n1.00 90.00 0.00 5.12 0.00 -0.50 2.00 3.00 4.00\n"), std::string::npos) << text;
+  const Clip back = io::parse_bvh(text, "decimals.bvh");
+  EXPECT_DOUBLE_EQ(back.values(1, 3), 5.12);
+  EXPECT_DOUBLE_EQ(back.values(2, 0), -0.0);
+}
+
 TEST(BvhWriter, FrameSubsetAndFrameTime) {
   const Clip clip = io::read_bvh(kData / "cmu_mb/01_01.bvh");
   const std::vector<int> frames{5, 0, 2751, 5};

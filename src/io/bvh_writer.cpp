@@ -56,6 +56,15 @@ void append_number(std::string& out, double value) {
   out.append(buffer, result.ptr);
 }
 
+// Fixed notation with `decimals` digits after the point (decimals < 0: shortest round trip).
+void append_motion_value(std::string& out, double value, int decimals) {
+  if (decimals < 0) return append_number(out, value);
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, decimals);
+  if (result.ec != std::errc()) return append_number(out, value);  // huge magnitudes: fall back
+  out.append(buffer, result.ptr);
+}
+
 void append_number(std::string& out, double value, int significant_digits) {
   char buffer[40];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, significant_digits);
@@ -142,6 +151,7 @@ class BvhWriter {
     text += '\n';
     out_.write(text.data(), static_cast<std::streamsize>(text.size()));
 
+    decimals_ = options.decimals;
     std::string line;
     for (int f : frames) {
       line.clear();
@@ -198,14 +208,14 @@ class BvhWriter {
       const Joint& joint = clip_.skeleton.joints[static_cast<std::size_t>(w.joint)];
       if (!w.convert) {
         for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-          append_number(line, values[joint.first_channel + static_cast<int>(c)]);
+          append_motion_value(line, values[joint.first_channel + static_cast<int>(c)], decimals_);
           line += ' ';
         }
         continue;
       }
       for (std::size_t c = 0; c < joint.channels.size(); ++c) {
         if (motion::is_rotation(joint.channels[c])) continue;
-        append_number(line, values[joint.first_channel + static_cast<int>(c)]);
+        append_motion_value(line, values[joint.first_channel + static_cast<int>(c)], decimals_);
         line += ' ';
       }
       Eigen::Vector3d angles = motion::matrix_to_euler(motion::local_rotation(joint, values), kWrittenOrder);
@@ -213,7 +223,8 @@ class BvhWriter {
       w.previous = angles;
       w.has_previous = true;
       for (int i = 0; i < 3; ++i) {
-        append_number(line, motion::rad_to_deg(angles[i]), 9);  // computed, so 9 digits suffice
+        if (decimals_ >= 0) append_motion_value(line, motion::rad_to_deg(angles[i]), decimals_);
+        else append_number(line, motion::rad_to_deg(angles[i]), 9);  // computed, so 9 digits suffice
         line += ' ';
       }
     }
@@ -225,6 +236,7 @@ class BvhWriter {
   int root_ = 0;
   std::vector<std::vector<int>> children_;
   std::vector<WrittenJoint> written_;  // joints with channels, in written (depth-first) order
+  int decimals_ = -1;                  // BvhWriteOptions::decimals of the write in progress
 };
 
 }  // namespace
