@@ -394,12 +394,13 @@ TEST(AsfAmcCrossCheck, AgreesWithCgspeedBvhOfTheSameTrial) {
     }
   }
   EXPECT_EQ(compared, 2751 * 28);
-  // Measured worst residual: WORST units. It is the rounding of the BVH text: the root position
-  // has 4 decimals and the offsets and angles 5, which moves a toe ~1e-4 units (1 unit =
-  // 2.54/0.45 cm, so 1e-4 units ≈ 6 µm). A wrong axis or rotation order moves joints by whole
-  // units, so 1e-3 units (0.06 mm) separates the two by an order of magnitude either way.
+  // Measured worst residual: 9.3e-5 units (rtoes_End, frame 2300), i.e. 5 µm at 2.54/0.45 cm
+  // per unit. It is the rounding of the BVH text: root position to 4 decimals, offsets and
+  // angles to 5, accumulated down a leg. Getting a convention wrong costs whole units: composing
+  // the dofs in listed order (Rx·Ry·Rz) gives 34 units, using C⁻¹ for the bone axis 8.3 units.
+  // 1e-3 units (0.06 mm) sits an order of magnitude above the rounding and four below those.
   EXPECT_LT(worst, 1e-3) << "worst at " << worst_at;
-  RecordProperty("worst_residual", std::to_string(worst));
+  RecordProperty("worst_residual", std::to_string(worst) + " at " + worst_at);
 }
 
 }  // namespace
