@@ -1,0 +1,133 @@
+#pragma once
+// Read-only queries over an index: the per-type summary, clip lists, one clip's details and the
+// failures. Returns plain structs; printing is the CLI's job.
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace mocapkf::db {
+
+// One (motion type, method) group, or one method over every type. Errors are means over the
+// clips of the group; "max" is the largest per-clip maximum. std::nullopt where no clip had a
+// value (e.g. cm when no clip's length unit is known).
+struct SummaryRow {
+  std::string motion_type;  // empty in the all-types rows
+  std::string method;
+  std::int64_t clips = 0;
+  std::int64_t frames = 0;  // frames in the files
+  double hours = 0.0;       // Σ frames / fps / 3600
+  double mean_ratio_pct = 0.0;
+  double median_ratio_pct = 0.0;
+  std::optional<double> mean_paper_error;
+  std::optional<double> mean_pos_mean_pct;  // joint-position error, % of skeleton height
+  std::optional<double> max_pos_max_pct;
+  std::optional<double> mean_pos_mean_cm;   // the same in cm, over clips whose unit is known
+  std::optional<double> max_pos_max_cm;
+  std::int64_t clips_with_cm = 0;
+};
+
+struct Summary {
+  std::vector<SummaryRow> by_type;    // ordered by motion type, then method
+  std::vector<SummaryRow> all_types;  // per method over every type; empty when filtered by type
+};
+
+// One method's result for one clip.
+struct MethodStats {
+  std::string method;
+  int k = 0;
+  double ratio_pct = 0.0;
+  std::optional<double> paper_error;
+  std::optional<double> paper_rmse;
+  std::optional<double> pos_mean;  // file length units
+  std::optional<double> pos_max;
+  std::optional<double> pos_mean_pct;
+  std::optional<double> pos_max_pct;
+  std::optional<double> pos_mean_cm;
+  std::optional<double> pos_max_cm;
+  nlohmann::json params;   // filled by find_clips only
+  std::vector<int> frames; // key frames, indices into the analysed frames; find_clips only
+};
+
+struct ClipRow {
+  std::int64_t id = 0;
+  std::string path;
+  std::string format;
+  std::string trial;
+  std::string description;
+  std::string motion_type;
+  int frames = 0;  // in the file
+  double fps = 0.0;
+  std::vector<MethodStats> methods;  // ordered by method name
+};
+
+// Everything the index knows about one clip.
+struct ClipDetail {
+  ClipRow clip;
+  std::int64_t size = 0;
+  std::int64_t mtime_ns = 0;
+  std::string asf_path;
+  std::string subject;
+  int joints = 0;
+  int channels = 0;
+  double height = 0.0;
+  std::string length_unit;
+  int first_frame = 0;      // key frame i is frame first_frame + i of the file
+  int analysed_frames = 0;
+  double explained_variance = 0.0;
+  std::vector<std::string> approximated_roles;
+  std::string params_key;
+  std::string indexed_at;
+  std::optional<std::int64_t> run_id;
+};
+
+struct FailureRow {
+  std::string path;
+  std::string error;
+  std::int64_t size = 0;
+  std::int64_t mtime_ns = 0;
+  std::optional<std::int64_t> run_id;
+  std::string at;
+};
+
+struct ClipFilter {
+  std::optional<std::string> motion_type;  // exact
+  std::optional<std::string> search;       // words that must all occur (FTS5; "walk*" = prefix)
+  std::optional<int> min_frames;
+  std::optional<std::string> method;       // only clips with this method, and only its stats
+  std::optional<int> limit;
+};
+
+class IndexReader {
+ public:
+  // Opens an existing index read-only; never creates a file. Throws DbError naming the file
+  // when it is missing, is not a mocapkf index, or has a schema this build does not know.
+  explicit IndexReader(const std::filesystem::path& db_path);
+  ~IndexReader();
+  IndexReader(const IndexReader&) = delete;
+  IndexReader& operator=(const IndexReader&) = delete;
+
+  Summary summary(const std::optional<std::string>& motion_type = std::nullopt);
+  std::vector<ClipRow> list_clips(const ClipFilter& filter);
+  // Clips named by CLIP: its exact relative path; else every clip whose trial is CLIP or whose
+  // path ends in "/CLIP". More than one result means CLIP is ambiguous.
+  std::vector<ClipDetail> find_clips(std::string_view clip);
+  std::vector<FailureRow> failures();
+  // Failures whose path is CLIP or ends in "/CLIP".
+  std::vector<FailureRow> find_failures(std::string_view clip);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// The FTS5 query for a user's search text: each word quoted (so punctuation is literal), all
+// required; a trailing '*' keeps prefix search. Empty for text without words.
+std::string fts_query(std::string_view text);
+
+}  // namespace mocapkf::db

@@ -1,0 +1,172 @@
+#include "db/schema.hpp"
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace mocapkf::db {
+
+namespace {
+
+// Aggregates of keyframes joined to clips, grouped by GROUP_COLUMNS. The median uses the window
+// rank of each row in its group: the middle one (odd counts) or the mean of the middle two.
+std::string summary_view(std::string_view name, std::string_view group_columns,
+                         std::string_view select_columns) {
+  const std::string g(group_columns);
+  std::string sql = "CREATE VIEW " + std::string(name) + " AS\nWITH r AS (\n  SELECT c.motion_type, k.method,"
+      " c.frames, c.fps, k.ratio_pct, k.paper_error,\n"
+      "         k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm,\n"
+      "         ROW_NUMBER() OVER (PARTITION BY " + g + " ORDER BY k.ratio_pct) AS rn,\n"
+      "         COUNT(*) OVER (PARTITION BY " + g + ") AS n\n"
+      "  FROM keyframes k JOIN clips c ON c.id = k.clip_id)\n"
+      "SELECT " + std::string(select_columns) + ",\n"
+      "       COUNT(*) AS clips,\n"
+      "       SUM(frames) AS frames,\n"
+      "       SUM(frames / fps) / 3600.0 AS hours,\n"
+      "       AVG(ratio_pct) AS mean_ratio_pct,\n"
+      "       AVG(CASE WHEN rn IN ((n + 1) / 2, (n + 2) / 2) THEN ratio_pct END) AS median_ratio_pct,\n"
+      "       AVG(paper_error) AS mean_paper_error,\n"
+      "       AVG(pos_mean_pct) AS mean_pos_mean_pct,\n"
+      "       MAX(pos_max_pct) AS max_pos_max_pct,\n"
+      "       AVG(pos_mean_cm) AS mean_pos_mean_cm,\n"
+      "       MAX(pos_max_cm) AS max_pos_max_cm,\n"
+      "       COUNT(pos_mean_cm) AS clips_with_cm\n"
+      "FROM r GROUP BY " + g + ";\n";
+  return sql;
+}
+
+std::string migration_1() {
+  std::string sql = R"sql(
+CREATE TABLE runs (
+  id           INTEGER PRIMARY KEY,
+  started_at   TEXT NOT NULL,
+  finished_at  TEXT,
+  tool_version TEXT NOT NULL,
+  params       TEXT NOT NULL,
+  threads      INTEGER NOT NULL,
+  seen         INTEGER,
+  indexed      INTEGER,
+  skipped      INTEGER,
+  failed       INTEGER
+);
+CREATE TABLE clips (
+  id                 INTEGER PRIMARY KEY,
+  path               TEXT NOT NULL UNIQUE,
+  size               INTEGER NOT NULL,
+  mtime_ns           INTEGER NOT NULL,
+  format             TEXT NOT NULL,
+  asf_path           TEXT,
+  subject            TEXT,
+  trial              TEXT,
+  description        TEXT,
+  motion_type        TEXT NOT NULL,
+  frames             INTEGER NOT NULL,
+  fps                REAL,
+  joints             INTEGER,
+  channels           INTEGER,
+  height             REAL,
+  length_unit        TEXT,
+  first_frame        INTEGER NOT NULL,
+  analysed_frames    INTEGER NOT NULL,
+  explained_variance REAL,
+  approximated_roles TEXT NOT NULL,
+  params_key         TEXT NOT NULL,
+  indexed_at         TEXT NOT NULL,
+  run_id             INTEGER REFERENCES runs(id)
+);
+CREATE INDEX clips_trial ON clips(trial);
+CREATE INDEX clips_motion_type ON clips(motion_type);
+CREATE TABLE keyframes (
+  clip_id      INTEGER NOT NULL REFERENCES clips(id) ON DELETE CASCADE,
+  method       TEXT NOT NULL,
+  params       TEXT NOT NULL,
+  k            INTEGER NOT NULL,
+  ratio_pct    REAL NOT NULL,
+  paper_error  REAL,
+  paper_rmse   REAL,
+  pos_mean     REAL,
+  pos_max      REAL,
+  pos_mean_pct REAL,
+  pos_max_pct  REAL,
+  pos_mean_cm  REAL,
+  pos_max_cm   REAL,
+  frames       TEXT NOT NULL,
+  PRIMARY KEY (clip_id, method)
+) WITHOUT ROWID;
+CREATE INDEX keyframes_method ON keyframes(method);
+CREATE TABLE failures (
+  path       TEXT PRIMARY KEY,
+  error      TEXT NOT NULL,
+  size       INTEGER NOT NULL,
+  mtime_ns   INTEGER NOT NULL,
+  params_key TEXT NOT NULL,
+  run_id     INTEGER REFERENCES runs(id),
+  at         TEXT NOT NULL
+);
+CREATE VIRTUAL TABLE clips_fts USING fts5(
+  description, motion_type, path, trial,
+  content = 'clips', content_rowid = 'id', tokenize = 'porter unicode61');
+CREATE TRIGGER clips_fts_insert AFTER INSERT ON clips BEGIN
+  INSERT INTO clips_fts(rowid, description, motion_type, path, trial)
+  VALUES (new.id, new.description, new.motion_type, new.path, new.trial);
+END;
+CREATE TRIGGER clips_fts_delete AFTER DELETE ON clips BEGIN
+  INSERT INTO clips_fts(clips_fts, rowid, description, motion_type, path, trial)
+  VALUES ('delete', old.id, old.description, old.motion_type, old.path, old.trial);
+END;
+CREATE TRIGGER clips_fts_update AFTER UPDATE ON clips BEGIN
+  INSERT INTO clips_fts(clips_fts, rowid, description, motion_type, path, trial)
+  VALUES ('delete', old.id, old.description, old.motion_type, old.path, old.trial);
+  INSERT INTO clips_fts(rowid, description, motion_type, path, trial)
+  VALUES (new.id, new.description, new.motion_type, new.path, new.trial);
+END;
+)sql";
+  sql += summary_view("type_summary", "c.motion_type, k.method", "motion_type, method");
+  sql += summary_view("method_summary", "k.method", "method");
+  return sql;
+}
+
+// Append migration N+1 here; never edit a migration that has shipped.
+const std::vector<std::string>& migrations() {
+  static const std::vector<std::string> all{migration_1()};
+  return all;
+}
+
+}  // namespace
+
+int latest_schema_version() { return static_cast<int>(migrations().size()); }
+
+int schema_version(Connection& connection) {
+  Statement stmt(connection, "PRAGMA user_version");
+  return stmt.step() ? stmt.integer(0) : 0;
+}
+
+void migrate(Connection& connection) {
+  const int latest = latest_schema_version();
+  int version = schema_version(connection);
+  if (version > latest)
+    throw DbError(connection.path().string() + ": index schema version " + std::to_string(version) +
+                  " is newer than this mocapkf supports (" + std::to_string(latest) + ")");
+  for (; version < latest; ++version) {
+    // IMMEDIATE takes the write lock first, so two processes cannot apply the same migration.
+    connection.exec("BEGIN IMMEDIATE");
+    try {
+      if (schema_version(connection) == version) {
+        connection.exec(migrations()[static_cast<std::size_t>(version)]);
+        connection.exec("PRAGMA user_version = " + std::to_string(version + 1));
+      }
+      connection.exec("COMMIT");
+    } catch (...) {
+      connection.exec("ROLLBACK");
+      throw;
+    }
+  }
+}
+
+void configure(Connection& connection, bool writer) {
+  connection.exec("PRAGMA busy_timeout = 5000");
+  if (writer) connection.exec("PRAGMA journal_mode = WAL");
+  connection.exec("PRAGMA synchronous = NORMAL; PRAGMA foreign_keys = ON");
+}
+
+}  // namespace mocapkf::db

@@ -1,0 +1,270 @@
+#include "db/writer.hpp"
+
+#include <charconv>
+#include <stdexcept>
+#include <vector>
+
+#include "db/schema.hpp"
+#include "db/sqlite.hpp"
+
+namespace mocapkf::db {
+
+namespace {
+
+constexpr std::string_view kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+
+std::string with_now(std::string_view before, std::string_view after) {
+  return std::string(before) + std::string(kNow) + std::string(after);
+}
+
+// Key-frame indices as a compact JSON array, "[0,17,42]".
+void append_int_array(std::string& out, const std::vector<int>& values) {
+  out.clear();
+  out.push_back('[');
+  char buffer[16];
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (i > 0) out.push_back(',');
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
+    out.append(buffer, end);
+  }
+  out.push_back(']');
+}
+
+std::optional<std::string> non_empty(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
+// ---- Fingerprints ---------------------------------------------------------------------------
+
+const Fingerprint* Fingerprints::find(std::string_view path) const {
+  const auto it = by_path_.find(path);
+  return it == by_path_.end() ? nullptr : &it->second;
+}
+
+bool Fingerprints::unchanged(std::string_view path, std::int64_t size, std::int64_t mtime_ns,
+                             std::string_view params_key) const {
+  const Fingerprint* fp = find(path);
+  return fp != nullptr && fp->matches(size, mtime_ns, params_key);
+}
+
+void Fingerprints::add(std::string path, Fingerprint fingerprint) {
+  by_path_.insert_or_assign(std::move(path), std::move(fingerprint));
+}
+
+// ---- IndexWriter ----------------------------------------------------------------------------
+
+struct IndexWriter::Impl {
+  explicit Impl(const std::filesystem::path& path)
+      : connection(path, Connection::Mode::ReadWriteCreate),
+        migrated((configure(connection, true), migrate(connection), true)),
+        begin(connection, "BEGIN IMMEDIATE"),
+        commit(connection, "COMMIT"),
+        savepoint(connection, "SAVEPOINT clip"),
+        release(connection, "RELEASE clip"),
+        rollback_to(connection, "ROLLBACK TO clip"),
+        delete_clip(connection, "DELETE FROM clips WHERE path = ?1"),
+        delete_failure(connection, "DELETE FROM failures WHERE path = ?1"),
+        insert_clip(connection, with_now(
+            "INSERT INTO clips (path, size, mtime_ns, format, asf_path, subject, trial, description,"
+            " motion_type, frames, fps, joints, channels, height, length_unit, first_frame,"
+            " analysed_frames, explained_variance, approximated_roles, params_key, run_id, indexed_at)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18,"
+            " ?19, ?20, ?21, ", ")")),
+        insert_keyframes(connection,
+            "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse,"
+            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)"),
+        insert_failure(connection, with_now(
+            "INSERT OR REPLACE INTO failures (path, error, size, mtime_ns, params_key, run_id, at)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ", ")")) {}
+
+  void ensure_transaction() {
+    if (!connection.in_transaction()) {
+      begin.run();
+      pending = 0;
+    }
+  }
+  void commit_open() {
+    if (connection.in_transaction()) commit.run();
+    pending = 0;
+  }
+  void write_clip(const ClipRecord& record);
+  void write_failure(const ClipRecord& record);
+
+  Connection connection;
+  bool migrated;
+  Statement begin, commit, savepoint, release, rollback_to;
+  Statement delete_clip, delete_failure, insert_clip, insert_keyframes, insert_failure;
+  std::optional<RunId> run;
+  std::size_t pending = 0;
+  std::string frames_json;  // reused buffer
+};
+
+void IndexWriter::Impl::write_clip(const ClipRecord& record) {
+  const ClipMeta& m = record.meta;
+  const analysis::ClipAnalysis& a = *record.analysis;
+  delete_clip.bind(1, m.path).run();
+  delete_failure.bind(1, m.path).run();
+
+  const nlohmann::json roles = a.approximated_roles;
+  insert_clip.bind(1, m.path)
+      .bind(2, m.size)
+      .bind(3, m.mtime_ns)
+      .bind(4, m.format)
+      .bind(5, non_empty(m.asf_path))
+      .bind(6, non_empty(m.subject))
+      .bind(7, non_empty(m.trial))
+      .bind(8, non_empty(m.description))
+      .bind(9, m.motion_type.empty() ? std::string("unknown") : m.motion_type)
+      .bind(10, m.frames)
+      .bind(11, m.fps)
+      .bind(12, m.joints)
+      .bind(13, m.channels)
+      .bind(14, a.height > 0.0 ? a.height : m.height)
+      .bind(15, non_empty(m.length_unit))
+      .bind(16, a.first_frame)
+      .bind(17, a.frames)
+      .bind(18, a.explained_variance)
+      .bind(19, roles.dump())
+      .bind(20, record.params_key)
+      .bind(21, run)
+      .run();
+  const std::int64_t clip_id = connection.last_insert_rowid();
+
+  for (const analysis::MethodResult& method : a.methods) {
+    const eval::Metrics& x = method.metrics;
+    append_int_array(frames_json, method.keyframes);
+    insert_keyframes.bind(1, clip_id)
+        .bind(2, method.method)
+        .bind(3, method.params.dump())
+        .bind(4, x.k)
+        .bind(5, x.ratio_pct)
+        .bind(6, x.paper_error)
+        .bind(7, x.paper_rmse)
+        .bind(8, x.pos_mean)
+        .bind(9, x.pos_max)
+        .bind(10, x.pos_mean_pct)
+        .bind(11, x.pos_max_pct)
+        .bind(12, x.pos_mean_cm)
+        .bind(13, x.pos_max_cm)
+        .bind(14, frames_json)
+        .run();
+  }
+}
+
+void IndexWriter::Impl::write_failure(const ClipRecord& record) {
+  const ClipMeta& m = record.meta;
+  // A file that now fails is not indexed any more: its old rows go.
+  delete_clip.bind(1, m.path).run();
+  insert_failure.bind(1, m.path)
+      .bind(2, *record.error)
+      .bind(3, m.size)
+      .bind(4, m.mtime_ns)
+      .bind(5, record.params_key)
+      .bind(6, run)
+      .run();
+}
+
+IndexWriter::IndexWriter(const std::filesystem::path& db_path)
+    : impl_(std::make_unique<Impl>(db_path)) {}
+
+IndexWriter::~IndexWriter() {
+  try {
+    impl_->commit_open();
+  } catch (...) {
+    // A destructor cannot report; what was not committed is lost as a whole, as after a crash.
+  }
+}
+
+const std::filesystem::path& IndexWriter::path() const { return impl_->connection.path(); }
+
+RunId IndexWriter::begin_run(const nlohmann::json& params, int threads) {
+  impl_->commit_open();
+  Statement insert(impl_->connection, with_now(
+      "INSERT INTO runs (tool_version, params, threads, started_at) VALUES (?1, ?2, ?3, ", ")"));
+  insert.bind(1, MOCAPKF_VERSION).bind(2, params.dump()).bind(3, threads).run();
+  impl_->run = impl_->connection.last_insert_rowid();
+  return *impl_->run;
+}
+
+void IndexWriter::write(const ClipRecord& record) {
+  if (record.analysis.has_value() == record.error.has_value())
+    throw std::invalid_argument("index record for '" + record.meta.path +
+                                "' must carry either an analysis or an error");
+  if (record.meta.path.empty()) throw std::invalid_argument("index record without a path");
+  impl_->ensure_transaction();
+  impl_->savepoint.run();
+  try {
+    if (record.error)
+      impl_->write_failure(record);
+    else
+      impl_->write_clip(record);
+    impl_->release.run();
+  } catch (...) {
+    impl_->rollback_to.run();
+    impl_->release.run();
+    throw;
+  }
+  ++impl_->pending;
+}
+
+void IndexWriter::commit() { impl_->commit_open(); }
+
+std::size_t IndexWriter::pending() const { return impl_->pending; }
+
+void IndexWriter::finish_run(const RunCounts& counts) {
+  impl_->commit_open();
+  if (!impl_->run) throw std::logic_error("finish_run() without begin_run()");
+  Statement update(impl_->connection, with_now(
+      "UPDATE runs SET seen = ?1, indexed = ?2, skipped = ?3, failed = ?4, finished_at = ", " WHERE id = ?5"));
+  update.bind(1, counts.seen)
+      .bind(2, counts.indexed)
+      .bind(3, counts.skipped)
+      .bind(4, counts.failed)
+      .bind(5, *impl_->run)
+      .run();
+  impl_->run.reset();
+}
+
+Fingerprints IndexWriter::fingerprints() {
+  Fingerprints out;
+  Statement select(impl_->connection,
+                   "SELECT path, size, mtime_ns, params_key, 0 FROM clips"
+                   " UNION ALL SELECT path, size, mtime_ns, params_key, 1 FROM failures");
+  while (select.step())
+    out.add(select.text(0), Fingerprint{select.int64(1), select.int64(2), select.text(3), select.int64(4) != 0});
+  return out;
+}
+
+std::size_t IndexWriter::prune(const std::unordered_set<std::string>& existing) {
+  impl_->commit_open();
+  std::vector<std::string> gone;
+  {
+    Statement select(impl_->connection, "SELECT path FROM clips UNION SELECT path FROM failures");
+    while (select.step()) {
+      std::string path = select.text(0);
+      if (!existing.contains(path)) gone.push_back(std::move(path));
+    }
+  }
+  if (gone.empty()) return 0;
+  impl_->ensure_transaction();
+  for (const std::string& path : gone) {
+    impl_->delete_clip.bind(1, path).run();
+    impl_->delete_failure.bind(1, path).run();
+  }
+  impl_->commit_open();
+  return gone.size();
+}
+
+IndexCounts IndexWriter::counts() {
+  Statement select(impl_->connection,
+                   "SELECT (SELECT COUNT(*) FROM runs), (SELECT COUNT(*) FROM clips),"
+                   " (SELECT COUNT(*) FROM keyframes), (SELECT COUNT(*) FROM failures)");
+  select.step();
+  return IndexCounts{select.int64(0), select.int64(1), select.int64(2), select.int64(3)};
+}
+
+}  // namespace mocapkf::db
