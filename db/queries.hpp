@@ -96,11 +96,11 @@ struct FailureRow {
 };
 
 struct ClipFilter {
-  std::optional<std::string> motion_type;  // exact
-  std::optional<std::string> search;       // words that must all occur (FTS5; "walk*" = prefix)
-  std::optional<int> min_frames;
-  std::optional<std::string> method;       // only clips with this method, and only its stats
-  std::optional<int> limit;
+  std::optional<std::string> motion_type{};  // exact
+  std::optional<std::string> search{};       // words that must all occur (FTS5; "walk*" = prefix)
+  std::optional<int> min_frames{};
+  std::optional<std::string> method{};       // only clips with this method, and only its stats
+  std::optional<int> limit{};
 };
 
 class IndexReader {

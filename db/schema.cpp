@@ -8,7 +8,7 @@ namespace mocapkf::db {
 
 namespace {
 
-// Aggregates of keyframes joined to clips, grouped by GROUP_COLUMNS. The median uses the window
+// Aggregates of keyframes joined to clips, grouped by `group_columns`. The median uses the window
 // rank of each row in its group: the middle one (odd counts) or the mean of the middle two.
 std::string summary_view(std::string_view name, std::string_view group_columns,
                          std::string_view select_columns) {
@@ -105,7 +105,7 @@ CREATE TABLE failures (
 );
 CREATE VIRTUAL TABLE clips_fts USING fts5(
   description, motion_type, path, trial,
-  content = 'clips', content_rowid = 'id', tokenize = 'porter unicode61');
+  content = 'clips', content_rowid = 'id', tokenize = 'unicode61');
 CREATE TRIGGER clips_fts_insert AFTER INSERT ON clips BEGIN
   INSERT INTO clips_fts(rowid, description, motion_type, path, trial)
   VALUES (new.id, new.description, new.motion_type, new.path, new.trial);
@@ -121,8 +121,8 @@ CREATE TRIGGER clips_fts_update AFTER UPDATE ON clips BEGIN
   VALUES (new.id, new.description, new.motion_type, new.path, new.trial);
 END;
 )sql";
-  sql += summary_view("type_summary", "c.motion_type, k.method", "motion_type, method");
-  sql += summary_view("method_summary", "k.method", "method");
+  sql += summary_view("type_summary", "motion_type, method", "motion_type, method");
+  sql += summary_view("method_summary", "method", "method");
   return sql;
 }
 
