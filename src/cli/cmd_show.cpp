@@ -1,16 +1,125 @@
-// Placeholder until the 'show' subcommand lands; it says so instead of pretending to work.
+// mocapkf show CLIP: everything the index holds about one clip — metadata and, per method, the
+// key frames and their metrics. CLIP is a relative path, a path's tail, or a CMU trial name.
 #include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
 
 #include "cli/commands.hpp"
+#include "cli/index_tables.hpp"
+#include "db/queries.hpp"
+#include "db/sqlite.hpp"
 
 namespace mocapkf::cli {
 
+namespace {
+
+struct ShowOptions {
+  std::string db = "mocapkf.sqlite";
+  std::string clip;
+  bool json = false;
+};
+
+using Align = TextTable::Align;
+
+// The key-frame indices, wrapped to lines of at most `width` characters after `indent`.
+void print_frames(const std::vector<int>& frames, const std::string& indent, std::size_t width) {
+  std::string line;
+  for (int f : frames) {
+    const std::string item = std::to_string(f);
+    if (!line.empty() && line.size() + 1 + item.size() > width) {
+      std::cout << indent << line << '\n';
+      line.clear();
+    }
+    if (!line.empty()) line += ' ';
+    line += item;
+  }
+  if (!line.empty()) std::cout << indent << line << '\n';
+}
+
+void print_detail(const db::ClipDetail& d) {
+  const db::ClipRow& c = d.clip;
+  std::cout << c.path << '\n';
+  auto field = [](const char* name, const std::string& value) {
+    std::cout << "  " << name << std::string(14 - std::string(name).size(), ' ') << value << '\n';
+  };
+  field("trial", c.trial.empty() ? "-" : c.trial + (d.subject.empty() ? "" : " (subject " + d.subject + ")"));
+  field("description", c.description.empty() ? "-" : c.description);
+  field("motion type", c.motion_type);
+  field("format", c.format + (d.asf_path.empty() ? "" : " (skeleton " + d.asf_path + ")"));
+  const double seconds = c.fps > 0 ? c.frames / c.fps : 0.0;
+  field("frames", format_int(c.frames) + " at " + format_number(c.fps, 2) + " fps (" + format_number(seconds, 2) +
+                      " s); analysed " + format_int(d.analysed_frames) + " from frame " + format_int(d.first_frame));
+  field("skeleton", format_int(d.joints) + " joints, " + format_int(d.channels) + " channels, height " +
+                        format_number(d.height, 2) + " (" + (d.length_unit.empty() ? "unit unknown" : d.length_unit) + ")");
+  std::string roles;
+  for (const auto& r : d.approximated_roles) roles += (roles.empty() ? "" : ", ") + r;
+  field("curve", "explained variance " + format_number(d.explained_variance, 3) + "; approximated roles: " +
+                     (roles.empty() ? "none" : roles));
+  field("file", format_int(d.size) + " bytes, mtime_ns " + format_int(d.mtime_ns));
+  field("indexed", d.indexed_at + (d.run_id ? " (run " + format_int(*d.run_id) + ")" : ""));
+  field("params", d.params_key);
+  std::cout << '\n';
+  if (c.methods.empty()) {
+    std::cout << "No key frames recorded.\n";
+    return;
+  }
+  TextTable table({{"method"}, {"K", Align::Right}, {"ratio %", Align::Right}, {"paper err", Align::Right},
+                   {"rmse", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
+                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}});
+  for (const auto& m : c.methods)
+    table.add_row({m.method, format_int(m.k), format_number(m.ratio_pct, 2), format_number(m.paper_error, 3),
+                   format_number(m.paper_rmse, 3), format_number(m.pos_mean_pct, 2), format_number(m.pos_max_pct, 2),
+                   format_number(m.pos_mean_cm, 2), format_number(m.pos_max_cm, 2)});
+  table.print(std::cout);
+  std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.first_frame << "):\n";
+  for (const auto& m : c.methods) {
+    std::cout << "  " << m.method << " (" << m.frames.size() << ")  " << m.params.dump() << '\n';
+    print_frames(m.frames, "    ", 96);
+  }
+}
+
+int run_show(const ShowOptions& o) {
+  db::IndexReader reader(o.db);
+  const auto found = reader.find_clips(o.clip);
+  if (found.size() == 1) {
+    if (o.json)
+      std::cout << to_json(found[0]).dump(2) << '\n';
+    else
+      print_detail(found[0]);
+    return kExitOk;
+  }
+  if (found.size() > 1) {
+    std::cerr << "mocapkf show: '" << o.clip << "' is ambiguous; " << found.size() << " clips match:\n";
+    for (const auto& d : found) std::cerr << "  " << d.clip.path << '\n';
+    std::cerr << "Give the relative path to choose one.\n";
+    return kExitInputFailed;
+  }
+  const auto failed = reader.find_failures(o.clip);
+  if (!failed.empty()) {
+    for (const auto& f : failed) std::cerr << "mocapkf show: " << f.path << " could not be indexed: " << f.error << '\n';
+  } else {
+    std::cerr << "mocapkf show: no clip matches '" << o.clip << "' in " << o.db << '\n';
+  }
+  return kExitInputFailed;
+}
+
+}  // namespace
+
 void add_show_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("show", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "mocapkf show: not available in this build yet\n";
-    exit_code = kExitFatal;
+  auto o = std::make_shared<ShowOptions>();
+  auto* cmd = app.add_subcommand("show", "One indexed clip: metadata, each method's key frames and metrics");
+  cmd->add_option("CLIP", o->clip, "Relative path (or its tail, e.g. 01_01.bvh) or CMU trial name (01_01)")
+      ->required();
+  cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
+  cmd->add_flag("--json", o->json, "JSON instead of text");
+  cmd->callback([o, &exit_code] {
+    try {
+      exit_code = run_show(*o);
+    } catch (const db::DbError& e) {
+      std::cerr << "mocapkf show: " << e.what() << '\n';
+      exit_code = kExitFatal;
+    }
   });
 }
 

@@ -1,0 +1,167 @@
+#include "cli/index_tables.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mocapkf::cli {
+
+namespace {
+
+nlohmann::json optional_json(const std::optional<double>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json optional_json(const std::optional<std::int64_t>& value) {
+  return value ? nlohmann::json(*value) : nlohmann::json(nullptr);
+}
+
+nlohmann::json empty_as_null(const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); }
+
+}  // namespace
+
+TextTable::TextTable(std::vector<Column> columns) : columns_(std::move(columns)) {}
+
+void TextTable::add_row(std::vector<std::string> cells) {
+  cells.resize(columns_.size());
+  rows_.push_back(std::move(cells));
+}
+
+void TextTable::add_separator() { rows_.emplace_back(); }
+
+void TextTable::print(std::ostream& out) const {
+  std::vector<std::size_t> width(columns_.size());
+  for (std::size_t c = 0; c < columns_.size(); ++c) {
+    width[c] = columns_[c].header.size();
+    for (const auto& row : rows_)
+      if (!row.empty()) width[c] = std::max(width[c], row[c].size());
+  }
+  auto line = [&](const std::vector<std::string>& cells) {
+    std::string text;
+    for (std::size_t c = 0; c < columns_.size(); ++c) {
+      const std::string& cell = cells[c];
+      const std::string pad(width[c] - cell.size(), ' ');
+      if (c > 0) text += "  ";
+      text += columns_[c].align == Align::Right ? pad + cell : cell + pad;
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    out << text << '\n';
+  };
+  std::vector<std::string> headers;
+  for (const auto& column : columns_) headers.push_back(column.header);
+  line(headers);
+  std::size_t total = 0;
+  for (std::size_t w : width) total += w;
+  const std::string rule(total + 2 * (columns_.size() - 1), '-');
+  out << rule << '\n';
+  for (const auto& row : rows_) {
+    if (row.empty())
+      out << rule << '\n';
+    else
+      line(row);
+  }
+}
+
+std::string format_number(std::optional<double> value, int decimals) {
+  if (!value) return "-";
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", decimals, *value);
+  return buffer;
+}
+
+std::string format_int(long long value) { return std::to_string(value); }
+
+std::string truncate(const std::string& text, std::size_t width) {
+  if (text.size() <= width) return text;
+  if (width <= 3) return text.substr(0, width);
+  return text.substr(0, width - 3) + "...";
+}
+
+nlohmann::json to_json(const db::SummaryRow& row) {
+  nlohmann::json j;
+  if (!row.motion_type.empty()) j["motion_type"] = row.motion_type;
+  j["method"] = row.method;
+  j["clips"] = row.clips;
+  j["frames"] = row.frames;
+  j["hours"] = row.hours;
+  j["mean_ratio_pct"] = row.mean_ratio_pct;
+  j["median_ratio_pct"] = row.median_ratio_pct;
+  j["mean_paper_error"] = optional_json(row.mean_paper_error);
+  j["mean_pos_mean_pct"] = optional_json(row.mean_pos_mean_pct);
+  j["max_pos_max_pct"] = optional_json(row.max_pos_max_pct);
+  j["mean_pos_mean_cm"] = optional_json(row.mean_pos_mean_cm);
+  j["max_pos_max_cm"] = optional_json(row.max_pos_max_cm);
+  j["clips_with_cm"] = row.clips_with_cm;
+  return j;
+}
+
+nlohmann::json to_json(const db::Summary& summary) {
+  nlohmann::json by_type = nlohmann::json::array();
+  for (const auto& row : summary.by_type) by_type.push_back(to_json(row));
+  nlohmann::json all = nlohmann::json::array();
+  for (const auto& row : summary.all_types) all.push_back(to_json(row));
+  return {{"by_type", by_type}, {"all_types", all}};
+}
+
+nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
+  nlohmann::json j{{"method", m.method},
+                   {"k", m.k},
+                   {"ratio_pct", m.ratio_pct},
+                   {"paper_error", optional_json(m.paper_error)},
+                   {"paper_rmse", optional_json(m.paper_rmse)},
+                   {"pos_mean", optional_json(m.pos_mean)},
+                   {"pos_max", optional_json(m.pos_max)},
+                   {"pos_mean_pct", optional_json(m.pos_mean_pct)},
+                   {"pos_max_pct", optional_json(m.pos_max_pct)},
+                   {"pos_mean_cm", optional_json(m.pos_mean_cm)},
+                   {"pos_max_cm", optional_json(m.pos_max_cm)}};
+  if (with_frames) {
+    j["params"] = m.params;
+    j["keyframes"] = m.frames;
+  }
+  return j;
+}
+
+nlohmann::json to_json(const db::ClipRow& clip) {
+  nlohmann::json methods = nlohmann::json::array();
+  for (const auto& m : clip.methods) methods.push_back(to_json(m, false));
+  return {{"path", clip.path},
+          {"format", clip.format},
+          {"trial", empty_as_null(clip.trial)},
+          {"description", empty_as_null(clip.description)},
+          {"motion_type", clip.motion_type},
+          {"frames", clip.frames},
+          {"fps", clip.fps},
+          {"methods", methods}};
+}
+
+nlohmann::json to_json(const db::ClipDetail& d) {
+  nlohmann::json j = to_json(d.clip);
+  nlohmann::json methods = nlohmann::json::array();
+  for (const auto& m : d.clip.methods) methods.push_back(to_json(m, true));
+  j["methods"] = methods;
+  j["size"] = d.size;
+  j["mtime_ns"] = d.mtime_ns;
+  j["asf_path"] = empty_as_null(d.asf_path);
+  j["subject"] = empty_as_null(d.subject);
+  j["joints"] = d.joints;
+  j["channels"] = d.channels;
+  j["height"] = d.height;
+  j["length_unit"] = empty_as_null(d.length_unit);
+  j["first_frame"] = d.first_frame;
+  j["analysed_frames"] = d.analysed_frames;
+  j["explained_variance"] = d.explained_variance;
+  j["approximated_roles"] = d.approximated_roles;
+  // The params key is canonical JSON; shown as such when it parses.
+  nlohmann::json key = nlohmann::json::parse(d.params_key, nullptr, false);
+  j["params_key"] = key.is_discarded() ? nlohmann::json(d.params_key) : key;
+  j["indexed_at"] = d.indexed_at;
+  j["run_id"] = optional_json(d.run_id);
+  return j;
+}
+
+nlohmann::json to_json(const db::FailureRow& f) {
+  return {{"path", f.path}, {"error", f.error},   {"size", f.size},
+          {"mtime_ns", f.mtime_ns}, {"run_id", optional_json(f.run_id)}, {"at", f.at}};
+}
+
+}  // namespace mocapkf::cli
