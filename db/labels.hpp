@@ -76,6 +76,7 @@ struct Label {
 // "1_2.bvh" → "01_02"; empty when the name does not start with digits '_' digits.
 std::string cmu_trial_from_path(std::string_view path);
 
+// Built once per run; label() is const and may be called from many threads at once.
 class Labeler {
  public:
   Labeler(CmuTrialIndex index, MotionTypeRules rules);

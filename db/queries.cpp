@@ -1,5 +1,6 @@
 #include "db/queries.hpp"
 
+#include <cctype>
 #include <filesystem>
 
 #include "db/schema.hpp"
@@ -195,8 +196,6 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
   Statement loose(impl_->connection,
                   "SELECT " + std::string(kColumns) + " FROM clips WHERE trial = ?1"
                   " OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
-  Statement* used = &exact;
-  exact.bind(1, clip);
   std::vector<ClipDetail> out;
   auto read_all = [&](Statement& s) {
     while (s.step()) {
@@ -227,9 +226,9 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
       out.push_back(std::move(d));
     }
   };
-  read_all(*used);
-  if (out.empty()) {
-    used = &loose;
+  exact.bind(1, clip);
+  read_all(exact);
+  if (out.empty()) {  // only when no path is exactly CLIP
     loose.bind(1, clip);
     read_all(loose);
   }
