@@ -114,6 +114,7 @@ MotionTypeRules MotionTypeRules::parse(std::string_view text, std::string_view s
 MotionTypeRules MotionTypeRules::builtin() { return parse(embedded::motion_types(), "motion_types.tsv"); }
 
 const std::string& MotionTypeRules::classify(std::string_view text) const {
+  if (text.empty()) return unknown_;
   for (const Rule& rule : rules_)
     if (std::regex_search(text.begin(), text.end(), rule.pattern)) return rule.type;
   return unknown_;
@@ -247,6 +248,14 @@ Label Labeler::label(std::string_view relative_path) const {
   if (*type == kUnknownType) type = &rules_.classify_file_name(relative_path);
   out.motion_type = *type;
   return out;
+}
+
+void Labeler::annotate(ClipMeta& meta) const {
+  Label l = label(meta.path);
+  meta.subject = std::move(l.subject);
+  meta.trial = std::move(l.trial);
+  meta.description = std::move(l.description);
+  meta.motion_type = std::move(l.motion_type);
 }
 
 }  // namespace mocapkf::db

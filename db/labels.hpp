@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "db/records.hpp"
+
 namespace mocapkf::db {
 
 // A malformed rules, index or labels text; the message starts with "source:line: ".
@@ -93,6 +95,9 @@ class Labeler {
   // labels, else the rules over the description, the CMU subject's description, and finally
   // the file name.
   Label label(std::string_view relative_path) const;
+  // label(meta.path) stored into meta's subject, trial, description and motion_type: the
+  // batch's annotator.
+  void annotate(ClipMeta& meta) const;
 
   const MotionTypeRules& rules() const { return rules_; }
   const CmuTrialIndex& cmu_index() const { return index_; }

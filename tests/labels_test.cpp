@@ -87,6 +87,18 @@ TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
   EXPECT_EQ(labeler.label("122_01.amc").motion_type, "walk");
 }
 
+TEST(Labeler, AnnotatesClipMeta) {
+  db::ClipMeta meta;
+  meta.path = "cmu_asfamc/09_06-run.amc";
+  meta.frames = 141;
+  db::Labeler::builtin().annotate(meta);
+  EXPECT_EQ(meta.subject, "09");
+  EXPECT_EQ(meta.trial, "09_06");
+  EXPECT_EQ(meta.description, "run");
+  EXPECT_EQ(meta.motion_type, "run");
+  EXPECT_EQ(meta.frames, 141);  // the rest is left alone
+}
+
 TEST(Labeler, OtherFilesAreTypedByTheirName) {
   const auto labeler = db::Labeler::builtin();
   const db::Label a = labeler.label("other/bandai2_run_normal_001.bvh");
