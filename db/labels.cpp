@@ -1,7 +1,14 @@
+// g++ 12 reports false -Wmaybe-uninitialized warnings inside <regex>'s own code when optimising
+// with sanitizers; set before any include, since the reports point into the library headers.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include "db/labels.hpp"
 
 #include <cctype>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace mocapkf::embedded {
@@ -89,6 +96,18 @@ std::string normalised_key(std::string_view key) {
 }  // namespace
 
 // ---- MotionTypeRules ------------------------------------------------------------------------
+
+struct MotionTypeRules::Rule {
+  std::regex pattern;
+  std::string type;
+};
+
+MotionTypeRules::MotionTypeRules() = default;
+MotionTypeRules::~MotionTypeRules() = default;
+MotionTypeRules::MotionTypeRules(MotionTypeRules&&) noexcept = default;
+MotionTypeRules& MotionTypeRules::operator=(MotionTypeRules&&) noexcept = default;
+
+std::size_t MotionTypeRules::size() const { return rules_.size(); }
 
 MotionTypeRules MotionTypeRules::parse(std::string_view text, std::string_view source) {
   MotionTypeRules rules;

@@ -4,7 +4,6 @@
 #include <cstddef>
 #include <filesystem>
 #include <map>
-#include <regex>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -35,13 +34,15 @@ class MotionTypeRules {
   // classify() of a file name or relative path: '_', '.', '/' become spaces and camel case is
   // split, so "dataset-1_walk_normal_001.bvh" reads as "dataset-1 walk normal 001 bvh".
   const std::string& classify_file_name(std::string_view path) const;
-  std::size_t size() const { return rules_.size(); }
+  std::size_t size() const;
+
+  MotionTypeRules();
+  ~MotionTypeRules();
+  MotionTypeRules(MotionTypeRules&&) noexcept;
+  MotionTypeRules& operator=(MotionTypeRules&&) noexcept;
 
  private:
-  struct Rule {
-    std::regex pattern;
-    std::string type;
-  };
+  struct Rule;  // a compiled std::regex and its type; <regex> stays out of this header
   std::vector<Rule> rules_;
   std::string unknown_{kUnknownType};
 };

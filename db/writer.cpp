@@ -59,6 +59,7 @@ void Fingerprints::add(std::string path, Fingerprint fingerprint) {
 struct IndexWriter::Impl {
   explicit Impl(const std::filesystem::path& path)
       : connection(path, Connection::Mode::ReadWriteCreate),
+        // The schema must exist before the statements below are prepared against it.
         migrated((configure(connection, true), migrate(connection), true)),
         begin(connection, "BEGIN IMMEDIATE"),
         commit(connection, "COMMIT"),
