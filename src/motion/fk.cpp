@@ -2,13 +2,32 @@
 
 namespace mocapkf::motion {
 
+namespace {
+
+// r ← r · R_axis(angle), touching only the two columns the rotation mixes (12 flops instead of a
+// 3 × 3 product): the heart of FK's speed.
+inline void rotate_columns(Eigen::Matrix3d& r, Axis axis, double angle_rad) {
+  const double s = std::sin(angle_rad);
+  const double c = std::cos(angle_rad);
+  const int i = (static_cast<int>(axis) + 1) % 3;  // X mixes columns Y, Z; Y mixes Z, X; Z mixes X, Y
+  const int j = (static_cast<int>(axis) + 2) % 3;
+  const Eigen::Vector3d a = r.col(i);
+  const Eigen::Vector3d b = r.col(j);
+  r.col(i) = c * a + s * b;
+  r.col(j) = c * b - s * a;
+}
+
+bool has_bone_axis(const Joint& joint) {
+  return !joint.axis.coeffs().isApprox(Eigen::Quaterniond::Identity().coeffs(), 1e-15);
+}
+
+}  // namespace
+
 Eigen::Matrix3d local_rotation(const Joint& joint, const double* frame_values) {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
-  for (std::uint8_t index : joint.rotation_order) {
-    const double degrees = frame_values[joint.first_channel + index];
-    r = r * axis_rotation(axis_of(joint.channels[index]), deg_to_rad(degrees));
-  }
-  if (!joint.axis.coeffs().isApprox(Eigen::Quaterniond::Identity().coeffs())) {
+  for (std::uint8_t index : joint.rotation_order)
+    rotate_columns(r, axis_of(joint.channels[index]), deg_to_rad(frame_values[joint.first_channel + index]));
+  if (has_bone_axis(joint)) {
     const Eigen::Matrix3d c = joint.axis.toRotationMatrix();
     r = c * r * c.transpose();
   }
@@ -25,26 +44,48 @@ Eigen::Quaterniond local_quaternion(const Joint& joint, const double* frame_valu
 }
 
 ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
-    : skeleton_(&skeleton), global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {}
+    : skeleton_(&skeleton), plan_(skeleton.joints.size()), global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const Joint& joint = skeleton.joints[j];
+    JointPlan& p = plan_[j];
+    p.parent = joint.parent;
+    p.offset = joint.offset;
+    for (std::size_t c = 0; c < joint.channels.size(); ++c)
+      if (!is_rotation(joint.channels[c]))
+        p.position_column[static_cast<int>(axis_of(joint.channels[c]))] = joint.first_channel + static_cast<int>(c);
+    for (std::uint8_t index : joint.rotation_order) {
+      if (p.rotations == 3) break;  // a BVH joint lists at most 3 rotations; more would be a reader bug
+      p.rotation_column[static_cast<std::size_t>(p.rotations)] = joint.first_channel + index;
+      p.rotation_axis[static_cast<std::size_t>(p.rotations)] = axis_of(joint.channels[index]);
+      ++p.rotations;
+    }
+    p.has_axis = has_bone_axis(joint);
+    p.axis = joint.axis.toRotationMatrix();
+  }
+}
 
 void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositions> positions) {
-  const auto& joints = skeleton_->joints;
-  for (std::size_t j = 0; j < joints.size(); ++j) {
-    const Joint& joint = joints[j];
-    Eigen::Vector3d translation = joint.offset;
-    for (std::size_t c = 0; c < joint.channels.size(); ++c) {
-      if (!is_rotation(joint.channels[c]))
-        translation[static_cast<int>(axis_of(joint.channels[c]))] = frame_values[joint.first_channel + static_cast<int>(c)];
-    }
-    const Eigen::Matrix3d local = local_rotation(joint, frame_values);
-    if (joint.parent < 0) {
-      global_[j] = local;
+  for (std::size_t j = 0; j < plan_.size(); ++j) {
+    const JointPlan& p = plan_[j];
+    Eigen::Vector3d translation = p.offset;
+    for (int axis = 0; axis < 3; ++axis)
+      if (p.position_column[static_cast<std::size_t>(axis)] >= 0)
+        translation[axis] = frame_values[p.position_column[static_cast<std::size_t>(axis)]];
+
+    // World rotation = parent's · C · R1 · R2 · R3 · Cᵀ, built in place column by column.
+    Eigen::Matrix3d& g = global_[j];
+    if (p.parent < 0) {
       positions.col(static_cast<Eigen::Index>(j)) = translation;
+      g = p.has_axis ? p.axis : Eigen::Matrix3d::Identity();
     } else {
-      const auto p = static_cast<std::size_t>(joint.parent);
-      positions.col(static_cast<Eigen::Index>(j)) = positions.col(joint.parent) + global_[p] * translation;
-      global_[j] = global_[p] * local;
+      const Eigen::Matrix3d& parent = global_[static_cast<std::size_t>(p.parent)];
+      positions.col(static_cast<Eigen::Index>(j)) = positions.col(p.parent) + parent * translation;
+      g = p.has_axis ? Eigen::Matrix3d(parent * p.axis) : parent;
     }
+    for (int r = 0; r < p.rotations; ++r)
+      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
+                     deg_to_rad(frame_values[p.rotation_column[static_cast<std::size_t>(r)]]));
+    if (p.has_axis) g = g * p.axis.transpose();
   }
 }
 

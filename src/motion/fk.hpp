@@ -1,5 +1,6 @@
 #pragma once
 // Forward kinematics: world positions of every joint and end site.
+#include <array>
 #include <vector>
 
 #include <Eigen/Core>
@@ -32,7 +33,20 @@ class ForwardKinematics {
   int joint_count() const { return static_cast<int>(skeleton_->joints.size()); }
 
  private:
+  // Everything about a joint that does not change between frames, resolved once.
+  struct JointPlan {
+    int parent = -1;
+    Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+    std::array<int, 3> position_column{-1, -1, -1};  // per axis; -1 keeps the offset
+    int rotations = 0;
+    std::array<int, 3> rotation_column{};              // in composition order
+    std::array<Axis, 3> rotation_axis{};
+    bool has_axis = false;                             // ASF bone axis C present
+    Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();
+  };
+
   const Skeleton* skeleton_;
+  std::vector<JointPlan> plan_;
   std::vector<Eigen::Matrix3d> global_;  // workspace: world rotation of each joint
 };
 
