@@ -1,0 +1,98 @@
+#include "eval/interpolator.hpp"
+
+#include <cmath>
+
+#include "eval/angles.hpp"
+
+namespace mocapkf::eval {
+
+namespace {
+
+Eigen::Quaterniond channel_quaternion(const std::array<int, 3>& columns, motion::EulerOrder order, const double* row) {
+  Eigen::Vector3d radians;
+  for (int i = 0; i < 3; ++i) radians[i] = motion::deg_to_rad(row[columns[static_cast<std::size_t>(i)]]);
+  return motion::euler_to_quaternion(radians, order);
+}
+
+// `degrees` moved by whole turns to the value nearest `reference`.
+double nearest_turn(double degrees, double reference) {
+  return degrees + 360.0 * std::round((reference - degrees) / 360.0);
+}
+
+}  // namespace
+
+Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation)
+    : unwrapped_(unwrap_rotation_channels(clip)) {
+  if (interpolation != Interpolation::Slerp) return;
+  for (const motion::Joint& joint : clip.skeleton.joints) {
+    if (joint.rotation_order.size() != 3 || joint.rotation_channel_count() != 3) continue;
+    SlerpJoint s;
+    bool valid = true;
+    for (std::size_t i = 0; i < 3; ++i) {
+      const std::uint8_t index = joint.rotation_order[i];
+      if (index >= joint.channels.size() || !motion::is_rotation(joint.channels[index])) valid = false;
+      if (!valid) break;
+      s.columns[i] = joint.first_channel + index;
+      s.order.axes[i] = motion::axis_of(joint.channels[index]);
+    }
+    // Two equal neighbouring axes (X X Y) are no Euler order: such a joint stays linear.
+    if (!valid || s.order.axes[0] == s.order.axes[1] || s.order.axes[1] == s.order.axes[2]) continue;
+    slerp_joints_.push_back(s);
+  }
+  qa_.resize(slerp_joints_.size());
+  qb_.resize(slerp_joints_.size());
+}
+
+void Interpolator::set_segment(int a, int b) {
+  a_ = a;
+  b_ = b;
+  for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
+    qa_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(a).data());
+    qb_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(b).data());
+  }
+}
+
+void Interpolator::frame(int t, double* out) const {
+  const Eigen::Index channels = unwrapped_.cols();
+  const double* ra = unwrapped_.row(a_).data();
+  const double* rb = unwrapped_.row(b_).data();
+  if (t == a_ || t == b_) {
+    const double* r = t == a_ ? ra : rb;
+    for (Eigen::Index c = 0; c < channels; ++c) out[c] = r[c];
+    return;
+  }
+  const double w = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
+  for (Eigen::Index c = 0; c < channels; ++c) out[c] = (1.0 - w) * ra[c] + w * rb[c];
+
+  for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
+    const SlerpJoint& s = slerp_joints_[j];
+    const Eigen::Quaterniond q = qa_[j].slerp(w, qb_[j]);  // Eigen's slerp takes the shorter arc
+    const Eigen::Vector3d e = motion::quaternion_to_euler(q, s.order);
+    // Every rotation has a second Euler triple: (t0 + π, π − t1, t2 + π) for Tait-Bryan orders,
+    // (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole turns nearest the linear estimate
+    // (out[]), keep the closer, so the curve stays on the branch the file's curves use.
+    const bool proper = s.order.axes[0] == s.order.axes[2];
+    const std::array<Eigen::Vector3d, 2> candidates{
+        Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),
+        Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0, proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
+                        motion::rad_to_deg(e[2]) + 180.0)};
+    Eigen::Vector3d best;
+    double best_distance = 0.0;
+    for (std::size_t k = 0; k < candidates.size(); ++k) {
+      Eigen::Vector3d v;
+      double distance = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        const double linear = out[s.columns[static_cast<std::size_t>(i)]];
+        v[i] = nearest_turn(candidates[k][i], linear);
+        distance += (v[i] - linear) * (v[i] - linear);
+      }
+      if (k == 0 || distance < best_distance) {
+        best = v;
+        best_distance = distance;
+      }
+    }
+    for (int i = 0; i < 3; ++i) out[s.columns[static_cast<std::size_t>(i)]] = best[i];
+  }
+}
+
+}  // namespace mocapkf::eval

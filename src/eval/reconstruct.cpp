@@ -1,0 +1,39 @@
+#include "eval/reconstruct.hpp"
+
+#include "eval/interpolator.hpp"
+#include "eval/keys.hpp"
+
+namespace mocapkf::eval {
+
+std::string_view to_string(Interpolation interpolation) {
+  return interpolation == Interpolation::Slerp ? "slerp" : "linear";
+}
+
+bool parse_interpolation(std::string_view text, Interpolation& out) {
+  if (text == "linear") {
+    out = Interpolation::Linear;
+    return true;
+  }
+  if (text == "slerp") {
+    out = Interpolation::Slerp;
+    return true;
+  }
+  return false;
+}
+
+motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation) {
+  check_keys(keys, clip.frames());
+  Interpolator interpolator(clip, interpolation);
+  // Key rows are the unwrapped values themselves; only the rows between keys are rebuilt.
+  motion::ChannelMatrix out = interpolator.unwrapped();
+  for (std::size_t i = 1; i < keys.size(); ++i) {
+    const int a = keys[i - 1];
+    const int b = keys[i];
+    if (b - a < 2) continue;
+    interpolator.set_segment(a, b);
+    for (int t = a + 1; t < b; ++t) interpolator.frame(t, out.row(t).data());
+  }
+  return out;
+}
+
+}  // namespace mocapkf::eval

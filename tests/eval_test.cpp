@@ -1,0 +1,279 @@
+// Reconstruction and metrics, against answers worked out by hand on hand-made clips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "eval/angles.hpp"
+#include "eval/metrics.hpp"
+#include "eval/reconstruct.hpp"
+#include "eval_clips.hpp"
+#include "motion/fk.hpp"
+
+using namespace mocapkf;
+using eval::Interpolation;
+using evalclips::clip;
+using evalclips::joint;
+using CK = motion::ChannelKind;
+
+namespace {
+
+std::vector<int> all_frames(int frames) {
+  std::vector<int> k(static_cast<std::size_t>(frames));
+  for (int t = 0; t < frames; ++t) k[static_cast<std::size_t>(t)] = t;
+  return k;
+}
+
+// One root joint with the given channels and an end site 10 units up.
+motion::Clip single_joint(std::vector<CK> channels, motion::ChannelMatrix values) {
+  return clip({joint("root", -1, {0, 0, 0}, std::move(channels)), joint("tip", 0, {0, 10, 0}, {})}, std::move(values));
+}
+
+}  // namespace
+
+TEST(Angles, WrapAndUnwrap) {
+  EXPECT_DOUBLE_EQ(eval::wrap_degrees(180.0), 180.0);
+  EXPECT_DOUBLE_EQ(eval::wrap_degrees(-180.0), 180.0);
+  EXPECT_DOUBLE_EQ(eval::wrap_degrees(181.0), -179.0);
+  EXPECT_DOUBLE_EQ(eval::wrap_degrees(-358.0), 2.0);
+  EXPECT_DOUBLE_EQ(eval::wrap_degrees(725.0), 5.0);
+
+  motion::ChannelMatrix v(5, 2);
+  // Zrotation goes 170 → 179 → −179 (= 181) → −20 (= 340: a step of +159) → 170 (= 530: +190 is −170, so 170).
+  v << 170, 170, 179, 179, -179, -179, -20, -20, 170, 170;
+  const motion::Clip c = single_joint({CK::Xposition, CK::Zrotation}, v);
+  const motion::ChannelMatrix u = eval::unwrap_rotation_channels(c);
+  const std::vector<double> expected{170, 179, 181, 340, 170};
+  for (int t = 0; t < 5; ++t) {
+    EXPECT_DOUBLE_EQ(u(t, 0), v(t, 0)) << "position channels are never unwrapped, frame " << t;
+    EXPECT_DOUBLE_EQ(u(t, 1), expected[static_cast<std::size_t>(t)]) << "frame " << t;
+  }
+}
+
+TEST(Reconstruct, EveryFrameAKeyIsExact) {
+  const motion::Clip c = evalclips::cmu_like_clip(60, 1);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    const motion::ChannelMatrix r = eval::reconstruct(c, all_frames(60), interp);
+    ASSERT_EQ(r.rows(), 60);
+    ASSERT_EQ(r.cols(), 96);
+    // Rows come back unwrapped: equal to the file's values up to whole turns.
+    for (int t = 0; t < 60; ++t)
+      for (int ch = 0; ch < 96; ++ch) {
+        const double d = r(t, ch) - c.values(t, ch);
+        EXPECT_DOUBLE_EQ(d - 360.0 * std::round(d / 360.0), 0.0) << t << "," << ch;
+      }
+    const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), all_frames(60), interp, 30.0);
+    EXPECT_EQ(m.paper_error, 0.0);
+    EXPECT_EQ(m.pos_max, 0.0);
+    EXPECT_DOUBLE_EQ(m.ratio_pct, 100.0);
+  }
+}
+
+TEST(Reconstruct, LinearByHand) {
+  motion::ChannelMatrix v(6, 2);
+  v << 0, 10,   //
+      9, 0,     //
+      9, 0,     //
+      6, 40,    //
+      9, 0,     //
+      12, 20;
+  const motion::Clip c = single_joint({CK::Xposition, CK::Zrotation}, v);
+  const std::vector<int> keys{0, 3, 5};
+  const motion::ChannelMatrix r = eval::reconstruct(c, keys, Interpolation::Linear);
+  // x: 0 → 6 over three frames, then 6 → 12 over two; z: 10 → 40, then 40 → 20.
+  const double x[6] = {0, 2, 4, 6, 9, 12};
+  const double z[6] = {10, 20, 30, 40, 30, 20};
+  for (int t = 0; t < 6; ++t) {
+    EXPECT_NEAR(r(t, 0), x[t], 1e-12) << t;
+    EXPECT_NEAR(r(t, 1), z[t], 1e-12) << t;
+  }
+  // Squared errors: x 7², 5², 0; z 20², 30², 30² → 2274 over T · C = 12 values.
+  EXPECT_NEAR(eval::paper_error(c, r), 2274.0 / 12.0, 1e-9);
+}
+
+TEST(Reconstruct, LinearUnwrapsAcrossPlusMinus180) {
+  motion::ChannelMatrix v(4, 1);
+  v << 170, 179, -179, -170;
+  const motion::Clip c = single_joint({CK::Zrotation}, v);
+  const motion::ChannelMatrix r = eval::reconstruct(c, {0, 3}, Interpolation::Linear);
+  // 170 → 190 (not 170 → −170 through 0): 176.67, 183.33.
+  EXPECT_NEAR(r(1, 0), 170.0 + 20.0 / 3.0, 1e-12);
+  EXPECT_NEAR(eval::wrap_degrees(r(2, 0)), -180.0 + 10.0 / 3.0, 1e-12);
+  // Errors −7/3 and +7/3 degrees.
+  EXPECT_NEAR(eval::paper_error(c, r), 2.0 * (49.0 / 9.0) / 4.0, 1e-12);
+}
+
+TEST(Reconstruct, SlerpHalfOfA90DegreeTurnIs45) {
+  for (int axis = 0; axis < 3; ++axis) {
+    motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 3);
+    v(1, 0) = 7;  // frame 1 is not a key: whatever it holds is replaced
+    v(2, axis) = 90;
+    const motion::Clip c = single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v);
+    const motion::ChannelMatrix r = eval::reconstruct(c, {0, 2}, Interpolation::Slerp);
+    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(r(1, ch), ch == axis ? 45.0 : 0.0, 1e-9) << "axis " << axis << " ch " << ch;
+  }
+}
+
+TEST(Reconstruct, SlerpFollowsTheGeodesicAndLinearDoesNot) {
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 3);
+  v.row(2) << 90, 60, 30;
+  const motion::Clip c = single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v);
+  const motion::EulerOrder zxy{{motion::Axis::Z, motion::Axis::X, motion::Axis::Y}};
+  auto quat = [&](const motion::ChannelMatrix& m, int t) {
+    return motion::euler_to_quaternion(
+        Eigen::Vector3d(motion::deg_to_rad(m(t, 0)), motion::deg_to_rad(m(t, 1)), motion::deg_to_rad(m(t, 2))), zxy);
+  };
+  const double total = motion::quaternion_angle(quat(v, 0), quat(v, 2));
+  const motion::ChannelMatrix s = eval::reconstruct(c, {0, 2}, Interpolation::Slerp);
+  // The midpoint of a geodesic is half the angle from either end.
+  EXPECT_NEAR(motion::quaternion_angle(quat(v, 0), quat(s, 1)), total / 2.0, 1e-9);
+  EXPECT_NEAR(motion::quaternion_angle(quat(s, 1), quat(v, 2)), total / 2.0, 1e-9);
+  const motion::ChannelMatrix l = eval::reconstruct(c, {0, 2}, Interpolation::Linear);
+  EXPECT_NEAR(l(1, 0), 45.0, 1e-12);
+  EXPECT_GT(std::abs(motion::quaternion_angle(quat(v, 0), quat(l, 1)) - total / 2.0), 1e-3);
+}
+
+TEST(Reconstruct, SlerpKeepsCurvesOnTheFilesBranch) {
+  // Across ±180°: 170 → −170 is a 20° turn through 180, and the midpoint is written 180, not −180.
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 3);
+  v(0, 0) = 170;
+  v(2, 0) = -170;
+  motion::ChannelMatrix r = eval::reconstruct(single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v), {0, 2},
+                                              Interpolation::Slerp);
+  EXPECT_NEAR(r(1, 0), 180.0, 1e-9);
+  EXPECT_NEAR(r(1, 1), 0.0, 1e-9);
+  EXPECT_NEAR(r(1, 2), 0.0, 1e-9);
+  // A middle angle past 90° (100° → 140° about X): Euler extraction returns (180, 60, 180); the
+  // equivalent triple nearest the file's curves is (0, 120, 0).
+  v = motion::ChannelMatrix::Zero(3, 3);
+  v(0, 1) = 100;
+  v(2, 1) = 140;
+  r = eval::reconstruct(single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v), {0, 2}, Interpolation::Slerp);
+  EXPECT_NEAR(r(1, 0), 0.0, 1e-9);
+  EXPECT_NEAR(r(1, 1), 120.0, 1e-9);
+  EXPECT_NEAR(r(1, 2), 0.0, 1e-9);
+}
+
+TEST(Reconstruct, SlerpLeavesPositionsAndPartialJointsLinear) {
+  // Root: 3 positions; child: 2 rotations only (X, Y) → both linear.
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 5);
+  v.row(2) << 4, 8, -2, 90, 90;
+  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
+                               joint("a", 0, {0, 1, 0}, {CK::Xrotation, CK::Yrotation}), joint("tip", 1, {0, 1, 0}, {})},
+                              v);
+  const motion::ChannelMatrix r = eval::reconstruct(c, {0, 2}, Interpolation::Slerp);
+  const double expected[5] = {2, 4, -1, 45, 45};
+  for (int ch = 0; ch < 5; ++ch) EXPECT_NEAR(r(1, ch), expected[ch], 1e-12) << ch;
+}
+
+TEST(Metrics, PaperErrorOfKnownPerturbations) {
+  const motion::Clip c = evalclips::cmu_like_clip(20, 2);
+  const double n = 20.0 * 96.0;
+  motion::ChannelMatrix p = c.values;
+  p(7, 40) += 3.0;  // a rotation channel off by 3°
+  EXPECT_NEAR(eval::paper_error(c, p), 9.0 / n, 1e-12);
+  p = c.values;
+  p(7, 1) += 3.0;  // the root's Y position off by 3 units
+  EXPECT_NEAR(eval::paper_error(c, p), 9.0 / n, 1e-12);
+  p = c.values;
+  p(4, 10) += 358.0;  // a rotation off by 358° is 2° the other way
+  EXPECT_NEAR(eval::paper_error(c, p), 4.0 / n, 1e-9);
+  p = c.values;
+  p(4, 0) += 361.0;  // positions are never wrapped
+  EXPECT_NEAR(eval::paper_error(c, p), 361.0 * 361.0 / n, 1e-6);
+  EXPECT_THROW(eval::paper_error(c, p.topRows(19)), std::invalid_argument);
+}
+
+TEST(Metrics, RootPositionPerturbationMovesEveryJoint) {
+  // Root (6 channels) at the origin, child 10 up (rotated 30° about Z in every frame), tip 5 above
+  // the child: rest height 15. The root's x is 0, 2, 0: keys {0, 2} rebuild frame 1 at x = 0, so
+  // all 3 joints are 2 units off in frame 1 and exact elsewhere.
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 9);
+  v(1, 0) = 2.0;
+  v.col(6).setConstant(30.0);
+  const std::vector<motion::Joint> joints{
+      joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+      joint("child", 0, {0, 10, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("tip", 1, {0, 5, 0}, {})};
+  const motion::Clip c = clip(joints, v, 2.54);
+  const double height = motion::skeleton_height(c.skeleton);
+  ASSERT_DOUBLE_EQ(height, 15.0);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), {0, 2}, interp, height);
+    EXPECT_EQ(m.frames, 3);
+    EXPECT_EQ(m.k, 2);
+    EXPECT_NEAR(m.ratio_pct, 200.0 / 3.0, 1e-12);
+    EXPECT_NEAR(m.paper_error, 4.0 / 27.0, 1e-12);
+    EXPECT_NEAR(m.paper_rmse, std::sqrt(4.0 / 27.0), 1e-12);
+    EXPECT_NEAR(m.pos_max, 2.0, 1e-12);
+    EXPECT_NEAR(m.pos_mean, 2.0 * 3 / 9.0, 1e-12);  // 3 joints × 2 units over 3 frames × 3 joints
+    EXPECT_NEAR(m.pos_max_pct, 2.0 / 15.0 * 100.0, 1e-10);
+    EXPECT_NEAR(m.pos_mean_pct, 2.0 / 3.0 / 15.0 * 100.0, 1e-10);
+    EXPECT_NEAR(m.pos_max_cm, 5.08, 1e-12);
+    EXPECT_NEAR(m.pos_mean_cm, 2.54 * 2.0 / 3.0, 1e-12);
+  }
+  const motion::Clip unknown = clip(joints, v, 0.0);
+  const eval::Metrics m = eval::measure(unknown, motion::forward_kinematics(unknown), {0, 2}, Interpolation::Linear, height);
+  EXPECT_TRUE(std::isnan(m.pos_max_cm));
+  EXPECT_TRUE(std::isnan(m.pos_mean_cm));
+  EXPECT_NEAR(m.pos_max, 2.0, 1e-12);
+}
+
+TEST(Metrics, PositionErrorMatchesFullForwardKinematicsOfTheReconstruction) {
+  // measure() skips FK on key frames; recompute every frame here and compare.
+  const motion::Clip c = evalclips::cmu_like_clip(120, 3);
+  const motion::ClipPositions original = motion::forward_kinematics(c);
+  const std::vector<int> keys{0, 9, 30, 31, 77, 119};
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    motion::Clip rebuilt = c;
+    rebuilt.values = eval::reconstruct(c, keys, interp);
+    const motion::ClipPositions p = motion::forward_kinematics(rebuilt);
+    double sum = 0.0, max = 0.0;
+    for (int t = 0; t < 120; ++t)
+      for (int j = 0; j < static_cast<int>(c.skeleton.joints.size()); ++j) {
+        const double d = (p.row(t).segment<3>(3 * j) - original.row(t).segment<3>(3 * j)).norm();
+        sum += d;
+        max = std::max(max, d);
+      }
+    const eval::Metrics m = eval::measure(c, original, keys, interp, 30.8);
+    EXPECT_GT(max, 0.1);
+    EXPECT_NEAR(m.pos_max, max, 1e-9);
+    EXPECT_NEAR(m.pos_mean, sum / (120.0 * 38.0), 1e-9);
+    EXPECT_NEAR(m.pos_max_pct, max / 30.8 * 100.0, 1e-9);
+    EXPECT_NEAR(m.pos_max_cm, max * 2.54 / 0.45, 1e-9);
+  }
+}
+
+TEST(Metrics, RatioIsKeysOverFrames) {
+  const motion::Clip c = evalclips::cmu_like_clip(10, 4);
+  const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), {0, 4, 9}, Interpolation::Linear, 30.8);
+  EXPECT_DOUBLE_EQ(m.ratio_pct, 30.0);
+  EXPECT_EQ(m.k, 3);
+  EXPECT_EQ(m.frames, 10);
+}
+
+TEST(Metrics, BadKeysThrow) {
+  const motion::Clip c = evalclips::cmu_like_clip(10, 5);
+  const motion::ClipPositions pos = motion::forward_kinematics(c);
+  const std::vector<std::vector<int>> bad{{}, {1, 9}, {0, 8}, {0, 10}, {0, 5, 5, 9}, {0, 6, 4, 9}, {-1, 0, 9}};
+  for (const auto& keys : bad) {
+    EXPECT_THROW(eval::reconstruct(c, keys, Interpolation::Linear), std::invalid_argument);
+    EXPECT_THROW(eval::reconstruct(c, keys, Interpolation::Slerp), std::invalid_argument);
+    EXPECT_THROW(eval::measure(c, pos, keys, Interpolation::Linear, 30.8), std::invalid_argument);
+  }
+  EXPECT_THROW(eval::measure(c, pos.topRows(9), {0, 9}, Interpolation::Linear, 30.8), std::invalid_argument);
+  try {
+    eval::reconstruct(c, {0, 6, 4, 9}, Interpolation::Linear);
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("keys[2] = 4"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Interpolation, NamesRoundTrip) {
+  Interpolation i = Interpolation::Linear;
+  ASSERT_TRUE(eval::parse_interpolation("slerp", i));
+  EXPECT_EQ(i, Interpolation::Slerp);
+  EXPECT_EQ(eval::to_string(i), "slerp");
+  ASSERT_TRUE(eval::parse_interpolation("linear", i));
+  EXPECT_EQ(eval::to_string(i), "linear");
+  EXPECT_FALSE(eval::parse_interpolation("cubic", i));
+}
