@@ -1,5 +1,6 @@
 #include "eval/interpolator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "eval/angles.hpp"
@@ -41,6 +42,8 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
   }
   qa_.resize(slerp_joints_.size());
   qb_.resize(slerp_joints_.size());
+  arc_.resize(slerp_joints_.size());
+  arc_sin_.resize(slerp_joints_.size());
 }
 
 void Interpolator::set_segment(int a, int b) {
@@ -49,6 +52,13 @@ void Interpolator::set_segment(int a, int b) {
   for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
     qa_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(a).data());
     qb_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(b).data());
+    double cosine = qa_[j].dot(qb_[j]);
+    if (cosine < 0.0) {
+      qb_[j].coeffs() = -qb_[j].coeffs();
+      cosine = -cosine;
+    }
+    arc_[j] = std::acos(std::min(1.0, cosine));
+    arc_sin_[j] = std::sin(arc_[j]);
   }
 }
 
@@ -66,7 +76,14 @@ void Interpolator::frame(int t, double* out) const {
 
   for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
     const SlerpJoint& s = slerp_joints_[j];
-    const Eigen::Quaterniond q = qa_[j].slerp(w, qb_[j]);  // Eigen's slerp takes the shorter arc
+    Eigen::Quaterniond q;
+    if (arc_sin_[j] > 1e-9) {
+      const double wa = std::sin((1.0 - w) * arc_[j]) / arc_sin_[j];
+      const double wb = std::sin(w * arc_[j]) / arc_sin_[j];
+      q.coeffs() = wa * qa_[j].coeffs() + wb * qb_[j].coeffs();
+    } else {  // (nearly) the same rotation at both keys: the chord is the arc
+      q.coeffs() = (1.0 - w) * qa_[j].coeffs() + w * qb_[j].coeffs();
+    }
     const Eigen::Vector3d e = motion::quaternion_to_euler(q, s.order);
     // Every rotation has a second Euler triple: (t0 + π, π − t1, t2 + π) for Tait-Bryan orders,
     // (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole turns nearest the linear estimate

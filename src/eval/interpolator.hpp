@@ -35,7 +35,10 @@ class Interpolator {
   std::vector<SlerpJoint> slerp_joints_;
   int a_ = 0;
   int b_ = 0;
-  std::vector<Eigen::Quaterniond> qa_, qb_;  // key rotations of each slerp joint (workspace)
+  // Per slerp joint, the current segment's key rotations (qb_ on qa_'s side of the sphere, so the
+  // arc is the shorter one) and the arc's angle and sine: per frame only two sines remain.
+  std::vector<Eigen::Quaterniond> qa_, qb_;
+  std::vector<double> arc_, arc_sin_;
 };
 
 }  // namespace mocapkf::eval

@@ -1,0 +1,273 @@
+// The 'optimal' and 'budget' selectors against brute force and exact minima on hand-made clips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+#include <stdexcept>
+
+#include "eval/metrics.hpp"
+#include "eval_clips.hpp"
+#include "keyframes/selector.hpp"
+#include "motion/fk.hpp"
+
+using namespace mocapkf;
+using eval::Interpolation;
+using evalclips::clip;
+using evalclips::joint;
+using CK = motion::ChannelKind;
+
+namespace {
+
+// A clip and everything a selector needs, kept alive together.
+struct Prepared {
+  motion::Clip clip;
+  motion::ClipPositions positions;
+  features::FeatureCurve curve;  // unused by optimal and budget
+  double height;
+  explicit Prepared(motion::Clip c)
+      : clip(std::move(c)), positions(motion::forward_kinematics(clip)), height(motion::skeleton_height(clip.skeleton)) {}
+  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
+  eval::Metrics measure(const std::vector<int>& keys, Interpolation interp = Interpolation::Linear) const {
+    return eval::measure(clip, positions, keys, interp, height);
+  }
+};
+
+std::vector<int> select(const char* method, const Prepared& p, keyframes::SelectorParams params) {
+  return keyframes::make_selector(method)->select(p.input(), params);
+}
+
+keyframes::SelectorParams with_k(int k, int max_segment = 0) {
+  keyframes::SelectorParams params;
+  params.k = k;
+  params.max_segment = max_segment;
+  return params;
+}
+
+keyframes::SelectorParams with_budget(double budget, Interpolation interp = Interpolation::Linear) {
+  keyframes::SelectorParams params;
+  params.budget = budget;
+  params.interpolation = interp;
+  return params;
+}
+
+void expect_valid_keys(const std::vector<int>& keys, int frames) {
+  ASSERT_FALSE(keys.empty());
+  EXPECT_EQ(keys.front(), 0);
+  EXPECT_EQ(keys.back(), frames - 1);
+  for (std::size_t i = 1; i < keys.size(); ++i) EXPECT_LT(keys[i - 1], keys[i]);
+}
+
+// Random-walk motion on a 2-joint rig whose root yaw starts at 175° and so crosses ±180°.
+motion::Clip random_small_clip(int frames, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> turn(-15.0, 15.0), move(-2.0, 2.0);
+  motion::ChannelMatrix v(frames, 7);
+  for (int t = 0; t < frames; ++t)
+    for (int c = 0; c < 7; ++c) {
+      const bool position = c < 2;
+      const double start = c == 2 ? 175.0 : 0.0;
+      double x = t == 0 ? start : v(t - 1, c) + (position ? move(rng) : turn(rng));
+      if (!position) x -= 360.0 * std::ceil((x - 180.0) / 360.0);
+      v(t, c) = x;
+    }
+  return clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+               joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+              v, 1.0);
+}
+
+// Every sorted subset of k frames of [0, frames) holding 0 and frames − 1 whose gaps are ≤ max_gap.
+void for_each_key_set(int frames, int k, int max_gap, const std::function<void(const std::vector<int>&)>& visit) {
+  std::vector<int> keys{0};
+  std::function<void(int)> grow = [&](int next) {
+    const int placed = static_cast<int>(keys.size());
+    if (placed == k - 1) {
+      if (frames - 1 - keys.back() <= max_gap) {
+        keys.push_back(frames - 1);
+        visit(keys);
+        keys.pop_back();
+      }
+      return;
+    }
+    for (int t = next; t < frames - 1; ++t) {
+      if (t - keys.back() > max_gap) break;
+      keys.push_back(t);
+      grow(t + 1);
+      keys.pop_back();
+    }
+  };
+  grow(1);
+}
+
+std::vector<int> uniform_keys(int frames, int k) {
+  std::vector<int> keys;
+  for (int i = 0; i < k; ++i) keys.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (k - 1))));
+  return keys;
+}
+
+// For every segment [a, b] of the clip, the max joint error (cm) of its frames rebuilt from a
+// and b alone, measured by eval::measure on the sliced clip: the feasibility graph of any budget.
+std::vector<std::vector<double>> segment_errors(const Prepared& p, Interpolation interp) {
+  const int frames = p.clip.frames();
+  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames), std::vector<double>(static_cast<std::size_t>(frames), 0.0));
+  for (int a = 0; a < frames; ++a)
+    for (int b = a + 2; b < frames; ++b) {
+      std::vector<int> span;
+      for (int t = a; t <= b; ++t) span.push_back(t);
+      const motion::Clip slice = motion::select_frames(p.clip, span);
+      const motion::ClipPositions positions = p.positions.middleRows(a, b - a + 1);
+      error[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+          eval::measure(slice, positions, {0, b - a}, interp, p.height).pos_max_cm;
+    }
+  return error;
+}
+
+// The exact fewest keys meeting `budget`: shortest path over the feasible segments.
+int exact_budget_count(const std::vector<std::vector<double>>& error, double budget) {
+  const std::size_t frames = error.size();
+  std::vector<int> fewest(frames, std::numeric_limits<int>::max());
+  fewest[0] = 1;
+  for (std::size_t b = 1; b < frames; ++b)
+    for (std::size_t a = 0; a < b; ++a)
+      if (error[a][b] <= budget) fewest[b] = std::min(fewest[b], fewest[a] + 1);
+  return fewest.back();
+}
+
+}  // namespace
+
+TEST(Optimal, EqualsBruteForceOnSmallClips) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    for (int frames : {6, 11, 14}) {
+      const Prepared p(random_small_clip(frames, seed));
+      for (int k : {2, 3, 4, 5, 7}) {
+        if (k > frames) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for_each_key_set(frames, k, frames, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        const std::vector<int> keys = select("optimal", p, with_k(k));
+        ASSERT_EQ(static_cast<int>(keys.size()), k);
+        expect_valid_keys(keys, frames);
+        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best)) << "seed " << seed << " T " << frames << " K " << k;
+      }
+    }
+  }
+}
+
+TEST(Optimal, ExactWithinTheMaximumSegmentLength) {
+  for (unsigned seed = 5; seed <= 7; ++seed) {
+    const Prepared p(random_small_clip(14, seed));
+    for (int max_segment : {3, 5}) {
+      for (int k : {5, 6}) {
+        if ((k - 1) * max_segment < 13) continue;
+        double best = std::numeric_limits<double>::infinity();
+        for_each_key_set(14, k, max_segment, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        const std::vector<int> keys = select("optimal", p, with_k(k, max_segment));
+        for (std::size_t i = 1; i < keys.size(); ++i) EXPECT_LE(keys[i] - keys[i - 1], max_segment);
+        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best)) << "seed " << seed << " Lmax " << max_segment;
+      }
+    }
+  }
+}
+
+TEST(Optimal, EdgeCountsAndErrors) {
+  const Prepared p(random_small_clip(12, 9));
+  EXPECT_EQ(select("optimal", p, with_k(2)), (std::vector<int>{0, 11}));
+  EXPECT_EQ(select("optimal", p, with_k(12)), (std::vector<int>{0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11}));
+  EXPECT_THROW(select("optimal", p, keyframes::SelectorParams{}), std::invalid_argument);
+  EXPECT_THROW(select("optimal", p, with_k(1)), std::invalid_argument);
+  EXPECT_THROW(select("optimal", p, with_k(13)), std::invalid_argument);
+  EXPECT_THROW(select("optimal", p, with_k(4, -1)), std::invalid_argument);
+  EXPECT_THROW(select("optimal", p, with_k(3, 5)), std::invalid_argument);  // 2 × 5 < 11 frames to cover
+  EXPECT_TRUE(keyframes::make_selector("optimal")->requires_k());
+  EXPECT_EQ(keyframes::make_selector("optimal")->parameters(with_k(7))["k"], 7);
+}
+
+TEST(Optimal, NeverWorseThanUniformOnALongClip) {
+  const Prepared p(evalclips::cmu_like_clip(600, 11));
+  for (int k : {5, 10, 20, 40}) {
+    const std::vector<int> keys = select("optimal", p, with_k(k));
+    ASSERT_EQ(static_cast<int>(keys.size()), k);
+    expect_valid_keys(keys, 600);
+    const double optimal = p.measure(keys).paper_error;
+    const double uniform = p.measure(uniform_keys(600, k)).paper_error;
+    EXPECT_LE(optimal, uniform) << "K " << k;
+    EXPECT_GT(optimal, 0.0);
+  }
+}
+
+TEST(Optimal, LinearMotionNeedsNothingBetweenTheEnds) {
+  motion::ChannelMatrix v(50, 6);
+  for (int t = 0; t < 50; ++t) v.row(t) << 0.5 * t, 17.0, -0.2 * t, 170.0 + 1.5 * t, 2.0 * t - 40.0, 0.0;
+  for (int t = 0; t < 50; ++t) v(t, 3) -= 360.0 * std::ceil((v(t, 3) - 180.0) / 360.0);  // crosses ±180°
+  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+                         joint("tip", 0, {0, 10, 0}, {})},
+                        v, 1.0));
+  const std::vector<int> keys = select("optimal", p, with_k(2));
+  EXPECT_NEAR(p.measure(keys).paper_error, 0.0, 1e-18);
+  const std::vector<int> budget_keys = select("budget", p, with_budget(1e-6));
+  EXPECT_EQ(budget_keys, (std::vector<int>{0, 49}));
+}
+
+TEST(Budget, MeetsItsToleranceAndNeverLosesKeysAsItTightens) {
+  for (unsigned seed : {21u, 22u}) {
+    const Prepared p(evalclips::cmu_like_clip(480, seed));
+    for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+      int previous = 0;
+      for (double budget : {20.0, 8.0, 4.0, 2.0, 1.0, 0.5, 0.25, 0.1}) {
+        const std::vector<int> keys = select("budget", p, with_budget(budget, interp));
+        expect_valid_keys(keys, 480);
+        const eval::Metrics m = p.measure(keys, interp);
+        EXPECT_LE(m.pos_max_cm, budget) << "seed " << seed << " budget " << budget;
+        EXPECT_GE(static_cast<int>(keys.size()), previous) << "seed " << seed << " budget " << budget;
+        previous = static_cast<int>(keys.size());
+      }
+      EXPECT_GT(previous, 20);
+    }
+  }
+}
+
+TEST(Budget, PercentOfHeightWhenTheUnitIsUnknown) {
+  const Prepared p(evalclips::cmu_like_clip(240, 23, 0.0));
+  const std::vector<int> keys = select("budget", p, with_budget(0.5));  // 0.5% of 30.8 units
+  const eval::Metrics m = p.measure(keys);
+  EXPECT_TRUE(std::isnan(m.pos_max_cm));
+  EXPECT_LE(m.pos_max_pct, 0.5);
+  EXPECT_GT(keys.size(), 2u);
+}
+
+TEST(Budget, ZeroToleranceKeepsEveryFrameOfCurvedMotion) {
+  const Prepared p(evalclips::cmu_like_clip(40, 24));
+  const std::vector<int> keys = select("budget", p, with_budget(0.0));
+  EXPECT_EQ(keys.size(), 40u);
+  EXPECT_EQ(p.measure(keys).pos_max, 0.0);
+}
+
+TEST(Budget, MissingOrNegativeToleranceThrows) {
+  const Prepared p(evalclips::cmu_like_clip(20, 25));
+  EXPECT_THROW(select("budget", p, keyframes::SelectorParams{}), std::invalid_argument);
+  EXPECT_THROW(select("budget", p, with_budget(-1.0)), std::invalid_argument);
+  EXPECT_THROW(select("budget", p, with_budget(std::nan(""))), std::invalid_argument);
+  EXPECT_FALSE(keyframes::make_selector("budget")->requires_k());
+}
+
+TEST(Budget, CloseToTheExactMinimum) {
+  int exact_total = 0, budget_total = 0, worst_gap = 0;
+  for (unsigned seed : {31u, 32u, 33u}) {
+    const Prepared p(evalclips::cmu_like_clip(64, seed));
+    for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+      const auto error = segment_errors(p, interp);
+      for (double budget : {0.3, 1.0, 3.0}) {
+        const int exact = exact_budget_count(error, budget);
+        const int greedy = static_cast<int>(select("budget", p, with_budget(budget, interp)).size());
+        EXPECT_GE(greedy, exact) << "nothing beats the exact minimum";
+        EXPECT_LE(greedy, exact + 1) << "seed " << seed << " budget " << budget;
+        exact_total += exact;
+        budget_total += greedy;
+        worst_gap = std::max(worst_gap, greedy - exact);
+      }
+    }
+  }
+  RecordProperty("exact_total", exact_total);
+  RecordProperty("budget_total", budget_total);
+  std::cout << "budget vs exact minimum: " << budget_total << " vs " << exact_total << " keys, worst gap " << worst_gap << "\n";
+}
