@@ -261,6 +261,10 @@ TEST(Metrics, BadKeysThrow) {
     EXPECT_THROW(eval::measure(c, pos, keys, Interpolation::Linear, 30.8), std::invalid_argument);
   }
   EXPECT_THROW(eval::measure(c, pos.topRows(9), {0, 9}, Interpolation::Linear, 30.8), std::invalid_argument);
+  motion::Clip narrow = c;
+  narrow.values.conservativeResize(10, 95);  // one value fewer than the skeleton declares
+  EXPECT_THROW(eval::reconstruct(narrow, {0, 9}, Interpolation::Linear), std::invalid_argument);
+  EXPECT_THROW(eval::paper_error(narrow, narrow.values), std::invalid_argument);
   try {
     eval::reconstruct(c, {0, 6, 4, 9}, Interpolation::Linear);
   } catch (const std::invalid_argument& e) {

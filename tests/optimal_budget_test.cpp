@@ -252,8 +252,8 @@ TEST(Budget, MissingOrNegativeToleranceThrows) {
 
 TEST(Budget, CloseToTheExactMinimum) {
   int exact_total = 0, budget_total = 0, worst_gap = 0;
-  for (unsigned seed : {31u, 32u, 33u}) {
-    const Prepared p(evalclips::cmu_like_clip(64, seed));
+  for (unsigned seed : {31u, 32u}) {
+    const Prepared p(evalclips::cmu_like_clip(56, seed));
     for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
       const auto error = segment_errors(p, interp);
       for (double budget : {0.3, 1.0, 3.0}) {

@@ -1,13 +1,23 @@
 #include "eval/angles.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace mocapkf::eval {
 
 double wrap_degrees(double degrees) { return degrees - 360.0 * std::ceil((degrees - 180.0) / 360.0); }
 
+void check_channel_columns(const motion::Clip& clip) {
+  if (clip.skeleton.channel_count() != clip.channels())
+    throw std::invalid_argument("clip " + clip.source + ": the skeleton declares " +
+                                std::to_string(clip.skeleton.channel_count()) + " channels but frames hold " +
+                                std::to_string(clip.channels()) + " values");
+}
+
 motion::ChannelMatrix unwrap_rotation_channels(const motion::Clip& clip) {
+  check_channel_columns(clip);
   motion::ChannelMatrix out = clip.values;
   std::vector<int> rotation_columns;
   for (const motion::Joint& joint : clip.skeleton.joints)

@@ -17,6 +17,7 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
     throw std::invalid_argument("paper_error: reconstruction is " + std::to_string(reconstructed.rows()) + " × " +
                                 std::to_string(reconstructed.cols()) + ", the clip " + original.source + " is " +
                                 std::to_string(values.rows()) + " × " + std::to_string(values.cols()));
+  check_channel_columns(original);
   if (values.size() == 0) return 0.0;
   std::vector<bool> rotation(static_cast<std::size_t>(values.cols()), false);
   for (const motion::Joint& joint : original.skeleton.joints)
