@@ -1,13 +1,15 @@
-// Reconstruction and metrics, against answers worked out by hand on hand-made clips.
+// Reconstruction and metrics, against answers worked out by hand on hand-made clips, and on fixtures.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <stdexcept>
 
+#include "analysis/analyse.hpp"
 #include "eval/angles.hpp"
 #include "eval/metrics.hpp"
 #include "eval/reconstruct.hpp"
 #include "eval_clips.hpp"
+#include "io/bvh.hpp"
 #include "motion/fk.hpp"
 
 using namespace mocapkf;
@@ -280,4 +282,71 @@ TEST(Interpolation, NamesRoundTrip) {
   ASSERT_TRUE(eval::parse_interpolation("linear", i));
   EXPECT_EQ(eval::to_string(i), "linear");
   EXPECT_FALSE(eval::parse_interpolation("cubic", i));
+}
+
+// ---- Real fixtures (tests/data, provenance in tests/data/README.md) ----
+
+namespace {
+motion::Clip real_clip(const char* relative) {
+  int first = 0;
+  return analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/" + relative), false, first);
+}
+}  // namespace
+
+TEST(RealClips, UnwrappingOnlyAddsWholeTurnsAndRemovesJumps) {
+  const motion::Clip c = real_clip("cmu_mb/05_06.bvh");
+  ASSERT_EQ(c.frames(), 885);
+  ASSERT_EQ(c.channels(), 96);
+  const motion::ChannelMatrix u = eval::unwrap_rotation_channels(c);
+  int jumps = 0;  // steps of more than 180° in the file: ±180° crossings (the dance spins)
+  for (int t = 1; t < c.frames(); ++t)
+    for (int ch = 3; ch < 96; ++ch) {
+      const double turns = (u(t, ch) - c.values(t, ch)) / 360.0;
+      EXPECT_NEAR(turns, std::round(turns), 1e-9);
+      EXPECT_LE(std::abs(u(t, ch) - u(t - 1, ch)), 180.0);
+      if (std::abs(c.values(t, ch) - c.values(t - 1, ch)) > 180.0) ++jumps;
+    }
+  EXPECT_GT(jumps, 0) << "the fixture is expected to cross ±180° somewhere";
+}
+
+TEST(RealClips, KnownPerturbationAndExactReconstruction) {
+  const motion::Clip c = real_clip("cmu_mb/05_06.bvh");
+  motion::ChannelMatrix p = c.values;
+  p(400, 50) += 3.0;
+  EXPECT_NEAR(eval::paper_error(c, p), 9.0 / (885.0 * 96.0), 1e-12);
+  const motion::ClipPositions original = motion::forward_kinematics(c);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    const eval::Metrics m = eval::measure(c, original, all_frames(885), interp, motion::skeleton_height(c.skeleton));
+    // Unwrapped key rows are the stored values plus whole turns, exact up to the last bit of a
+    // ±540° double (≈ 1e-13°), hence a mean square of at most ~1e-26, not exactly 0.
+    EXPECT_LT(m.paper_error, 1e-24);
+    EXPECT_EQ(m.pos_max, 0.0);
+  }
+}
+
+TEST(RealClips, MeasureAgreesWithFullForwardKinematics) {
+  const motion::Clip c = real_clip("cmu_mb/05_06.bvh");
+  const motion::ClipPositions original = motion::forward_kinematics(c);
+  std::vector<int> keys;
+  for (int t = 0; t < 885; t += 29) keys.push_back(t);
+  keys.push_back(884);
+  const double height = motion::skeleton_height(c.skeleton);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    motion::Clip rebuilt = c;
+    rebuilt.values = eval::reconstruct(c, keys, interp);
+    const motion::ClipPositions p = motion::forward_kinematics(rebuilt);
+    double sum = 0.0, max = 0.0;
+    const auto joints = static_cast<int>(c.skeleton.joints.size());
+    for (int t = 0; t < 885; ++t)
+      for (int j = 0; j < joints; ++j) {
+        const double d = (p.row(t).segment<3>(3 * j) - original.row(t).segment<3>(3 * j)).norm();
+        sum += d;
+        max = std::max(max, d);
+      }
+    const eval::Metrics m = eval::measure(c, original, keys, interp, height);
+    EXPECT_NEAR(m.pos_max, max, 1e-9);
+    EXPECT_NEAR(m.pos_mean, sum / (885.0 * joints), 1e-9);
+    EXPECT_NEAR(m.ratio_pct, 100.0 * static_cast<double>(keys.size()) / 885.0, 1e-12);
+    EXPECT_GT(m.paper_error, 0.0);
+  }
 }

@@ -1,4 +1,4 @@
-// The 'optimal' and 'budget' selectors against brute force and exact minima on hand-made clips.
+// The 'optimal' and 'budget' selectors against brute force and exact minima, on hand-made clips and fixtures.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,8 +7,10 @@
 #include <random>
 #include <stdexcept>
 
+#include "analysis/analyse.hpp"
 #include "eval/metrics.hpp"
 #include "eval_clips.hpp"
+#include "io/bvh.hpp"
 #include "keyframes/selector.hpp"
 #include "motion/fk.hpp"
 
@@ -270,4 +272,76 @@ TEST(Budget, CloseToTheExactMinimum) {
   RecordProperty("exact_total", exact_total);
   RecordProperty("budget_total", budget_total);
   std::cout << "budget vs exact minimum: " << budget_total << " vs " << exact_total << " keys, worst gap " << worst_gap << "\n";
+}
+
+// ---- Real fixtures (tests/data, provenance in tests/data/README.md) ----
+
+namespace {
+motion::Clip real_clip(const char* relative) {
+  int first = 0;
+  return analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/" + relative), false, first);
+}
+
+keyframes::SelectorParams budget_pct(double pct) {
+  keyframes::SelectorParams params;
+  params.budget = pct;
+  return params;
+}
+}  // namespace
+
+TEST(RealClips, OptimalNeverWorseThanUniform) {
+  for (const char* file : {"cmu_mb/05_06.bvh", "cmu_mb/01_01.bvh", "cmu_daz/09_06.bvh"}) {
+    const Prepared p(real_clip(file));
+    const int frames = p.clip.frames();
+    for (double share : {0.02, 0.04, 0.08}) {
+      const int k = std::max(3, static_cast<int>(std::lround(share * frames)));
+      const std::vector<int> keys = select("optimal", p, with_k(k));
+      ASSERT_EQ(static_cast<int>(keys.size()), k) << file;
+      expect_valid_keys(keys, frames);
+      EXPECT_LE(p.measure(keys).paper_error, p.measure(uniform_keys(frames, k)).paper_error) << file << " K " << k;
+    }
+  }
+}
+
+TEST(RealClips, BudgetMeetsItsToleranceAndTightensMonotonically) {
+  for (const char* file : {"cmu_mb/05_06.bvh", "cmu_daz/09_06.bvh", "cmu_asfnames/16_01.bvh"}) {
+    const Prepared p(real_clip(file));
+    ASSERT_EQ(p.clip.skeleton.unit_to_cm, 0.0) << "BVH declares no unit: the budget is in % of height";
+    for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+      int previous = 0;
+      for (double pct : {4.0, 2.0, 1.0, 0.5, 0.25}) {
+        keyframes::SelectorParams params = budget_pct(pct);
+        params.interpolation = interp;
+        const std::vector<int> keys = select("budget", p, params);
+        expect_valid_keys(keys, p.clip.frames());
+        EXPECT_LE(p.measure(keys, interp).pos_max_pct, pct) << file << " " << pct;
+        EXPECT_GE(static_cast<int>(keys.size()), previous) << file << " " << pct;
+        previous = static_cast<int>(keys.size());
+      }
+    }
+  }
+}
+
+TEST(RealClips, BudgetCloseToTheExactMinimumOnASlice) {
+  const motion::Clip full = real_clip("cmu_mb/05_06.bvh");
+  std::vector<int> span;
+  for (int t = 300; t < 360; ++t) span.push_back(t);
+  const Prepared p(motion::select_frames(full, span));
+  // segment_errors reports cm; this clip's unit is unknown, so measure in % of height instead.
+  const int frames = p.clip.frames();
+  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames), std::vector<double>(static_cast<std::size_t>(frames), 0.0));
+  for (int a = 0; a < frames; ++a)
+    for (int b = a + 2; b < frames; ++b) {
+      std::vector<int> inner;
+      for (int t = a; t <= b; ++t) inner.push_back(t);
+      const motion::Clip slice = motion::select_frames(p.clip, inner);
+      error[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
+          eval::measure(slice, p.positions.middleRows(a, b - a + 1), {0, b - a}, Interpolation::Linear, p.height).pos_max_pct;
+    }
+  for (double pct : {0.25, 0.5, 1.0, 2.0}) {
+    const int exact = exact_budget_count(error, pct);
+    const int greedy = static_cast<int>(select("budget", p, budget_pct(pct)).size());
+    EXPECT_GE(greedy, exact);
+    EXPECT_LE(greedy, exact + 1) << pct;
+  }
 }
