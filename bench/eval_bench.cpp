@@ -1,10 +1,13 @@
-// Speed of reconstruction, metrics and the optimal/budget selectors on a CMU-like clip
-// (31 joints, 96 channels, 120 fps). Reported per analysed frame: µs/frame = time / T.
+// Speed of reconstruction, metrics and the optimal/budget selectors on the real CMU 01_01 clip
+// (tests/data/cmu_mb/01_01.bvh: 2751 frames after its inserted T-pose, 31 joints, 96 channels,
+// 120 fps), and on a hand-made CMU-like clip of 2400 frames. Reported per clip frame.
 #include <benchmark/benchmark.h>
 
 #include "../tests/eval_clips.hpp"
+#include "analysis/analyse.hpp"
 #include "eval/metrics.hpp"
 #include "eval/reconstruct.hpp"
+#include "io/bvh.hpp"
 #include "keyframes/selector.hpp"
 #include "motion/fk.hpp"
 
@@ -12,18 +15,25 @@ using namespace mocapkf;
 
 namespace {
 
-constexpr int kFrames = 2400;  // 20 s at 120 fps
-
 struct Fixture {
-  motion::Clip clip = evalclips::cmu_like_clip(kFrames, 7);
-  motion::ClipPositions positions = motion::forward_kinematics(clip);
+  motion::Clip clip;
+  motion::ClipPositions positions;
   features::FeatureCurve curve;
-  double height = motion::skeleton_height(clip.skeleton);
+  double height;
+  explicit Fixture(motion::Clip c)
+      : clip(std::move(c)), positions(motion::forward_kinematics(clip)), height(motion::skeleton_height(clip.skeleton)) {}
 };
 
-const Fixture& fixture() {
-  static const Fixture f;
-  return f;
+motion::Clip real_clip() {
+  int first = 0;
+  return analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/cmu_mb/01_01.bvh"), false, first);
+}
+
+// range(1) of every benchmark: 0 = the real clip, 1 = the hand-made one.
+const Fixture& fixture(const benchmark::State& state) {
+  static const Fixture real(real_clip());
+  static const Fixture synthetic(evalclips::cmu_like_clip(2400, 7));
+  return state.range(1) == 0 ? real : synthetic;
 }
 
 std::vector<int> uniform_keys(int frames, int k) {
@@ -32,56 +42,61 @@ std::vector<int> uniform_keys(int frames, int k) {
   return keys;
 }
 
-void per_frame(benchmark::State& state) {
+void per_frame(benchmark::State& state, int frames) {
   // Seconds of CPU per clip frame (printed with an SI prefix: "3.5u" is 3.5 µs per frame).
   state.counters["per_frame"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * kFrames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+      benchmark::Counter(static_cast<double>(state.iterations()) * frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ForwardKinematics(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(state);
+  const int frames = f.clip.frames();
   motion::ForwardKinematics fk(f.clip.skeleton);
   motion::ClipPositions p;
   for (auto _ : state) {
     fk.clip(f.clip.values, p);
     benchmark::DoNotOptimize(p.data());
   }
-  per_frame(state);
+  per_frame(state, frames);
 }
 
 void BM_Reconstruct(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(state);
+  const int frames = f.clip.frames();
   const auto interp = static_cast<eval::Interpolation>(state.range(0));
-  const std::vector<int> keys = uniform_keys(kFrames, kFrames / 25);  // 4% of the frames
+  const std::vector<int> keys = uniform_keys(frames, frames / 25);  // 4% of the frames
   for (auto _ : state) benchmark::DoNotOptimize(eval::reconstruct(f.clip, keys, interp).data());
-  per_frame(state);
+  per_frame(state, frames);
   state.SetLabel(std::string(eval::to_string(interp)));
 }
 
 void BM_Measure(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(state);
+  const int frames = f.clip.frames();
   const auto interp = static_cast<eval::Interpolation>(state.range(0));
-  const std::vector<int> keys = uniform_keys(kFrames, kFrames / 25);
+  const std::vector<int> keys = uniform_keys(frames, frames / 25);
   for (auto _ : state) benchmark::DoNotOptimize(eval::measure(f.clip, f.positions, keys, interp, f.height));
-  per_frame(state);
+  per_frame(state, frames);
   state.SetLabel(std::string(eval::to_string(interp)));
 }
 
 void BM_Optimal(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(state);
+  const int frames = f.clip.frames();
   const auto selector = keyframes::make_selector("optimal");
   keyframes::SelectorParams params;
   params.k = static_cast<int>(state.range(0));
   const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
   for (auto _ : state) benchmark::DoNotOptimize(selector->select(input, params));
-  per_frame(state);
+  per_frame(state, frames);
 }
 
 void BM_Budget(benchmark::State& state) {
-  const Fixture& f = fixture();
+  const Fixture& f = fixture(state);
+  const int frames = f.clip.frames();
   const auto selector = keyframes::make_selector("budget");
   keyframes::SelectorParams params;
-  params.budget = static_cast<double>(state.range(0)) / 10.0;  // cm
+  params.budget = static_cast<double>(state.range(0)) / 10.0;
   const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
   std::size_t keys = 0;
   for (auto _ : state) {
@@ -89,15 +104,17 @@ void BM_Budget(benchmark::State& state) {
     keys = k.size();
     benchmark::DoNotOptimize(k.data());
   }
-  per_frame(state);
+  per_frame(state, frames);
   state.counters["keys"] = static_cast<double>(keys);
 }
 
 }  // namespace
 
-BENCHMARK(BM_ForwardKinematics)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Reconstruct)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Measure)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Optimal)->Arg(24)->Arg(96)->Arg(240)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Budget)->Arg(5)->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond);
+// Args: {parameter, clip}; clip 0 = real 01_01, 1 = hand-made.
+BENCHMARK(BM_ForwardKinematics)->Args({0, 0})->Args({0, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Reconstruct)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Measure)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Optimal)->ArgsProduct({{28, 110, 275}, {0}})->Args({96, 1})->Unit(benchmark::kMillisecond);
+// Budget: tolerance in tenths of the clip's unit (% of height for the BVH, cm for the hand-made).
+BENCHMARK(BM_Budget)->ArgsProduct({{2, 5, 10}, {0}})->Args({10, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -2,12 +2,13 @@
 //
 // A segment [a, b] is feasible when, rebuilt from a and b alone (the chosen interpolation), no
 // frame between them has a joint further than the tolerance from its original position (after
-// FK). Forward greedy: from key a, take the farthest b found feasible, by galloping (lengths g,
-// 2g, 4g, … from the previous segment's g) and then bisecting between the last feasible and the
-// first infeasible length. Every accepted segment has been checked frame by frame, so the
-// tolerance always holds (worst case: every frame a key). When feasibility is closed under taking
-// sub-segments the farthest-reach greedy is the exact minimum; real motion is close to that, and
-// docs/evaluation.md gives the measured gap to the exact minimum.
+// FK). reach(a), the farthest feasible end from a, is found by galloping (lengths g, 2g, 4g, …)
+// and bisecting. From the last key k, the next key is the frame a in (k, reach(k)] with the
+// largest reach(a) (one step of look-ahead; reach(k) itself first, which is plain greedy).
+// When every feasible segment's prefixes are feasible too, this is the breadth-first layering
+// of the segment graph and so the exact minimum; real motion is close to that, and
+// docs/evaluation.md gives the measured gap. Every segment used was checked frame by frame, so
+// the tolerance always holds (worst case: every frame a key).
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -96,15 +97,14 @@ class BudgetSelector final : public Selector {
     if (frames == 1) return {0};
 
     SegmentChecker checker(input, params.interpolation, tolerance);
-    std::vector<int> keys{0};
-    int a = 0;
-    int guess = 2;
-    while (a < frames - 1) {
-      const int remaining = frames - 1 - a;
-      int good = 1;  // a segment with nothing inside is always feasible
-      int bad = 0;   // 0: no infeasible length seen
-      int probe = std::clamp(guess, std::min(2, remaining), remaining);
-      while (probe > good) {
+    const int last = frames - 1;
+    // The farthest end a + len feasible from a, galloping from `guess` once `known` is feasible.
+    auto farthest = [&](int a, int known, int guess) {
+      const int remaining = last - a;
+      int good = known;
+      int bad = 0;  // 0: no infeasible length seen
+      int probe = std::clamp(guess, good + 1, std::max(good + 1, remaining));
+      while (good < remaining) {
         if (checker.feasible(a, a + probe)) {
           good = probe;
           probe = std::min(2 * probe, remaining);
@@ -113,16 +113,36 @@ class BudgetSelector final : public Selector {
           break;
         }
       }
-      if (bad > 0) {
-        while (bad - good > 1) {
-          const int mid = good + (bad - good) / 2;
-          (checker.feasible(a, a + mid) ? good : bad) = mid;
+      while (bad - good > 1) {
+        const int mid = good + (bad - good) / 2;
+        (checker.feasible(a, a + mid) ? good : bad) = mid;
+      }
+      return a + good;
+    };
+
+    std::vector<int> keys{0};
+    int key = 0;                        // the last key placed
+    int reach = farthest(0, 1, 2);      // its farthest feasible end
+    while (reach < last) {
+      // Among the frames the key can reach, the next key is the one that reaches farthest. The
+      // farthest frame itself is tried first (plain greedy); a frame below it is worth a full look
+      // only if its segment to one past the best reach so far is feasible.
+      int next = reach;
+      int best = farthest(reach, 1, reach - key);
+      for (int a = reach - 1; a > key && best < last; --a) {
+        if (!checker.feasible(a, best + 1)) continue;
+        if (!checker.feasible(key, a)) continue;  // not reachable from the key after all
+        const int end = farthest(a, best + 1 - a, best + 1 - a);
+        if (end > best) {
+          best = end;
+          next = a;
         }
       }
-      a += good;
-      keys.push_back(a);
-      guess = good;
+      keys.push_back(next);
+      key = next;
+      reach = best;
     }
+    keys.push_back(last);
     return keys;
   }
 
