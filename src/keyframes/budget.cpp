@@ -150,7 +150,7 @@ class BudgetSelector final : public Selector {
     nlohmann::json j;
     if (params.budget) j["budget"] = *params.budget;
     j["budget_unit"] = "cm, or % of height when the file's unit is unknown";
-    j["search"] = "greedy farthest reach";
+    j["search"] = "greedy farthest reach, one-step look-ahead";
     return j;
   }
 };
