@@ -10,6 +10,7 @@
 #include "eval/reconstruct.hpp"
 #include "eval_clips.hpp"
 #include "io/bvh.hpp"
+#include "io/load.hpp"
 #include "motion/fk.hpp"
 
 using namespace mocapkf;
@@ -348,5 +349,21 @@ TEST(RealClips, MeasureAgreesWithFullForwardKinematics) {
     EXPECT_NEAR(m.pos_mean, sum / (885.0 * joints), 1e-9);
     EXPECT_NEAR(m.ratio_pct, 100.0 * static_cast<double>(keys.size()) / 885.0, 1e-12);
     EXPECT_GT(m.paper_error, 0.0);
+  }
+}
+
+TEST(RealClips, AsfAmcReconstructsExactlyFromEveryFrameAndMeasuresInCentimetres) {
+  const motion::Clip c = io::load_clip(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/09_06-run.amc");
+  ASSERT_EQ(c.frames(), 141);
+  const motion::ClipPositions original = motion::forward_kinematics(c);
+  const double height = motion::skeleton_height(c.skeleton);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    const eval::Metrics all = eval::measure(c, original, all_frames(141), interp, height);
+    EXPECT_LT(all.paper_error, 1e-24);
+    EXPECT_EQ(all.pos_max_cm, 0.0);
+    const eval::Metrics some = eval::measure(c, original, {0, 35, 70, 105, 140}, interp, height);
+    EXPECT_NEAR(some.pos_max_cm, some.pos_max * 2.54 / 0.45, 1e-9);
+    EXPECT_NEAR(some.pos_max_pct, some.pos_max / height * 100.0, 1e-9);
+    EXPECT_GT(some.pos_max_cm, 1.0);  // a run rebuilt from 5 frames is visibly off
   }
 }

@@ -11,6 +11,7 @@
 #include "eval/metrics.hpp"
 #include "eval_clips.hpp"
 #include "io/bvh.hpp"
+#include "io/load.hpp"
 #include "keyframes/selector.hpp"
 #include "motion/fk.hpp"
 
@@ -344,4 +345,23 @@ TEST(RealClips, BudgetCloseToTheExactMinimumOnASlice) {
     EXPECT_GE(greedy, exact);
     EXPECT_LE(greedy, exact + 1) << pct;
   }
+}
+
+TEST(RealClips, AsfAmcBudgetInCentimetres) {
+  // CMU ASF/AMC: the unit is known (length 0.45 → inch / 0.45), bones have 1–3 DOF and axes.
+  const Prepared p(io::load_clip(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/09_06-run.amc"));
+  ASSERT_NEAR(p.clip.skeleton.unit_to_cm, 2.54 / 0.45, 1e-12);
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+    int previous = 0;
+    for (double cm : {10.0, 5.0, 2.0, 1.0}) {
+      const std::vector<int> keys = select("budget", p, with_budget(cm, interp));
+      expect_valid_keys(keys, p.clip.frames());
+      EXPECT_LE(p.measure(keys, interp).pos_max_cm, cm) << cm;
+      EXPECT_GE(static_cast<int>(keys.size()), previous) << cm;
+      previous = static_cast<int>(keys.size());
+    }
+    EXPECT_GT(previous, 2);
+  }
+  const int k = 8;
+  EXPECT_LE(p.measure(select("optimal", p, with_k(k))).paper_error, p.measure(uniform_keys(p.clip.frames(), k)).paper_error);
 }
