@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "motion/clip.hpp"
+#include "motion/fast_trig.hpp"
 #include "motion/fk.hpp"
 #include "motion/rotation.hpp"
 
@@ -221,4 +222,22 @@ TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
   const Clip two = select_frames(clip, {4, 0});
   EXPECT_EQ(two.frames(), 2);
   EXPECT_EQ(two.values(0, 5), clip.values(4, 5));
+}
+
+TEST(FastTrig, MatchesLibmToRoundingOverAWideRange) {
+  std::vector<double> angles;
+  for (int i = -1000; i <= 1000; ++i) angles.push_back(i * 0.37);         // dense near 0
+  for (int i = -40; i <= 40; ++i) angles.push_back(i * 45.0);             // octant boundaries
+  for (int i = 0; i < 2000; ++i) angles.push_back(-1e5 + i * 100.0123);   // large angles
+  std::vector<double> s(angles.size()), c(angles.size());
+  sincos_degrees(angles.data(), angles.size(), s.data(), c.data());
+  for (std::size_t i = 0; i < angles.size(); ++i) {
+    const long double rad = static_cast<long double>(angles[i]) * 3.14159265358979323846264338327950288L / 180.0L;
+    EXPECT_NEAR(s[i], static_cast<double>(std::sin(rad)), 1e-15) << angles[i];
+    EXPECT_NEAR(c[i], static_cast<double>(std::cos(rad)), 1e-15) << angles[i];
+  }
+  double s90, c90;
+  sincos_degrees(90.0, s90, c90);
+  EXPECT_EQ(s90, 1.0);
+  EXPECT_EQ(c90, 0.0);
 }

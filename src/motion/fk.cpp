@@ -1,14 +1,16 @@
 #include "motion/fk.hpp"
 
+#include "motion/fast_trig.hpp"
+
 namespace mocapkf::motion {
 
 namespace {
 
 // r ← r · R_axis(angle), touching only the two columns the rotation mixes (12 flops instead of a
 // 3 × 3 product): the heart of FK's speed.
-inline void rotate_columns(Eigen::Matrix3d& r, Axis axis, double angle_rad) {
-  const double s = std::sin(angle_rad);
-  const double c = std::cos(angle_rad);
+inline void rotate_columns(Eigen::Matrix3d& r, Axis axis, double degrees) {
+  double s, c;
+  sincos_degrees(degrees, s, c);
   const int i = (static_cast<int>(axis) + 1) % 3;  // X mixes columns Y, Z; Y mixes Z, X; Z mixes X, Y
   const int j = (static_cast<int>(axis) + 2) % 3;
   const Eigen::Vector3d a = r.col(i);
@@ -26,7 +28,7 @@ bool has_bone_axis(const Joint& joint) {
 Eigen::Matrix3d local_rotation(const Joint& joint, const double* frame_values) {
   Eigen::Matrix3d r = Eigen::Matrix3d::Identity();
   for (std::uint8_t index : joint.rotation_order)
-    rotate_columns(r, axis_of(joint.channels[index]), deg_to_rad(frame_values[joint.first_channel + index]));
+    rotate_columns(r, axis_of(joint.channels[index]), frame_values[joint.first_channel + index]);
   if (has_bone_axis(joint)) {
     const Eigen::Matrix3d c = joint.axis.toRotationMatrix();
     r = c * r * c.transpose();
@@ -83,8 +85,7 @@ void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositi
       g = p.has_axis ? Eigen::Matrix3d(parent * p.axis) : parent;
     }
     for (int r = 0; r < p.rotations; ++r)
-      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
-                     deg_to_rad(frame_values[p.rotation_column[static_cast<std::size_t>(r)]]));
+      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)], frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
     if (p.has_axis) g = g * p.axis.transpose();
   }
 }
