@@ -266,4 +266,11 @@ std::vector<FailureRow> IndexReader::find_failures(std::string_view clip) {
   return out;
 }
 
+nlohmann::json IndexReader::run_params(std::int64_t run_id) {
+  Statement select(impl_->connection, "SELECT params FROM runs WHERE id = ?1");
+  select.bind(1, run_id);
+  if (!select.step() || select.is_null(0)) return nullptr;
+  return nlohmann::json::parse(select.text(0), nullptr, false);
+}
+
 }  // namespace mocapkf::db

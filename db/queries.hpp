@@ -120,6 +120,9 @@ class IndexReader {
   std::vector<FailureRow> failures();
   // Failures whose path is CLIP or ends in "/CLIP".
   std::vector<FailureRow> find_failures(std::string_view clip);
+  // The parameters a run was started with (runs.params; `mocapkf index` stores the library
+  // folder there as "dir"), or null when there is no such run.
+  nlohmann::json run_params(std::int64_t run_id);
 
  private:
   struct Impl;

@@ -1,16 +1,153 @@
-// Placeholder until the 'export' subcommand lands; it says so instead of pretending to work.
+// mocapkf export CLIP --keyframes OUT.bvh | --reconstructed OUT.bvh: an indexed clip's key
+// poses, or the clip rebuilt from them, as BVH files other tools import.
+#include <filesystem>
 #include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
 
+#include <nlohmann/json.hpp>
+
+#include "analysis/analyse.hpp"
+#include "batch/scan.hpp"
 #include "cli/commands.hpp"
+#include "db/queries.hpp"
+#include "db/sqlite.hpp"
+#include "eval/reconstruct.hpp"
+#include "io/bvh.hpp"
+#include "io/load.hpp"
 
 namespace mocapkf::cli {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+struct ExportOptions {
+  std::string db = "mocapkf.sqlite";
+  std::string clip;
+  std::string method = "amplitude";
+  std::optional<std::string> keyframes_out;
+  std::optional<std::string> reconstructed_out;
+  std::optional<std::string> root;
+  std::optional<std::string> interp;  // default: the one the index used
+  bool json = false;
+};
+
+int run_export(const ExportOptions& o) {
+  db::IndexReader reader(o.db);
+  const auto found = reader.find_clips(o.clip);
+  if (found.size() != 1) {
+    if (found.empty()) std::cerr << "mocapkf export: no clip matches '" << o.clip << "' in " << o.db << '\n';
+    else {
+      std::cerr << "mocapkf export: '" << o.clip << "' is ambiguous; " << found.size() << " clips match:\n";
+      for (const auto& d : found) std::cerr << "  " << d.clip.path << '\n';
+    }
+    return kExitInputFailed;
+  }
+  const db::ClipDetail& d = found.front();
+  const db::MethodStats* method = nullptr;
+  for (const auto& m : d.clip.methods)
+    if (m.method == o.method) method = &m;
+  if (method == nullptr) {
+    std::string have;
+    for (const auto& m : d.clip.methods) have += (have.empty() ? "" : ", ") + m.method;
+    std::cerr << "mocapkf export: " << d.clip.path << " has no '" << o.method << "' key frames (indexed: " << have << ")\n";
+    return kExitInputFailed;
+  }
+
+  // The library folder: --root, else the folder the clip's run indexed.
+  fs::path root;
+  if (o.root) {
+    root = *o.root;
+  } else if (d.run_id) {
+    const nlohmann::json params = reader.run_params(*d.run_id);
+    if (params.is_object() && params.contains("dir") && params["dir"].is_string()) root = params["dir"].get<std::string>();
+  }
+  if (root.empty()) {
+    std::cerr << "mocapkf export: the index does not record where " << d.clip.path << " lives; pass --root DIR\n";
+    return kExitInputFailed;
+  }
+  const fs::path file = root / d.clip.path;
+  io::LoadOptions load;
+  if (!d.asf_path.empty()) load.asf = root / d.asf_path;
+  std::int64_t size = 0, mtime = 0;
+  if (batch::file_fingerprint(file, size, mtime) && (size != d.size || mtime < d.mtime_ns))
+    std::cerr << "mocapkf export: warning: " << file.string() << " changed since it was indexed; key frames may not fit\n";
+  const motion::Clip clip = io::load_clip(file, load);
+
+  // Stored key frames index the analysed frames; the file's frame is index + first_frame.
+  int first_frame = 0;
+  const motion::Clip analysed = analysis::analysed_frames(clip, /*keep_tpose=*/d.first_frame == 0, first_frame);
+  if (first_frame != d.first_frame) {
+    std::cerr << "mocapkf export: " << file.string() << " no longer starts the way it did when indexed; re-index it\n";
+    return kExitInputFailed;
+  }
+  const int offset = d.first_frame;
+  std::vector<int> file_frames;
+  for (int f : method->frames) {
+    if (f < 0 || f + offset >= clip.frames()) {
+      std::cerr << "mocapkf export: key frame " << f << " is outside " << file.string() << " (" << clip.frames()
+                << " frames); re-index it\n";
+      return kExitInputFailed;
+    }
+    file_frames.push_back(f + offset);
+  }
+
+  nlohmann::json report{{"clip", d.clip.path}, {"method", o.method}, {"k", method->frames.size()}};
+  if (o.keyframes_out) {
+    io::BvhWriteOptions write;
+    write.frames = &file_frames;
+    io::write_bvh_file(clip, *o.keyframes_out, write);
+    report["keyframes"] = *o.keyframes_out;
+    if (!o.json) std::cerr << "wrote " << *o.keyframes_out << ": " << file_frames.size() << " key poses of " << d.clip.path << '\n';
+  }
+  if (o.reconstructed_out) {
+    eval::Interpolation interpolation = eval::Interpolation::Linear;
+    const std::string interp = o.interp ? *o.interp : method->params.value("interp", std::string("linear"));
+    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear or slerp");
+    motion::Clip rebuilt = analysed;
+    rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
+    io::write_bvh_file(rebuilt, *o.reconstructed_out);
+    report["reconstructed"] = *o.reconstructed_out;
+    report["interp"] = interp;
+    if (!o.json)
+      std::cerr << "wrote " << *o.reconstructed_out << ": " << rebuilt.frames() << " frames rebuilt by " << interp
+                << " interpolation from " << method->frames.size() << " key frames\n";
+  }
+  if (o.json) std::cout << report.dump() << '\n';
+  return kExitOk;
+}
+
+}  // namespace
+
 void add_export_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("export", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "mocapkf export: not available in this build yet\n";
-    exit_code = kExitFatal;
+  auto o = std::make_shared<ExportOptions>();
+  auto* cmd = app.add_subcommand("export", "Write an indexed clip's key poses, or the clip rebuilt from them, as BVH");
+  cmd->add_option("CLIP", o->clip, "Relative path (or its tail) or CMU trial name, as for 'show'")->required();
+  cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
+  cmd->add_option("--method,-m", o->method, "Whose key frames")->capture_default_str();
+  cmd->add_option("--keyframes", o->keyframes_out, "BVH of the K key poses only (in order; the file's frame time)");
+  cmd->add_option("--reconstructed", o->reconstructed_out,
+                            "BVH of every analysed frame rebuilt from the key frames by interpolation");
+  cmd->add_option("--interp", o->interp, "linear or slerp for --reconstructed (default: what the index used)")
+      ->check(CLI::IsMember({"linear", "slerp"}));
+  cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
+  cmd->add_flag("--json", o->json, "Print what was written as JSON");
+  cmd->callback([o, &exit_code] {
+    if (!o->keyframes_out && !o->reconstructed_out)
+      throw CLI::ValidationError("export", "give --keyframes OUT.bvh and/or --reconstructed OUT.bvh");
+    try {
+      exit_code = run_export(*o);
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const db::DbError& e) {
+      std::cerr << "mocapkf export: " << e.what() << '\n';
+      exit_code = kExitFatal;
+    } catch (const std::exception& e) {
+      std::cerr << "mocapkf export: " << e.what() << '\n';
+      exit_code = kExitInputFailed;
+    }
   });
 }
 

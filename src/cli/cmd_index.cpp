@@ -1,16 +1,210 @@
-// Placeholder until the 'index' subcommand lands; it says so instead of pretending to work.
+// mocapkf index DIR: the main job — index a whole library in parallel into SQLite.
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <filesystem>
 #include <iostream>
+#include <sstream>
+#include <unordered_set>
 
+#include <oneapi/tbb/info.h>
+
+#include "batch/indexer.hpp"
+#include "batch/scan.hpp"
+#include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/progress.hpp"
+#include "db/labels.hpp"
+#include "db/sqlite.hpp"
+#include "db/writer.hpp"
 
 namespace mocapkf::cli {
 
+namespace fs = std::filesystem;
+
+namespace {
+
+// The one flag a SIGINT/SIGTERM handler may touch: lock-free, set once, read by the batch.
+std::atomic<bool> g_cancel_requested{false};
+extern "C" void on_interrupt(int) { g_cancel_requested.store(true); }
+static_assert(std::atomic<bool>::is_always_lock_free);
+
+struct IndexArgs {
+  std::string dir;
+  std::string db = "mocapkf.sqlite";
+  std::string methods = "amplitude,uniform";
+  std::optional<std::string> labels;
+  int threads = 0;
+  int max_in_flight = 0;
+  bool prune = false;
+  bool force = false;
+  bool json = false;
+  bool stats = false;
+  AnalysisCli analysis;
+};
+
+class WriterSink : public batch::RecordSink {
+ public:
+  explicit WriterSink(db::IndexWriter& writer) : writer_(writer) {}
+  void write(const db::ClipRecord& record) override {
+    writer_.write(record);
+    if (record.error) failures.push_back(*record.error);
+  }
+  void commit() override { writer_.commit(); }
+  std::vector<std::string> failures;
+
+ private:
+  db::IndexWriter& writer_;
+};
+
+std::vector<std::string> split_methods(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string m; std::getline(in, m, ',');)
+    if (!m.empty()) out.push_back(m);
+  return out;
+}
+
+int run_index_command(IndexArgs& a) {
+  finish_analysis_options(a.analysis);
+  a.analysis.options.methods = split_methods(a.methods);
+  if (a.analysis.options.methods.empty()) throw CLI::ValidationError("--methods", "name at least one method");
+  for (const auto& m : a.analysis.options.methods) {
+    if (std::find(keyframes::selector_names().begin(), keyframes::selector_names().end(), m) ==
+        keyframes::selector_names().end())
+      throw CLI::ValidationError("--methods", "unknown method '" + m + "'");
+    if (m == "budget" && !a.analysis.budget) throw CLI::ValidationError("--methods", "budget needs --budget X");
+  }
+
+  if (!fs::is_directory(a.dir)) {
+    std::cerr << "mocapkf index: " << a.dir << ": no such folder\n";
+    return kExitFatal;
+  }
+  db::Labeler labeler = db::Labeler::builtin();
+  if (a.labels) labeler.load_labels_file(*a.labels);
+
+  db::IndexWriter writer(a.db);
+  const batch::ScanReport scan = batch::scan_library(a.dir);
+  for (const auto& w : scan.warnings) std::cerr << "mocapkf index: warning: " << w << '\n';
+
+  const std::string key = batch::params_key(a.analysis.options);
+  const db::Fingerprints known = writer.fingerprints();
+  std::vector<batch::Job> todo;
+  int skipped = 0;
+  for (const batch::Job& job : scan.jobs) {
+    if (!a.force && !job.error && known.unchanged(job.relative, job.size, job.mtime_ns, key)) {
+      ++skipped;
+      continue;
+    }
+    todo.push_back(job);
+  }
+
+  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
+  nlohmann::json run_params = nlohmann::json::parse(key);
+  run_params["dir"] = fs::absolute(a.dir).lexically_normal().string();
+  writer.begin_run(run_params, threads);
+
+  batch::IndexOptions options;
+  options.threads = threads;
+  options.max_in_flight = a.max_in_flight;
+  options.analysis = a.analysis.options;
+
+  WriterSink sink(writer);
+  ProgressBar bar;
+  const batch::ProgressCallback progress = [&](const batch::Progress& p) {
+    bar.update(p.done, p.total, p.elapsed_s, human_count(p.frames / std::max(p.elapsed_s, 1e-9)) + " frames/s",
+               p.failed ? std::to_string(p.failed) + " failed" : "");
+  };
+  const batch::Annotator annotate = [&labeler](db::ClipMeta& meta) { labeler.annotate(meta); };
+
+  g_cancel_requested = false;
+  auto previous_int = std::signal(SIGINT, on_interrupt);
+  auto previous_term = std::signal(SIGTERM, on_interrupt);
+  batch::Summary summary;
+  try {
+    summary = batch::run_index(todo, options, key, sink, annotate, bar.enabled() ? progress : batch::ProgressCallback{},
+                               &g_cancel_requested);
+  } catch (...) {
+    std::signal(SIGINT, previous_int);
+    std::signal(SIGTERM, previous_term);
+    bar.finish();
+    throw;
+  }
+  std::signal(SIGINT, previous_int);
+  std::signal(SIGTERM, previous_term);
+  bar.finish();
+
+  std::size_t pruned = 0;
+  if (a.prune && !summary.cancelled) {
+    std::unordered_set<std::string> existing;
+    for (const auto& job : scan.jobs) existing.insert(job.relative);
+    pruned = writer.prune(existing);
+  }
+  db::RunCounts counts;
+  counts.seen = static_cast<std::int64_t>(scan.jobs.size());
+  counts.indexed = summary.indexed;
+  counts.skipped = skipped;
+  counts.failed = summary.failed;
+  writer.finish_run(counts);
+
+  if (a.json) {
+    nlohmann::json j{{"seen", counts.seen},       {"indexed", counts.indexed}, {"skipped", counts.skipped},
+                     {"failed", counts.failed},   {"frames", summary.frames},  {"seconds", summary.seconds}};
+    if (a.stats) {
+      j["writer_busy_s"] = summary.sink_busy_s;
+      j["threads"] = threads;
+      j["pruned"] = pruned;
+      j["cancelled"] = summary.cancelled;
+    }
+    std::cout << j.dump() << '\n';
+  } else {
+    std::cout << "indexed " << counts.indexed << ", skipped " << counts.skipped << " unchanged, failed " << counts.failed
+              << " of " << counts.seen << " files (" << summary.frames << " frames) in " << human_duration(summary.seconds);
+    if (summary.seconds > 0) std::cout << ", " << human_count(summary.frames / summary.seconds) << " frames/s";
+    std::cout << " on " << threads << " thread" << (threads == 1 ? "" : "s");
+    if (a.prune) std::cout << "; pruned " << pruned;
+    std::cout << " → " << a.db << '\n';
+  }
+  constexpr std::size_t kShown = 10;
+  for (std::size_t i = 0; i < sink.failures.size() && i < kShown; ++i) std::cerr << "failed: " << sink.failures[i] << '\n';
+  if (sink.failures.size() > kShown)
+    std::cerr << "... and " << sink.failures.size() - kShown << " more: mocapkf query --failures --db " << a.db << '\n';
+  if (summary.cancelled) {
+    std::cerr << "mocapkf index: interrupted; everything written so far is committed, re-run to continue\n";
+    return kExitInterrupted;
+  }
+  return counts.failed > 0 ? kExitPartial : kExitOk;
+}
+
+}  // namespace
+
 void add_index_command(CLI::App& app, int& exit_code) {
-  auto* cmd = app.add_subcommand("index", "(not available yet)");
-  cmd->allow_extras();
-  cmd->callback([&exit_code] {
-    std::cerr << "mocapkf index: not available in this build yet\n";
-    exit_code = kExitFatal;
+  auto a = std::make_shared<IndexArgs>();
+  auto* cmd = app.add_subcommand("index", "Index every .bvh and .amc under DIR into an SQLite database, in parallel");
+  cmd->add_option("dir", a->dir, "Library folder (searched recursively; links to folders are not followed)")->required();
+  cmd->add_option("--db", a->db, "SQLite index to create or update")->capture_default_str();
+  cmd->add_option("--threads,-j", a->threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--methods", a->methods, "Comma-separated key-frame methods (methods needing K use amplitude's K)")
+      ->capture_default_str();
+  cmd->add_option("--labels", a->labels, "TSV: path-or-trial, description, type — overrides the bundled CMU index")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--prune", a->prune, "Delete rows of files that are no longer under DIR");
+  cmd->add_flag("--force", a->force, "Re-index every file, even unchanged ones");
+  cmd->add_option("--max-in-flight", a->max_in_flight, "Clips loaded at once (0 = 2 × threads)")->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--json", a->json, "Print the final summary as JSON: seen, indexed, skipped, failed, frames, seconds");
+  cmd->add_flag("--stats", a->stats, "With --json: also writer_busy_s, threads, pruned, cancelled");
+  add_analysis_options(cmd, a->analysis);
+  cmd->footer("Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
+              "4 fatal (DIR missing, database not writable), 130 interrupted (committed work is kept).");
+  cmd->callback([a, &exit_code] {
+    try {
+      exit_code = run_index_command(*a);
+    } catch (const CLI::Error&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "mocapkf index: " << e.what() << '\n';
+      exit_code = kExitFatal;
+    }
   });
 }
 
