@@ -50,6 +50,15 @@ Job make_job(const fs::path& file, const fs::path& root) {
     if (file_fingerprint(*job.asf, asf_size, asf_mtime)) job.mtime_ns = std::max(job.mtime_ns, asf_mtime);
   } catch (const io::ParseError& e) {
     job.error = e.what();
+    // Adding an .asf to the folder changes the folder's mtime: folding it in makes an
+    // incremental run retry this AMC then, and skip it while nothing changed.
+    std::int64_t dir_mtime = 0;
+    std::error_code ec;
+    const auto dir_time = fs::last_write_time(file.parent_path(), ec);
+    if (!ec) {
+      dir_mtime = std::chrono::duration_cast<std::chrono::nanoseconds>(dir_time.time_since_epoch()).count();
+      job.mtime_ns = std::max(job.mtime_ns, dir_mtime);
+    }
   }
   return job;
 }

@@ -143,6 +143,8 @@ std::optional<double> Statement::optional_real(int column) const {
   return sqlite3_column_double(stmt_, column);
 }
 
+int Statement::columns() const { return sqlite3_column_count(stmt_); }
+
 std::string Statement::text(int column) const {
   const auto* data = sqlite3_column_text(stmt_, column);
   if (data == nullptr) return {};

@@ -56,6 +56,7 @@ class Statement {
   int integer(int column) const { return static_cast<int>(int64(column)); }
   double real(int column) const;  // NULL → NaN
   std::string text(int column) const;  // NULL → ""
+  int columns() const;                 // columns in the result
   std::optional<double> optional_real(int column) const;
 
  private:

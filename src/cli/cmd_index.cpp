@@ -92,7 +92,7 @@ int run_index_command(IndexArgs& a) {
   std::vector<batch::Job> todo;
   int skipped = 0;
   for (const batch::Job& job : scan.jobs) {
-    if (!a.force && !job.error && known.unchanged(job.relative, job.size, job.mtime_ns, key)) {
+    if (!a.force && known.unchanged(job.relative, job.size, job.mtime_ns, key)) {
       ++skipped;
       continue;
     }

@@ -1,0 +1,272 @@
+// End to end: `mocapkf index` on a small library with good and bad files, incremental re-runs,
+// pruning, kill -9 and resume, and the query/show/export commands on the result.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "db/sqlite.hpp"
+#include "io/bvh.hpp"
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const fs::path kData = MOCAPKF_TEST_DATA;
+const std::string kBinary = MOCAPKF_BINARY;
+
+struct CommandResult {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class Library : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("mocapkf_e2e_" + std::to_string(::getpid()) + "_" +
+                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    lib_ = root_ / "lib";
+    fs::create_directories(lib_ / "cmu");
+    fs::create_directories(lib_ / "asfamc");
+    fs::create_directories(lib_ / "orphan");
+    fs::create_directories(lib_ / "bad");
+    fs::copy_file(kData / "cmu_mb/05_06.bvh", lib_ / "cmu/05_06.bvh");
+    fs::copy_file(kData / "cmu_daz/09_06.bvh", lib_ / "cmu/09_06.bvh");
+    fs::copy_file(kData / "other/bandai2_run_normal_001.bvh", lib_ / "bandai_run.BVH");
+    fs::copy_file(kData / "cmu_asfamc/09-run.asf", lib_ / "asfamc/09-run.asf");
+    fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", lib_ / "asfamc/09_06-run.amc");
+    fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", lib_ / "orphan/07_01.amc");  // no ASF anywhere near
+    const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
+    write(lib_ / "bad/truncated.bvh", good.substr(0, good.size() * 9 / 10));
+    write(lib_ / "bad/empty.bvh", "");
+    write(lib_ / "bad/junk.bvh", std::string("\x7f" "ELF\x02\x01\x01\x00\x00\x00 binary junk", 24));
+    write(lib_ / "notes.txt", "not a motion file");
+    fs::create_directory_symlink(lib_, lib_ / "cmu/loop");
+    db_ = root_ / "index.sqlite";
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  static void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+  CommandResult run(const std::string& args) const {
+    const fs::path err = root_ / "stderr.txt";
+    const std::string command = "'" + kBinary + "' " + args + " 2>'" + err.string() + "'";
+    CommandResult r;
+    FILE* pipe = ::popen(command.c_str(), "r");
+    char buffer[4096];
+    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
+    const int status = ::pclose(pipe);
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.err = slurp(err);
+    return r;
+  }
+  CommandResult index(const std::string& extra = "") const {
+    return run("index '" + lib_.string() + "' --db '" + db_.string() + "' --json " + extra);
+  }
+
+  // Everything an index says about the library, minus run ids and timestamps.
+  static std::string content(const fs::path& db) {
+    mocapkf::db::Connection c(db, mocapkf::db::Connection::Mode::ReadOnly);
+    std::string out;
+    const char* queries[] = {
+        "SELECT path, size, mtime_ns, format, asf_path, trial, motion_type, frames, fps, joints, channels, height,"
+        " first_frame, analysed_frames, params_key FROM clips ORDER BY path",
+        "SELECT c.path, k.method, k.params, k.k, k.ratio_pct, k.paper_error, k.pos_mean, k.pos_max, k.frames"
+        " FROM keyframes k JOIN clips c ON c.id = k.clip_id ORDER BY c.path, k.method",
+        "SELECT path, error, size, mtime_ns FROM failures ORDER BY path"};
+    for (const char* sql : queries) {
+      mocapkf::db::Statement s(c, sql);
+      while (s.step()) {
+        for (int i = 0; i < s.columns(); ++i) out += s.text(i) + "|";
+        out += '\n';
+      }
+    }
+    return out;
+  }
+
+  fs::path root_, lib_, db_;
+};
+
+const std::vector<std::string> kGood{"asfamc/09_06-run.amc", "bandai_run.BVH", "cmu/05_06.bvh", "cmu/09_06.bvh"};
+const std::vector<std::string> kBad{"bad/empty.bvh", "bad/junk.bvh", "bad/truncated.bvh", "orphan/07_01.amc"};
+
+}  // namespace
+
+TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
+  const CommandResult first = index();
+  ASSERT_EQ(first.code, 3) << first.err;  // completed, some files failed
+  const json s = json::parse(first.out);
+  EXPECT_EQ(s["seen"], 8);
+  EXPECT_EQ(s["indexed"], 4);
+  EXPECT_EQ(s["failed"], 4);
+  EXPECT_EQ(s["skipped"], 0);
+  EXPECT_EQ(s["frames"], 885 + 142 + 68 + 141);
+  for (const char* key : {"seen", "indexed", "skipped", "failed", "frames", "seconds"}) EXPECT_TRUE(s.contains(key)) << key;
+  EXPECT_EQ(s.size(), 6u);
+
+  const json clips = json::parse(run("query --db '" + db_.string() + "' --json").out);
+  ASSERT_EQ(clips.size(), kGood.size());
+  std::map<std::string, json> by_path;
+  for (const auto& c : clips) by_path[c["path"]] = c;
+  for (const auto& g : kGood) {
+    ASSERT_TRUE(by_path.count(g)) << g;
+    const json& c = by_path[g];
+    EXPECT_GT(c["frames"].get<int>(), 0) << g;
+    ASSERT_EQ(c["methods"].size(), 2u) << g;  // amplitude and uniform, at the same K
+    const int k = c["methods"][0]["k"];
+    EXPECT_EQ(c["methods"][1]["k"], k) << g;
+    EXPECT_GE(k, 2);
+    EXPECT_LE(k, c["frames"].get<int>());
+  }
+  EXPECT_EQ(by_path["cmu/05_06.bvh"]["motion_type"], "dance");
+  EXPECT_EQ(by_path["asfamc/09_06-run.amc"]["motion_type"], "run");
+
+  const json failures = json::parse(run("query --failures --db '" + db_.string() + "' --json").out);
+  ASSERT_EQ(failures.size(), kBad.size());
+  for (std::size_t i = 0; i < kBad.size(); ++i) {
+    EXPECT_EQ(failures[i]["path"], kBad[i]);
+    const std::string error = failures[i]["error"];
+    EXPECT_NE(error.find(fs::path(kBad[i]).filename().string()), std::string::npos) << error;
+  }
+  EXPECT_NE(failures[0]["error"].get<std::string>().find("empty"), std::string::npos);
+  EXPECT_NE(failures[3]["error"].get<std::string>().find(".asf"), std::string::npos);
+
+  // Nothing changed: nothing is redone, and the index is byte-for-byte the same content.
+  const std::string before = content(db_);
+  const CommandResult second = index();
+  EXPECT_EQ(second.code, 0) << second.err;
+  EXPECT_EQ(json::parse(second.out)["skipped"], 8);
+  EXPECT_EQ(json::parse(second.out)["indexed"], 0);
+  EXPECT_EQ(content(db_), before);
+
+  // A touched file is redone; so is an orphan AMC once its folder gains an ASF.
+  fs::last_write_time(lib_ / "cmu/09_06.bvh", fs::last_write_time(lib_ / "cmu/09_06.bvh") + std::chrono::seconds(5));
+  fs::copy_file(kData / "cmu_asfamc/09-run.asf", lib_ / "orphan/07.asf");
+  const json third = json::parse(index().out);
+  EXPECT_EQ(third["indexed"], 2);
+  EXPECT_EQ(third["skipped"], 6);
+  EXPECT_EQ(third["failed"], 3);
+
+  // Different parameters re-index everything that can be indexed.
+  EXPECT_EQ(json::parse(index("--tau 0.9").out)["indexed"], 5);
+
+  // A deleted file is pruned.
+  fs::remove(lib_ / "bandai_run.BVH");
+  fs::remove(lib_ / "bad/junk.bvh");
+  const json pruned = json::parse(index("--tau 0.9 --prune --stats").out);
+  EXPECT_EQ(pruned["pruned"], 2);
+  EXPECT_EQ(json::parse(run("query --db '" + db_.string() + "' --json").out).size(), 4u);
+  EXPECT_EQ(json::parse(run("query --failures --db '" + db_.string() + "' --json").out).size(), 2u);
+}
+
+TEST_F(Library, FatalErrorsHaveTheirOwnExitCode) {
+  EXPECT_EQ(run("index '" + (root_ / "missing").string() + "' --db '" + db_.string() + "'").code, 4);
+  fs::create_directories(root_ / "ro");
+  EXPECT_EQ(run("index '" + lib_.string() + "' --db '" + (root_ / "no/such/dir/x.sqlite").string() + "'").code, 4);
+  EXPECT_EQ(run("index '" + lib_.string() + "' --methods nonsense").code, 2);
+}
+
+TEST_F(Library, QueryShowAndExportTheResult) {
+  ASSERT_EQ(index().code, 3);
+  const json summary = json::parse(run("query --summary --db '" + db_.string() + "' --json").out);
+  ASSERT_TRUE(summary.is_object() || summary.is_array());
+
+  const CommandResult show = run("show 05_06 --db '" + db_.string() + "' --json");
+  ASSERT_EQ(show.code, 0) << show.err;
+  const json detail = json::parse(show.out);
+  std::vector<int> keys;
+  for (const auto& m : detail["methods"])
+    if (m["method"] == "amplitude") keys = m["frames"].get<std::vector<int>>();
+  ASSERT_GE(keys.size(), 2u);
+  EXPECT_EQ(keys.front(), 0);
+  EXPECT_EQ(keys.back(), 884 - detail["first_frame"].get<int>());
+
+  const fs::path kf = root_ / "kf.bvh";
+  const fs::path rec = root_ / "rec.bvh";
+  const CommandResult exported = run("export 05_06 --db '" + db_.string() + "' --keyframes '" + kf.string() + "' --reconstructed '" + rec.string() + "'");
+  ASSERT_EQ(exported.code, 0) << exported.err;
+  const mocapkf::motion::Clip key_poses = mocapkf::io::read_bvh(kf);
+  const mocapkf::motion::Clip original = mocapkf::io::read_bvh(kData / "cmu_mb/05_06.bvh");
+  ASSERT_EQ(key_poses.frames(), static_cast<int>(keys.size()));
+  const int offset = detail["first_frame"];
+  for (std::size_t i = 0; i < keys.size(); ++i)
+    EXPECT_TRUE(key_poses.values.row(static_cast<Eigen::Index>(i)).isApprox(original.values.row(keys[i] + offset), 1e-9)) << i;
+  const mocapkf::motion::Clip rebuilt = mocapkf::io::read_bvh(rec);
+  EXPECT_EQ(rebuilt.frames(), 885 - offset);
+  // At the key frames the reconstruction is the original (up to whole turns of unwrapping).
+  const Eigen::RowVectorXd d = rebuilt.values.row(keys[1]) - original.values.row(keys[1] + offset);
+  for (Eigen::Index c = 0; c < d.size(); ++c) EXPECT_NEAR(std::remainder(d[c], 360.0), 0.0, 1e-6) << c;
+
+  EXPECT_EQ(run("show nothing_like_this --db '" + db_.string() + "'").code, 1);
+  EXPECT_EQ(run("export 05_06 --db '" + db_.string() + "' --method optimal --keyframes '" + kf.string() + "'").code, 1);
+}
+
+TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
+  // Enough work to take a few seconds on one thread: 40 copies of a 885-frame clip.
+  for (int i = 0; i < 40; ++i) fs::copy_file(kData / "cmu_mb/05_06.bvh", lib_ / "cmu" / ("copy_" + std::to_string(i) + ".bvh"));
+
+  const fs::path reference = root_ / "reference.sqlite";
+  ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + reference.string() + "' --threads 1").code, 3);
+
+  const std::string db_arg = "--db=" + db_.string();
+  std::vector<std::string> args{kBinary, "index", lib_.string(), db_arg, "--threads", "1"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  ASSERT_EQ(posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&actions);
+
+  // Kill it once some, but not all, clips are committed.
+  int committed = 0;
+  for (int tries = 0; tries < 2000 && committed < 3; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    try {
+      mocapkf::db::Connection c(db_, mocapkf::db::Connection::Mode::ReadOnly);
+      mocapkf::db::Statement s(c, "SELECT count(*) FROM clips");
+      if (s.step()) committed = s.integer(0);
+    } catch (const std::exception&) {
+      // not created yet
+    }
+  }
+  ::kill(pid, SIGKILL);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
+  ASSERT_GE(committed, 3);
+  ASSERT_LT(committed, 44);
+
+  const CommandResult resumed = run("index '" + lib_.string() + "' --db '" + db_.string() + "' --threads 2 --json");
+  ASSERT_EQ(resumed.code, 3) << resumed.err;
+  EXPECT_GE(json::parse(resumed.out)["skipped"].get<int>(), committed);
+  EXPECT_EQ(content(db_), content(reference));
+}
