@@ -7,5 +7,6 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
+mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
 target_include_directories(mocapkf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mocapkf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE mocapkf_options)

@@ -1,0 +1,34 @@
+#pragma once
+// The paper's split-and-merge by curve amplitude (METHOD.md, steps 5–7), as plain functions so
+// each step can be tested on a hand-made curve. The Selector in amplitude.cpp chains them.
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace mocapkf::keyframes::amplitude {
+
+// Sample standard deviation (n − 1) of the curve, as MATLAB's std; 0 for fewer than 2 samples.
+double curve_sigma(const Eigen::VectorXd& curve);
+
+// Frames inserted between candidates `gap` frames apart whose curve values differ by
+// `amplitude`: 0 if amplitude ≤ tau·sigma, else floor(amplitude / (s·sigma)), never more than
+// the gap − 1 frames strictly between them.
+int split_count(double amplitude, double sigma, double tau, double s, int gap);
+
+// Step 5: the candidates (sorted, unique) plus, between each adjacent pair a < b, split_count
+// frames at a + round((b − a)·i / (n + 1)), i = 1..n. Sorted and unique; written into `out`.
+void split(const Eigen::VectorXd& curve, const std::vector<int>& candidates, double sigma, double tau, double s,
+           std::vector<int>& out);
+
+// Step 6: walk the sorted frames, drop one closer than `min_gap` to the previously kept frame.
+// The first frame stays, and so does the last: if it is too close to the previously kept frame,
+// that frame goes instead (unless it is the first).
+void merge(const std::vector<int>& sorted, int min_gap, std::vector<int>& out);
+
+// Step 7: exactly `k` frames (2 ≤ k < frames): bisection on s for the count closest to k,
+// then the midpoints of the highest-amplitude segments are added, or the closest pairs thinned
+// (the member of the pair the curve predicts best from its neighbours goes), until there are k.
+std::vector<int> exactly_k(const Eigen::VectorXd& curve, const std::vector<int>& candidates, double sigma, double tau,
+                           int min_gap, int k);
+
+}  // namespace mocapkf::keyframes::amplitude
