@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -321,10 +322,14 @@ TEST(Saliency, ASharpCornerIsTheMostSalientFrame) {
   s.maxCoeff(&best);
   EXPECT_EQ(best, 50);
   // On a straight stretch out of the corner's reach nothing is salient, up to the clip's ends
-  // (point reflection keeps them straight). With σ = 3 the widest window (2σ = 6) has radius 18.
+  // (point reflection keeps them straight). With σ = 3 the widest window (2σ = 6: boxes of
+  // half widths 5, 5, 6) reaches 16 frames: from frame 34 it sees up to the corner itself, which
+  // is still on the line; from 35 it sees frame 51, off the line.
   const Eigen::VectorXd fine = saliency::curve_saliency(p, {3});
-  EXPECT_NEAR(fine[2], 0.0, 1e-12);
-  EXPECT_NEAR(fine[98], 0.0, 1e-12);
+  EXPECT_NEAR(fine[2], 0.0, 1e-9);
+  EXPECT_NEAR(fine[34], 0.0, 1e-9);
+  EXPECT_GT(fine[35], 1e-6);
+  EXPECT_NEAR(fine[98], 0.0, 1e-9);
   EXPECT_NEAR(fine[50], 1.0, 1e-12);  // normalised to its maximum
 
   const motion::Clip clip = blank_clip(101);
@@ -332,6 +337,22 @@ TEST(Saliency, ASharpCornerIsTheMostSalientFrame) {
   params.k = 3;
   const features::FeatureCurve curve = hand_curve(Eigen::VectorXd::Zero(101), {0, 100});
   EXPECT_EQ(run("saliency", clip, p, curve, params), (Frames{0, 50, 100}));
+}
+
+TEST(Saliency, BoxWidthsMatchTheGaussiansVariance) {
+  // σ = 3: √(4·9 + 1) = 6.08 → widths 5 or 7; two 5s and a 7 give variance (24 + 24 + 48)/12 = 8,
+  // the closer of 8 and 10 to 9 (a tie, resolved to the narrower).
+  EXPECT_EQ(saliency::box_half_widths(3.0), (std::array<int, 3>{2, 2, 3}));
+  EXPECT_EQ(saliency::box_half_widths(0.5), (std::array<int, 3>{0, 0, 0}));  // 0 beats 2/3 for 1/4
+  for (double sigma : {0.75, 1.0, 1.5, 3.0, 6.0, 12.0, 24.0, 48.0, 100.0}) {
+    const auto h = saliency::box_half_widths(sigma);
+    double variance = 0;
+    for (int x : h) variance += ((2.0 * x + 1) * (2.0 * x + 1) - 1) / 12.0;
+    const int wl = 2 * h[0] + 1;
+    // One pass moving from wl to wl + 2 changes the variance by (wl + 1)/3: the best choice is
+    // within half of that.
+    EXPECT_LE(std::abs(variance - sigma * sigma), (wl + 1) / 6.0 + 1e-12) << "sigma " << sigma;
+  }
 }
 
 TEST(Saliency, TwoCornersAreBothFound) {

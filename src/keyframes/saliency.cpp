@@ -16,32 +16,58 @@ namespace saliency {
 
 namespace {
 
-using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+// The trajectory is filtered four coordinates at a time, so every buffer stays small (cache
+// resident, allocated once per call) and each row operation is a short vector operation.
+constexpr int kStrip = 4;
+using Strip = Eigen::Matrix<double, Eigen::Dynamic, kStrip, Eigen::RowMajor>;
+using StripRow = Eigen::Matrix<double, 1, kStrip>;
 
-int radius_of(double sigma) { return static_cast<int>(std::ceil(3.0 * sigma)); }
-
-// The trajectory with `pad` point-reflected rows before and after it.
-RowMatrix reflect_pad(const motion::ClipPositions& p, int pad) {
+// Columns [first, first + kStrip) of the trajectory (zeros past its last column) with `pad`
+// point-reflected rows before and after it.
+void fill_strip(const motion::ClipPositions& p, Eigen::Index first, int pad, Strip& out) {
   const Eigen::Index frames = p.rows(), last = frames - 1;
-  RowMatrix out(frames + 2 * pad, p.cols());
-  out.middleRows(pad, frames) = p;
+  out.setZero(frames + 2 * pad, kStrip);
+  const Eigen::Index width = std::min<Eigen::Index>(kStrip, p.cols() - first);
+  auto source = [&](Eigen::Index t) { return p.row(t).segment(first, width); };
+  for (Eigen::Index t = 0; t < frames; ++t) out.row(pad + t).head(width) = source(t);
   for (Eigen::Index k = 1; k <= pad; ++k) {
-    out.row(pad - k) = 2.0 * p.row(0) - p.row(std::min(k, last));
-    out.row(pad + last + k) = 2.0 * p.row(last) - p.row(std::max<Eigen::Index>(last - k, 0));
+    out.row(pad - k).head(width) = 2.0 * source(0) - source(std::min(k, last));
+    out.row(pad + last + k).head(width) = 2.0 * source(last) - source(std::max<Eigen::Index>(last - k, 0));
   }
-  return out;
 }
 
-// Gaussian-weighted mean of every frame's neighbourhood, one tap (a whole shifted block) at a time.
-void gaussian_mean(const RowMatrix& padded, int pad, Eigen::Index frames, double sigma, RowMatrix& out) {
-  const int r = radius_of(sigma);
-  double total = 0.0;
-  for (int k = -r; k <= r; ++k) total += std::exp(-0.5 * k * k / (sigma * sigma));
-  out.setZero(frames, padded.cols());
-  for (int k = -r; k <= r; ++k) out += (std::exp(-0.5 * k * k / (sigma * sigma)) / total) * padded.middleRows(pad + k, frames);
+// Moving average of width 2h + 1 down the rows, as a running sum (O(1) per row whatever h).
+// Rows closer than h to either end of `in` are left unset; the caller pads enough for that.
+void box_pass(const Strip& in, int h, Strip& out) {
+  out.resize(in.rows(), kStrip);
+  if (h == 0) {
+    out = in;
+    return;
+  }
+  const double inverse_width = 1.0 / (2 * h + 1);
+  StripRow sum = in.topRows(2 * h + 1).colwise().sum();
+  out.row(h) = sum * inverse_width;
+  for (Eigen::Index t = h + 1; t + h < in.rows(); ++t) {
+    sum += in.row(t + h) - in.row(t - h - 1);
+    out.row(t) = sum * inverse_width;
+  }
 }
 
 }  // namespace
+
+std::array<int, 3> box_half_widths(double sigma) {
+  // Three odd widths, wl or wl + 2, whose variances Σ (w² − 1) / 12 add up closest to σ²
+  // (the usual choice for approximating a Gaussian by repeated box filters).
+  const double variance = sigma * sigma;
+  int wl = static_cast<int>(std::floor(std::sqrt(4.0 * variance + 1.0)));
+  if (wl % 2 == 0) --wl;
+  wl = std::max(wl, 1);
+  int narrow = static_cast<int>(std::lround((12.0 * variance - 3.0 * wl * wl - 12.0 * wl - 9.0) / (-4.0 * wl - 4.0)));
+  narrow = std::clamp(narrow, 0, 3);
+  std::array<int, 3> half{};
+  for (int i = 0; i < 3; ++i) half[static_cast<std::size_t>(i)] = i < narrow ? (wl - 1) / 2 : (wl + 1) / 2;
+  return half;
+}
 
 Eigen::VectorXd curve_saliency(const motion::ClipPositions& positions, const std::vector<double>& sigmas_frames) {
   const Eigen::Index frames = positions.rows();
@@ -50,21 +76,39 @@ Eigen::VectorXd curve_saliency(const motion::ClipPositions& positions, const std
 
   std::vector<double> sigmas;
   for (double s : sigmas_frames) sigmas.push_back(std::max(s, 0.5));
-  const int pad = radius_of(2.0 * *std::max_element(sigmas.begin(), sigmas.end()));
-  const RowMatrix padded = reflect_pad(positions, pad);
+  int pad = 0;
+  for (double s : sigmas) {
+    const auto h = box_half_widths(2.0 * s);
+    pad = std::max(pad, h[0] + h[1] + h[2]);
+  }
 
-  RowMatrix fine, coarse, cached;  // cached: the last coarse mean, reused when the next σ equals it
-  double cached_sigma = -1.0;
-  Eigen::VectorXd scale(frames);
-  for (double sigma : sigmas) {
-    if (sigma == cached_sigma) fine.swap(cached);
-    else gaussian_mean(padded, pad, frames, sigma, fine);
-    gaussian_mean(padded, pad, frames, 2.0 * sigma, coarse);
-    scale = (fine - coarse).rowwise().norm();
+  // Squared |G_σ − G_2σ| per scale and frame, summed strip by strip.
+  Eigen::MatrixXd squared = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(sigmas.size()), frames);
+  Strip padded, a, b, fine, coarse, cached;  // cached: the last coarse mean, reused when the next σ equals it
+  auto gaussian_mean = [&](double sigma, Strip& out) {
+    const auto h = box_half_widths(sigma);
+    box_pass(padded, h[0], a);
+    box_pass(a, h[1], b);
+    box_pass(b, h[2], out);
+  };
+  for (Eigen::Index first = 0; first < positions.cols(); first += kStrip) {
+    fill_strip(positions, first, pad, padded);
+    double cached_sigma = -1.0;
+    for (std::size_t i = 0; i < sigmas.size(); ++i) {
+      const double sigma = sigmas[i];
+      if (sigma == cached_sigma) fine.swap(cached);
+      else gaussian_mean(sigma, fine);
+      gaussian_mean(2.0 * sigma, coarse);
+      squared.row(static_cast<Eigen::Index>(i)) +=
+          (fine.middleRows(pad, frames) - coarse.middleRows(pad, frames)).rowwise().squaredNorm().transpose();
+      cached.swap(coarse);
+      cached_sigma = 2.0 * sigma;
+    }
+  }
+  for (Eigen::Index i = 0; i < squared.rows(); ++i) {
+    const Eigen::VectorXd scale = squared.row(i).transpose().cwiseSqrt();
     const double peak = scale.maxCoeff();
     if (peak > 0.0 && std::isfinite(peak)) total += scale / peak;
-    cached.swap(coarse);
-    cached_sigma = 2.0 * sigma;
   }
   return total.unaryExpr([](double v) { return std::isfinite(v) ? v : 0.0; });
 }
