@@ -3,14 +3,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <algorithm>
 #include <stdexcept>
 
+#include "analysis/analyse.hpp"
 #include "features/curve.hpp"
 #include "features/distances.hpp"
 #include "features/lowess.hpp"
 #include "features/pca.hpp"
 #include "features/peaks.hpp"
 #include "features/roles.hpp"
+#include "io/bvh.hpp"
 #include "motion/fk.hpp"
 #include "support/rigs.hpp"
 
@@ -432,4 +435,105 @@ TEST(Curve, ARigidlyTranslatingBodyHasAFlatCurve) {
       compute_curve(clip.skeleton, motion::forward_kinematics(clip), motion::skeleton_height(clip.skeleton));
   EXPECT_NEAR(curve.explained_variance, 0.0, 1e-12);
   EXPECT_EQ(curve.candidates, (std::vector<int>{0, 49}));
+}
+
+// ---------------------------------------------------------------- real fixtures (tests/data)
+
+namespace {
+
+struct RealCurve {
+  motion::Clip clip;
+  RoleBinding binding;
+  FeatureCurve curve;
+};
+
+RealCurve real_curve(const std::string& relative) {
+  RealCurve r;
+  int first = 0;
+  r.clip = analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/" + relative), false, first);
+  r.binding = bind_roles(r.clip.skeleton);
+  r.curve = compute_curve(r.clip.skeleton, motion::forward_kinematics(r.clip), motion::skeleton_height(r.clip.skeleton));
+  return r;
+}
+
+void expect_well_formed(const RealCurve& r) {
+  const int frames = r.clip.frames();
+  EXPECT_EQ(r.curve.distances.rows(), 9);
+  EXPECT_EQ(r.curve.distances.cols(), frames);
+  EXPECT_EQ(r.curve.smoothed.size(), frames);
+  ASSERT_GE(r.curve.candidates.size(), 2u);
+  EXPECT_EQ(r.curve.candidates.front(), 0);
+  EXPECT_EQ(r.curve.candidates.back(), frames - 1);
+  EXPECT_TRUE(std::is_sorted(r.curve.candidates.begin(), r.curve.candidates.end()));
+  EXPECT_GT(r.curve.explained_variance, 0.0);
+  EXPECT_LE(r.curve.explained_variance, 1.0);
+  EXPECT_TRUE(r.curve.distances.allFinite());
+  // Distances are shares of the body height: a real pose has none above ~1.5 heights.
+  EXPECT_GT(r.curve.distances.minCoeff(), 0.0);
+  EXPECT_LT(r.curve.distances.maxCoeff(), 1.5);
+}
+
+}  // namespace
+
+TEST(RealFixtures, CmuMotionBuilderClipBindsEveryRoleExactly) {
+  const RealCurve r = real_curve("cmu_mb/05_06.bvh");
+  EXPECT_EQ(r.clip.frames(), 885);  // no inserted T-pose in this re-saved file
+  EXPECT_EQ(r.binding.scheme, "cmu_mb");
+  EXPECT_TRUE(r.curve.approximated_roles.empty());
+  EXPECT_EQ(r.clip.skeleton.joints[static_cast<std::size_t>(r.binding[Role::HeadTop])].name, "Head_End");
+  expect_well_formed(r);
+}
+
+TEST(RealFixtures, CmuMotionBuilderClipWithItsTposeLeftOut) {
+  const RealCurve r = real_curve("cmu_mb/01_01.bvh");
+  EXPECT_EQ(r.clip.frames(), 2751);  // 2,752 in the file, frame 0 the inserted T-pose
+  EXPECT_EQ(r.binding.scheme, "cmu_mb");
+  EXPECT_TRUE(r.curve.approximated_roles.empty());
+  expect_well_formed(r);
+}
+
+TEST(RealFixtures, DazClipHasNoHeadEndSite) {
+  const RealCurve r = real_curve("cmu_daz/09_06.bvh");
+  EXPECT_EQ(r.binding.scheme, "daz");
+  EXPECT_EQ(r.curve.approximated_roles, (std::vector<std::string>{"HeadTop=head"}));
+  expect_well_formed(r);
+}
+
+TEST(RealFixtures, AsfNamedBvhBindsTheAsfBones) {
+  const RealCurve r = real_curve("cmu_asfnames/16_01.bvh");
+  EXPECT_EQ(r.binding.scheme, "cmu_asf");
+  EXPECT_TRUE(r.curve.approximated_roles.empty());
+  const auto& j = r.clip.skeleton.joints;
+  EXPECT_EQ(j[static_cast<std::size_t>(r.binding[Role::Hips])].name, "hip");
+  EXPECT_EQ(j[static_cast<std::size_t>(r.binding[Role::LeftUpLeg])].name, "lfemur");
+  EXPECT_EQ(j[static_cast<std::size_t>(r.binding[Role::RightHand])].name, "rwrist");
+  EXPECT_EQ(j[static_cast<std::size_t>(r.binding[Role::HeadTop])].name, "head_End");
+  expect_well_formed(r);
+}
+
+TEST(RealFixtures, OtherNamingSchemesBindWithoutStandIns) {
+  const std::vector<std::pair<std::string, std::string>> files{
+      {"other/bandai1_kick_normal_001.bvh", "bandai"},
+      {"other/bandai2_run_normal_001.bvh", "bandai"},
+      {"other/test_freebvh_mixamo.bvh", "mixamo"},
+      {"other/test_mocapbank_crlf.bvh", "anatomical"},
+  };
+  for (const auto& [file, scheme] : files) {
+    const RealCurve r = real_curve(file);
+    EXPECT_EQ(r.binding.scheme, scheme) << file;
+    EXPECT_TRUE(r.curve.approximated_roles.empty()) << file;
+    expect_well_formed(r);
+  }
+  // bvhio_example has 2 frames only: roles bind, the curve is all ends.
+  const RealCurve two = real_curve("other/bvhio_example.bvh");
+  EXPECT_EQ(two.binding.scheme, "biovision");
+  EXPECT_TRUE(two.curve.approximated_roles.empty());
+  EXPECT_EQ(two.curve.candidates, (std::vector<int>{0, 1}));
+}
+
+TEST(RealFixtures, ARigWithNoKnownNamesStillGetsACurve) {
+  const RealCurve r = real_curve("other/sinusoidal.bvh");  // base, child1..3, no End Sites
+  EXPECT_EQ(r.binding.scheme, "");
+  EXPECT_EQ(r.curve.approximated_roles.size(), static_cast<std::size_t>(kRoleCount));
+  EXPECT_EQ(r.curve.smoothed.size(), r.clip.frames());
 }

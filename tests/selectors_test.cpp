@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "features/curve.hpp"
+#include "io/bvh.hpp"
 #include "keyframes/amplitude.hpp"
 #include "keyframes/frame_sets.hpp"
 #include "keyframes/quaternion.hpp"
@@ -400,4 +401,39 @@ TEST(Selectors, EveryOneGivesAValidSetOnAHandBuiltClip) {
     EXPECT_EQ(keys.size(), 15u) << method;
     EXPECT_TRUE(valid_key_set(keys, 300)) << method;
   }
+}
+
+// ---------------------------------------------------------------- real fixtures (tests/data)
+
+TEST(RealFixtures, EverySelectorOnACmuClip) {
+  const motion::Clip clip = io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/cmu_mb/05_06.bvh");
+  ASSERT_EQ(clip.frames(), 885);
+  const motion::ClipPositions positions = motion::forward_kinematics(clip);
+  const double height = motion::skeleton_height(clip.skeleton);
+  const features::FeatureCurve curve = features::compute_curve(clip.skeleton, positions, height);
+
+  // The paper's method with its own K.
+  const Frames own = run("amplitude", clip, positions, curve, {});
+  EXPECT_TRUE(valid_key_set(own, 885));
+  // Nothing closer than min_gap = round(0.05 · 120) = 6 frames.
+  for (std::size_t i = 1; i < own.size(); ++i) EXPECT_GE(own[i] - own[i - 1], 6) << "after " << own[i - 1];
+
+  SelectorParams p;
+  for (int k : {2, 10, 37, 90}) {
+    p.k = k;
+    for (const char* method : {"amplitude", "uniform", "saliency", "quaternion"}) {
+      const Frames keys = run(method, clip, positions, curve, p);
+      EXPECT_EQ(static_cast<int>(keys.size()), k) << method << " k " << k;
+      EXPECT_TRUE(valid_key_set(keys, 885)) << method << " k " << k;
+    }
+  }
+
+  // The principal direction's sign changes nothing.
+  features::FeatureCurve flipped = curve;
+  flipped.direction = -curve.direction;
+  flipped.projected = -curve.projected;
+  flipped.smoothed = -curve.smoothed;
+  EXPECT_EQ(run("amplitude", clip, positions, flipped, {}), own);
+  p.k = 37;
+  EXPECT_EQ(run("amplitude", clip, positions, flipped, p), run("amplitude", clip, positions, curve, p));
 }
