@@ -2,8 +2,8 @@
 // independent exact-rational implementation; see the test).
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "analysis/analyse.hpp"
