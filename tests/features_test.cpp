@@ -14,6 +14,7 @@
 #include "features/peaks.hpp"
 #include "features/roles.hpp"
 #include "io/bvh.hpp"
+#include "io/load.hpp"
 #include "motion/fk.hpp"
 #include "support/rigs.hpp"
 
@@ -536,4 +537,47 @@ TEST(RealFixtures, ARigWithNoKnownNamesStillGetsACurve) {
   EXPECT_EQ(r.binding.scheme, "");
   EXPECT_EQ(r.curve.approximated_roles.size(), static_cast<std::size_t>(kRoleCount));
   EXPECT_EQ(r.curve.smoothed.size(), r.clip.frames());
+}
+
+TEST(RealFixtures, AsfAmcClipBindsTheAsfBonesAndTheHeadTip) {
+  const motion::Clip clip = io::load_clip(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/01_01.amc");
+  const RoleBinding b = bind_roles(clip.skeleton);
+  EXPECT_EQ(b.scheme, "cmu_asf");
+  EXPECT_TRUE(b.approximated.empty());
+  const auto& j = clip.skeleton.joints;
+  EXPECT_EQ(j[static_cast<std::size_t>(b[Role::Hips])].name, "root");
+  EXPECT_EQ(j[static_cast<std::size_t>(b[Role::LeftUpLeg])].name, "lfemur");
+  EXPECT_EQ(j[static_cast<std::size_t>(b[Role::LeftHand])].name, "lwrist");
+  EXPECT_EQ(j[static_cast<std::size_t>(b[Role::Spine1])].name, "thorax");
+  EXPECT_EQ(j[static_cast<std::size_t>(b[Role::HeadTop])].name, "head_End");
+  const FeatureCurve curve =
+      compute_curve(clip.skeleton, motion::forward_kinematics(clip), motion::skeleton_height(clip.skeleton));
+  EXPECT_EQ(curve.smoothed.size(), clip.frames());
+  EXPECT_GT(curve.explained_variance, 0.0);
+  EXPECT_LT(curve.distances.maxCoeff(), 1.5);
+  EXPECT_GT(curve.distances.minCoeff(), 0.0);
+}
+
+TEST(RealFixtures, TheSameTrialAsAmcAndAsBvhGivesTheSameDistances) {
+  // 01_01: the AMC and the cgspeed MB BVH (one T-pose frame more) are one capture on two
+  // skeletons (different bone layouts, proportions, units and names). Each distance must
+  // follow the same course in time. d1–d6 join joints the two rigs share one to one (hips,
+  // feet, shoulders, wrists, head): correlation above 0.99. d7–d9 also depend on the spine and
+  // head tip, which cgspeed rebuilt differently (LowerBack/Spine/Spine1 for lowerback/
+  // upperback/thorax): above 0.9. And the first principal direction agrees up to sign.
+  const motion::Clip amc = io::load_clip(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/01_01.amc");
+  int first = 0;
+  const motion::Clip bvh =
+      analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/cmu_mb/01_01.bvh"), false, first);
+  ASSERT_EQ(first, 1);
+  ASSERT_EQ(amc.frames(), bvh.frames());
+  const FeatureCurve a = compute_curve(amc.skeleton, motion::forward_kinematics(amc), motion::skeleton_height(amc.skeleton));
+  const FeatureCurve b = compute_curve(bvh.skeleton, motion::forward_kinematics(bvh), motion::skeleton_height(bvh.skeleton));
+  for (int k = 0; k < 9; ++k) {
+    const Eigen::ArrayXd x = a.distances.row(k).transpose().array() - a.distances.row(k).mean();
+    const Eigen::ArrayXd y = b.distances.row(k).transpose().array() - b.distances.row(k).mean();
+    const double correlation = (x * y).sum() / std::sqrt((x * x).sum() * (y * y).sum());
+    EXPECT_GT(correlation, k < 6 ? 0.99 : 0.9) << "d" << k + 1;
+  }
+  EXPECT_GT(std::abs(a.direction.dot(b.direction)), 0.95);
 }
