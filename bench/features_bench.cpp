@@ -1,11 +1,12 @@
 // Feature-curve stages and the four curve/pose selectors on one long clip, in time per frame.
-// Uses tests/data/cmu_mb/01_01.bvh (2,752 frames) when the BVH reader can read it, else a
-// synthetic 2,000-frame clip of the same 31-joint shape.
+// Uses tests/data/cmu_mb/01_01.bvh (2,751 frames once its inserted T-pose is left out, 31 joints
+// + 7 end sites) when it can be read, else a synthetic 2,000-frame, 19-joint clip.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <exception>
 
+#include "analysis/analyse.hpp"
 #include "features/curve.hpp"
 #include "features/distances.hpp"
 #include "features/lowess.hpp"
@@ -53,7 +54,8 @@ struct Fixture {
   features::FeatureCurve curve;
   Fixture() {
     try {
-      clip = io::read_bvh(MOCAPKF_TEST_DATA "/cmu_mb/01_01.bvh");
+      int first = 0;
+      clip = analysis::analysed_frames(io::read_bvh(MOCAPKF_TEST_DATA "/cmu_mb/01_01.bvh"), false, first);
     } catch (const std::exception&) {
       clip = synthetic_clip(2000);
     }
