@@ -206,7 +206,10 @@ RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
           arm = true;
       if (arm) continue;
       const int d = depth(skeleton, ji);
-      if (d > deepest_depth) deepest = ji, deepest_depth = d;
+      if (d > deepest_depth) {
+        deepest = ji;
+        deepest_depth = d;
+      }
     }
     stand_in(Role::Head, deepest);
   }

@@ -58,7 +58,10 @@ void drop_closest(const Eigen::VectorXd& curve, std::size_t k, std::vector<int>&
   const auto n = static_cast<int>(keys.size());
   std::vector<int> prev(static_cast<std::size_t>(n)), next(static_cast<std::size_t>(n));
   std::vector<char> alive(static_cast<std::size_t>(n), 1);
-  for (int i = 0; i < n; ++i) prev[static_cast<std::size_t>(i)] = i - 1, next[static_cast<std::size_t>(i)] = i + 1;
+  for (int i = 0; i < n; ++i) {
+    prev[static_cast<std::size_t>(i)] = i - 1;
+    next[static_cast<std::size_t>(i)] = i + 1;
+  }
   struct Pair {
     int gap, left, right;  // positions in keys
     bool operator>(const Pair& o) const { return gap != o.gap ? gap > o.gap : left > o.left; }
