@@ -1,0 +1,162 @@
+// The 'budget' selector: the fewest key frames keeping every joint within a position tolerance.
+//
+// A segment [a, b] is feasible when, rebuilt from a and b alone (the chosen interpolation), no
+// frame between them has a joint further than the tolerance from its original position (after
+// FK). reach(a), the farthest feasible end from a, is found by galloping (lengths g, 2g, 4g, …)
+// and bisecting. From the last key k, the next key is the frame a in (k, reach(k)] with the
+// largest reach(a) (one step of look-ahead; reach(k) itself first, which is plain greedy).
+// When every feasible segment's prefixes are feasible too, this is the breadth-first layering
+// of the segment graph and so the exact minimum; real motion is close to that, and
+// docs/evaluation.md gives the measured gap. Every segment used was checked frame by frame, so
+// the tolerance always holds (worst case: every frame a key).
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "eval/interpolator.hpp"
+#include "eval/position_error.hpp"
+#include "keyframes/selector.hpp"
+
+namespace mocapkf::keyframes {
+
+namespace {
+
+// Checks segments of one clip against the tolerance, through one set of workspaces.
+class SegmentChecker {
+ public:
+  SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance)
+      : input_(input),
+        interpolator_(input.clip, interpolation),
+        fk_(input.clip.skeleton),
+        positions_(3, static_cast<Eigen::Index>(input.clip.skeleton.joints.size())),
+        row_(static_cast<std::size_t>(input.clip.channels())),
+        tolerance_(tolerance),
+        in_cm_(input.clip.skeleton.unit_to_cm > 0.0),
+        height_(input.height > 0.0 ? input.height : motion::skeleton_height(input.clip.skeleton)) {
+    if (!in_cm_ && !(height_ > 0.0))
+      throw std::invalid_argument("budget: " + input.clip.source +
+                                  " has neither a known length unit nor a skeleton height to scale the tolerance");
+  }
+
+  bool feasible(int a, int b) {
+    if (b - a < 2) return true;
+    interpolator_.set_segment(a, b);
+    // The frame that broke the last check is the likeliest to break this one: try it first.
+    if (last_failure_ > a && last_failure_ < b && !within(last_failure_)) return false;
+    for (int t = a + 1; t < b; ++t) {
+      if (t == last_failure_) continue;
+      if (!within(t)) {
+        last_failure_ = t;
+        return false;
+      }
+    }
+    return true;
+  }
+
+ private:
+  bool within(int t) {
+    interpolator_.frame(t, row_.data());
+    fk_.frame(row_.data(), positions_);
+    const double worst = eval::frame_position_error(positions_, input_.positions.row(t).data()).max;
+    // Converted exactly as eval::measure converts pos_max, so a kept tolerance is a reported one.
+    const double error = in_cm_ ? eval::length_to_cm(worst, input_.clip.skeleton) : eval::length_to_pct(worst, height_);
+    return error <= tolerance_;
+  }
+
+  const SelectionInput& input_;
+  eval::Interpolator interpolator_;
+  motion::ForwardKinematics fk_;
+  motion::FramePositions positions_;
+  std::vector<double> row_;
+  double tolerance_;
+  bool in_cm_;
+  double height_;
+  int last_failure_ = -1;
+};
+
+class BudgetSelector final : public Selector {
+ public:
+  std::string_view name() const override { return "budget"; }
+  bool requires_k() const override { return false; }
+
+  std::vector<int> select(const SelectionInput& input, const SelectorParams& params) const override {
+    const motion::Clip& clip = input.clip;
+    if (!params.budget)
+      throw std::invalid_argument("budget: needs a position tolerance (cm, or % of height when the unit is unknown) for " +
+                                  clip.source);
+    const double tolerance = *params.budget;
+    if (!std::isfinite(tolerance) || tolerance < 0.0)
+      throw std::invalid_argument("budget: the tolerance " + std::to_string(tolerance) + " must be a finite value ≥ 0");
+    const int frames = clip.frames();
+    if (frames < 1) throw std::invalid_argument("budget: the clip " + clip.source + " has no frames");
+    const auto joints = static_cast<Eigen::Index>(clip.skeleton.joints.size());
+    if (input.positions.rows() != frames || input.positions.cols() != 3 * joints)
+      throw std::invalid_argument("budget: positions of " + clip.source + " are " + std::to_string(input.positions.rows()) +
+                                  " × " + std::to_string(input.positions.cols()) + ", expected " + std::to_string(frames) +
+                                  " × " + std::to_string(3 * joints));
+    if (frames == 1) return {0};
+
+    SegmentChecker checker(input, params.interpolation, tolerance);
+    const int last = frames - 1;
+    // The farthest end a + len feasible from a, galloping from `guess` once `known` is feasible.
+    auto farthest = [&](int a, int known, int guess) {
+      const int remaining = last - a;
+      int good = known;
+      int bad = 0;  // 0: no infeasible length seen
+      int probe = std::clamp(guess, good + 1, std::max(good + 1, remaining));
+      while (good < remaining) {
+        if (checker.feasible(a, a + probe)) {
+          good = probe;
+          probe = std::min(2 * probe, remaining);
+        } else {
+          bad = probe;
+          break;
+        }
+      }
+      while (bad - good > 1) {
+        const int mid = good + (bad - good) / 2;
+        (checker.feasible(a, a + mid) ? good : bad) = mid;
+      }
+      return a + good;
+    };
+
+    std::vector<int> keys{0};
+    int key = 0;                        // the last key placed
+    int reach = farthest(0, 1, 2);      // its farthest feasible end
+    while (reach < last) {
+      // Among the frames the key can reach, the next key is the one that reaches farthest. The
+      // farthest frame itself is tried first (plain greedy); a frame below it is worth a full look
+      // only if its segment to one past the best reach so far is feasible.
+      int next = reach;
+      int best = farthest(reach, 1, reach - key);
+      for (int a = reach - 1; a > key && best < last; --a) {
+        if (!checker.feasible(a, best + 1)) continue;
+        if (!checker.feasible(key, a)) continue;  // not reachable from the key after all
+        const int end = farthest(a, best + 1 - a, best + 1 - a);
+        if (end > best) {
+          best = end;
+          next = a;
+        }
+      }
+      keys.push_back(next);
+      key = next;
+      reach = best;
+    }
+    keys.push_back(last);
+    return keys;
+  }
+
+  nlohmann::json parameters(const SelectorParams& params) const override {
+    nlohmann::json j;
+    if (params.budget) j["budget"] = *params.budget;
+    j["budget_unit"] = "cm, or % of height when the file's unit is unknown";
+    j["search"] = "greedy farthest reach, one-step look-ahead";
+    return j;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Selector> make_budget_selector() { return std::make_unique<BudgetSelector>(); }
+
+}  // namespace mocapkf::keyframes
