@@ -170,7 +170,7 @@ TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
   const json third = json::parse(index().out);
   EXPECT_EQ(third["indexed"], 2);
   EXPECT_EQ(third["skipped"], 6);
-  EXPECT_EQ(third["failed"], 3);
+  EXPECT_EQ(third["failed"], 0);  // the three still-bad files are unchanged: skipped, not retried
 
   // Different parameters re-index everything that can be indexed.
   EXPECT_EQ(json::parse(index("--tau 0.9").out)["indexed"], 5);
@@ -201,7 +201,7 @@ TEST_F(Library, QueryShowAndExportTheResult) {
   const json detail = json::parse(show.out);
   std::vector<int> keys;
   for (const auto& m : detail["methods"])
-    if (m["method"] == "amplitude") keys = m["frames"].get<std::vector<int>>();
+    if (m["method"] == "amplitude") keys = m["keyframes"].get<std::vector<int>>();
   ASSERT_GE(keys.size(), 2u);
   EXPECT_EQ(keys.front(), 0);
   EXPECT_EQ(keys.back(), 884 - detail["first_frame"].get<int>());
