@@ -8,8 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include "io/bvh.hpp"
 #include "io/load.hpp"
 #include "io/parse_error.hpp"
+#include "motion/fk.hpp"
 
 namespace {
 
@@ -196,3 +198,19 @@ TEST(LoadTest, BvhGoesToTheBvhReader) {
 }
 
 }  // namespace
+
+TEST(LoadTest, CmuConversionsKeepingAsfBonesAreInAsfUnits) {
+  for (const char* file : {"cmu_mb/05_06.bvh", "cmu_asfnames/16_01.bvh"}) {
+    const motion::Clip clip = io::load_clip(kData / file);
+    EXPECT_EQ(clip.skeleton.unit, motion::LengthUnit::AsfInchOver045) << file;
+    EXPECT_DOUBLE_EQ(clip.skeleton.unit_to_cm, 2.54 / 0.45) << file;
+    // 23.9–25.6 units ≈ 135–145 cm: a plausible standing height for the rest pose.
+    const double cm = motion::skeleton_height(clip.skeleton) * clip.skeleton.unit_to_cm;
+    EXPECT_GT(cm, 120.0) << file;
+    EXPECT_LT(cm, 200.0) << file;
+  }
+  // Other skeletons declare no unit, and the reader alone never guesses.
+  EXPECT_EQ(io::load_clip(kData / "cmu_daz/09_06.bvh").skeleton.unit, motion::LengthUnit::Unknown);
+  EXPECT_EQ(io::load_clip(kData / "other/bandai2_run_normal_001.bvh").skeleton.unit, motion::LengthUnit::Unknown);
+  EXPECT_EQ(io::read_bvh(kData / "cmu_mb/05_06.bvh").skeleton.unit, motion::LengthUnit::Unknown);
+}

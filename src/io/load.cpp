@@ -1,6 +1,8 @@
 // The loader: picks the reader by extension and pairs an AMC with its subject's ASF.
 #include "io/load.hpp"
 
+#include "motion/fk.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <string>
@@ -103,13 +105,32 @@ fs::path find_asf_for(const fs::path& amc) {
                        "; name one with --asf");
 }
 
+void infer_bvh_length_unit(motion::Skeleton& skeleton) {
+  if (skeleton.unit != motion::LengthUnit::Unknown) return;
+  // The CMU conversions that keep the ASF's bone set — cgspeed's MotionBuilder-friendly release
+  // (LHipJoint, LowerBack, ...) and BVHs with the ASF bone names (lhipjoint, lowerback, ...) —
+  // keep its units too: the ASF/AMC cross-check of trial 01_01 matches at scale 1 (docs/asf_amc.md),
+  // so one unit is 1/0.45 inch. Other BVHs declare nothing and stay unknown.
+  const bool cgspeed_mb = skeleton.find("LHipJoint") >= 0 && skeleton.find("RHipJoint") >= 0 && skeleton.find("LowerBack") >= 0;
+  const bool asf_names = skeleton.find("lhipjoint") >= 0 && skeleton.find("rhipjoint") >= 0 && skeleton.find("lowerback") >= 0;
+  const double height = motion::skeleton_height(skeleton);
+  if ((cgspeed_mb || asf_names) && height > 15.0 && height < 40.0) {  // 85–225 cm tall in those units
+    skeleton.unit = motion::LengthUnit::AsfInchOver045;
+    skeleton.unit_to_cm = 2.54 / 0.45;
+  }
+}
+
 motion::Clip load_clip(const fs::path& path, const LoadOptions& options) {
   const std::string ext = lower_extension(path);
   const bool motion_file = ext == ".bvh" || ext == ".amc";
   std::error_code ec;
   if (motion_file && !fs::exists(path, ec))
     throw ParseError(Kind::Unreadable, path.string(), 0, 0, "no such file");
-  if (ext == ".bvh") return read_bvh(path);
+  if (ext == ".bvh") {
+    motion::Clip clip = read_bvh(path);
+    infer_bvh_length_unit(clip.skeleton);
+    return clip;
+  }
   if (ext == ".amc") {
     const fs::path asf = options.asf ? *options.asf : find_asf_for(path);
     const motion::Skeleton skeleton = read_asf(asf);

@@ -19,6 +19,11 @@ motion::Clip load_clip(const std::filesystem::path& path, const LoadOptions& opt
 // Throws ParseError(Kind::MissingSkeleton) naming the AMC and what was looked for.
 std::filesystem::path find_asf_for(const std::filesystem::path& amc);
 
+// Sets the length unit of BVH skeletons whose origin fixes it: the CMU conversions that keep the
+// ASF bone set (cgspeed MotionBuilder names, or the ASF names) are in the ASF's 1/0.45-inch unit.
+// load_clip applies it; read_bvh alone leaves the unit unknown.
+void infer_bvh_length_unit(motion::Skeleton& skeleton);
+
 // The format a path's extension names: .bvh → Bvh, .amc → AsfAmc, anything else → Unknown.
 motion::Format format_of(const std::filesystem::path& path);
 
