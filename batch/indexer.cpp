@@ -57,7 +57,8 @@ db::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& opti
   record.params_key = key;
   if (annotate) annotate(record.meta);
   if (job.error) {
-    record.error = *job.error;
+    const std::string& e = *job.error;
+    record.error = e.rfind(job.file.string(), 0) == 0 ? job.relative + e.substr(job.file.string().size()) : e;
     return record;
   }
   try {
@@ -81,9 +82,10 @@ db::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& opti
     record.analysis = analysis::analyse_clip(clip, options);
   } catch (const std::exception& e) {
     std::string message = e.what();
-    // Readers name the file themselves; other failures get the path in front.
-    if (message.rfind(job.file.string(), 0) != 0 && message.rfind(job.relative, 0) != 0)
-      message = job.relative + ": " + message;
+    // Readers name the file they were given (absolute); the index speaks in library-relative
+    // paths, so the message starts with the relative one. Other failures get it in front.
+    if (message.rfind(job.file.string(), 0) == 0) message = job.relative + message.substr(job.file.string().size());
+    else if (message.rfind(job.relative, 0) != 0) message = job.relative + ": " + message;
     record.error = std::move(message);
     record.analysis.reset();
   }

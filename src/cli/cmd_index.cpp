@@ -165,8 +165,12 @@ int run_index_command(IndexArgs& a) {
     if (a.prune) std::cout << "; pruned " << pruned;
     std::cout << " → " << a.db << '\n';
   }
-  constexpr std::size_t kShown = 10;
-  for (std::size_t i = 0; i < sink.failures.size() && i < kShown; ++i) std::cerr << "failed: " << sink.failures[i] << '\n';
+  constexpr std::size_t kShown = 5;
+  constexpr std::size_t kWidth = 160;  // a glance; the index keeps the whole message
+  for (std::size_t i = 0; i < sink.failures.size() && i < kShown; ++i) {
+    const std::string& f = sink.failures[i];
+    std::cerr << "  failed: " << (f.size() > kWidth ? f.substr(0, kWidth - 3) + "..." : f) << '\n';
+  }
   if (sink.failures.size() > kShown)
     std::cerr << "... and " << sink.failures.size() - kShown << " more: mocapkf query --failures --db " << a.db << '\n';
   if (summary.cancelled) {
