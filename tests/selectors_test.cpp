@@ -373,8 +373,12 @@ TEST(Saliency, TwoCornersAreBothFound) {
 TEST(Saliency, PickingSuppressesNeighboursWithinTheGap) {
   Eigen::VectorXd s(10);
   s << 0, 1, 5, 4.9, 0, 0, 3, 0, 0, 0;
-  EXPECT_EQ(saliency::pick_salient(s, 4, 2), (Frames{0, 2, 6, 9}));  // 3 is 1 frame from 2
-  EXPECT_EQ(saliency::pick_salient(s, 4, 1), (Frames{0, 2, 3, 9}));
+  // Local maxima: 2 (5) and 6 (3). Frame 3 (4.9) is more salient than 6 but no maximum.
+  EXPECT_EQ(saliency::pick_salient(s, 4, 2), (Frames{0, 2, 6, 9}));
+  EXPECT_EQ(saliency::pick_salient(s, 4, 1), (Frames{0, 2, 6, 9}));
+  // Maxima exhausted: the most salient other frames the gap allows (3, then 1 is 1 from 0 and 2).
+  EXPECT_EQ(saliency::pick_salient(s, 5, 1), (Frames{0, 2, 3, 6, 9}));
+  EXPECT_EQ(saliency::pick_salient(s, 5, 2), (Frames{0, 2, 4, 6, 9}));
   // A gap of 5 blocks everything after the ends: fill with the most salient frames.
   EXPECT_EQ(saliency::pick_salient(s, 5, 5), (Frames{0, 2, 3, 6, 9}));
   EXPECT_EQ(saliency::pick_salient(s, 10, 5).size(), 10u);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "features/peaks.hpp"
 #include "keyframes/frame_sets.hpp"
 #include "keyframes/selector.hpp"
 
@@ -131,7 +132,13 @@ std::vector<int> pick_salient(const Eigen::VectorXd& saliency, int k, int min_ga
   };
   choose(0);
   choose(frames - 1);
-  for (int f : order) {  // non-maximum suppression: the most salient frame of each neighbourhood
+  std::vector<char> peak(static_cast<std::size_t>(frames), 0);
+  for (int f : features::find_peaks(saliency)) peak[static_cast<std::size_t>(f)] = 1;
+  for (int f : order) {  // non-maximum suppression: local maxima first, none within the gap
+    if (chosen.size() == static_cast<std::size_t>(k)) break;
+    if (peak[static_cast<std::size_t>(f)] && !blocked[static_cast<std::size_t>(f)]) choose(f);
+  }
+  for (int f : order) {  // then any frame the gap allows
     if (chosen.size() == static_cast<std::size_t>(k)) break;
     if (!blocked[static_cast<std::size_t>(f)]) choose(f);
   }

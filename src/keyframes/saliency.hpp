@@ -23,9 +23,10 @@ Eigen::VectorXd curve_saliency(const motion::ClipPositions& positions, const std
 // each width is wl or wl + 2 (wl odd) and the total variance Σ (w² − 1)/12 is the closest to σ².
 std::array<int, 3> box_half_widths(double sigma);
 
-// Exactly k frames (2 ≤ k ≤ saliency.size()): the first and last frame, then the most salient
-// frames in decreasing order (ties: the earlier frame) that are at least `min_gap` frames from
-// every frame already chosen; if that runs out before k, the most salient remaining frames
+// Exactly k frames (2 ≤ k ≤ saliency.size()): the first and last frame, then, in decreasing
+// saliency (ties: the earlier frame), the local maxima of the saliency curve (findpeaks
+// semantics) that are at least `min_gap` frames from every frame already chosen; then any
+// frame that far; then, if the gap leaves fewer than k, the most salient remaining frames
 // regardless of the gap. Sorted.
 std::vector<int> pick_salient(const Eigen::VectorXd& saliency, int k, int min_gap);
 
