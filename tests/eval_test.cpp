@@ -321,7 +321,9 @@ TEST(RealClips, KnownPerturbationAndExactReconstruction) {
     // Unwrapped key rows are the stored values plus whole turns, exact up to the last bit of a
     // ±540° double (≈ 1e-13°), hence a mean square of at most ~1e-26, not exactly 0.
     EXPECT_LT(m.paper_error, 1e-24);
-    EXPECT_EQ(m.pos_max, 0.0);
+    // FK of an angle plus whole turns agrees with FK of the angle to rounding (sin/cos of 540°
+    // vs 180°): positions match to ~1e-14 units, far below anything a user could see.
+    EXPECT_LT(m.pos_max, 1e-10);
   }
 }
 

@@ -241,3 +241,32 @@ TEST(FastTrig, MatchesLibmToRoundingOverAWideRange) {
   EXPECT_EQ(s90, 1.0);
   EXPECT_EQ(c90, 0.0);
 }
+
+TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
+  // Bone axes, 1- and 2-dof joints, non-root positions, end sites, and 300 frames (more than one
+  // block, and a partial last block).
+  Skeleton s;
+  s.joints.push_back(make_joint("Root", -1, v(0.5, 1, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(make_joint("A", 0, v(0, 2, 0.5), {CK::Xrotation}));
+  s.joints.back().axis = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  s.joints.push_back(make_joint("B", 1, v(1, 0, 0), {CK::Yposition, CK::Zrotation, CK::Yrotation}));
+  s.joints.push_back(make_joint("C", 0, v(-1, 0, 0), {CK::Yrotation, CK::Xrotation}));
+  s.joints.back().axis = axis_quaternion(Axis::Z, 1.1);
+  Joint tip = make_joint("C_End", 3, v(0, -3, 0), {});
+  tip.end_site = true;
+  s.joints.push_back(tip);
+  s.assign_channel_columns();
+  Clip clip;
+  clip.skeleton = s;
+  clip.values.resize(300, s.channel_count());
+  for (int t = 0; t < 300; ++t)
+    for (int c = 0; c < s.channel_count(); ++c) clip.values(t, c) = 170.0 * std::sin(0.37 * t + 1.3 * c) + (c == 6 ? 400.0 : 0.0);
+  const ClipPositions all = forward_kinematics(clip);
+  ForwardKinematics fk(s);
+  FramePositions p(3, 5);
+  for (int t = 0; t < 300; ++t) {
+    fk.frame(clip.values.row(t).data(), p);
+    for (int j = 0; j < 5; ++j)
+      EXPECT_TRUE(all.block(t, 3 * j, 1, 3).transpose().isApprox(p.col(j), 1e-12)) << "frame " << t << " joint " << j;
+  }
+}

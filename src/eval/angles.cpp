@@ -7,7 +7,6 @@
 
 namespace mocapkf::eval {
 
-double wrap_degrees(double degrees) { return degrees - 360.0 * std::ceil((degrees - 180.0) / 360.0); }
 
 void check_channel_columns(const motion::Clip& clip) {
   if (clip.skeleton.channel_count() != clip.channels())
@@ -26,13 +25,22 @@ motion::ChannelMatrix unwrap_rotation_channels(const motion::Clip& clip) {
 
   // The offset (whole turns) is accumulated from the stored values, so it stays an exact multiple
   // of 360 and rounding never drifts along a long clip.
-  std::vector<double> turns(rotation_columns.size(), 0.0);
+  // Every column at once, positions masked out, so the loop runs straight through a row and
+  // vectorises (3 in 96 CMU channels are positions).
+  const std::size_t columns = static_cast<std::size_t>(out.cols());
+  std::vector<double> is_rotation(columns, 0.0);
+  for (int c : rotation_columns) is_rotation[static_cast<std::size_t>(c)] = 1.0;
+  std::vector<double> turns(columns, 0.0);
+  const double* __restrict mask = is_rotation.data();
+  double* __restrict turn = turns.data();
   for (Eigen::Index t = 1; t < out.rows(); ++t) {
-    for (std::size_t i = 0; i < rotation_columns.size(); ++i) {
-      const Eigen::Index c = rotation_columns[i];
-      const double step = clip.values(t, c) - clip.values(t - 1, c);
-      turns[i] += wrap_degrees(step) - step;
-      out(t, c) = clip.values(t, c) + turns[i];
+    const double* __restrict previous = clip.values.data() + static_cast<std::size_t>(t - 1) * columns;
+    const double* __restrict current = previous + columns;
+    double* __restrict unwrapped = out.data() + static_cast<std::size_t>(t) * columns;
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double step = current[c] - previous[c];
+      turn[c] += mask[c] * (wrap_degrees(step) - step);
+      unwrapped[c] = current[c] + turn[c];
     }
   }
   return out;

@@ -19,18 +19,24 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
                                 std::to_string(values.rows()) + " × " + std::to_string(values.cols()));
   check_channel_columns(original);
   if (values.size() == 0) return 0.0;
-  std::vector<bool> rotation(static_cast<std::size_t>(values.cols()), false);
+  const std::size_t columns = static_cast<std::size_t>(values.cols());
+  std::vector<double> is_rotation(columns, 0.0);
   for (const motion::Joint& joint : original.skeleton.joints)
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
-      rotation[static_cast<std::size_t>(joint.first_channel) + c] = motion::is_rotation(joint.channels[c]);
-
+      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
+  // Straight through each row with positions masked in, so the loop vectorises.
+  const double* __restrict mask = is_rotation.data();
   double sum = 0.0;
   for (Eigen::Index t = 0; t < values.rows(); ++t) {
-    for (Eigen::Index c = 0; c < values.cols(); ++c) {
-      double d = reconstructed(t, c) - values(t, c);
-      if (rotation[static_cast<std::size_t>(c)]) d = wrap_degrees(d);
-      sum += d * d;
+    const double* __restrict a = reconstructed.data() + static_cast<std::size_t>(t) * columns;
+    const double* __restrict b = values.data() + static_cast<std::size_t>(t) * columns;
+    double row = 0.0;
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double raw = a[c] - b[c];
+      const double d = raw + mask[c] * (wrap_degrees(raw) - raw);
+      row += d * d;
     }
+    sum += row;
   }
   return sum / static_cast<double>(values.size());
 }
@@ -54,19 +60,17 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.paper_error = paper_error(clip, rebuilt);
   m.paper_rmse = std::sqrt(m.paper_error);
 
-  // A key frame is the stored frame up to whole turns, so its position error is zero: FK runs only
-  // on the frames between keys, through one workspace.
+  // FK of the whole reconstruction in one blocked pass (faster per frame than skipping the key
+  // frames one at a time, whose error is zero anyway: a key is the stored frame up to whole turns).
   motion::ForwardKinematics fk(clip.skeleton);
-  motion::FramePositions positions(3, joints);
+  motion::ClipPositions rebuilt_positions;
+  fk.clip(rebuilt, rebuilt_positions);
   double sum = 0.0;
   double max = 0.0;
-  for (std::size_t i = 1; i < keys.size(); ++i) {
-    for (int t = keys[i - 1] + 1; t < keys[i]; ++t) {
-      fk.frame(rebuilt.row(t).data(), positions);
-      const FrameError e = frame_position_error(positions, original_positions.row(t).data());
-      sum += e.sum;
-      max = std::max(max, e.max);
-    }
+  for (int t = 0; t < frames; ++t) {
+    const FrameError e = frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
+    sum += e.sum;
+    max = std::max(max, e.max);
   }
   m.pos_mean = joints > 0 ? sum / (static_cast<double>(frames) * static_cast<double>(joints)) : 0.0;
   m.pos_max = max;

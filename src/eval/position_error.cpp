@@ -6,12 +6,12 @@
 
 namespace mocapkf::eval {
 
-FrameError frame_position_error(const motion::FramePositions& reconstructed, const double* original) {
+FrameError frame_position_error(const double* reconstructed, const double* original, Eigen::Index joints) {
   FrameError e;
-  for (Eigen::Index j = 0; j < reconstructed.cols(); ++j) {
-    const double dx = reconstructed(0, j) - original[3 * j];
-    const double dy = reconstructed(1, j) - original[3 * j + 1];
-    const double dz = reconstructed(2, j) - original[3 * j + 2];
+  for (Eigen::Index j = 0; j < joints; ++j) {
+    const double dx = reconstructed[3 * j] - original[3 * j];
+    const double dy = reconstructed[3 * j + 1] - original[3 * j + 1];
+    const double dz = reconstructed[3 * j + 2] - original[3 * j + 2];
     const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
     e.sum += d;
     e.max = std::max(e.max, d);

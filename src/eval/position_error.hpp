@@ -10,8 +10,12 @@ struct FrameError {
   double max = 0.0;  // the largest of those distances
 };
 
-// `original` points at one row of a ClipPositions (x, y, z of each joint in turn).
-FrameError frame_position_error(const motion::FramePositions& reconstructed, const double* original);
+// Both point at `joints` positions stored x, y, z of each joint in turn (a ClipPositions row, or
+// a FramePositions' data).
+FrameError frame_position_error(const double* reconstructed, const double* original, Eigen::Index joints);
+inline FrameError frame_position_error(const motion::FramePositions& reconstructed, const double* original) {
+  return frame_position_error(reconstructed.data(), original, reconstructed.cols());
+}
 
 // A length in file units as % of the skeleton height (NaN when height ≤ 0), and in cm (NaN when
 // the unit is unknown). measure() and the budget selector both convert through these, so a

@@ -20,12 +20,40 @@ constexpr bool is_space(char c) { return is_inline_space(c) || is_line_break(c);
 // Parses a finite decimal number (optional sign, digits with optional '.', optional exponent) that
 // starts at `p` and must end at `end` or at whitespace. Rejects nan, inf, hex, out-of-range
 // values and trailing junk ("1.5abc", "1,5"). On success advances `p` past the number.
+//
+// Mocap files are almost all plain decimals of few digits ("-12.3456"), so those take a fast
+// path: up to 15 digits form an exact integer m < 2^53 and the value is m / 10^k, one correctly
+// rounded IEEE division of two exact doubles (Clinger's fast path) — bit for bit what from_chars
+// returns. Anything else (exponents, longer mantissas) goes to std::from_chars.
 inline bool parse_finite_number(const char*& p, const char* end, double& out) {
   const char* first = p;
   if (first != end && *first == '+') ++first;  // from_chars does not take a leading '+'
-  const char* digit = (first != end && *first == '-') ? first + 1 : first;
+  const bool negative = first != end && *first == '-';
+  const char* digit = negative ? first + 1 : first;
   // from_chars also accepts "nan", "inf" and "infinity": only a digit or '.' may start a number.
   if (digit == end || !((*digit >= '0' && *digit <= '9') || *digit == '.')) return false;
+
+  static constexpr double kPowersOfTen[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                              1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  const char* q = digit;
+  std::uint64_t mantissa = 0;
+  int digits = 0;
+  while (q != end && *q >= '0' && *q <= '9' && digits < 16) mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0'), ++digits;
+  int fraction = 0;
+  if (q != end && *q == '.') {
+    ++q;
+    while (q != end && *q >= '0' && *q <= '9' && digits < 16) {
+      mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0');
+      ++digits;
+      ++fraction;
+    }
+  }
+  if (digits > 0 && digits <= 15 && (q == end || is_space(*q))) {
+    const double magnitude = static_cast<double>(mantissa) / kPowersOfTen[fraction];
+    out = negative ? -magnitude : magnitude;
+    p = q;
+    return true;
+  }
   const auto [next, ec] = std::from_chars(first, end, out);
   if (ec != std::errc() || (next != end && !is_space(*next))) return false;
   p = next;

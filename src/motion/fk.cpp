@@ -1,5 +1,7 @@
 #include "motion/fk.hpp"
 
+#include <algorithm>
+
 #include "motion/fast_trig.hpp"
 
 namespace mocapkf::motion {
@@ -64,6 +66,13 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
     p.has_axis = has_bone_axis(joint);
     p.axis = joint.axis.toRotationMatrix();
   }
+  for (JointPlan& p : plan_) p.leaf = true;
+  for (const JointPlan& p : plan_)
+    if (p.parent >= 0) plan_[static_cast<std::size_t>(p.parent)].leaf = false;
+  for (const JointPlan& p : plan_) {
+    slot_of_joint_.push_back(static_cast<int>(slot_column_.size()));
+    for (int r = 0; r < p.rotations; ++r) slot_column_.push_back(p.rotation_column[static_cast<std::size_t>(r)]);
+  }
 }
 
 void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositions> positions) {
@@ -93,9 +102,113 @@ void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositi
 void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positions) {
   const Eigen::Index joints = joint_count();
   positions.resize(values.rows(), 3 * joints);
-  for (Eigen::Index t = 0; t < values.rows(); ++t) {
-    Eigen::Map<FramePositions> row(positions.row(t).data(), 3, joints);
-    frame(values.row(t).data(), row);
+  const std::size_t block = kBlock;
+  block_rotation_.resize(plan_.size() * 9 * block);
+  block_position_.resize(plan_.size() * 3 * block);
+  block_angle_.resize(slot_column_.size() * block);
+  block_sin_.resize(slot_column_.size() * block);
+  block_cos_.resize(slot_column_.size() * block);
+  for (Eigen::Index first = 0; first < values.rows(); first += kBlock)
+    clip_block(values, first, static_cast<int>(std::min<Eigen::Index>(kBlock, values.rows() - first)), positions);
+}
+
+// Like sincos_degrees: an AVX2 build and a baseline one, chosen at load time, identical results.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void ForwardKinematics::clip_block(const ChannelMatrix& values, Eigen::Index first, int n, ClipPositions& positions) {
+  constexpr std::size_t B = kBlock;
+  // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
+  double* const rotation = block_rotation_.data();
+  double* const position = block_position_.data();
+  const std::size_t columns = static_cast<std::size_t>(values.cols());
+  const double* const rows = values.data() + static_cast<std::size_t>(first) * columns;
+
+  // Every angle of the block at once: one vectorised sincos pass.
+  for (std::size_t k = 0; k < slot_column_.size(); ++k)
+    for (int i = 0; i < n; ++i)
+      block_angle_[k * B + static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(slot_column_[k])];
+  for (std::size_t k = 0; k < slot_column_.size(); ++k)
+    sincos_degrees(&block_angle_[k * B], static_cast<std::size_t>(n), &block_sin_[k * B], &block_cos_[k * B]);
+
+  double translation[3][B];
+  for (std::size_t j = 0; j < plan_.size(); ++j) {
+    const JointPlan& p = plan_[j];
+    double* g = rotation + j * 9 * B;
+    double* x = position + j * 3 * B;
+    for (int a = 0; a < 3; ++a) {
+      const int column = p.position_column[static_cast<std::size_t>(a)];
+      for (int i = 0; i < n; ++i)
+        translation[a][i] = column >= 0 ? rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(column)] : p.offset[a];
+    }
+    if (p.parent < 0) {
+      for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < n; ++i) x[a * B + static_cast<std::size_t>(i)] = translation[a][i];
+      for (int e = 0; e < 9; ++e) {
+        const double value = p.has_axis ? p.axis(e % 3, e / 3) : (e % 4 == 0 ? 1.0 : 0.0);
+        for (int i = 0; i < n; ++i) g[static_cast<std::size_t>(e) * B + static_cast<std::size_t>(i)] = value;
+      }
+    } else {
+      const double* pg = rotation + static_cast<std::size_t>(p.parent) * 9 * B;
+      const double* px = position + static_cast<std::size_t>(p.parent) * 3 * B;
+      for (int a = 0; a < 3; ++a)
+        for (int i = 0; i < n; ++i) {
+          const std::size_t u = static_cast<std::size_t>(i);
+          x[a * B + u] = px[a * B + u] + pg[(0 + a) * B + u] * translation[0][i] + pg[(3 + a) * B + u] * translation[1][i] +
+                         pg[(6 + a) * B + u] * translation[2][i];
+        }
+      if (p.leaf) continue;  // end sites and other leaves: only their position matters
+      if (p.has_axis) {  // g = parent · C
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a)
+            for (int i = 0; i < n; ++i) {
+              const std::size_t u = static_cast<std::size_t>(i);
+              g[(3 * b + a) * B + u] = pg[(0 + a) * B + u] * p.axis(0, b) + pg[(3 + a) * B + u] * p.axis(1, b) +
+                                       pg[(6 + a) * B + u] * p.axis(2, b);
+            }
+      }
+    }
+    // g ← source · R_axis(angle) for each rotation, mixing two columns (see rotate_columns). The
+    // first rotation reads the parent's rotation directly, so nothing is copied but the column
+    // it leaves alone.
+    const double* source = (p.parent < 0 || p.has_axis) ? g : rotation + static_cast<std::size_t>(p.parent) * 9 * B;
+    if (source != g && p.rotations == 0) std::copy(source, source + 9 * B, g);
+    for (int r = 0; r < p.rotations; ++r) {
+      const std::size_t slot = static_cast<std::size_t>(slot_of_joint_[j] + r);
+      const double* s = &block_sin_[slot * B];
+      const double* c = &block_cos_[slot * B];
+      const int axis = static_cast<int>(p.rotation_axis[static_cast<std::size_t>(r)]);
+      const std::size_t ci = static_cast<std::size_t>((axis + 1) % 3);
+      const std::size_t cj = static_cast<std::size_t>((axis + 2) % 3);
+      const double* from = r == 0 ? source : g;
+      if (r == 0 && from != g) std::copy(from + 3 * static_cast<std::size_t>(axis) * B, from + (3 * static_cast<std::size_t>(axis) + 3) * B, g + 3 * static_cast<std::size_t>(axis) * B);
+      for (std::size_t a = 0; a < 3; ++a) {
+        const double* fi = from + (3 * ci + a) * B;
+        const double* fj = from + (3 * cj + a) * B;
+        double* gi = g + (3 * ci + a) * B;
+        double* gj = g + (3 * cj + a) * B;
+        for (int i = 0; i < n; ++i) {
+          const double vi = fi[i], vj = fj[i];
+          gi[i] = c[i] * vi + s[i] * vj;
+          gj[i] = c[i] * vj - s[i] * vi;
+        }
+      }
+    }
+    if (p.has_axis) {  // g ← g · Cᵀ
+      for (int i = 0; i < n; ++i) {
+        const std::size_t u = static_cast<std::size_t>(i);
+        double m[9];
+        for (int e = 0; e < 9; ++e) m[e] = g[static_cast<std::size_t>(e) * B + u];
+        for (int b = 0; b < 3; ++b)
+          for (int a = 0; a < 3; ++a)
+            g[static_cast<std::size_t>(3 * b + a) * B + u] = m[a] * p.axis(b, 0) + m[3 + a] * p.axis(b, 1) + m[6 + a] * p.axis(b, 2);
+      }
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    double* out = positions.row(first + i).data();
+    for (std::size_t j = 0; j < plan_.size(); ++j)
+      for (int a = 0; a < 3; ++a) out[3 * j + static_cast<std::size_t>(a)] = position[(j * 3 + static_cast<std::size_t>(a)) * B + static_cast<std::size_t>(i)];
   }
 }
 

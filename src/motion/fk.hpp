@@ -27,7 +27,9 @@ class ForwardKinematics {
 
   // One frame; `frame_values` points at C channel values. Allocates nothing.
   void frame(const double* frame_values, Eigen::Ref<FramePositions> positions);
-  // Every frame of `values` (T × C) into `positions` (resized to T × 3J on first use).
+  // Every frame of `values` (T × C) into `positions` (resized to T × 3J). Frames go through in
+  // blocks, each joint's rotations and positions stored per component across the block's frames,
+  // so the inner loops run over frames and vectorise; same results as frame() to rounding.
   void clip(const ChannelMatrix& values, ClipPositions& positions);
 
   int joint_count() const { return static_cast<int>(skeleton_->joints.size()); }
@@ -42,12 +44,22 @@ class ForwardKinematics {
     std::array<int, 3> rotation_column{};              // in composition order
     std::array<Axis, 3> rotation_axis{};
     bool has_axis = false;                             // ASF bone axis C present
+    bool leaf = false;                                 // no child: its rotation is never needed
     Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();
   };
 
+  void clip_block(const ChannelMatrix& values, Eigen::Index first, int count, ClipPositions& positions);
+
+  static constexpr int kBlock = 128;  // frames per block: the workspace stays in L2
+
   const Skeleton* skeleton_;
   std::vector<JointPlan> plan_;
-  std::vector<Eigen::Matrix3d> global_;  // workspace: world rotation of each joint
+  std::vector<Eigen::Matrix3d> global_;  // workspace of frame(): world rotation of each joint
+  // Workspace of clip(), kBlock frames wide: per joint 9 rotation and 3 position components; per
+  // rotation slot (joint, r) the angles, their sines and cosines.
+  std::vector<int> slot_of_joint_;       // first rotation slot of each joint
+  std::vector<int> slot_column_;         // channel column of each rotation slot
+  std::vector<double> block_rotation_, block_position_, block_angle_, block_sin_, block_cos_;
 };
 
 ClipPositions forward_kinematics(const Clip& clip);
