@@ -235,3 +235,21 @@ TEST(ParamsKey, ChangesWithEveryParameterAndIsStable) {
   b.params.k = 10;
   EXPECT_NE(batch::params_key(b), base);
 }
+
+TEST_F(IndexGraph, AFileThatVanishesAfterTheScanIsAFailureNotACrash) {
+  fs::remove(dir.path() / "run_2.bvh");
+  VectorSink sink;
+  batch::IndexOptions options;
+  options.threads = 2;
+  const batch::Summary summary = batch::run_index(jobs, options, "{}", sink, {});
+  EXPECT_EQ(summary.indexed, 11);
+  EXPECT_EQ(summary.failed, 4);
+  bool seen = false;
+  for (const auto& r : sink.records)
+    if (r.meta.path == "run_2.bvh") {
+      seen = true;
+      ASSERT_TRUE(r.error.has_value());
+      EXPECT_NE(r.error->find("vanished"), std::string::npos) << *r.error;
+    }
+  EXPECT_TRUE(seen);
+}
