@@ -227,11 +227,20 @@ TEST_F(Library, QueryShowAndExportTheResult) {
 }
 
 TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
-  // Enough work to take a few seconds on one thread: 40 copies of a 885-frame clip.
-  for (int i = 0; i < 40; ++i) fs::copy_file(kData / "cmu_mb/05_06.bvh", lib_ / "cmu" / ("copy_" + std::to_string(i) + ".bvh"));
+  // Enough work that one thread cannot finish before the poll below sees the first commits:
+  // 300 copies of a 885-frame clip (about two seconds on one thread in a release build).
+  constexpr int kCopies = 300;
+  // Hard links keep 300 clips from costing 250 MB of temporary disk.
+  fs::copy_file(kData / "cmu_mb/05_06.bvh", lib_ / "cmu/copy_0.bvh");
+  for (int i = 1; i < kCopies; ++i) {
+    const fs::path copy = lib_ / "cmu" / ("copy_" + std::to_string(i) + ".bvh");
+    std::error_code ec;
+    fs::create_hard_link(lib_ / "cmu/copy_0.bvh", copy, ec);
+    if (ec) fs::copy_file(lib_ / "cmu/copy_0.bvh", copy);
+  }
 
   const fs::path reference = root_ / "reference.sqlite";
-  ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + reference.string() + "' --threads 1").code, 3);
+  ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + reference.string() + "' --threads 2").code, 3);
 
   const std::string db_arg = "--db=" + db_.string();
   std::vector<std::string> args{kBinary, "index", lib_.string(), db_arg, "--threads", "1"};
@@ -248,8 +257,8 @@ TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
 
   // Kill it once some, but not all, clips are committed.
   int committed = 0;
-  for (int tries = 0; tries < 2000 && committed < 3; ++tries) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int tries = 0; tries < 20000 && committed < 3; ++tries) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
     try {
       mocapkf::db::Connection c(db_, mocapkf::db::Connection::Mode::ReadOnly);
       mocapkf::db::Statement s(c, "SELECT count(*) FROM clips");
@@ -263,7 +272,7 @@ TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
   ::waitpid(pid, &status, 0);
   ASSERT_TRUE(WIFSIGNALED(status)) << "the run finished before it could be killed";
   ASSERT_GE(committed, 3);
-  ASSERT_LT(committed, 44);
+  ASSERT_LT(committed, kCopies);
 
   const CommandResult resumed = run("index '" + lib_.string() + "' --db '" + db_.string() + "' --threads 2 --json");
   ASSERT_EQ(resumed.code, 3) << resumed.err;
