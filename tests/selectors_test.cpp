@@ -6,6 +6,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 
 #include "features/curve.hpp"
@@ -338,6 +339,27 @@ TEST(Saliency, ASharpCornerIsTheMostSalientFrame) {
   params.k = 3;
   const features::FeatureCurve curve = hand_curve(Eigen::VectorXd::Zero(101), {0, 100});
   EXPECT_EQ(run("saliency", clip, p, curve, params), (Frames{0, 50, 100}));
+}
+
+TEST(Saliency, DoesNotDependOnWhatTheHeapHeldBefore) {
+  // The box filters used to leave their first rows unset, and the next pass's running sum read
+  // them: saliency then depended on leftover heap contents (a batch of clips gave other key
+  // frames than each clip alone). Freed blocks of the filters' sizes, filled with NaN, are what
+  // malloc hands out next; the result must not change and must stay finite.
+  const motion::ClipPositions p = corner_trajectory(301, 150);
+  const std::vector<double> sigmas{3, 6, 12};
+  const Eigen::VectorXd clean = saliency::curve_saliency(p, sigmas);
+  ASSERT_TRUE(clean.allFinite());
+  for (int round = 0; round < 3; ++round) {
+    {
+      std::vector<Eigen::MatrixXd> poison;
+      for (int rows = 301; rows <= 301 + 2 * 60; ++rows)
+        poison.emplace_back(Eigen::MatrixXd::Constant(rows, 4, std::numeric_limits<double>::quiet_NaN()));
+    }
+    const Eigen::VectorXd again = saliency::curve_saliency(p, sigmas);
+    ASSERT_TRUE(again.allFinite()) << "round " << round;
+    EXPECT_EQ(again, clean) << "round " << round;
+  }
 }
 
 TEST(Saliency, BoxWidthsMatchTheGaussiansVariance) {

@@ -40,7 +40,7 @@ void fill_strip(const motion::ClipPositions& p, Eigen::Index first, int pad, Str
 // Moving average of width 2h + 1 down the rows, as a running sum (O(1) per row whatever h).
 // Rows closer than h to either end of `in` are left unset; the caller pads enough for that.
 void box_pass(const Strip& in, int h, Strip& out) {
-  out.resize(in.rows(), kStrip);
+  out.setZero(in.rows(), kStrip);  // rows left unset here are read (never used) by the next pass: keep them finite
   if (h == 0) {
     out = in;
     return;
