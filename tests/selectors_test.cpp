@@ -12,6 +12,7 @@
 #include "features/curve.hpp"
 #include "io/bvh.hpp"
 #include "keyframes/amplitude.hpp"
+#include "keyframes/chord.hpp"
 #include "keyframes/frame_sets.hpp"
 #include "keyframes/quaternion.hpp"
 #include "keyframes/saliency.hpp"
@@ -413,6 +414,143 @@ TEST(Saliency, ReportsItsScales) {
             nlohmann::json::parse(R"({"k":7,"sigmas_s":[0.025,0.05,0.1,0.2],"min_gap_s":0.05})"));
 }
 
+// ---------------------------------------------------------------- chord
+
+namespace {
+
+using chord::Trajectory;
+
+// A reproducible random walk: `frames` × `columns`, steps uniform in [−1, 1].
+Trajectory random_walk(int frames, int columns, unsigned seed) {
+  Trajectory u(frames, columns);
+  unsigned state = seed;
+  auto next = [&state] {
+    state = state * 1664525u + 1013904223u;
+    return static_cast<double>(state >> 8) / static_cast<double>(1u << 24) * 2.0 - 1.0;
+  };
+  for (int c = 0; c < columns; ++c) u(0, c) = 0.0;
+  for (int t = 1; t < frames; ++t)
+    for (int c = 0; c < columns; ++c) u(t, c) = u(t - 1, c) + next();
+  return u;
+}
+
+double total_cost(const Trajectory& u, const Frames& keys) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) sum += chord::segment_cost(u, keys[i], keys[i + 1]);
+  return sum;
+}
+
+}  // namespace
+
+TEST(Chord, SegmentCostIsTheSquaredDistanceFromTheChord) {
+  // Column 0: t² for t = 0..4; column 1: 3t (straight, costs nothing). Chord 0 → 4 of t² is 4t:
+  // off by 1 − 4, 4 − 8, 9 − 12 → 9 + 16 + 9 = 34. Chord 0 → 2: 1 − 2 → 1.
+  Trajectory u(5, 2);
+  for (int t = 0; t < 5; ++t) u.row(t) << t * t, 3.0 * t;
+  EXPECT_DOUBLE_EQ(chord::segment_cost(u, 0, 4), 34.0);
+  EXPECT_DOUBLE_EQ(chord::segment_cost(u, 0, 2), 1.0);
+  EXPECT_DOUBLE_EQ(chord::segment_cost(u, 2, 3), 0.0);  // nothing strictly inside
+  std::vector<double> out, work;
+  chord::costs_from(u, 0, 4, out, work);
+  ASSERT_EQ(out.size(), 5u);
+  EXPECT_NEAR(out[4], 34.0, 1e-12);
+  EXPECT_NEAR(out[2], 1.0, 1e-12);
+  // Backwards from 4: [2, 4] is 4, 9, 16 with chord midpoint 10 → 1; [1, 4]: chord 1 + 5τ gives
+  // 6, 11 against 4, 9 → 4 + 4 = 8.
+  chord::costs_from(u, 4, 0, out, work);
+  EXPECT_NEAR(out[2], 1.0, 1e-12);
+  EXPECT_NEAR(out[3], 8.0, 1e-12);
+  EXPECT_NEAR(out[4], 34.0, 1e-12);
+}
+
+TEST(Chord, OnePassCostsEqualTheDirectSums) {
+  const Trajectory u = random_walk(60, 7, 11);
+  std::vector<double> out, work;
+  chord::costs_from(u, 12, 50, out, work);
+  ASSERT_EQ(out.size(), 39u);
+  for (int len = 0; len <= 38; ++len)
+    EXPECT_NEAR(out[static_cast<std::size_t>(len)], chord::segment_cost(u, 12, 12 + len), 1e-9) << "len " << len;
+  chord::costs_from(u, 50, 12, out, work);
+  for (int len = 0; len <= 38; ++len)
+    EXPECT_NEAR(out[static_cast<std::size_t>(len)], chord::segment_cost(u, 50 - len, 50), 1e-9) << "len " << len;
+}
+
+TEST(Chord, RefinementFindsTheCornersOfAPolyline) {
+  // x grows for frames 0..30, then y for 30..70, then x again: corners at 30 and 70. Uniform
+  // keys 0, 33, 67, 100 move to the corners, where every chord lies on the path (cost 0); the
+  // second sweep moves nothing.
+  Trajectory u(101, 2);
+  for (int t = 0; t <= 100; ++t) u.row(t) << std::min(t, 30) + std::max(0, t - 70), std::clamp(t - 30, 0, 40);
+  Frames keys = uniform_frames(101, 4);
+  ASSERT_EQ(keys, (Frames{0, 33, 67, 100}));
+  EXPECT_EQ(chord::refine(u, keys, 50), 2);
+  EXPECT_EQ(keys, (Frames{0, 30, 70, 100}));
+  EXPECT_EQ(total_cost(u, keys), 0.0);
+  Frames unmoved = uniform_frames(101, 4);
+  EXPECT_EQ(chord::refine(u, unmoved, 0), 0);  // no sweep allowed: nothing moves
+  EXPECT_EQ(unmoved, (Frames{0, 33, 67, 100}));
+}
+
+TEST(Chord, OneInnerKeyLandsOnTheBruteForceMinimum) {
+  const Trajectory u = random_walk(80, 5, 3);
+  int best = 1;
+  for (int m = 2; m < 79; ++m)
+    if (chord::segment_cost(u, 0, m) + chord::segment_cost(u, m, 79) <
+        chord::segment_cost(u, 0, best) + chord::segment_cost(u, best, 79))
+      best = m;
+  Frames keys{0, 40, 79};
+  chord::refine(u, keys, 50);
+  EXPECT_EQ(keys, (Frames{0, best, 79}));
+}
+
+TEST(Chord, RefinementNeverRaisesTheCostAndStopsAtAFixedPoint) {
+  const Trajectory u = random_walk(500, 9, 5);
+  Frames keys = uniform_frames(500, 20);
+  const double before = total_cost(u, keys);
+  const int sweeps = chord::refine(u, keys, 100);
+  EXPECT_GE(sweeps, 2);
+  EXPECT_LT(sweeps, 100);
+  EXPECT_TRUE(valid_key_set(keys, 500));
+  EXPECT_EQ(keys.size(), 20u);
+  EXPECT_LT(total_cost(u, keys), before);
+  // At the fixed point no key can improve alone: one sweep, nothing moves.
+  const Frames fixed = keys;
+  EXPECT_EQ(chord::refine(u, keys, 100), 1);
+  EXPECT_EQ(keys, fixed);
+  for (std::size_t i = 1; i + 1 < keys.size(); ++i) {
+    const int p = keys[i - 1], q = keys[i + 1];
+    const double here = chord::segment_cost(u, p, keys[i]) + chord::segment_cost(u, keys[i], q);
+    for (int m = p + 1; m < q; ++m)
+      EXPECT_GE(chord::segment_cost(u, p, m) + chord::segment_cost(u, m, q), here * (1 - 1e-9)) << "key " << i;
+  }
+}
+
+TEST(Chord, SelectorRefinesUniformKeysOnTheJointPositions) {
+  // One point on the polyline above, as the clip's positions: the selector's keys are the corners.
+  motion::ClipPositions p = motion::ClipPositions::Zero(101, 3);
+  for (int t = 0; t <= 100; ++t) {
+    p(t, 0) = std::min(t, 30) + std::max(0, t - 70);
+    p(t, 1) = std::clamp(t - 30, 0, 40);
+  }
+  const motion::Clip clip = blank_clip(101);
+  const features::FeatureCurve curve = hand_curve(Eigen::VectorXd::Zero(101), {0, 100});
+  SelectorParams params;
+  params.k = 4;
+  EXPECT_EQ(run("chord", clip, p, curve, params), (Frames{0, 30, 70, 100}));
+  params.chord_max_sweeps = 0;  // uniform, untouched
+  EXPECT_EQ(run("chord", clip, p, curve, params), (Frames{0, 33, 67, 100}));
+  params.chord_max_sweeps = -1;
+  EXPECT_THROW(run("chord", clip, p, curve, params), std::invalid_argument);
+  params = {};
+  EXPECT_THROW(run("chord", clip, p, curve, params), std::invalid_argument);  // needs K
+  params.k = 200;
+  EXPECT_EQ(run("chord", clip, p, curve, params).size(), 101u);
+  const auto selector = make_selector("chord");
+  EXPECT_TRUE(selector->requires_k());
+  params.k = 7;
+  EXPECT_EQ(selector->parameters(params), nlohmann::json::parse(R"({"k":7,"max_sweeps":50})"));
+}
+
 // ---------------------------------------------------------------- every selector
 
 TEST(Selectors, EveryOneGivesAValidSetOnAHandBuiltClip) {
@@ -422,7 +560,7 @@ TEST(Selectors, EveryOneGivesAValidSetOnAHandBuiltClip) {
       features::compute_curve(clip.skeleton, positions, motion::skeleton_height(clip.skeleton));
   SelectorParams p;
   p.k = 15;
-  for (const char* method : {"amplitude", "uniform", "saliency", "quaternion"}) {
+  for (const char* method : {"amplitude", "uniform", "saliency", "quaternion", "chord"}) {
     const Frames keys = run(method, clip, positions, curve, p);
     EXPECT_EQ(keys.size(), 15u) << method;
     EXPECT_TRUE(valid_key_set(keys, 300)) << method;
@@ -447,7 +585,7 @@ TEST(RealFixtures, EverySelectorOnACmuClip) {
   SelectorParams p;
   for (int k : {2, 10, 37, 90}) {
     p.k = k;
-    for (const char* method : {"amplitude", "uniform", "saliency", "quaternion"}) {
+    for (const char* method : {"amplitude", "uniform", "saliency", "quaternion", "chord"}) {
       const Frames keys = run(method, clip, positions, curve, p);
       EXPECT_EQ(static_cast<int>(keys.size()), k) << method << " k " << k;
       EXPECT_TRUE(valid_key_set(keys, 885)) << method << " k " << k;

@@ -1,8 +1,14 @@
 // mocapkf compare FILE...: the paper's Table 3 — every method at the same K, per clip.
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
@@ -12,14 +18,132 @@ namespace mocapkf::cli {
 
 namespace {
 
-// Budget chooses its own K, so it has no place in an equal-K comparison.
-const std::vector<std::string> kCompared{"amplitude", "uniform", "saliency", "quaternion", "optimal"};
+// Budget chooses its own K, so it has no place in an equal-K comparison. Optimal is the bound
+// (least eq. 2 error), not a contender: --markdown marks the best of the others.
+const std::vector<std::string> kCompared{"amplitude", "uniform", "saliency", "quaternion", "chord", "optimal"};
+constexpr const char* kBound = "optimal";
 
 struct CompareArgs {
   std::vector<std::string> files;
   bool json = false;
+  bool markdown = false;
   AnalysisCli analysis;
 };
+
+// One analysed clip, or why it could not be.
+struct ClipRow {
+  std::string file;
+  std::optional<analysis::ClipAnalysis> result;
+  std::string error;
+};
+
+std::string fixed(double value, int digits) {
+  if (!std::isfinite(value)) return "n/a";
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+// Text that cannot break a markdown table row.
+std::string cell_text(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += "\\|";
+    else out += (c == '\n' || c == '\r') ? ' ' : c;
+  }
+  return out;
+}
+
+// "parent/name": enough to tell 01_01.bvh of one conversion from another and from 01_01.amc.
+std::string short_name(const std::string& file) {
+  const std::filesystem::path p(file);
+  const std::string parent = p.parent_path().filename().string();
+  return parent.empty() ? p.filename().string() : parent + "/" + p.filename().string();
+}
+
+// The per-clip table, then a summary table over the clips that were analysed. A cell is
+// "paper error · max joint-position error % of height (cm)"; bold is the row's best of the
+// methods other than the bound, per metric.
+void print_markdown(const std::vector<ClipRow>& rows) {
+  std::vector<std::string> methods;
+  for (const ClipRow& r : rows)
+    if (r.result) {
+      for (const auto& m : r.result->methods) methods.push_back(m.method);
+      break;
+    }
+  std::cout << "Cells: paper error (eq. 2) · max joint-position error, % of skeleton height (cm where the "
+               "file's unit is known). **Bold**: best of the row, per metric, without `"
+            << kBound << "` (the least-eq. 2 bound).\n\n";
+  std::cout << "| clip | frames | K | ratio % |";
+  for (const auto& m : methods) std::cout << ' ' << m << " |";
+  std::cout << "\n|---|---:|---:|---:|";
+  for (std::size_t i = 0; i < methods.size(); ++i) std::cout << "---|";
+  std::cout << '\n';
+
+  const std::size_t n = methods.size();
+  std::vector<double> sum_paper(n, 0.0), sum_mean(n, 0.0), sum_max(n, 0.0);
+  std::vector<int> best_paper_count(n, 0), best_mean_count(n, 0), le_uniform_paper(n, 0), le_uniform_mean(n, 0),
+      le_uniform_max(n, 0);
+  int analysed = 0;
+  const auto uniform_at = std::find(methods.begin(), methods.end(), "uniform");
+  const std::size_t uniform = static_cast<std::size_t>(uniform_at - methods.begin());
+
+  for (const ClipRow& r : rows) {
+    if (!r.result || r.result->methods.size() != n) {
+      std::cout << "| " << cell_text(short_name(r.file)) << " | error: " << cell_text(r.error) << " |\n";
+      continue;
+    }
+    ++analysed;
+    const auto& ms = r.result->methods;
+    double best_paper = std::numeric_limits<double>::infinity(), best_max = best_paper, best_mean = best_paper;
+    for (const auto& m : ms) {
+      if (m.method == kBound) continue;
+      best_paper = std::min(best_paper, m.metrics.paper_error);
+      best_max = std::min(best_max, m.metrics.pos_max_pct);
+      best_mean = std::min(best_mean, m.metrics.pos_mean_pct);
+    }
+    const eval::Metrics& first = ms.front().metrics;
+    std::cout << "| " << cell_text(short_name(r.file)) << " | " << r.result->frames << " | " << first.k << " | "
+              << fixed(first.ratio_pct, 1) << " |";
+    for (std::size_t i = 0; i < n; ++i) {
+      const eval::Metrics& e = ms[i].metrics;
+      const bool contender = ms[i].method != kBound;
+      const bool bold_paper = contender && e.paper_error == best_paper;
+      const bool bold_max = contender && e.pos_max_pct == best_max;
+      std::cout << ' ' << (bold_paper ? "**" : "") << fixed(e.paper_error, 2) << (bold_paper ? "**" : "") << " · "
+                << (bold_max ? "**" : "") << fixed(e.pos_max_pct, 1) << (bold_max ? "**" : "");
+      if (std::isfinite(e.pos_max_cm)) std::cout << " (" << fixed(e.pos_max_cm, 1) << " cm)";
+      std::cout << " |";
+      sum_paper[i] += e.paper_error;
+      sum_mean[i] += e.pos_mean_pct;
+      sum_max[i] += e.pos_max_pct;
+      best_paper_count[i] += bold_paper;
+      best_mean_count[i] += contender && e.pos_mean_pct == best_mean;
+      if (uniform < n) {
+        const eval::Metrics& u = ms[uniform].metrics;
+        le_uniform_paper[i] += e.paper_error <= u.paper_error;
+        le_uniform_mean[i] += e.pos_mean_pct <= u.pos_mean_pct;
+        le_uniform_max[i] += e.pos_max_pct <= u.pos_max_pct;
+      }
+    }
+    std::cout << '\n';
+  }
+  if (analysed == 0) return;
+
+  const double count = analysed;
+  std::cout << "\nOver " << analysed << " clips (means of the per-clip values; position errors in % of height):\n\n"
+            << "| method | paper error | mean pos. error | max pos. error | best paper error | best mean pos. "
+               "error | ≤ uniform: paper / mean pos. / max pos. |\n|---|---:|---:|---:|---:|---:|---|\n";
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool contender = methods[i] != kBound;
+    std::cout << "| " << methods[i] << " | " << fixed(sum_paper[i] / count, 2) << " | " << fixed(sum_mean[i] / count, 2)
+              << " | " << fixed(sum_max[i] / count, 2) << " | " << (contender ? std::to_string(best_paper_count[i]) : "–")
+              << " | " << (contender ? std::to_string(best_mean_count[i]) : "–") << " | ";
+    if (uniform < n)
+      std::cout << le_uniform_paper[i] << " / " << le_uniform_mean[i] << " / " << le_uniform_max[i] << " of " << analysed;
+    std::cout << " |\n";
+  }
+}
 
 void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
   double best_paper = std::numeric_limits<double>::infinity();
@@ -50,19 +174,26 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "compare", "Every method at the same K on each clip (the paper's Table 3); * marks the best per column");
   cmd->add_option("files", args->files, "One or more .bvh / .amc files")->required()->check(CLI::ExistingFile);
-  cmd->add_flag("--json", args->json,
-                "One JSON object per file: file, frames, k, methods: [{method, k, ratio_pct, paper_error, pos_mean, "
-                "pos_max}] (pos_* in % of height)");
+  auto* json = cmd->add_flag("--json", args->json,
+                             "One JSON object per file: file, frames, k, methods: [{method, k, ratio_pct, paper_error, "
+                             "pos_mean, pos_max}] (pos_* in % of height)");
+  cmd->add_flag("--markdown", args->markdown,
+                "All files in one markdown table (paper error · max position error per method, best in bold), "
+                "then a summary table over the clips")
+      ->excludes(json);
   add_analysis_options(cmd, args->analysis);
   cmd->callback([args, &exit_code] {
     finish_analysis_options(args->analysis);
     args->analysis.options.methods = kCompared;
     exit_code = kExitOk;
+    std::vector<ClipRow> rows;
     for (const std::string& file : args->files) {
       try {
         const motion::Clip clip = io::load_clip(file);
-        const analysis::ClipAnalysis r = analysis::analyse_clip(clip, args->analysis.options);
-        if (args->json) {
+        analysis::ClipAnalysis r = analysis::analyse_clip(clip, args->analysis.options);
+        if (args->markdown) {
+          rows.push_back({file, std::move(r), {}});
+        } else if (args->json) {
           nlohmann::json methods = nlohmann::json::array();
           for (const auto& m : r.methods) {
             nlohmann::json j = metrics_json(m.metrics);
@@ -80,10 +211,12 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         }
       } catch (const std::exception& e) {
         if (args->json) std::cout << nlohmann::json{{"file", file}, {"error", e.what()}}.dump() << '\n';
+        if (args->markdown) rows.push_back({file, std::nullopt, e.what()});
         std::cerr << "mocapkf compare: " << e.what() << '\n';
         exit_code = kExitInputFailed;
       }
     }
+    if (args->markdown) print_markdown(rows);
   });
 }
 

@@ -5,7 +5,7 @@
 namespace mocapkf::keyframes {
 
 const std::vector<std::string>& selector_names() {
-  static const std::vector<std::string> names{"amplitude", "uniform", "saliency", "quaternion", "optimal", "budget"};
+  static const std::vector<std::string> names{"amplitude", "uniform", "saliency", "quaternion", "chord", "optimal", "budget"};
   return names;
 }
 
@@ -14,6 +14,7 @@ std::unique_ptr<Selector> make_selector(std::string_view name) {
   if (name == "uniform") return make_uniform_selector();
   if (name == "saliency") return make_saliency_selector();
   if (name == "quaternion") return make_quaternion_selector();
+  if (name == "chord") return make_chord_selector();
   if (name == "optimal") return make_optimal_selector();
   if (name == "budget") return make_budget_selector();
   std::string known;

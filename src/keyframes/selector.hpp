@@ -24,6 +24,8 @@ struct SelectorParams {
   double min_gap_s = 0.05;       // merge: frames closer than this (seconds) collapse
   // saliency (Bulut & Capin)
   std::vector<double> saliency_sigmas_s{0.025, 0.05, 0.1, 0.2};  // Gaussian scales, seconds
+  // chord (ours): uniform keys, then local moves until no key moves or this many sweeps
+  int chord_max_sweeps = 50;
   // optimal
   int max_segment = 0;           // longest segment the DP considers, frames; 0 = automatic
   // budget: max joint-position error allowed; cm when the unit is known, else % of height
@@ -42,7 +44,7 @@ class Selector {
  public:
   virtual ~Selector() = default;
   virtual std::string_view name() const = 0;
-  // True for methods that cannot choose their own K (uniform, saliency, quaternion, optimal).
+  // True for methods that cannot choose their own K (uniform, saliency, quaternion, chord, optimal).
   virtual bool requires_k() const = 0;
   // Sorted, unique frame indices in [0, T); first 0 and last T − 1 always included.
   // Throws std::invalid_argument for unusable parameters (e.g. a missing K).
@@ -51,7 +53,7 @@ class Selector {
   virtual nlohmann::json parameters(const SelectorParams& params) const = 0;
 };
 
-// "amplitude", "uniform", "saliency", "quaternion", "optimal", "budget".
+// "amplitude", "uniform", "saliency", "quaternion", "chord", "optimal", "budget".
 // Throws std::invalid_argument naming the known methods for any other name.
 std::unique_ptr<Selector> make_selector(std::string_view name);
 const std::vector<std::string>& selector_names();
@@ -61,6 +63,7 @@ std::unique_ptr<Selector> make_amplitude_selector();
 std::unique_ptr<Selector> make_uniform_selector();
 std::unique_ptr<Selector> make_saliency_selector();
 std::unique_ptr<Selector> make_quaternion_selector();
+std::unique_ptr<Selector> make_chord_selector();
 std::unique_ptr<Selector> make_optimal_selector();
 std::unique_ptr<Selector> make_budget_selector();
 

@@ -1,0 +1,60 @@
+// The 'chord' selector (uniform keys refined on the joint-position chords) beside 'optimal' at the
+// same K, on tests/data/cmu_mb/01_01.bvh (2,751 frames once its inserted T-pose is left out, 38
+// joints and end sites = 114 coordinates), in time per clip frame. Counter "sweeps": sweeps run.
+#include <benchmark/benchmark.h>
+
+#include "analysis/analyse.hpp"
+#include "features/curve.hpp"
+#include "io/bvh.hpp"
+#include "keyframes/chord.hpp"
+#include "keyframes/frame_sets.hpp"
+#include "keyframes/selector.hpp"
+#include "motion/fk.hpp"
+
+using namespace mocapkf;
+
+namespace {
+
+struct Fixture {
+  motion::Clip clip;
+  motion::ClipPositions positions;
+  features::FeatureCurve curve;
+  double height = 0;
+  Fixture() {
+    int first = 0;
+    clip = analysis::analysed_frames(io::read_bvh(MOCAPKF_TEST_DATA "/cmu_mb/01_01.bvh"), false, first);
+    positions = motion::forward_kinematics(clip);
+    height = motion::skeleton_height(clip.skeleton);
+    curve = features::compute_curve(clip.skeleton, positions, height);
+  }
+};
+
+const Fixture& fixture() {
+  static const Fixture f;
+  return f;
+}
+
+void run_selector(benchmark::State& state, const char* method) {
+  const Fixture& f = fixture();
+  const auto selector = keyframes::make_selector(method);
+  keyframes::SelectorParams params;
+  params.k = static_cast<int>(state.range(0));
+  const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
+  for (auto _ : state) benchmark::DoNotOptimize(selector->select(input, params));
+  state.SetItemsProcessed(state.iterations() * f.clip.frames());  // items/s = frames/s
+}
+
+void BM_Chord(benchmark::State& state) {
+  run_selector(state, "chord");
+  const Fixture& f = fixture();
+  std::vector<int> keys = keyframes::uniform_frames(f.clip.frames(), static_cast<int>(state.range(0)));
+  state.counters["sweeps"] = keyframes::chord::refine(f.positions, keys, keyframes::SelectorParams{}.chord_max_sweeps);
+}
+void BM_Optimal(benchmark::State& state) { run_selector(state, "optimal"); }
+
+}  // namespace
+
+BENCHMARK(BM_Chord)->Arg(67)->Arg(110)->Arg(275)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Optimal)->Arg(67)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
