@@ -1,17 +1,16 @@
 // mocapkf synth --out DIR --clips N: a CMU-like synthetic library for throughput tests.
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <map>
-#include <mutex>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/analyse.hpp"
 #include "batch/synth_library.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
-#include "io/load.hpp"
+#include "db/labels.hpp"
 
 namespace mocapkf::cli {
 
@@ -21,55 +20,72 @@ namespace {
 
 struct SynthArgs {
   std::string out;
-  std::string from = std::string(MOCAPKF_SOURCE_DIR) + "/tests/data/cmu_mb";
+  std::string data = std::string(MOCAPKF_SOURCE_DIR) + "/tests/data";
+  std::string from;  // default: <data>/cmu_mb
+  std::string skeletons = "cmu";
   batch::SynthOptions options;
   bool json = false;
 };
 
-// The source clips: every .bvh under `from` sharing the most common skeleton (by channel count
-// and joint names), inserted T-poses removed.
-std::vector<motion::Clip> load_sources(const fs::path& from) {
-  std::map<std::string, std::vector<motion::Clip>> by_skeleton;
-  for (const auto& entry : fs::recursive_directory_iterator(from)) {
-    if (!entry.is_regular_file() || io::format_of(entry.path()) != motion::Format::Bvh) continue;
-    motion::Clip clip = io::load_clip(entry.path());
-    int first = 0;
-    clip = analysis::analysed_frames(clip, false, first);
-    if (clip.frames() < 30) continue;  // rest poses and stubs make no motion
-    std::string key = std::to_string(clip.channels());
-    for (const auto& j : clip.skeleton.joints) key += ' ' + j.name;
-    by_skeleton[key].push_back(std::move(clip));
+batch::SynthSources load_sources(const SynthArgs& args) {
+  const fs::path data(args.data);
+  batch::SynthSources sources;
+  const fs::path main_dir = args.from.empty() ? data / "cmu_mb" : fs::path(args.from);
+  sources.bvh.push_back({"cmu_mb", batch::load_largest_source_set(main_dir), 0.0});
+  if (args.skeletons == "mixed") {
+    // CMU's cgspeed DAZ/Poser release (43 joints), and the Bandai-Namco rig (22 joints, 30 fps).
+    sources.bvh.push_back({"cmu_daz", batch::load_source_set(batch::source_files(data / "cmu_daz", motion::Format::Bvh)), 0.10});
+    sources.bvh.push_back(
+        {"bandai", batch::load_source_set(batch::source_files(data / "other", motion::Format::Bvh, "bandai")), 0.05});
   }
-  std::vector<motion::Clip> best;
-  for (auto& [key, clips] : by_skeleton)
-    if (clips.size() > best.size()) best = std::move(clips);
-  if (best.empty()) throw std::runtime_error(from.string() + ": no BVH clip of 30+ frames to synthesise from");
-  return best;
+  if (args.options.asfamc_share > 0) {
+    const fs::path dir = data / "cmu_asfamc";
+    sources.amc = batch::load_source_set(batch::source_files(dir, motion::Format::AsfAmc));
+    std::vector<fs::path> asf;
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.is_regular_file() && entry.path().extension() == ".asf") asf.push_back(entry.path());
+    std::sort(asf.begin(), asf.end());
+    sources.asf_texts = batch::load_asf_texts(asf, sources.amc);
+  }
+  return sources;
 }
 
 }  // namespace
 
 void add_synth_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<SynthArgs>();
-  auto* cmd = app.add_subcommand("synth", "Write a synthetic CMU-like library (BVH) made from real clips, for benchmarks");
+  auto* cmd = app.add_subcommand("synth", "Write a synthetic CMU-like library made from real clips, for benchmarks");
   cmd->add_option("--out,-o", args->out, "Folder to write (subject folders NN/NN_MM.bvh)")->required();
   cmd->add_option("--clips,-n", args->options.clips, "Number of clips")->check(CLI::Range(1, 1000000))->capture_default_str();
   cmd->add_option("--frames-total", args->options.frames_total,
                   "Scale clip lengths so they sum to about this many frames (CMU: 4250000 for 2534 clips)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--seed", args->options.seed, "Random seed; the same seed writes the same files")->capture_default_str();
-  cmd->add_option("--from", args->from, "Folder of real BVH clips to build from (one skeleton)")
+  cmd->add_option("--asfamc", args->options.asfamc_share,
+                  "Share of the clips written as ASF/AMC pairs (NN_MM.amc, one NN.asf per subject folder)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--skeletons", args->skeletons,
+                  "cmu: the CMU 31-joint skeleton only; mixed: also 10% CMU DAZ (43 joints) and 5% Bandai-Namco BVH")
+      ->check(CLI::IsMember({"cmu", "mixed"}))
+      ->capture_default_str();
+  cmd->add_option("--data", args->data, "Folder of real clips (cmu_mb/, cmu_daz/, other/bandai*, cmu_asfamc/)")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
+  cmd->add_option("--from", args->from, "Folder of real BVH clips for the main skeleton (default: DATA/cmu_mb)")
+      ->check(CLI::ExistingDirectory);
   cmd->add_option("--threads", args->options.threads, "Worker threads (0 = all cores)")->capture_default_str();
   cmd->add_option("--decimals", args->options.decimals, "Digits after the point in the files (CMU: 4)")
       ->check(CLI::Range(0, 12))
       ->capture_default_str();
-  cmd->add_flag("!--no-tpose", args->options.insert_tpose, "Do not start each clip with a cgspeed-style T-pose frame");
-  cmd->add_flag("--json", args->json, "Print the summary as JSON: clips, frames, bytes, seconds");
+  cmd->add_flag("!--no-tpose", args->options.insert_tpose, "Do not start BVH clips with the sources' cgspeed T-pose frame");
+  cmd->add_flag("--json", args->json, "Print the summary as JSON: clips, frames, bytes, seconds, ...");
   cmd->callback([args, &exit_code] {
-    const std::vector<motion::Clip> sources = load_sources(args->from);
-    const std::vector<std::string> names = batch::synthetic_trial_names(args->options.clips, {});
+    const batch::SynthSources sources = load_sources(*args);
+    const db::CmuTrialIndex index = db::CmuTrialIndex::builtin();
+    std::vector<std::string> cmu;
+    for (const auto& [trial, _] : index.trials()) cmu.push_back(trial);
+    const std::vector<std::string> names = batch::synthetic_trial_names(args->options.clips, batch::in_subject_order(cmu));
     ProgressBar bar;
     const auto start = std::chrono::steady_clock::now();
     const batch::SynthSummary s = batch::write_synthetic_library(
@@ -79,10 +95,18 @@ void add_synth_command(CLI::App& app, int& exit_code) {
         });
     bar.finish();
     if (args->json) {
-      std::cout << nlohmann::json{{"clips", s.clips}, {"frames", s.frames}, {"bytes", s.bytes}, {"seconds", s.seconds}}.dump() << '\n';
+      std::cout << nlohmann::json{{"clips", s.clips},       {"amc_clips", s.amc_clips}, {"asf_files", s.asf_files},
+                                  {"frames", s.frames},     {"bytes", s.bytes},         {"seconds", s.seconds},
+                                  {"clips_by_source", s.clips_by_source}}
+                       .dump()
+                << '\n';
     } else {
-      std::cout << "wrote " << s.clips << " clips, " << s.frames << " frames, " << human_count(double(s.bytes)) << "B to "
-                << args->out << " in " << human_duration(s.seconds) << " (from " << sources.size() << " source clips)\n";
+      std::cout << "wrote " << s.clips << " clips";
+      if (s.amc_clips > 0) std::cout << " (" << s.amc_clips << " ASF/AMC, " << s.asf_files << " .asf)";
+      std::cout << ", " << s.frames << " frames, " << human_count(double(s.bytes)) << "B to " << args->out << " in "
+                << human_duration(s.seconds) << " (" << human_count(s.clips / std::max(s.seconds, 1e-9)) << " clips/s, "
+                << human_count(s.bytes / std::max(s.seconds, 1e-9)) << "B/s)\n";
+      for (const auto& [source, n] : s.clips_by_source) std::cout << "  " << source << ": " << n << " clips\n";
     }
     exit_code = kExitOk;
   });
