@@ -53,6 +53,14 @@ double blend_taper(double degrees) {
 
 double smoothstep(double x) { return x * x * (3.0 - 2.0 * x); }
 
+// blend_taper for two rotations, from the dot product of their quaternions (|dot| = cos(θ/2)):
+// 1 up to θ = 45°, 0 from θ = 90°, smooth in between; no inverse cosine per joint and frame.
+double rotation_blend_taper(double dot) {
+  constexpr double kAt45 = 0.92387953251128674;  // cos(22.5°)
+  constexpr double kAt90 = 0.70710678118654752;  // cos(45°)
+  return smoothstep(std::clamp((std::abs(dot) - kAt90) / (kAt45 - kAt90), 0.0, 1.0));
+}
+
 // Normalised linear interpolation the short way (adjacent frames: as good as slerp, cheaper).
 Quaternion nlerp(const Quaternion& a, const Quaternion& b, double w) {
   const double sign = a.dot(b) < 0.0 ? -1.0 : 1.0;
@@ -539,19 +547,13 @@ motion::Clip synthesize_clip(const SourceSet& sources, const ClipRecipe& recipe,
     for (std::size_t r = 0; r < layout.rotations.size(); ++r) {
       const RotationJoint& rj = layout.rotations[r];
       Quaternion q = mixed.rotations[r];
-      if (rj.blendable) {
-        const double apart = motion::rad_to_deg(motion::quaternion_angle(q, other.rotations[r]));
-        q = q.slerp(blend * blend_taper(apart), other.rotations[r]);
-      }
+      if (rj.blendable) q = nlerp(q, other.rotations[r], blend * rotation_blend_taper(q.dot(other.rotations[r])));
       // Back to the joint's channels: undo the ASF axis (local = C·M·C⁻¹), then Euler angles.
       const motion::Joint& joint = clip.skeleton.joints[static_cast<std::size_t>(rj.joint)];
       const Eigen::Vector3d e = motion::quaternion_to_euler(joint.axis.conjugate() * q * joint.axis, rj.order);
       double angles[3] = {motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])};
       double* last = previous.data() + 3 * r;
-      if (t == 0) {
-        for (int k = 0; k < 3; ++k) last[k] = mixed.values[static_cast<std::size_t>(rj.columns[k])];  // near the source's
-      }
-      nearest_equivalent(angles, 3, true, last);
+      if (t > 0) nearest_equivalent(angles, 3, true, last);  // frame 0: the canonical triple, in ±180°
       for (int k = 0; k < 3; ++k) row[rj.columns[k]] = last[k] = angles[k];
     }
     for (std::size_t c = 0; c < mixed.values.size(); ++c)
