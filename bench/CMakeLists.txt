@@ -1,10 +1,16 @@
 find_package(benchmark REQUIRED)
+# What several benchmarks start from (support/): a real clip with its positions and curve.
+add_library(mocapkf_bench_support STATIC support/analysed_clip.cpp)
+target_include_directories(mocapkf_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mocapkf_bench_support PUBLIC mocapkf_core PRIVATE mocapkf_options)
+target_compile_definitions(mocapkf_bench_support PRIVATE MOCAPKF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+
 # One benchmark binary per *_bench.cpp file.
 file(GLOB MOCAPKF_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
 foreach(src ${MOCAPKF_BENCH_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE mocapkf_core mocapkf_db benchmark::benchmark mocapkf_options)
+  target_link_libraries(${name} PRIVATE mocapkf_bench_support mocapkf_core mocapkf_db benchmark::benchmark mocapkf_options)
   target_compile_definitions(${name} PRIVATE MOCAPKF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
 endforeach()

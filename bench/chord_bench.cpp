@@ -3,50 +3,33 @@
 // joints and end sites = 114 coordinates), in time per clip frame. Counter "sweeps": sweeps run.
 #include <benchmark/benchmark.h>
 
-#include "analysis/analyse.hpp"
-#include "features/curve.hpp"
-#include "io/bvh.hpp"
 #include "keyframes/chord.hpp"
 #include "keyframes/frame_sets.hpp"
 #include "keyframes/selector.hpp"
-#include "motion/fk.hpp"
+#include "support/analysed_clip.hpp"
 
 using namespace mocapkf;
 
 namespace {
 
-struct Fixture {
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  features::FeatureCurve curve;
-  double height = 0;
-  Fixture() {
-    int first = 0;
-    clip = analysis::analysed_frames(io::read_bvh(MOCAPKF_TEST_DATA "/cmu_mb/01_01.bvh"), false, first);
-    positions = motion::forward_kinematics(clip);
-    height = motion::skeleton_height(clip.skeleton);
-    curve = features::compute_curve(clip.skeleton, positions, height);
-  }
-};
-
-const Fixture& fixture() {
-  static const Fixture f;
+const bench::AnalysedClip& fixture() {
+  static const bench::AnalysedClip f(bench::cmu_01_01());
   return f;
 }
 
 void run_selector(benchmark::State& state, const char* method) {
-  const Fixture& f = fixture();
+  const bench::AnalysedClip& f = fixture();
   const auto selector = keyframes::make_selector(method);
   keyframes::SelectorParams params;
   params.k = static_cast<int>(state.range(0));
-  const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
+  const keyframes::SelectionInput input = f.selection_input();
   for (auto _ : state) benchmark::DoNotOptimize(selector->select(input, params));
   state.SetItemsProcessed(state.iterations() * f.clip.frames());  // items/s = frames/s
 }
 
 void BM_Chord(benchmark::State& state) {
   run_selector(state, "chord");
-  const Fixture& f = fixture();
+  const bench::AnalysedClip& f = fixture();
   std::vector<int> keys = keyframes::uniform_frames(f.clip.frames(), static_cast<int>(state.range(0)));
   state.counters["sweeps"] = keyframes::chord::refine(f.positions, keys, keyframes::SelectorParams{}.chord_max_sweeps);
 }

@@ -4,42 +4,22 @@
 #include <benchmark/benchmark.h>
 
 #include "../tests/eval_clips.hpp"
-#include "analysis/analyse.hpp"
 #include "eval/metrics.hpp"
 #include "eval/reconstruct.hpp"
-#include "io/bvh.hpp"
+#include "keyframes/frame_sets.hpp"
 #include "keyframes/selector.hpp"
 #include "motion/fk.hpp"
+#include "support/analysed_clip.hpp"
 
 using namespace mocapkf;
 
 namespace {
 
-struct Fixture {
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  features::FeatureCurve curve;
-  double height;
-  explicit Fixture(motion::Clip c)
-      : clip(std::move(c)), positions(motion::forward_kinematics(clip)), height(motion::skeleton_height(clip.skeleton)) {}
-};
-
-motion::Clip real_clip() {
-  int first = 0;
-  return analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/cmu_mb/01_01.bvh"), false, first);
-}
-
 // range(1) of every benchmark: 0 = the real clip, 1 = the hand-made one.
-const Fixture& fixture(const benchmark::State& state) {
-  static const Fixture real(real_clip());
-  static const Fixture synthetic(evalclips::cmu_like_clip(2400, 7));
+const bench::AnalysedClip& fixture(const benchmark::State& state) {
+  static const bench::AnalysedClip real(bench::cmu_01_01());
+  static const bench::AnalysedClip synthetic(evalclips::cmu_like_clip(2400, 7));
   return state.range(1) == 0 ? real : synthetic;
-}
-
-std::vector<int> uniform_keys(int frames, int k) {
-  std::vector<int> keys;
-  for (int i = 0; i < k; ++i) keys.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (k - 1))));
-  return keys;
 }
 
 void per_frame(benchmark::State& state, int frames) {
@@ -49,7 +29,7 @@ void per_frame(benchmark::State& state, int frames) {
 }
 
 void BM_ForwardKinematics(benchmark::State& state) {
-  const Fixture& f = fixture(state);
+  const bench::AnalysedClip& f = fixture(state);
   const int frames = f.clip.frames();
   motion::ForwardKinematics fk(f.clip.skeleton);
   motion::ClipPositions p;
@@ -61,43 +41,43 @@ void BM_ForwardKinematics(benchmark::State& state) {
 }
 
 void BM_Reconstruct(benchmark::State& state) {
-  const Fixture& f = fixture(state);
+  const bench::AnalysedClip& f = fixture(state);
   const int frames = f.clip.frames();
   const auto interp = static_cast<eval::Interpolation>(state.range(0));
-  const std::vector<int> keys = uniform_keys(frames, frames / 25);  // 4% of the frames
+  const std::vector<int> keys = keyframes::uniform_frames(frames, frames / 25);  // 4% of the frames
   for (auto _ : state) benchmark::DoNotOptimize(eval::reconstruct(f.clip, keys, interp).data());
   per_frame(state, frames);
   state.SetLabel(std::string(eval::to_string(interp)));
 }
 
 void BM_Measure(benchmark::State& state) {
-  const Fixture& f = fixture(state);
+  const bench::AnalysedClip& f = fixture(state);
   const int frames = f.clip.frames();
   const auto interp = static_cast<eval::Interpolation>(state.range(0));
-  const std::vector<int> keys = uniform_keys(frames, frames / 25);
+  const std::vector<int> keys = keyframes::uniform_frames(frames, frames / 25);
   for (auto _ : state) benchmark::DoNotOptimize(eval::measure(f.clip, f.positions, keys, interp, f.height));
   per_frame(state, frames);
   state.SetLabel(std::string(eval::to_string(interp)));
 }
 
 void BM_Optimal(benchmark::State& state) {
-  const Fixture& f = fixture(state);
+  const bench::AnalysedClip& f = fixture(state);
   const int frames = f.clip.frames();
   const auto selector = keyframes::make_selector("optimal");
   keyframes::SelectorParams params;
   params.k = static_cast<int>(state.range(0));
-  const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
+  const keyframes::SelectionInput input = f.selection_input();
   for (auto _ : state) benchmark::DoNotOptimize(selector->select(input, params));
   per_frame(state, frames);
 }
 
 void BM_Budget(benchmark::State& state) {
-  const Fixture& f = fixture(state);
+  const bench::AnalysedClip& f = fixture(state);
   const int frames = f.clip.frames();
   const auto selector = keyframes::make_selector("budget");
   keyframes::SelectorParams params;
   params.budget = static_cast<double>(state.range(0)) / 10.0;
-  const keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height};
+  const keyframes::SelectionInput input = f.selection_input();
   std::size_t keys = 0;
   for (auto _ : state) {
     const auto k = selector->select(input, params);
