@@ -24,7 +24,11 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(mocapkf_options INTERFACE)
 target_compile_options(mocapkf_options INTERFACE -Wall -Wextra -Wpedantic)
 if(MOCAPKF_SANITIZE)
-  target_compile_options(mocapkf_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # vptr is left out: oneTBB's graph_task::destruct_and_deallocate (detail/_flow_graph_impl.h)
+  # static_casts `this` to the derived task type after running its destructor, only to hand the
+  # pointer to its allocator, and UBSan's vptr check aborts every flow-graph run on that cast.
+  # GCC has no per-header ignore list, and the only polymorphism of ours is the Selector interface.
+  target_compile_options(mocapkf_options INTERFACE -fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(mocapkf_options INTERFACE -fsanitize=address,undefined)
 endif()
 target_compile_definitions(mocapkf_options INTERFACE

@@ -64,7 +64,8 @@ class Library : public ::testing::Test {
     const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
     write(lib_ / "bad/truncated.bvh", good.substr(0, good.size() * 9 / 10));
     write(lib_ / "bad/empty.bvh", "");
-    write(lib_ / "bad/junk.bvh", std::string("\x7f" "ELF\x02\x01\x01\x00\x00\x00 binary junk", 24));
+    static constexpr char kJunk[] = "\x7f" "ELF\x02\x01\x01\x00\x00\x00 binary junk";  // NULs inside
+    write(lib_ / "bad/junk.bvh", std::string(kJunk, sizeof kJunk - 1));
     write(lib_ / "notes.txt", "not a motion file");
     fs::create_directory_symlink(lib_, lib_ / "cmu/loop");
     db_ = root_ / "index.sqlite";
