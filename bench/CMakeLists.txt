@@ -1,8 +1,8 @@
 find_package(benchmark REQUIRED)
-# What several benchmarks start from (support/): a real clip with its positions and curve.
-add_library(mocapkf_bench_support STATIC support/analysed_clip.cpp)
+# What the benchmarks share (support/): a real clip with its positions and curve, and main().
+add_library(mocapkf_bench_support STATIC support/analysed_clip.cpp support/bench_main.cpp)
 target_include_directories(mocapkf_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mocapkf_bench_support PUBLIC mocapkf_core PRIVATE mocapkf_options)
+target_link_libraries(mocapkf_bench_support PUBLIC mocapkf_core benchmark::benchmark PRIVATE mocapkf_options)
 target_compile_definitions(mocapkf_bench_support PRIVATE MOCAPKF_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 
 # One benchmark binary per *_bench.cpp file.

@@ -40,4 +40,3 @@ void BM_Optimal(benchmark::State& state) { run_selector(state, "optimal"); }
 BENCHMARK(BM_Chord)->Arg(67)->Arg(110)->Arg(275)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Optimal)->Arg(67)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_MAIN();

@@ -64,4 +64,3 @@ BENCHMARK(BM_IndexWriterWrite)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();

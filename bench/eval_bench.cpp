@@ -97,4 +97,3 @@ BENCHMARK(BM_Measure)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMilliseco
 BENCHMARK(BM_Optimal)->ArgsProduct({{28, 110, 275}, {0}})->Args({96, 1})->Unit(benchmark::kMillisecond);
 // Budget: tolerance in tenths of the clip's unit (% of height for the BVH, cm for the hand-made).
 BENCHMARK(BM_Budget)->ArgsProduct({{2, 5, 10}, {0}})->Args({10, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();

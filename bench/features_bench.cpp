@@ -94,4 +94,3 @@ BENCHMARK_CAPTURE(BM_Selector, quaternion_k60, "quaternion", 60);
 
 }  // namespace
 
-BENCHMARK_MAIN();

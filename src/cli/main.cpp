@@ -1,19 +1,14 @@
 // mocapkf: key frames for motion-capture libraries. A thin shell over the core, batch and db
 // libraries: parse the command line, run one subcommand, map its outcome to an exit code.
-#include <malloc.h>
-
 #include <exception>
 #include <iostream>
 
+#include "analysis/heap.hpp"
 #include "cli/commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace mocapkf::cli;
-  // Clip-sized buffers (a few MB each, several per clip) would otherwise each be a fresh mmap
-  // whose pages the kernel faults in and zeroes on first touch: for a library that is more system
-  // time than parsing. Keeping them in the heap lets freed buffers be reused as they are.
-  mallopt(M_MMAP_THRESHOLD, 512 * 1024 * 1024);
-  mallopt(M_TRIM_THRESHOLD, 1024 * 1024 * 1024);
+  mocapkf::analysis::keep_clip_buffers_in_heap();
   CLI::App app{"mocapkf: extract, measure and index key frames of motion-capture clips (BVH, ASF/AMC)"};
   app.set_version_flag("--version", std::string("mocapkf ") + MOCAPKF_VERSION);
   app.require_subcommand(1, 1);

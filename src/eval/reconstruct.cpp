@@ -24,8 +24,11 @@ bool parse_interpolation(std::string_view text, Interpolation& out) {
 motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation) {
   check_keys(keys, clip.frames());
   Interpolator interpolator(clip, interpolation);
-  // Key rows are the unwrapped values themselves; only the rows between keys are rebuilt.
-  motion::ChannelMatrix out = interpolator.unwrapped();
+  // Key rows are the unwrapped values themselves, copied one by one (not the whole matrix: most
+  // rows are rebuilt anyway); the rows between keys are interpolated.
+  const motion::ChannelMatrix& unwrapped = interpolator.unwrapped();
+  motion::ChannelMatrix out(unwrapped.rows(), unwrapped.cols());
+  for (const int key : keys) out.row(key) = unwrapped.row(key);
   for (std::size_t i = 1; i < keys.size(); ++i) {
     const int a = keys[i - 1];
     const int b = keys[i];
