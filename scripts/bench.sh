@@ -3,7 +3,7 @@
 #   scripts/bench.sh [--small] [--clips N] [--frames-total F] [--keep DIR] [--runs R] [--micro]
 # Measures, on the same files in one run: the parse floor (1 and 2 threads), `mocapkf index`
 # with 1 and 2 threads (default methods, then --methods amplitude), each the median of R runs
-# (default 3) with a fresh index; prints a table and writes bench/results.json.
+# (default 3, interleaved in rounds) with a fresh index; prints a table, writes bench/results.json.
 # --micro runs the Google Benchmark micro-benchmarks instead.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -58,25 +58,33 @@ median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+
 # Warm the page cache once so every measured run reads from memory alike.
 "$build/bench/parse_floor" "$lib" 2 > /dev/null
 
-# run_timed NAME CMD... : R runs; records median wall seconds and max peak RSS (KB).
-declare -A wall rss frames
-run_timed() {
-  local name=$1; shift
-  : > "$work/$name.times"
-  for _ in $(seq "$runs"); do
-    rm -f "$work"/idx.sqlite*
-    /usr/bin/time -f "%e %M" -o "$work/time.txt" "$@" > "$work/$name.out"
-    cat "$work/time.txt" >> "$work/$name.times"
-  done
-  wall[$name]=$(cut -d' ' -f1 "$work/$name.times" | median)
-  rss[$name]=$(cut -d' ' -f2 "$work/$name.times" | sort -n | tail -1)
-}
+# The six measurements, by name: one command array each.
+cmd_floor1=("$build/bench/parse_floor" "$lib" 1)
+cmd_floor2=("$build/bench/parse_floor" "$lib" 2)
+cmd_index1=("$bin" index "$lib" --db "$work/idx.sqlite" --threads 1 --json --stats)
+cmd_index2=("$bin" index "$lib" --db "$work/idx.sqlite" --threads 2 --json --stats)
+cmd_amp1=("${cmd_index1[@]}" --methods amplitude)
+cmd_amp2=("${cmd_index2[@]}" --methods amplitude)
+names=(floor1 floor2 index1 index2 amp1 amp2)
 
-run_timed floor1 "$build/bench/parse_floor" "$lib" 1
-run_timed floor2 "$build/bench/parse_floor" "$lib" 2
-for t in 1 2; do
-  run_timed "index$t" "$bin" index "$lib" --db "$work/idx.sqlite" --threads "$t" --json --stats
-  run_timed "amp$t" "$bin" index "$lib" --db "$work/idx.sqlite" --threads "$t" --methods amplitude --json --stats
+# R rounds, each running all six once (fresh index each time): a shared machine's speed drifts
+# over minutes, and interleaving puts every measurement into every phase of the drift, so the
+# ratios (× floor, 1→2 threads) compare like with like. Median wall seconds; max peak RSS (KB).
+declare -A wall rss
+for n in "${names[@]}"; do : > "$work/$n.times"; done
+for r in $(seq "$runs"); do
+  echo "round $r of $runs ..." >&2
+  for n in "${names[@]}"; do
+    rm -f "$work"/idx.sqlite*
+    declare -n cmd="cmd_$n"
+    /usr/bin/time -f "%e %M" -o "$work/time.txt" "${cmd[@]}" > "$work/$n.out"
+    unset -n cmd
+    cat "$work/time.txt" >> "$work/$n.times"
+  done
+done
+for n in "${names[@]}"; do
+  wall[$n]=$(cut -d' ' -f1 "$work/$n.times" | median)
+  rss[$n]=$(cut -d' ' -f2 "$work/$n.times" | sort -n | tail -1)
 done
 total_frames=$(grep -o '"frames":[0-9]*' "$work/index2.out" | head -1 | cut -d: -f2)
 busy=$(grep -o '"writer_busy_s":[0-9.e+-]*' "$work/index2.out" | head -1 | cut -d: -f2)
