@@ -159,10 +159,12 @@ TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
 
   // Nothing changed: nothing is redone, and the index is byte-for-byte the same content.
   const std::string before = content(db_);
-  const CommandResult second = index();
+  const CommandResult second = index("--stats");
   EXPECT_EQ(second.code, 0) << second.err;
   EXPECT_EQ(json::parse(second.out)["skipped"], 8);
   EXPECT_EQ(json::parse(second.out)["indexed"], 0);
+  EXPECT_EQ(json::parse(second.out)["skipped_failed"], 4);  // and the user is told they are still failures
+  EXPECT_NE(second.err.find("4 unchanged files failed before"), std::string::npos) << second.err;
   EXPECT_EQ(content(db_), before);
 
   // A touched file is redone; so is an orphan AMC once its folder gains an ASF.

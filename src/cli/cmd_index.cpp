@@ -91,9 +91,11 @@ int run_index_command(IndexArgs& a) {
   const db::Fingerprints known = writer.fingerprints();
   std::vector<batch::Job> todo;
   int skipped = 0;
+  int skipped_failed = 0;  // unchanged files whose recorded result is a failure: not retried
   for (const batch::Job& job : scan.jobs) {
     if (!a.force && known.unchanged(job.relative, job.size, job.mtime_ns, key)) {
       ++skipped;
+      skipped_failed += known.find(job.relative)->failed;
       continue;
     }
     todo.push_back(job);
@@ -155,6 +157,7 @@ int run_index_command(IndexArgs& a) {
       j["threads"] = threads;
       j["pruned"] = pruned;
       j["cancelled"] = summary.cancelled;
+      j["skipped_failed"] = skipped_failed;
     }
     std::cout << j.dump() << '\n';
   } else {
@@ -165,6 +168,10 @@ int run_index_command(IndexArgs& a) {
     if (a.prune) std::cout << "; pruned " << pruned;
     std::cout << " → " << a.db << '\n';
   }
+  if (skipped_failed > 0)
+    std::cerr << "  " << skipped_failed << " unchanged file" << (skipped_failed == 1 ? "" : "s")
+              << " failed before and " << (skipped_failed == 1 ? "was" : "were")
+              << " not retried (mocapkf query --failures --db " << a.db << "; --force retries)\n";
   constexpr std::size_t kShown = 5;
   constexpr std::size_t kWidth = 160;  // a glance; the index keeps the whole message
   for (std::size_t i = 0; i < sink.failures.size() && i < kShown; ++i) {
