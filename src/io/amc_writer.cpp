@@ -1,14 +1,13 @@
 #include "io/amc_writer.hpp"
 
-#include <cerrno>
 #include <charconv>
-#include <cstring>
-#include <fstream>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include "io/text_file.hpp"
 
 namespace mocapkf::io {
 
@@ -74,11 +73,7 @@ void write_amc(const motion::Clip& clip, std::ostream& out, const AmcWriteOption
 }
 
 void write_amc_file(const motion::Clip& clip, const std::filesystem::path& path, const AmcWriteOptions& options) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing: " + std::strerror(errno));
-  write_amc(clip, out, options);
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  write_text_file(path, [&](std::ostream& out) { write_amc(clip, out, options); });
 }
 
 }  // namespace mocapkf::io

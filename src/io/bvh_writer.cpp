@@ -2,17 +2,15 @@
 // BVH cannot state directly are rewritten as three ZYX rotation channels holding the same local
 // rotation, so forward kinematics of the written file equals that of the clip.
 #include <array>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <cstring>
-#include <fstream>
 #include <ostream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "io/bvh.hpp"
+#include "io/text_file.hpp"
 #include "motion/fk.hpp"
 #include "motion/rotation.hpp"
 
@@ -247,11 +245,7 @@ void write_bvh(const motion::Clip& clip, std::ostream& out, const BvhWriteOption
 }
 
 void write_bvh_file(const motion::Clip& clip, const std::filesystem::path& path, const BvhWriteOptions& options) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing: " + std::strerror(errno));
-  write_bvh(clip, out, options);
-  out.close();
-  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+  write_text_file(path, [&](std::ostream& out) { write_bvh(clip, out, options); });
 }
 
 }  // namespace mocapkf::io

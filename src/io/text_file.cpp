@@ -3,7 +3,9 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <system_error>
 
 #include "io/parse_error.hpp"
@@ -43,6 +45,14 @@ std::string read_text_file(const std::filesystem::path& path) {
   while (std::size_t got = std::fread(chunk, 1, sizeof chunk, file.get())) text.append(chunk, got);
   if (std::ferror(file.get())) fail_unreadable(path, std::strerror(errno));
   return text;
+}
+
+void write_text_file(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) throw std::runtime_error("cannot open " + path.string() + " for writing: " + std::strerror(errno));
+  write(out);
+  out.close();
+  if (!out) throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
 }
 
 }  // namespace mocapkf::io
