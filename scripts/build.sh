@@ -8,7 +8,10 @@ dir=build
 args=(-DCMAKE_BUILD_TYPE=Release)
 for a in "$@"; do
   case "$a" in
-    --sanitize) dir=build-asan; args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DMOCAPKF_SANITIZE=ON) ;;
+    # -O1 -g1 (line tables only: enough for ASan's stack traces) compiles the Eigen-heavy
+    # sources in about half the time of -O2 -g; NDEBUG as in the release build, so both builds
+    # run the same code.
+    --sanitize) dir=build-asan; args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DMOCAPKF_SANITIZE=ON) ;;
     --bench)    args+=(-DMOCAPKF_BENCHMARKS=ON) ;;
     *) echo "build.sh: unknown option $a" >&2; exit 2 ;;
   esac
