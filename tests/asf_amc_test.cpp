@@ -12,6 +12,7 @@
 #include "io/bvh.hpp"
 #include "io/parse_error.hpp"
 #include "motion/fk.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -106,12 +107,7 @@ void expect_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected,
 
 template <typename F>
 ParseError error_of(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e;
-  }
-  throw std::runtime_error("expected a ParseError, none was thrown");
+  return mocapkf::testing::error_of<ParseError>(std::forward<F>(f));
 }
 
 Eigen::Vector3d position(const motion::ClipPositions& p, int frame, int joint) {

@@ -11,6 +11,7 @@
 
 #include "batch/indexer.hpp"
 #include "batch/scan.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 using namespace mocapkf;
@@ -19,29 +20,8 @@ namespace {
 
 const fs::path kData = MOCAPKF_TEST_DATA;
 
-class TempDir {
- public:
-  TempDir() {
-    path_ = fs::temp_directory_path() / ("mocapkf_batch_" + std::to_string(::getpid()) + "_" + std::to_string(counter_++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::permissions(path_, fs::perms::all, fs::perm_options::add, ec);
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
+using mocapkf::testing::TempDir;
 
- private:
-  static inline int counter_ = 0;
-  fs::path path_;
-};
-
-void write_file(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
 
 // Records in a vector; counts how many jobs were between "started" and "written" at most.
 class VectorSink : public batch::RecordSink {
@@ -73,11 +53,11 @@ std::map<std::string, std::vector<int>> keyframes_by_path(const std::vector<db::
 
 TEST(Scan, FindsMotionFilesSortedCaseInsensitiveAndIgnoresOthers) {
   TempDir dir;
-  write_file(dir.path() / "b/Second.BVH", "");
-  write_file(dir.path() / "a/first.bvh", "");
-  write_file(dir.path() / "a/notes.txt", "not motion");
-  write_file(dir.path() / "a/09.asf", "");
-  write_file(dir.path() / "c/deep/er/third.bvh", "");
+  dir.touch("b/Second.BVH", "");
+  dir.touch("a/first.bvh", "");
+  dir.touch("a/notes.txt", "not motion");
+  dir.touch("a/09.asf", "");
+  dir.touch("c/deep/er/third.bvh", "");
   const batch::ScanReport report = batch::scan_library(dir.path());
   ASSERT_EQ(report.jobs.size(), 3u);
   EXPECT_EQ(report.jobs[0].relative, "a/first.bvh");
@@ -89,9 +69,9 @@ TEST(Scan, FindsMotionFilesSortedCaseInsensitiveAndIgnoresOthers) {
 
 TEST(Scan, SymlinkLoopsAndUnpairedAmcDoNotStopTheWalk) {
   TempDir dir;
-  write_file(dir.path() / "x/a.bvh", "");
+  dir.touch("x/a.bvh", "");
   fs::create_directory_symlink(dir.path(), dir.path() / "x/loop");
-  write_file(dir.path() / "lonely/05_01.amc", ":FULLY-SPECIFIED\n");
+  dir.touch("lonely/05_01.amc", ":FULLY-SPECIFIED\n");
   const batch::ScanReport report = batch::scan_library(dir.path());
   ASSERT_EQ(report.jobs.size(), 2u);
   EXPECT_EQ(report.jobs[0].relative, "lonely/05_01.amc");
@@ -130,9 +110,9 @@ class IndexGraph : public ::testing::Test {
       fs::copy_file(kData / "cmu_daz/09_06.bvh", dir.path() / ("09_0" + std::to_string(i) + ".bvh"));
       fs::copy_file(kData / "other/test_mocapbank_crlf.bvh", dir.path() / ("bank_" + std::to_string(i) + ".bvh"));
     }
-    write_file(dir.path() / "empty.bvh", "");
-    write_file(dir.path() / "junk.bvh", std::string("\x01\x02\x00\xff garbage", 13));
-    write_file(dir.path() / "sub/05_01.amc", ":FULLY-SPECIFIED\n");
+    dir.touch("empty.bvh", "");
+    dir.touch("junk.bvh", std::string("\x01\x02\x00\xff garbage", 13));
+    dir.touch("sub/05_01.amc", ":FULLY-SPECIFIED\n");
     jobs = batch::scan_library(dir.path()).jobs;
     ASSERT_EQ(jobs.size(), 15u);
   }

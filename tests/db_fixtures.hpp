@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "db/records.hpp"
+#include "test_support.hpp"
 
 namespace mocapkf::testing {
 
@@ -92,23 +93,5 @@ inline db::ClipRecord make_failure(const std::string& path, const std::string& e
   return r;
 }
 
-// A fresh directory under the system temp dir, removed with the object.
-class TempDir {
- public:
-  explicit TempDir(const std::string& name)
-      : path_(std::filesystem::temp_directory_path() / (name + "_" + std::to_string(::getpid()))) {
-    std::filesystem::remove_all(path_);
-    std::filesystem::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace mocapkf::testing

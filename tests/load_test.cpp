@@ -1,10 +1,8 @@
 // The loader: extension dispatch and AMC ↔ ASF pairing, in throw-away directories.
-#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <string>
-
-#include <unistd.h>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -12,6 +10,7 @@
 #include "io/load.hpp"
 #include "io/parse_error.hpp"
 #include "motion/fk.hpp"
+#include "test_support.hpp"
 
 namespace {
 
@@ -22,44 +21,11 @@ using Kind = ParseError::Kind;
 
 const fs::path kData = MOCAPKF_TEST_DATA;
 
-// A fresh directory under the system temp dir, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() / ("mocapkf_load_test_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-
-  const fs::path& path() const { return path_; }
-  fs::path touch(const std::string& name, const std::string& content = "") const {
-    std::ofstream(path_ / name, std::ios::binary) << content;
-    return path_ / name;
-  }
-  fs::path copy(const fs::path& from, const std::string& name) const {
-    fs::copy_file(from, path_ / name);
-    return path_ / name;
-  }
-
- private:
-  fs::path path_;
-};
+using mocapkf::testing::TempDir;
 
 template <typename F>
 ParseError error_of(F&& f) {
-  try {
-    f();
-  } catch (const ParseError& e) {
-    return e;
-  }
-  throw std::runtime_error("expected a ParseError, none was thrown");
+  return mocapkf::testing::error_of<ParseError>(std::forward<F>(f));
 }
 
 TEST(PairingTest, SubjectNumberAsf) {
