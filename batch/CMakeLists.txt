@@ -2,7 +2,7 @@ file(GLOB MOCAPKF_BATCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.
 if(MOCAPKF_BATCH_SOURCES)
   add_library(mocapkf_batch STATIC ${MOCAPKF_BATCH_SOURCES})
   target_include_directories(mocapkf_batch PUBLIC ${PROJECT_SOURCE_DIR})
-  target_link_libraries(mocapkf_batch PUBLIC mocapkf_core mocapkf_db TBB::tbb PRIVATE mocapkf_options)
+  target_link_libraries(mocapkf_batch PUBLIC mocapkf_core TBB::tbb PRIVATE mocapkf_options)
 else()
   add_library(mocapkf_batch INTERFACE)
   target_include_directories(mocapkf_batch INTERFACE ${PROJECT_SOURCE_DIR})

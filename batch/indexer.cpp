@@ -20,8 +20,8 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-db::ClipMeta meta_of(const Job& job) {
-  db::ClipMeta meta;
+analysis::ClipMeta meta_of(const Job& job) {
+  analysis::ClipMeta meta;
   meta.path = job.relative;
   meta.size = job.size;
   meta.mtime_ns = job.mtime_ns;
@@ -32,9 +32,9 @@ db::ClipMeta meta_of(const Job& job) {
 
 }  // namespace
 
-db::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
+analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
                            const std::string& key, const Annotator& annotate, const io::ReadLimits& limits) {
-  db::ClipRecord record;
+  analysis::ClipRecord record;
   record.meta = meta_of(job);
   record.params_key = key;
   if (annotate) annotate(record.meta);
@@ -108,10 +108,10 @@ Summary run_index(const std::vector<Job>& jobs, const IndexOptions& options, con
       return &jobs[next++];
     });
     flow::limiter_node<const Job*> limiter(graph, in_flight);
-    flow::function_node<const Job*, db::ClipRecord> worker(
+    flow::function_node<const Job*, analysis::ClipRecord> worker(
         graph, flow::unlimited, [&](const Job* job) { return process_job(*job, options.analysis, key, annotate, options.limits); });
-    flow::function_node<db::ClipRecord, flow::continue_msg> writer(
-        graph, flow::serial, [&](const db::ClipRecord& record) {
+    flow::function_node<analysis::ClipRecord, flow::continue_msg> writer(
+        graph, flow::serial, [&](const analysis::ClipRecord& record) {
           const Clock::time_point before = Clock::now();
           sink.write(record);
           ++uncommitted;

@@ -13,17 +13,18 @@
 #include <vector>
 
 #include "analysis/analyse.hpp"
+#include "analysis/record.hpp"
 #include "batch/scan.hpp"
-#include "db/records.hpp"
 #include "io/limits.hpp"
 
 namespace mocapkf::batch {
 
-// Where records go (the SQLite writer in production, a vector in tests). Called serially.
+// Where records go: the app wires the SQLite writer in (batch/ does not link db/), tests a
+// vector. Called serially.
 class RecordSink {
  public:
   virtual ~RecordSink() = default;
-  virtual void write(const db::ClipRecord& record) = 0;
+  virtual void write(const analysis::ClipRecord& record) = 0;
   virtual void commit() = 0;  // make everything written so far durable
 };
 
@@ -54,13 +55,13 @@ struct Summary {
 };
 
 // Fills in the descriptive part of a clip's metadata (subject, trial, description, type).
-using Annotator = std::function<void(db::ClipMeta&)>;
+using Annotator = std::function<void(analysis::ClipMeta&)>;
 using ProgressCallback = std::function<void(const Progress&)>;
 
 // Loads and analyses one job: never throws; failures come back as a record with `error`.
 // Never crashes on a hostile file either: the readers check every size against `limits` and
 // every conversion the analysis makes from file values is checked (fuzzed: tests/fuzz/).
-db::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
+analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
                            const std::string& params_key, const Annotator& annotate, const io::ReadLimits& limits = {});
 
 // Runs the graph over `jobs`. `progress` (optional) is called from the writer thread after

@@ -18,7 +18,7 @@ constexpr int kCommitEvery = 256;
 constexpr int kKeyframes = 40;
 
 // One clip of `frames` frames with amplitude and uniform results of ~40 key frames each.
-db::ClipRecord realistic_record(int frames, int variant) {
+analysis::ClipRecord realistic_record(int frames, int variant) {
   mocapkf::testing::ClipSpec spec;
   spec.frames = frames;
   spec.trial = "01_01";
@@ -45,11 +45,11 @@ void BM_IndexWriterWrite(benchmark::State& state) {
   mocapkf::testing::TempDir dir("mocapkf_db_bench");
   db::IndexWriter writer(dir / "index.sqlite");
   writer.begin_run({{"methods", {"amplitude", "uniform"}}}, 1);
-  std::vector<db::ClipRecord> templates;
+  std::vector<analysis::ClipRecord> templates;
   for (int v = 0; v < 16; ++v) templates.push_back(realistic_record(800 + 150 * v, v));  // 800–3050 frames
   std::int64_t written = 0, keyframe_rows = 0;
   for (auto _ : state) {
-    db::ClipRecord& record = templates[static_cast<std::size_t>(written % 16)];
+    analysis::ClipRecord& record = templates[static_cast<std::size_t>(written % 16)];
     const std::int64_t subject = 1 + written / 100;
     record.meta.path = std::to_string(subject) + "/" + std::to_string(subject) + "_" + std::to_string(written % 100) + ".bvh";
     writer.write(record);

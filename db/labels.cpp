@@ -269,7 +269,7 @@ Label Labeler::label(std::string_view relative_path) const {
   return out;
 }
 
-void Labeler::annotate(ClipMeta& meta) const {
+void Labeler::annotate(analysis::ClipMeta& meta) const {
   Label l = label(meta.path);
   meta.subject = std::move(l.subject);
   meta.trial = std::move(l.trial);

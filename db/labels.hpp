@@ -9,7 +9,7 @@
 #include <string_view>
 #include <vector>
 
-#include "db/records.hpp"
+#include "analysis/record.hpp"
 
 namespace mocapkf::db {
 
@@ -67,7 +67,7 @@ class CmuTrialIndex {
   std::map<std::string, CmuTrial, std::less<>> trials_;
 };
 
-// What a clip is: the fields of ClipMeta that labelling fills.
+// What a clip is: the fields of analysis::ClipMeta that labelling fills.
 struct Label {
   std::string subject;      // "01" for CMU trial 01_02, else empty
   std::string trial;        // "01_02" for CMU trials, else the file stem
@@ -98,7 +98,7 @@ class Labeler {
   Label label(std::string_view relative_path) const;
   // label(meta.path) stored into meta's subject, trial, description and motion_type: the
   // batch's annotator.
-  void annotate(ClipMeta& meta) const;
+  void annotate(analysis::ClipMeta& meta) const;
 
   const MotionTypeRules& rules() const { return rules_; }
   const CmuTrialIndex& cmu_index() const { return index_; }

@@ -92,8 +92,8 @@ struct IndexWriter::Impl {
     if (connection.in_transaction()) commit.run();
     pending = 0;
   }
-  void write_clip(const ClipRecord& record);
-  void write_failure(const ClipRecord& record);
+  void write_clip(const analysis::ClipRecord& record);
+  void write_failure(const analysis::ClipRecord& record);
 
   Connection connection;
   bool migrated;
@@ -104,8 +104,8 @@ struct IndexWriter::Impl {
   std::string frames_json;  // reused buffer
 };
 
-void IndexWriter::Impl::write_clip(const ClipRecord& record) {
-  const ClipMeta& m = record.meta;
+void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
+  const analysis::ClipMeta& m = record.meta;
   const analysis::ClipAnalysis& a = *record.analysis;
   delete_clip.bind(1, m.path).run();
   delete_failure.bind(1, m.path).run();
@@ -156,8 +156,8 @@ void IndexWriter::Impl::write_clip(const ClipRecord& record) {
   }
 }
 
-void IndexWriter::Impl::write_failure(const ClipRecord& record) {
-  const ClipMeta& m = record.meta;
+void IndexWriter::Impl::write_failure(const analysis::ClipRecord& record) {
+  const analysis::ClipMeta& m = record.meta;
   // A file that now fails is not indexed any more: its old rows go.
   delete_clip.bind(1, m.path).run();
   insert_failure.bind(1, m.path)
@@ -191,7 +191,7 @@ RunId IndexWriter::begin_run(const nlohmann::json& params, int threads) {
   return *impl_->run;
 }
 
-void IndexWriter::write(const ClipRecord& record) {
+void IndexWriter::write(const analysis::ClipRecord& record) {
   if (record.analysis.has_value() == record.error.has_value())
     throw std::invalid_argument("index record for '" + record.meta.path +
                                 "' must carry either an analysis or an error");

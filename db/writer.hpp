@@ -16,7 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "db/records.hpp"
+#include "analysis/record.hpp"
 
 namespace mocapkf::db {
 
@@ -83,7 +83,7 @@ class IndexWriter {
   // deletes the path's clip and records the failure. Atomic per record: if it throws
   // (DbError, or std::invalid_argument for a record with neither or both), the batch holds
   // nothing of it and stays usable.
-  void write(const ClipRecord& record);
+  void write(const analysis::ClipRecord& record);
   // Commits the open batch, if any; the caller decides how often (e.g. 256 clips or 0.5 s).
   void commit();
   // Records written since the last commit.

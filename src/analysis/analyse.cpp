@@ -33,20 +33,6 @@ std::vector<std::string> methods_selected(const AnalysisOptions& options) {
   return out;
 }
 
-std::string params_key(const AnalysisOptions& options) {
-  const keyframes::Params& p = options.params;
-  nlohmann::json key;
-  key["methods"] = options.methods;
-  key["k"] = p.k ? nlohmann::json(*p.k) : nlohmann::json(nullptr);
-  key["interp"] = std::string(eval::to_string(p.interpolation));
-  key["lowess_span_fraction"] = options.curve.lowess_span_fraction;
-  key["lowess_min_span"] = options.curve.lowess_min_span;
-  key["keep_tpose"] = options.keep_tpose;
-  nlohmann::json& settings = key["settings"] = nlohmann::json::object();
-  for (const std::string& m : methods_selected(options)) settings[m] = keyframes::parameters_json(m, p);
-  return key.dump();  // nlohmann::json objects keep keys sorted: the dump is canonical
-}
-
 ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& options) {
   ClipAnalysis result;
   result.file_frames = input.frames();

@@ -49,11 +49,6 @@ ClipAnalysis analyse_clip(const motion::Clip& clip, const AnalysisOptions& optio
 // method when one of them needs K and none is given.
 std::vector<std::string> methods_selected(const AnalysisOptions& options);
 
-// The canonical JSON of what determines a clip's analysis: equal keys mean a re-run would
-// produce the same rows, so an unchanged file can be skipped. Holds every setting of every
-// method in methods_selected, so a new setting changes the key without being named here.
-std::string params_key(const AnalysisOptions& options);
-
 // The clip actually analysed: `clip` without its inserted T-pose frame unless keep_tpose.
 motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame);
 

@@ -53,7 +53,7 @@ struct IndexArgs {
 class WriterSink : public batch::RecordSink {
  public:
   explicit WriterSink(db::IndexWriter& writer) : writer_(writer) {}
-  void write(const db::ClipRecord& record) override {
+  void write(const analysis::ClipRecord& record) override {
     writer_.write(record);
     if (record.error) failures.push_back(*record.error);
   }
@@ -99,7 +99,7 @@ int run_index_command(IndexArgs& a) {
   // Folders that could not be read are failures of this run, in the failures table like files.
   writer.forget_folder_failures();
   for (const batch::FolderError& folder : scan.unreadable) {
-    db::ClipRecord record;
+    analysis::ClipRecord record;
     record.meta.path = folder.relative;
     record.params_key = key;
     record.error = folder.error;
@@ -118,7 +118,7 @@ int run_index_command(IndexArgs& a) {
     bar.update(p.done, p.total, p.elapsed_s, human_count(p.frames / std::max(p.elapsed_s, 1e-9)) + " frames/s",
                p.failed ? std::to_string(p.failed) + " failed" : "");
   };
-  const batch::Annotator annotate = [&labeler](db::ClipMeta& meta) { labeler.annotate(meta); };
+  const batch::Annotator annotate = [&labeler](analysis::ClipMeta& meta) { labeler.annotate(meta); };
 
   g_cancel_requested = false;
   auto previous_int = std::signal(SIGINT, on_interrupt);

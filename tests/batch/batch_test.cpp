@@ -27,12 +27,12 @@ using mocapkf::testing::TempDir;
 class VectorSink : public batch::RecordSink {
  public:
   explicit VectorSink(std::atomic<int>* started = nullptr) : started_(started) {}
-  void write(const db::ClipRecord& r) override {
+  void write(const analysis::ClipRecord& r) override {
     records.push_back(r);
     if (started_) max_in_flight = std::max(max_in_flight, started_->load() - static_cast<int>(records.size()) + 1);
   }
   void commit() override { ++commits; }
-  std::vector<db::ClipRecord> records;
+  std::vector<analysis::ClipRecord> records;
   int commits = 0;
   int max_in_flight = 0;
 
@@ -40,7 +40,7 @@ class VectorSink : public batch::RecordSink {
   std::atomic<int>* started_;
 };
 
-std::map<std::string, std::vector<int>> keyframes_by_path(const std::vector<db::ClipRecord>& records) {
+std::map<std::string, std::vector<int>> keyframes_by_path(const std::vector<analysis::ClipRecord>& records) {
   std::map<std::string, std::vector<int>> out;
   for (const auto& r : records) {
     if (r.analysis)
@@ -167,7 +167,7 @@ TEST_F(IndexGraph, JobsInFlightStayWithinTheLimit) {
   batch::IndexOptions options;
   options.threads = 2;
   options.max_in_flight = 3;
-  const batch::Annotator count_start = [&](db::ClipMeta&) { ++started; };
+  const batch::Annotator count_start = [&](analysis::ClipMeta&) { ++started; };
   batch::run_index(jobs, options, "{}", sink, count_start);
   EXPECT_EQ(sink.records.size(), 15u);
   EXPECT_LE(sink.max_in_flight, 3);
@@ -187,7 +187,7 @@ TEST_F(IndexGraph, CancellingStopsFeedingAndKeepsWhatWasDone) {
   class CancellingSink : public VectorSink {
    public:
     explicit CancellingSink(std::atomic<bool>& c) : cancel_(c) {}
-    void write(const db::ClipRecord& r) override {
+    void write(const analysis::ClipRecord& r) override {
       VectorSink::write(r);
       if (records.size() == 2) cancel_ = true;
     }

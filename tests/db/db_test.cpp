@@ -250,7 +250,7 @@ TEST(Writer, FailuresReplaceClipsAndAreClearedBySuccess) {
 TEST(Writer, InvalidRecordsAreRefused) {
   TempDir dir("db_test_invalid");
   db::IndexWriter w(dir / "i.sqlite");
-  db::ClipRecord neither;
+  analysis::ClipRecord neither;
   neither.meta.path = "x.bvh";
   EXPECT_THROW(w.write(neither), std::invalid_argument);
   auto both = make_record(walk_clip("x.bvh"));

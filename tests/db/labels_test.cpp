@@ -88,7 +88,7 @@ TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
 }
 
 TEST(Labeler, AnnotatesClipMeta) {
-  db::ClipMeta meta;
+  analysis::ClipMeta meta;
   meta.path = "cmu_asfamc/09_06-run.amc";
   meta.frames = 141;
   db::Labeler::builtin().annotate(meta);

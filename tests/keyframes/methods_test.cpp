@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "analysis/analyse.hpp"
+#include "analysis/record.hpp"
 #include "io/load.hpp"
 #include "keyframes/methods.hpp"
 #include "motion/fk.hpp"

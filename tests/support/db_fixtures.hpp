@@ -8,7 +8,7 @@
 
 #include <unistd.h>
 
-#include "db/records.hpp"
+#include "analysis/record.hpp"
 #include "test_support.hpp"
 
 namespace mocapkf::testing {
@@ -37,8 +37,8 @@ struct ClipSpec {
   std::string params_key = R"({"methods":["amplitude","uniform"]})";
 };
 
-inline db::ClipRecord make_record(const ClipSpec& spec) {
-  db::ClipRecord r;
+inline analysis::ClipRecord make_record(const ClipSpec& spec) {
+  analysis::ClipRecord r;
   r.meta.path = spec.path;
   r.meta.size = spec.size;
   r.meta.mtime_ns = spec.mtime_ns;
@@ -81,9 +81,9 @@ inline db::ClipRecord make_record(const ClipSpec& spec) {
   return r;
 }
 
-inline db::ClipRecord make_failure(const std::string& path, const std::string& error,
+inline analysis::ClipRecord make_failure(const std::string& path, const std::string& error,
                                    std::int64_t size = 500, std::int64_t mtime_ns = 42) {
-  db::ClipRecord r;
+  analysis::ClipRecord r;
   r.meta.path = path;
   r.meta.size = size;
   r.meta.mtime_ns = mtime_ns;

@@ -1,13 +1,13 @@
 #pragma once
-// What the batch hands to the index writer for one file: the one value that crosses from the
-// core into batch/ and db/ (see DESIGN.md).
+// The per-clip record: the one value that crosses from the analysis into batch/ (which makes
+// records) and db/ (which stores them). Neither depends on the other; both speak this.
 #include <cstdint>
 #include <optional>
 #include <string>
 
 #include "analysis/analyse.hpp"
 
-namespace mocapkf::db {
+namespace mocapkf::analysis {
 
 struct ClipMeta {
   std::string path;            // relative to the indexed directory, '/'-separated
@@ -31,7 +31,12 @@ struct ClipRecord {
   ClipMeta meta;
   std::optional<analysis::ClipAnalysis> analysis;  // set when the clip was analysed
   std::optional<std::string> error;                // set when reading or analysis failed
-  std::string params_key;  // canonical JSON of the analysis options: equal keys → no re-run
+  std::string params_key;  // params_key(options): equal keys → no re-run
 };
 
-}  // namespace mocapkf::db
+// The canonical JSON of what determines a clip's analysis: equal keys mean a re-run would
+// produce the same rows, so an unchanged file can be skipped. Holds every setting of every
+// method in methods_selected, so a new setting changes the key without being named here.
+std::string params_key(const AnalysisOptions& options);
+
+}  // namespace mocapkf::analysis
