@@ -19,3 +19,8 @@ endforeach()
 add_executable(parse_floor parse_floor.cpp)
 target_link_libraries(parse_floor PRIVATE mocapkf_options Threads::Threads)
 set_target_properties(parse_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# The report behind docs/evaluation.md's nearopt and budget tables (not a benchmark).
+add_executable(quality_eval quality_eval.cpp)
+target_link_libraries(quality_eval PRIVATE mocapkf_core mocapkf_options)
+set_target_properties(quality_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

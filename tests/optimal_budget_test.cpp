@@ -8,10 +8,13 @@
 #include <stdexcept>
 
 #include "analysis/analyse.hpp"
+#include "eval/angles.hpp"
 #include "eval/metrics.hpp"
 #include "eval_clips.hpp"
 #include "io/bvh.hpp"
 #include "io/load.hpp"
+#include "keyframes/exact.hpp"
+#include "keyframes/nearopt.hpp"
 #include "keyframes/selector.hpp"
 #include "motion/fk.hpp"
 
@@ -364,4 +367,125 @@ TEST(RealClips, AsfAmcBudgetInCentimetres) {
   }
   const int k = 8;
   EXPECT_LE(p.measure(select("optimal", p, with_k(k))).paper_error, p.measure(uniform_keys(p.clip.frames(), k)).paper_error);
+}
+
+// ---- nearopt: the near-optimal selector ----
+
+TEST(Nearopt, ExactlyKSortedUniqueWithBothEnds) {
+  const Prepared p(evalclips::cmu_like_clip(700, 3));
+  for (int k : {2, 3, 5, 17, 40, 120, 350, 699, 700, 900}) {
+    const std::vector<int> keys = select("nearopt", p, with_k(k));
+    ASSERT_EQ(static_cast<int>(keys.size()), std::min(k, 700)) << k;
+    expect_valid_keys(keys, 700);
+  }
+  EXPECT_THROW(select("nearopt", p, with_k(1)), std::invalid_argument);
+  EXPECT_THROW(select("nearopt", p, keyframes::SelectorParams{}), std::invalid_argument);
+}
+
+TEST(Nearopt, PrefixSumCostsAreTheEq2Numerator) {
+  const Prepared p(evalclips::cmu_like_clip(400, 5));
+  const keyframes::nearopt::SegmentCosts cost(eval::unwrap_rotation_channels(p.clip), {});
+  const std::vector<int> keys = uniform_keys(400, 31);
+  const double expected = p.measure(keys).paper_error * 400.0 * p.clip.channels();
+  EXPECT_NEAR(keyframes::nearopt::total_cost(cost, keys), expected, 1e-9 * expected);
+  EXPECT_EQ(cost(10, 11), 0.0);
+}
+
+TEST(Nearopt, FindsTheBreakpointsOfPiecewiseLinearMotion) {
+  // Every channel is linear between frames 0, 37, 81, 82, 150, 233, 299: with K = 7 the least
+  // error is 0, at exactly those keys, none of them on the coarse grid but 0 and 299.
+  const std::vector<int> breaks{0, 37, 81, 82, 150, 233, 299};
+  motion::ChannelMatrix v(300, 7);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> value(-60.0, 60.0);
+  for (int c = 0; c < 7; ++c) {
+    std::vector<double> at;
+    for (std::size_t i = 0; i < breaks.size(); ++i) at.push_back(value(rng));
+    for (std::size_t i = 1; i < breaks.size(); ++i)
+      for (int t = breaks[i - 1]; t <= breaks[i]; ++t)
+        v(t, c) = at[i - 1] + (at[i] - at[i - 1]) * (t - breaks[i - 1]) / (breaks[i] - breaks[i - 1]);
+  }
+  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+                         joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+                        v, 1.0));
+  EXPECT_EQ(select("nearopt", p, with_k(7)), breaks);
+  EXPECT_NEAR(p.measure(select("optimal", p, with_k(7, 299))).paper_error, 0.0, 1e-18);
+}
+
+TEST(Nearopt, WithinTenPercentOfTheBruteForceOptimumOnSmallClips) {
+  for (unsigned seed = 1; seed <= 6; ++seed)
+    for (int frames : {9, 14}) {
+      const Prepared p(random_small_clip(frames, seed));
+      for (int k : {3, 4, 5, 7}) {
+        double best = std::numeric_limits<double>::infinity();
+        for_each_key_set(frames, k, frames, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        const std::vector<int> keys = select("nearopt", p, with_k(k));
+        ASSERT_EQ(static_cast<int>(keys.size()), k);
+        EXPECT_LE(p.measure(keys).paper_error, 1.10 * best + 1e-12) << "seed " << seed << " T " << frames << " K " << k;
+      }
+    }
+}
+
+TEST(Nearopt, WithinTenPercentOfOptimalOnLongerClips) {
+  for (unsigned seed : {21u, 22u, 23u}) {
+    const Prepared p(evalclips::cmu_like_clip(900, seed));
+    for (int k : {12, 30, 75}) {
+      const double optimal = p.measure(select("optimal", p, with_k(k))).paper_error;
+      const double near = p.measure(select("nearopt", p, with_k(k))).paper_error;
+      EXPECT_LE(near, 1.10 * optimal) << "seed " << seed << " K " << k;
+      EXPECT_LE(near, p.measure(uniform_keys(900, k)).paper_error);
+    }
+  }
+}
+
+TEST(Nearopt, PositionWeightsAreTheLeverArms) {
+  // Rest pose (all rotations 0): root → arm 5, root → hand √34, arm → hand 3; three joints.
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(4, 7);
+  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+                         joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+                        v, 1.0));
+  const std::vector<double> w = keyframes::nearopt::position_weights(p.clip.skeleton, p.positions);
+  const double unit = (M_PI / 180.0) * (M_PI / 180.0) * (2.0 / 3.0) / 3.0;
+  ASSERT_EQ(w.size(), 7u);
+  EXPECT_DOUBLE_EQ(w[0], 1.0);
+  EXPECT_DOUBLE_EQ(w[1], 1.0);
+  EXPECT_NEAR(w[2], 59.0 * unit, 1e-15);
+  EXPECT_NEAR(w[3], 59.0 * unit, 1e-15);
+  for (int c = 4; c < 7; ++c) EXPECT_NEAR(w[static_cast<std::size_t>(c)], 9.0 * unit, 1e-15);
+}
+
+TEST(Nearopt, PositionCostTracksTheExactLeastPositionError) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Prepared p(random_small_clip(14, seed));
+    for (int k : {4, 6}) {
+      double best = std::numeric_limits<double>::infinity();
+      for_each_key_set(14, k, 14, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).pos_mean); });
+      const std::vector<int> exact = keyframes::exact::least_position_error_keys(p.input(), Interpolation::Linear, k, 13);
+      EXPECT_NEAR(p.measure(exact).pos_mean, best, 1e-9 * (1.0 + best)) << seed << " " << k;
+      keyframes::SelectorParams params = with_k(k);
+      params.nearopt_cost = keyframes::NearoptCost::Position;
+      const std::vector<int> keys = select("nearopt", p, params);
+      ASSERT_EQ(static_cast<int>(keys.size()), k);
+      EXPECT_GE(p.measure(keys).pos_mean, best - 1e-12);
+    }
+  }
+}
+
+// ---- budget-exact: the exact minimum ----
+
+TEST(BudgetExact, EqualsBruteForceOnSmallClips) {
+  for (unsigned seed = 1; seed <= 5; ++seed)
+    for (int frames : {8, 14})
+      for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+        const Prepared p(random_small_clip(frames, seed));
+        const auto error = segment_errors(p, interp);
+        for (double cm : {0.5, 2.0, 5.0, 20.0}) {
+          const std::vector<int> keys = select("budget-exact", p, with_budget(cm, interp));
+          expect_valid_keys(keys, frames);
+          EXPECT_EQ(static_cast<int>(keys.size()), exact_budget_count(error, cm)) << seed << " " << frames << " " << cm;
+          EXPECT_LE(p.measure(keys, interp).pos_max_cm, cm);
+          EXPECT_GE(select("budget", p, with_budget(cm, interp)).size(), keys.size());
+        }
+      }
+  EXPECT_THROW(select("budget-exact", Prepared(random_small_clip(8, 1)), keyframes::SelectorParams{}), std::invalid_argument);
 }

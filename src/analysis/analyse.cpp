@@ -8,18 +8,20 @@
 
 namespace mocapkf::analysis {
 
-motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame) {
-  first_frame = (!keep_tpose && motion::has_inserted_tpose(clip)) ? 1 : 0;
+motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames) {
+  const motion::InsertedPose inserted = keep_tpose ? motion::InsertedPose{} : motion::detect_inserted_pose(clip);
+  first_frame = inserted.skipped();
+  if (blend_frames) *blend_frames = inserted.blend_frames;
   if (first_frame == 0) return clip;
-  std::vector<int> rest(static_cast<std::size_t>(clip.frames() - 1));
-  std::iota(rest.begin(), rest.end(), 1);
+  std::vector<int> rest(static_cast<std::size_t>(clip.frames() - first_frame));
+  std::iota(rest.begin(), rest.end(), first_frame);
   return motion::select_frames(clip, rest);
 }
 
 ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& options) {
   ClipAnalysis result;
   result.file_frames = input.frames();
-  const motion::Clip clip = analysed_frames(input, options.keep_tpose, result.first_frame);
+  const motion::Clip clip = analysed_frames(input, options.keep_tpose, result.first_frame, &result.blend_frames);
   result.frames = clip.frames();
   if (result.frames < 2)
     throw std::runtime_error("clip has " + std::to_string(result.frames) + " frame(s) to analyse; key frames need at least 2");

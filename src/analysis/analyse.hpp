@@ -30,7 +30,8 @@ struct MethodResult {
 
 struct ClipAnalysis {
   int file_frames = 0;      // frames in the file
-  int first_frame = 0;      // 1 when an inserted T-pose frame 0 was left out, else 0
+  int first_frame = 0;      // frames left out at the start: an inserted T-pose and its blend-in
+  int blend_frames = 0;     // of those, the blend-in frames after the T-pose
   int frames = 0;           // frames analysed (file_frames − first_frame)
   double height = 0.0;      // skeleton height, file units
   double explained_variance = 0.0;
@@ -43,7 +44,8 @@ struct ClipAnalysis {
 // std::runtime_error for a clip that cannot be analysed (e.g. fewer than 2 frames).
 ClipAnalysis analyse_clip(const motion::Clip& clip, const AnalysisOptions& options);
 
-// The clip actually analysed: `clip` without its inserted T-pose frame unless keep_tpose.
-motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame);
+// The clip actually analysed: `clip` without its inserted T-pose frame and blend-in unless
+// keep_tpose. `first_frame` receives the frames left out, `blend_frames` (if given) the blend-in.
+motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames = nullptr);
 
 }  // namespace mocapkf::analysis

@@ -13,8 +13,9 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli, bool with_k_budget) {
                     "For --method budget: max joint-position error, cm (if the file's unit is known) else % of height")
         ->check(CLI::PositiveNumber);
   }
-  cmd->add_option("--interp", cli.interp, "Reconstruction: linear (the paper's) or slerp")
-      ->check(CLI::IsMember({"linear", "slerp"}))
+  cmd->add_option("--interp", cli.interp,
+                  "Reconstruction: linear (unwrapped), slerp, or raw (the stored values as they are, no unwrapping)")
+      ->check(CLI::IsMember({"linear", "slerp", "raw"}))
       ->capture_default_str();
   cmd->add_option("--tau", p.tau, "amplitude: no split below this amplitude (curve std devs)")->capture_default_str();
   cmd->add_option("--s", p.s, "amplitude: one inserted frame per this much amplitude (curve std devs)")
@@ -35,7 +36,7 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli, bool with_k_budget) {
 
 void finish_analysis_options(AnalysisCli& cli) {
   if (!eval::parse_interpolation(cli.interp, cli.options.params.interpolation))
-    throw CLI::ValidationError("--interp", "must be linear or slerp");
+    throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
   cli.options.params.k = cli.k;
   cli.options.params.budget = cli.budget;
 }

@@ -105,7 +105,7 @@ int run_export(const ExportOptions& o) {
   if (o.reconstructed_out) {
     eval::Interpolation interpolation = eval::Interpolation::Linear;
     const std::string interp = o.interp ? *o.interp : method->params.value("interp", std::string("linear"));
-    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear or slerp");
+    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
     motion::Clip rebuilt = analysed;
     rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
     io::write_bvh_file(rebuilt, *o.reconstructed_out);
@@ -131,7 +131,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--reconstructed", o->reconstructed_out,
                             "BVH of every analysed frame rebuilt from the key frames by interpolation");
   cmd->add_option("--interp", o->interp, "linear or slerp for --reconstructed (default: what the index used)")
-      ->check(CLI::IsMember({"linear", "slerp"}));
+      ->check(CLI::IsMember({"linear", "slerp", "raw"}));
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->callback([o, &exit_code] {

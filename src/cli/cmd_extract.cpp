@@ -4,6 +4,7 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <string>
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
@@ -45,6 +46,7 @@ int run_extract(ExtractArgs& args) {
     j["method"] = m.method;
     j["keyframes"] = m.keyframes;
     j["first_frame"] = result.first_frame;
+    j["blend_frames"] = result.blend_frames;
     j["file_frames"] = result.file_frames;
     j["explained_variance"] = json_number(result.explained_variance);
     j["approximated_roles"] = result.approximated_roles;
@@ -54,7 +56,9 @@ int run_extract(ExtractArgs& args) {
   }
   const eval::Metrics& e = m.metrics;
   std::cout << args.file << ": " << result.frames << " frames";
-  if (result.first_frame) std::cout << " (inserted T-pose frame 0 left out; indices below start at file frame 1)";
+  if (result.first_frame)
+    std::cout << " (inserted T-pose frame 0" << (result.blend_frames ? " and its " + std::to_string(result.blend_frames) + "-frame blend-in" : "")
+              << " left out; indices below start at file frame " << result.first_frame << ")";
   std::cout << '\n'
             << std::fixed << std::setprecision(2) << "method " << m.method << ": K = " << e.k << " key frames, ratio "
             << e.ratio_pct << " %\n"

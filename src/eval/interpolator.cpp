@@ -23,7 +23,7 @@ double nearest_turn(double degrees, double reference) {
 }  // namespace
 
 Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation)
-    : unwrapped_(unwrap_rotation_channels(clip)) {
+    : unwrapped_(interpolation == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {
   if (interpolation != Interpolation::Slerp) return;
   for (const motion::Joint& joint : clip.skeleton.joints) {
     if (joint.rotation_order.size() != 3 || joint.rotation_channel_count() != 3) continue;

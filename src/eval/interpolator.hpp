@@ -13,7 +13,7 @@ namespace mocapkf::eval {
 
 class Interpolator {
  public:
-  // Unwraps the clip's rotation channels once (O(T · C)) into its own copy.
+  // Unwraps the clip's rotation channels once (O(T · C)) into its own copy (Raw: copies them as stored).
   Interpolator(const motion::Clip& clip, Interpolation interpolation);
 
   // Selects the key frames a < b whose frames in between come next (slerp: their quaternions).
@@ -21,7 +21,7 @@ class Interpolator {
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
 
-  // The clip's values with rotation channels unwrapped along time: what a key frame holds.
+  // The clip's values with rotation channels unwrapped along time (Raw: as stored): what a key frame holds.
   const motion::ChannelMatrix& unwrapped() const { return unwrapped_; }
 
  private:

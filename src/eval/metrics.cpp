@@ -11,7 +11,7 @@
 
 namespace mocapkf::eval {
 
-double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed) {
+double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed, bool wrap) {
   const motion::ChannelMatrix& values = original.values;
   if (reconstructed.rows() != values.rows() || reconstructed.cols() != values.cols())
     throw std::invalid_argument("paper_error: reconstruction is " + std::to_string(reconstructed.rows()) + " × " +
@@ -23,7 +23,7 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
   std::vector<double> is_rotation(columns, 0.0);
   for (const motion::Joint& joint : original.skeleton.joints)
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
-      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
+      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = wrap && motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
   // Straight through each row with positions masked in, so the loop vectorises.
   const double* __restrict mask = is_rotation.data();
   double sum = 0.0;
@@ -57,7 +57,7 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.ratio_pct = 100.0 * m.k / frames;
 
   const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation);
-  m.paper_error = paper_error(clip, rebuilt);
+  m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
   m.paper_rmse = std::sqrt(m.paper_error);
 
   // FK of the whole reconstruction in one blocked pass (faster per frame than skipping the key

@@ -23,8 +23,9 @@ struct Metrics {
   double pos_max_cm = std::numeric_limits<double>::quiet_NaN();
 };
 
-// Eq. 2 between two T × C matrices; rotation differences wrapped into (−180°, 180°].
-double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed);
+// Eq. 2 between two T × C matrices; rotation differences wrapped into (−180°, 180°] unless
+// `wrap` is false (the raw reading: differences of the values as stored).
+double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed, bool wrap = true);
 
 // Reconstructs the clip from `keys` and measures it against the original (whose FK positions
 // the caller already has, so they are computed once per clip, not once per method).

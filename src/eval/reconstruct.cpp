@@ -6,7 +6,12 @@
 namespace mocapkf::eval {
 
 std::string_view to_string(Interpolation interpolation) {
-  return interpolation == Interpolation::Slerp ? "slerp" : "linear";
+  switch (interpolation) {
+    case Interpolation::Slerp: return "slerp";
+    case Interpolation::Raw: return "raw";
+    case Interpolation::Linear: break;
+  }
+  return "linear";
 }
 
 bool parse_interpolation(std::string_view text, Interpolation& out) {
@@ -16,6 +21,10 @@ bool parse_interpolation(std::string_view text, Interpolation& out) {
   }
   if (text == "slerp") {
     out = Interpolation::Slerp;
+    return true;
+  }
+  if (text == "raw") {
+    out = Interpolation::Raw;
     return true;
   }
   return false;

@@ -120,14 +120,16 @@ class OptimalSelector final : public Selector {
       throw std::invalid_argument("optimal: " + std::to_string(k - 1) + " segments of at most " +
                                   std::to_string(max_segment) + " frames cannot cover the " + std::to_string(frames) +
                                   " frames of " + clip.source);
-    return optimal_keys(eval::unwrap_rotation_channels(clip), k, max_segment);
+    // Raw interpolation: the cost of the values as stored (no unwrapping), as raw eq. 2 measures.
+    const bool raw = params.interpolation == eval::Interpolation::Raw;
+    return optimal_keys(raw ? clip.values : eval::unwrap_rotation_channels(clip), k, max_segment);
   }
 
   nlohmann::json parameters(const SelectorParams& params) const override {
     nlohmann::json j;
     if (params.k) j["k"] = *params.k;
     j["max_segment"] = params.max_segment;  // 0: min(T − 1, max(4 T / K, 64))
-    j["cost"] = "linear";
+    j["cost"] = params.interpolation == eval::Interpolation::Raw ? "raw" : "linear";
     return j;
   }
 };

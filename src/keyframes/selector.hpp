@@ -1,5 +1,6 @@
 #pragma once
 // Key-frame selectors: one interface, chosen by name.
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -16,6 +17,9 @@
 namespace mocapkf::keyframes {
 
 // Every selector parameter, with its default; each selector reads the ones it needs.
+// What 'nearopt' minimises: eq. 2 (the paper's error) or a joint-position proxy.
+enum class NearoptCost : std::uint8_t { Paper, Position };
+
 struct SelectorParams {
   std::optional<int> k;          // exactly this many key frames (required by the baselines)
   // amplitude (the paper's method); tau and s are in units of the curve's standard deviation
@@ -28,6 +32,8 @@ struct SelectorParams {
   int chord_max_sweeps = 50;
   // optimal
   int max_segment = 0;           // longest segment the DP considers, frames; 0 = automatic
+  // nearopt (ours): eq. 2, or channel errors weighted by the joint-position error they cause
+  NearoptCost nearopt_cost = NearoptCost::Paper;
   // budget: max joint-position error allowed; cm when the unit is known, else % of height
   std::optional<double> budget;
   eval::Interpolation interpolation = eval::Interpolation::Linear;
@@ -53,7 +59,7 @@ class Selector {
   virtual nlohmann::json parameters(const SelectorParams& params) const = 0;
 };
 
-// "amplitude", "uniform", "saliency", "quaternion", "chord", "optimal", "budget".
+// "amplitude", "uniform", "saliency", "quaternion", "chord", "optimal", "nearopt", "budget", "budget-exact".
 // Throws std::invalid_argument naming the known methods for any other name.
 std::unique_ptr<Selector> make_selector(std::string_view name);
 const std::vector<std::string>& selector_names();
@@ -65,6 +71,8 @@ std::unique_ptr<Selector> make_saliency_selector();
 std::unique_ptr<Selector> make_quaternion_selector();
 std::unique_ptr<Selector> make_chord_selector();
 std::unique_ptr<Selector> make_optimal_selector();
+std::unique_ptr<Selector> make_nearopt_selector();
 std::unique_ptr<Selector> make_budget_selector();
+std::unique_ptr<Selector> make_budget_exact_selector();
 
 }  // namespace mocapkf::keyframes

@@ -26,13 +26,12 @@ Clip select_frames(const Clip& clip, const std::vector<int>& frames) {
   return out;
 }
 
-bool has_inserted_tpose(const Clip& clip) {
+InsertedPose detect_inserted_pose(const Clip& clip) {
   const int frames = clip.frames();
-  if (frames < 3) return false;
+  if (frames < 4) return {};
   // Only rotation channels that move during the clip tell a rest pose from a real one (finger and
-  // eye channels are zero throughout in many conversions).
-  // The range of every channel over frames 1…T−1, in one pass along the rows (the values are row
-  // major: a pass per column would stride through the whole clip once per channel).
+  // eye channels are zero throughout in many conversions). Ranges over frames 1…T−1, in one pass
+  // along the rows (row major: a pass per column would stride through the clip once per channel).
   const Eigen::Index columns = clip.values.cols();
   std::vector<double> lo(clip.values.row(1).begin(), clip.values.row(1).end());
   std::vector<double> hi = lo;
@@ -43,24 +42,56 @@ bool has_inserted_tpose(const Clip& clip) {
       hi[static_cast<std::size_t>(c)] = std::max(hi[static_cast<std::size_t>(c)], row[c]);
     }
   }
-  int moving = 0;
-  int rest0 = 0;  // moving channels near zero in frame 0
-  int rest1 = 0;  // ... and in frame 1
-  constexpr double kNearZeroDeg = 0.5;
-  for (const Joint& j : clip.skeleton.joints) {
+  std::vector<Eigen::Index> moving;
+  for (const Joint& j : clip.skeleton.joints)
     for (std::size_t c = 0; c < j.channels.size(); ++c) {
-      if (!is_rotation(j.channels[c])) continue;
       const auto column = static_cast<std::size_t>(j.first_channel) + c;
-      if (hi[column] - lo[column] < 1e-6) continue;
-      ++moving;
-      rest0 += std::abs(clip.values(0, static_cast<Eigen::Index>(column))) < kNearZeroDeg;
-      rest1 += std::abs(clip.values(1, static_cast<Eigen::Index>(column))) < kNearZeroDeg;
+      if (is_rotation(j.channels[c]) && hi[column] - lo[column] >= 1e-6) moving.push_back(static_cast<Eigen::Index>(column));
     }
+  if (moving.size() < 3) return {};
+  const double count = static_cast<double>(moving.size());
+
+  // Per frame: the share of moving channels within 0.5° of rest (0), and the mean |step| to the
+  // next frame. An inserted rest pose is much nearer rest than the clip's typical frame, and the
+  // clip leaves it much faster than it moves anywhere else.
+  constexpr double kNearRestDeg = 0.5;
+  std::vector<double> share(static_cast<std::size_t>(frames)), step(static_cast<std::size_t>(frames - 1));
+  for (int t = 0; t < frames; ++t) {
+    const double* row = clip.values.row(t).data();
+    const double* next = t + 1 < frames ? clip.values.row(t + 1).data() : nullptr;
+    int rest = 0;
+    double moved = 0.0;
+    for (const Eigen::Index c : moving) {
+      rest += std::abs(row[c]) < kNearRestDeg;
+      if (next) moved += std::abs(next[c] - row[c]);
+    }
+    share[static_cast<std::size_t>(t)] = rest / count;
+    if (next) step[static_cast<std::size_t>(t)] = moved / count;
   }
-  // cgspeed MB conversions leave a few legs/arms at ±17°/±5° in their T-pose, so "all zero" would
-  // miss them; 85% of the moving channels at rest, while frame 1 is a real pose, does not.
-  if (moving < 3) return false;
-  return rest0 >= 0.85 * moving && rest1 < 0.5 * moving;
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double typical_share = median(share);
+  // At least 0.01° per frame, so a clip that hardly moves does not make every step "fast".
+  const double typical_step = std::max(median(step), 0.01);
+  // cgspeed MB leaves a few legs/arms at ±17°/±5° in its T-pose and DAZ's frame 0 is already a
+  // few degrees into its blend (78–86 % at rest), so "all zero" would miss them.
+  const bool rest_like = share[0] >= 0.6 && share[0] >= typical_share + 0.4;
+  // A clip that really starts in a rest pose and holds it (or leaves it at its own pace) leaves
+  // it slowly: no inserted pose.
+  const bool leaves_fast = step[0] >= 3.0 * typical_step;
+  if (!rest_like || !leaves_fast) return {};
+  // The blend-in: frames reached while the pose still converges from rest, i.e. while the step to
+  // the next frame stays above twice the typical one (DAZ: frames 1–4; MB jumps straight to the
+  // motion: none). At most 0.5 s.
+  const int longest = std::max(1, static_cast<int>(std::lround(0.5 * clip.fps())));
+  int first = 1;
+  while (first < frames - 2 && first <= longest && step[static_cast<std::size_t>(first)] > 2.0 * typical_step) ++first;
+  if (first > longest) first = 1;  // never settled: not a blend, keep the frames
+  return {1, first - 1};
 }
+
+bool has_inserted_tpose(const Clip& clip) { return detect_inserted_pose(clip).tpose_frames > 0; }
 
 }  // namespace mocapkf::motion

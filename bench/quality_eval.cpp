@@ -1,0 +1,212 @@
+// The measurements behind docs/evaluation.md's "nearopt" and "budget against the exact minimum"
+// tables: not a benchmark, a report. Per clip, one TSV row; then a summary line.
+//   quality_eval select [--exact-pos MAXFRAMES] FILE...   nearopt vs optimal (and the exact
+//        least-position-error set on clips of at most MAXFRAMES analysed frames)
+//   quality_eval budget FILE...                           budget vs the exact minimum K at 1 and
+//        0.5 cm (or % of height where the unit is unknown)
+//   quality_eval synth N FRAMES                           the same two on N hand-made CMU-like clips
+#include <algorithm>
+#include <ctime>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "../tests/eval_clips.hpp"
+#include "analysis/analyse.hpp"
+#include "eval/metrics.hpp"
+#include "io/load.hpp"
+#include "keyframes/exact.hpp"
+#include "keyframes/selector.hpp"
+
+using namespace mocapkf;
+
+namespace {
+
+struct Prepared {
+  std::string name;
+  motion::Clip clip;
+  motion::ClipPositions positions;
+  double height = 0;
+  features::FeatureCurve curve;
+  Prepared(std::string n, motion::Clip c) : name(std::move(n)), clip(std::move(c)) {
+    positions = motion::forward_kinematics(clip);
+    height = motion::skeleton_height(clip.skeleton);
+    curve = features::compute_curve(clip.skeleton, positions, height);
+  }
+  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
+  eval::Metrics measure(const std::vector<int>& keys) const {
+    return eval::measure(clip, positions, keys, eval::Interpolation::Linear, height);
+  }
+};
+
+// CPU time of this (single-threaded) process: on a shared, loaded machine wall time says little.
+double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double at = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const auto hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+std::vector<int> run(const char* method, const Prepared& p, keyframes::SelectorParams params, double* seconds) {
+  const double start = cpu_seconds();
+  std::vector<int> keys = keyframes::make_selector(method)->select(p.input(), params);
+  if (seconds) *seconds = cpu_seconds() - start;
+  return keys;
+}
+
+struct SelectSummary {
+  std::vector<double> paper_ratio, pos_ratio, pos_variant_ratio, exact_pos_ratio, exact_pos_variant_ratio;
+  double nearopt_s = 0, optimal_s = 0;
+  long long frames = 0;
+};
+
+void select_row(const Prepared& p, int exact_pos_frames, SelectSummary& s) {
+  keyframes::SelectorParams params;
+  const int k = static_cast<int>(run("amplitude", p, params, nullptr).size());
+  params.k = k;
+  double t_opt = 0, t_near = 0, t_pos = 0;
+  const eval::Metrics opt = p.measure(run("optimal", p, params, &t_opt));
+  const eval::Metrics near = p.measure(run("nearopt", p, params, &t_near));
+  keyframes::SelectorParams pos_params = params;
+  pos_params.nearopt_cost = keyframes::NearoptCost::Position;
+  const eval::Metrics pos = p.measure(run("nearopt", p, pos_params, &t_pos));
+  const eval::Metrics uni = p.measure(run("uniform", p, params, nullptr));
+  const eval::Metrics amp = p.measure(run("amplitude", p, keyframes::SelectorParams{}, nullptr));
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : (a > 0 ? INFINITY : 1.0); };
+  s.paper_ratio.push_back(ratio(near.paper_error, opt.paper_error));
+  s.pos_ratio.push_back(ratio(near.pos_mean, opt.pos_mean));
+  s.pos_variant_ratio.push_back(ratio(pos.pos_mean, opt.pos_mean));
+  s.nearopt_s += t_near;
+  s.optimal_s += t_opt;
+  s.frames += p.clip.frames();
+  std::string exact = "-";
+  if (p.clip.frames() <= exact_pos_frames) {
+    const int lmax = std::min(p.clip.frames() - 1, std::max(4 * p.clip.frames() / k, 64));
+    const eval::Metrics best =
+        p.measure(keyframes::exact::least_position_error_keys(p.input(), eval::Interpolation::Linear, k, lmax));
+    s.exact_pos_ratio.push_back(ratio(near.pos_mean, best.pos_mean));
+    s.exact_pos_variant_ratio.push_back(ratio(pos.pos_mean, best.pos_mean));
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.4f\t%.3f\t%.3f", best.pos_mean_pct, s.exact_pos_ratio.back(),
+                  s.exact_pos_variant_ratio.back());
+    exact = buf;
+  }
+  std::printf("%s\t%d\t%d\t%.4g\t%.4g\t%.3f\t%.3f\t%.3f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.2f\t%.2f\t%s\n", p.name.c_str(),
+              p.clip.frames(), k, opt.paper_error, near.paper_error, s.paper_ratio.back(), s.pos_ratio.back(),
+              s.pos_variant_ratio.back(), amp.pos_mean_pct, uni.pos_mean_pct, opt.pos_mean_pct, near.pos_mean_pct,
+              pos.pos_mean_pct, 1e6 * t_near / p.clip.frames(), 1e6 * t_opt / p.clip.frames(), exact.c_str());
+}
+
+void select_header() {
+  std::printf("clip\tT\tK\toptimal_eq2\tnearopt_eq2\tratio_eq2\tratio_pos\tratio_pos(position)\tamplitude_pos%%\tuniform_pos%%\t"
+              "optimal_pos%%\tnearopt_pos%%\tnearopt(position)_pos%%\tnearopt_us/frame\toptimal_us/frame\t"
+              "exact_pos%%\tnearopt/exact_pos\tnearopt(position)/exact_pos\n");
+}
+
+void select_summary(const SelectSummary& s) {
+  std::printf("# %zu clips; eq. 2 nearopt/optimal: median %.3f, 90th percentile %.3f, max %.3f\n", s.paper_ratio.size(),
+              quantile(s.paper_ratio, 0.5), quantile(s.paper_ratio, 0.9), quantile(s.paper_ratio, 1.0));
+  std::printf("# mean position error / optimal's: nearopt median %.3f (90th %.3f); nearopt(position) median %.3f (90th %.3f)\n",
+              quantile(s.pos_ratio, 0.5), quantile(s.pos_ratio, 0.9), quantile(s.pos_variant_ratio, 0.5),
+              quantile(s.pos_variant_ratio, 0.9));
+  if (!s.exact_pos_ratio.empty())
+    std::printf("# %zu short clips, mean position error / the exact least: nearopt median %.3f (90th %.3f); "
+                "nearopt(position) median %.3f (90th %.3f)\n",
+                s.exact_pos_ratio.size(), quantile(s.exact_pos_ratio, 0.5), quantile(s.exact_pos_ratio, 0.9),
+                quantile(s.exact_pos_variant_ratio, 0.5), quantile(s.exact_pos_variant_ratio, 0.9));
+  std::printf("# CPU time over all clips: nearopt %.2f us/frame, optimal %.2f us/frame\n", 1e6 * s.nearopt_s / s.frames,
+              1e6 * s.optimal_s / s.frames);
+}
+
+struct BudgetSummary {
+  std::vector<double> ratio;
+  int missed_cm = 0;
+};
+
+void budget_rows(const Prepared& p, BudgetSummary& s) {
+  const bool cm = p.clip.skeleton.unit_to_cm > 0;
+  for (double tolerance : {1.0, 0.5}) {
+    keyframes::SelectorParams params;
+    params.budget = tolerance;
+    double t_budget = 0;
+    const std::vector<int> keys = run("budget", p, params, &t_budget);
+    const double start = cpu_seconds();
+    const std::vector<int> exact = keyframes::exact::fewest_keys(p.input(), eval::Interpolation::Linear, tolerance);
+    const double t_exact = cpu_seconds() - start;
+    const eval::Metrics m = p.measure(keys);
+    const double worst = cm ? m.pos_max_cm : m.pos_max_pct;
+    if (cm && tolerance == 1.0 && !(worst <= 1.0)) ++s.missed_cm;
+    s.ratio.push_back(static_cast<double>(keys.size()) / static_cast<double>(exact.size()));
+    std::printf("%s\t%d\t%g %s\t%zu\t%zu\t%.3f\t%.4f\t%.2f\t%.2f\n", p.name.c_str(), p.clip.frames(), tolerance,
+                cm ? "cm" : "%h", keys.size(), exact.size(), s.ratio.back(), worst, 1e6 * t_budget / p.clip.frames(),
+                1e3 * t_exact);
+  }
+}
+
+void budget_header() { std::printf("clip\tT\ttolerance\tbudget_K\texact_K\tratio\tpos_max\tbudget_us/frame\texact_ms\n"); }
+
+void budget_summary(const BudgetSummary& s) {
+  std::printf("# %zu cases; budget K / exact K: median %.3f, 90th percentile %.3f, max %.3f; clips with a known unit "
+              "over 1 cm: %d\n",
+              s.ratio.size(), quantile(s.ratio, 0.5), quantile(s.ratio, 0.9), quantile(s.ratio, 1.0), s.missed_cm);
+}
+
+Prepared load(const std::string& path) {
+  int first = 0;
+  return Prepared(path.substr(path.find_last_of('/') + 1), analysis::analysed_frames(io::load_clip(path), false, first));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 3) {
+    std::fprintf(stderr, "usage: quality_eval select [--exact-pos N] FILE... | budget FILE... | synth N FRAMES\n");
+    return 2;
+  }
+  const std::string mode = argv[1];
+  try {
+    if (mode == "synth") {
+      const int n = std::atoi(argv[2]);
+      const int frames = argc > 3 ? std::atoi(argv[3]) : 2000;
+      SelectSummary s;
+      BudgetSummary b;
+      select_header();
+      for (int i = 0; i < n; ++i) select_row(Prepared("synthetic-" + std::to_string(i), evalclips::cmu_like_clip(frames, 100 + i)), 0, s);
+      select_summary(s);
+      budget_header();
+      for (int i = 0; i < n; ++i) budget_rows(Prepared("synthetic-" + std::to_string(i), evalclips::cmu_like_clip(frames, 100 + i)), b);
+      budget_summary(b);
+      return 0;
+    }
+    int arg = 2;
+    int exact_pos = 0;
+    if (mode == "select" && std::string(argv[arg]) == "--exact-pos" && argc > arg + 2) {
+      exact_pos = std::atoi(argv[arg + 1]);
+      arg += 2;
+    }
+    if (mode == "select") {
+      SelectSummary s;
+      select_header();
+      for (; arg < argc; ++arg) select_row(load(argv[arg]), exact_pos, s);
+      select_summary(s);
+    } else if (mode == "budget") {
+      BudgetSummary b;
+      budget_header();
+      for (; arg < argc; ++arg) budget_rows(load(argv[arg]), b);
+      budget_summary(b);
+    } else {
+      std::fprintf(stderr, "quality_eval: unknown mode %s\n", mode.c_str());
+      return 2;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "quality_eval: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

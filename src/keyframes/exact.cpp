@@ -1,0 +1,131 @@
+// 'budget-exact' and the exact least-position-error key set: the references the fast selectors
+// are measured against.
+#include "keyframes/exact.hpp"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "eval/interpolator.hpp"
+#include "eval/position_error.hpp"
+#include "keyframes/frame_sets.hpp"
+#include "keyframes/segment_check.hpp"
+
+namespace mocapkf::keyframes::exact {
+
+std::vector<int> fewest_keys(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
+                             int max_segment, long long* frames_checked) {
+  const int frames = input.clip.frames();
+  if (frames == 1) return {0};
+  const int longest = max_segment > 0 ? std::min(max_segment, frames - 1) : frames - 1;
+  SegmentChecker checker(input, interpolation, tolerance);
+  // Breadth first: every frame gets the fewest keys that reach it the first time a segment
+  // reaches it, so later starts skip it. Segments of length 1 always pass, so the end is reached.
+  std::vector<int> parent(static_cast<std::size_t>(frames), -1);
+  std::vector<int> layer{0}, next;
+  parent[0] = 0;
+  while (parent[static_cast<std::size_t>(frames - 1)] < 0) {
+    next.clear();
+    for (int a : layer)
+      for (int b = a + 1; b <= std::min(frames - 1, a + longest); ++b) {
+        if (parent[static_cast<std::size_t>(b)] >= 0) continue;
+        if (!checker.feasible(a, b)) continue;
+        parent[static_cast<std::size_t>(b)] = a;
+        next.push_back(b);
+      }
+    std::sort(next.begin(), next.end());
+    layer.swap(next);
+  }
+  if (frames_checked) *frames_checked = checker.frames_checked();
+  std::vector<int> keys;
+  for (int b = frames - 1; b != 0; b = parent[static_cast<std::size_t>(b)]) keys.push_back(b);
+  keys.push_back(0);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<int> least_position_error_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
+                                           int max_segment) {
+  const motion::Clip& clip = input.clip;
+  const int frames = clip.frames();
+  if (k >= frames) return all_frames(frames);
+  if (k < 2) throw std::invalid_argument("least_position_error_keys: K must be at least 2");
+  const int longest = std::min(max_segment > 0 ? max_segment : frames - 1, frames - 1);
+  if (static_cast<long long>(k - 1) * longest < frames - 1)
+    throw std::invalid_argument("least_position_error_keys: segments of " + std::to_string(longest) +
+                                " frames cannot cover the clip with K = " + std::to_string(k));
+  eval::Interpolator interpolator(clip, interpolation);
+  motion::ForwardKinematics fk(clip.skeleton);
+  motion::FramePositions positions(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
+  std::vector<double> row(static_cast<std::size_t>(clip.channels()));
+  auto segment_error = [&](int a, int b) {
+    interpolator.set_segment(a, b);
+    double sum = 0.0;
+    for (int t = a + 1; t < b; ++t) {
+      interpolator.frame(t, row.data());
+      fk.frame(row.data(), positions);
+      sum += eval::frame_position_error(positions, input.positions.row(t).data()).sum;
+    }
+    return sum;
+  };
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const auto width = static_cast<std::size_t>(frames);
+  std::vector<double> f(static_cast<std::size_t>(k) * width, kInf);
+  std::vector<int> parent(f.size(), -1);
+  std::vector<double> cost(static_cast<std::size_t>(longest) + 1);
+  f[0] = 0.0;
+  for (int a = 0; a + 1 < frames; ++a) {
+    const int reach = std::min(longest, frames - 1 - a);
+    for (int len = 1; len <= reach; ++len) cost[static_cast<std::size_t>(len)] = segment_error(a, a + len);
+    for (int layer = 0; layer + 1 < k && layer <= a; ++layer) {
+      const double fa = f[static_cast<std::size_t>(layer) * width + a];
+      if (!(fa < kInf)) continue;
+      for (int len = 1; len <= reach; ++len) {
+        const std::size_t at = static_cast<std::size_t>(layer + 1) * width + static_cast<std::size_t>(a + len);
+        const double v = fa + cost[static_cast<std::size_t>(len)];
+        if (v < f[at]) {
+          f[at] = v;
+          parent[at] = a;
+        }
+      }
+    }
+  }
+  std::vector<int> keys(static_cast<std::size_t>(k));
+  int b = frames - 1;
+  for (int layer = k - 1; layer >= 0; --layer) {
+    keys[static_cast<std::size_t>(layer)] = b;
+    b = parent[static_cast<std::size_t>(layer) * width + static_cast<std::size_t>(b)];
+  }
+  return keys;
+}
+
+namespace {
+
+class ExactBudgetSelector final : public Selector {
+ public:
+  std::string_view name() const override { return "budget-exact"; }
+  bool requires_k() const override { return false; }
+
+  std::vector<int> select(const SelectionInput& input, const SelectorParams& params) const override {
+    const double tolerance = checked_tolerance(input, params, "budget-exact");
+    return fewest_keys(input, params.interpolation, tolerance, params.max_segment);
+  }
+
+  nlohmann::json parameters(const SelectorParams& params) const override {
+    nlohmann::json j;
+    if (params.budget) j["budget"] = *params.budget;
+    j["budget_unit"] = "cm, or % of height when the file's unit is unknown";
+    j["max_segment"] = params.max_segment;  // 0: any length
+    j["search"] = "exact: breadth-first over every feasible segment";
+    return j;
+  }
+};
+
+}  // namespace
+
+}  // namespace mocapkf::keyframes::exact
+
+namespace mocapkf::keyframes {
+std::unique_ptr<Selector> make_budget_exact_selector() { return std::make_unique<exact::ExactBudgetSelector>(); }
+}  // namespace mocapkf::keyframes
