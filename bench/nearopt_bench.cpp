@@ -3,7 +3,7 @@
 // 1). K: 67 is amplitude's own K on 01_01; the others are 1 %, 2.4 % and 10 % of the frames.
 #include <benchmark/benchmark.h>
 
-#include "../tests/eval_clips.hpp"
+#include "../tests/support/eval_clips.hpp"
 #include "keyframes/selector.hpp"
 #include "support/analysed_clip.hpp"
 
@@ -13,7 +13,7 @@ namespace {
 
 const bench::AnalysedClip& fixture(int which) {
   static const bench::AnalysedClip real(bench::cmu_01_01());
-  static const bench::AnalysedClip synthetic(evalclips::cmu_like_clip(10000, 11));
+  static const bench::AnalysedClip synthetic(mocapkf::testing::cmu_like_clip(10000, 11));
   return which == 0 ? real : synthetic;
 }
 

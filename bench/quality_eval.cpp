@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "../tests/eval_clips.hpp"
+#include "../tests/support/eval_clips.hpp"
 #include "analysis/analyse.hpp"
 #include "eval/metrics.hpp"
 #include "io/load.hpp"
@@ -177,10 +177,10 @@ int main(int argc, char** argv) {
       SelectSummary s;
       BudgetSummary b;
       select_header();
-      for (int i = 0; i < n; ++i) select_row(Prepared("synthetic-" + std::to_string(i), evalclips::cmu_like_clip(frames, 100 + i)), 0, s);
+      for (int i = 0; i < n; ++i) select_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), 0, s);
       select_summary(s);
       budget_header();
-      for (int i = 0; i < n; ++i) budget_rows(Prepared("synthetic-" + std::to_string(i), evalclips::cmu_like_clip(frames, 100 + i)), b);
+      for (int i = 0; i < n; ++i) budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), b);
       budget_summary(b);
       return 0;
     }

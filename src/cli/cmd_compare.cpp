@@ -20,7 +20,7 @@ namespace {
 
 // Budget chooses its own K, so it has no place in an equal-K comparison. Optimal is the bound
 // (least eq. 2 error), not a contender: --markdown marks the best of the others.
-const std::vector<std::string> kCompared{"amplitude", "uniform", "saliency", "quaternion", "chord", "optimal"};
+const std::vector<std::string> kCompared{"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal"};
 constexpr const char* kBound = "optimal";
 
 struct CompareArgs {
@@ -73,7 +73,8 @@ void print_markdown(const std::vector<ClipRow>& rows) {
     }
   std::cout << "Cells: paper error (eq. 2) · max joint-position error, % of skeleton height (cm where the "
                "file's unit is known). **Bold**: best of the row, per metric, without `"
-            << kBound << "` (the least-eq. 2 bound).\n\n";
+            << kBound << "` (the least-eq. 2 bound). Rows: `amplitude` is the paper's method, `uniform` the "
+               "baseline, `saliency` and `quaternion` the paper's other baselines, `chord` and `nearopt` ours.\n\n";
   std::cout << "| clip | frames | K | ratio % |";
   for (const auto& m : methods) std::cout << ' ' << m << " |";
   std::cout << "\n|---|---:|---:|---:|";

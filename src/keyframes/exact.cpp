@@ -3,13 +3,13 @@
 #include "keyframes/exact.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "eval/interpolator.hpp"
 #include "eval/position_error.hpp"
 #include "keyframes/frame_sets.hpp"
+#include "keyframes/optimal.hpp"
 #include "keyframes/segment_check.hpp"
 
 namespace mocapkf::keyframes::exact {
@@ -69,35 +69,9 @@ std::vector<int> least_position_error_keys(const SelectionInput& input, eval::In
     }
     return sum;
   };
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  const auto width = static_cast<std::size_t>(frames);
-  std::vector<double> f(static_cast<std::size_t>(k) * width, kInf);
-  std::vector<int> parent(f.size(), -1);
-  std::vector<double> cost(static_cast<std::size_t>(longest) + 1);
-  f[0] = 0.0;
-  for (int a = 0; a + 1 < frames; ++a) {
-    const int reach = std::min(longest, frames - 1 - a);
-    for (int len = 1; len <= reach; ++len) cost[static_cast<std::size_t>(len)] = segment_error(a, a + len);
-    for (int layer = 0; layer + 1 < k && layer <= a; ++layer) {
-      const double fa = f[static_cast<std::size_t>(layer) * width + a];
-      if (!(fa < kInf)) continue;
-      for (int len = 1; len <= reach; ++len) {
-        const std::size_t at = static_cast<std::size_t>(layer + 1) * width + static_cast<std::size_t>(a + len);
-        const double v = fa + cost[static_cast<std::size_t>(len)];
-        if (v < f[at]) {
-          f[at] = v;
-          parent[at] = a;
-        }
-      }
-    }
-  }
-  std::vector<int> keys(static_cast<std::size_t>(k));
-  int b = frames - 1;
-  for (int layer = k - 1; layer >= 0; --layer) {
-    keys[static_cast<std::size_t>(layer)] = b;
-    b = parent[static_cast<std::size_t>(layer) * width + static_cast<std::size_t>(b)];
-  }
-  return keys;
+  return least_cost_keys(frames, k, longest, [&](int a, std::vector<double>& cost) {
+    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_error(a, a + static_cast<int>(len));
+  });
 }
 
 namespace {

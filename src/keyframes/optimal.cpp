@@ -7,12 +7,14 @@
 // b = a + 1 … a + Lmax, so the costs of segments starting at a are computed once, in O(Lmax · C),
 // and never stored: O(T · Lmax · C) for the costs, O(K · T · Lmax) for the DP, O(K · T) memory.
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "eval/angles.hpp"
+#include "keyframes/optimal.hpp"
 #include "keyframes/selector.hpp"
 
 namespace mocapkf::keyframes {
@@ -47,14 +49,15 @@ void segment_costs(const motion::ChannelMatrix& u, int a, std::vector<double>& c
   }
 }
 
-std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_segment) {
-  const int frames = static_cast<int>(u.rows());
+}  // namespace
+
+std::vector<int> least_cost_keys(int frames, int k, int max_segment,
+                                 const std::function<void(int, std::vector<double>&)>& costs_from) {
   const auto width = static_cast<std::size_t>(frames);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> f(static_cast<std::size_t>(k) * width, kInf);
   std::vector<int> parent(static_cast<std::size_t>(k) * width, -1);
   std::vector<double> cost(static_cast<std::size_t>(max_segment) + 1);
-  std::vector<double> sum_ty(static_cast<std::size_t>(u.cols()));
   f[0] = 0.0;
 
   for (int a = 0; a + 1 < frames; ++a) {
@@ -66,7 +69,7 @@ std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_seg
     if (!any) continue;
     const int longest = std::min(max_segment, frames - 1 - a);
     cost.resize(static_cast<std::size_t>(longest) + 1);
-    segment_costs(u, a, cost, sum_ty);
+    costs_from(a, cost);
     for (int layer = 0; layer <= top; ++layer) {
       const double fa = f[static_cast<std::size_t>(layer) * width + a];
       if (!(fa < kInf)) continue;
@@ -97,6 +100,8 @@ std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_seg
   return keys;
 }
 
+namespace {
+
 class OptimalSelector final : public Selector {
  public:
   std::string_view name() const override { return "optimal"; }
@@ -122,7 +127,10 @@ class OptimalSelector final : public Selector {
                                   " frames of " + clip.source);
     // Raw interpolation: the cost of the values as stored (no unwrapping), as raw eq. 2 measures.
     const bool raw = params.interpolation == eval::Interpolation::Raw;
-    return optimal_keys(raw ? clip.values : eval::unwrap_rotation_channels(clip), k, max_segment);
+    const motion::ChannelMatrix u = raw ? clip.values : eval::unwrap_rotation_channels(clip);
+    std::vector<double> sum_ty(static_cast<std::size_t>(u.cols()));
+    return least_cost_keys(frames, k, max_segment,
+                           [&](int a, std::vector<double>& cost) { segment_costs(u, a, cost, sum_ty); });
   }
 
   nlohmann::json parameters(const SelectorParams& params) const override {

@@ -370,3 +370,30 @@ TEST(RealClips, AsfAmcReconstructsExactlyFromEveryFrameAndMeasuresInCentimetres)
     EXPECT_GT(some.pos_max_cm, 1.0);  // a run rebuilt from 5 frames is visibly off
   }
 }
+
+TEST(RawInterpolation, ALiteralFlipSweepsTheLongWayAndIsNotWrapped) {
+  // One yaw channel stepping 2° a frame through ±180°: 175 177 179 −179 −177.
+  motion::ChannelMatrix v(5, 1);
+  v << 175.0, 177.0, 179.0, -179.0, -177.0;
+  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Zrotation}), joint("tip", 0, {1, 0, 0}, {})}, v, 1.0);
+  const motion::ClipPositions original = motion::forward_kinematics(c);
+  // Unwrapped linear: 175 → 183 is a straight line, rebuilt exactly.
+  const eval::Metrics linear = eval::measure(c, original, {0, 4}, Interpolation::Linear, 1.0);
+  EXPECT_LT(linear.paper_error, 1e-24);
+  EXPECT_LT(linear.pos_max, 1e-12);
+  // Raw: 175 → −177 straight through 0: frames 1–3 at 87, −1, −89 (errors 90, 180, −90 with no
+  // wrapping), so eq. 2 = (90² + 180² + 90²) / 5.
+  const motion::ChannelMatrix rebuilt = eval::reconstruct(c, {0, 4}, Interpolation::Raw);
+  EXPECT_DOUBLE_EQ(rebuilt(1, 0), 87.0);
+  EXPECT_DOUBLE_EQ(rebuilt(2, 0), -1.0);
+  EXPECT_DOUBLE_EQ(rebuilt(3, 0), -89.0);
+  EXPECT_DOUBLE_EQ(rebuilt(4, 0), -177.0);
+  const eval::Metrics raw = eval::measure(c, original, {0, 4}, Interpolation::Raw, 1.0);
+  EXPECT_DOUBLE_EQ(raw.paper_error, (8100.0 + 32400.0 + 8100.0) / 5.0);
+  // The tip (1 unit out) at 87° instead of 177°: √2 away; at −1° instead of 179°: 2 away.
+  EXPECT_NEAR(raw.pos_max, 2.0, 1e-12);
+  Interpolation parsed = Interpolation::Linear;
+  ASSERT_TRUE(eval::parse_interpolation("raw", parsed));
+  EXPECT_EQ(parsed, Interpolation::Raw);
+  EXPECT_EQ(eval::to_string(Interpolation::Raw), "raw");
+}

@@ -180,3 +180,22 @@ TEST(LoadTest, CmuConversionsKeepingAsfBonesAreInAsfUnits) {
   EXPECT_EQ(io::load_clip(kData / "other/bandai2_run_normal_001.bvh").skeleton.unit, motion::LengthUnit::Unknown);
   EXPECT_EQ(io::read_bvh(kData / "cmu_mb/05_06.bvh").skeleton.unit, motion::LengthUnit::Unknown);
 }
+
+TEST(InsertedPose, CgspeedConversionsAndCleanClips) {
+  const std::string data = MOCAPKF_TEST_DATA;
+  // DAZ: frame 0 the rest pose, frames 1–4 blending out of it (their steps 8–9, 8, 5 and 2× the
+  // clip's median), the motion proper from frame 5.
+  for (const char* daz : {"/cmu_daz/02_03.bvh", "/cmu_daz/09_06.bvh"}) {
+    const mocapkf::motion::InsertedPose p = mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + daz));
+    EXPECT_EQ(p.tpose_frames, 1) << daz;
+    EXPECT_EQ(p.blend_frames, 4) << daz;
+  }
+  // MB: a T-pose, then straight into the motion.
+  const mocapkf::motion::InsertedPose mb = mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + "/cmu_mb/01_01.bvh"));
+  EXPECT_EQ(mb.tpose_frames, 1);
+  EXPECT_EQ(mb.blend_frames, 0);
+  // No inserted pose: a re-saved MB file, an ASF-named BVH, the AMC, other rigs.
+  for (const char* clean : {"/cmu_mb/05_06.bvh", "/cmu_asfnames/16_01.bvh", "/cmu_asfamc/09_06-run.amc",
+                            "/other/bandai1_kick_normal_001.bvh", "/other/test_mocapbank_crlf.bvh"})
+    EXPECT_EQ(mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + clean)).skipped(), 0) << clean;
+}

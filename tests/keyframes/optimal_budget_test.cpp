@@ -373,7 +373,7 @@ TEST(RealClips, AsfAmcBudgetInCentimetres) {
 // ---- nearopt: the near-optimal selector ----
 
 TEST(Nearopt, ExactlyKSortedUniqueWithBothEnds) {
-  const Prepared p(evalclips::cmu_like_clip(700, 3));
+  const Prepared p(cmu_like_clip(700, 3));
   for (int k : {2, 3, 5, 17, 40, 120, 350, 699, 700, 900}) {
     const std::vector<int> keys = select("nearopt", p, with_k(k));
     ASSERT_EQ(static_cast<int>(keys.size()), std::min(k, 700)) << k;
@@ -384,7 +384,7 @@ TEST(Nearopt, ExactlyKSortedUniqueWithBothEnds) {
 }
 
 TEST(Nearopt, PrefixSumCostsAreTheEq2Numerator) {
-  const Prepared p(evalclips::cmu_like_clip(400, 5));
+  const Prepared p(cmu_like_clip(400, 5));
   const keyframes::nearopt::SegmentCosts cost(eval::unwrap_rotation_channels(p.clip), {});
   const std::vector<int> keys = uniform_keys(400, 31);
   const double expected = p.measure(keys).paper_error * 400.0 * p.clip.channels();
@@ -429,7 +429,7 @@ TEST(Nearopt, WithinTenPercentOfTheBruteForceOptimumOnSmallClips) {
 
 TEST(Nearopt, WithinTenPercentOfOptimalOnLongerClips) {
   for (unsigned seed : {21u, 22u, 23u}) {
-    const Prepared p(evalclips::cmu_like_clip(900, seed));
+    const Prepared p(cmu_like_clip(900, seed));
     for (int k : {12, 30, 75}) {
       const double optimal = p.measure(select("optimal", p, with_k(k))).paper_error;
       const double near = p.measure(select("nearopt", p, with_k(k))).paper_error;

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "motion/clip.hpp"
 #include "motion/fast_trig.hpp"
@@ -269,4 +271,49 @@ TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
     for (int j = 0; j < 5; ++j)
       EXPECT_TRUE(all.block(t, 3 * j, 1, 3).transpose().isApprox(p.col(j), 1e-12)) << "frame " << t << " joint " << j;
   }
+}
+
+namespace {
+
+// A hips + 4-joint chain clip whose rotation channels follow `value(t, c)`.
+Clip chain_clip(int frames, const std::function<double(int, int)>& value) {
+  Clip clip;
+  Skeleton& s = clip.skeleton;
+  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  for (int j = 1; j <= 4; ++j) {
+    std::string name = "J";
+    name += std::to_string(j);
+    s.joints.push_back(make_joint(name, j - 1, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  }
+  s.assign_channel_columns();
+  clip.values = ChannelMatrix::Zero(frames, s.channel_count());
+  for (int t = 0; t < frames; ++t)
+    for (int c = 3; c < s.channel_count(); ++c) clip.values(t, c) = value(t, c);
+  return clip;
+}
+
+double motion_value(int t, int c) { return 30.0 + c + 5.0 * std::sin(0.05 * t + c); }
+
+}  // namespace
+
+TEST(Clip, InsertedPoseJumpBlendHeldAndSlowStarts) {
+  // MB: frame 0 at rest, then straight into the motion.
+  const Clip jump = chain_clip(200, [](int t, int c) { return t == 0 ? 0.0 : motion_value(t, c); });
+  EXPECT_EQ(detect_inserted_pose(jump).tpose_frames, 1);
+  EXPECT_EQ(detect_inserted_pose(jump).blend_frames, 0);
+  // DAZ-like: rest, then frames 1–4 blend in with weights 0.2 … 0.8; the motion proper from frame 5.
+  const Clip blend = chain_clip(200, [](int t, int c) { return std::min(1.0, t / 5.0) * motion_value(t, c); });
+  EXPECT_EQ(detect_inserted_pose(blend).tpose_frames, 1);
+  EXPECT_EQ(detect_inserted_pose(blend).blend_frames, 4);
+  EXPECT_EQ(detect_inserted_pose(blend).skipped(), 5);
+  // A real T-pose held for 30 frames, then the motion blends in: nothing is inserted.
+  const Clip held = chain_clip(200, [](int t, int c) { return t < 30 ? 0.0 : std::min(1.0, (t - 30) / 5.0) * motion_value(t, c); });
+  EXPECT_EQ(detect_inserted_pose(held).skipped(), 0);
+  EXPECT_FALSE(has_inserted_tpose(held));
+  // Leaving rest at the clip's own pace (0.3° a frame, as it moves later): nothing is inserted.
+  const Clip slow = chain_clip(200, [](int t, int c) { return 0.3 * t + 0.01 * c; });
+  EXPECT_EQ(detect_inserted_pose(slow).skipped(), 0);
+  // A blend that never settles within 0.5 s is no blend: only frame 0 goes.
+  const Clip fast = chain_clip(200, [](int t, int c) { return t == 0 ? 0.0 : (t % 2 ? 40.0 : -40.0) + c; });
+  EXPECT_LE(detect_inserted_pose(fast).skipped(), 1);
 }
