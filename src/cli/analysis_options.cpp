@@ -83,8 +83,9 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
   add_read_limit_options(cmd, cli.limits);
   cmd->add_option("--k", cli.options.params.k, "Exactly this many key frames (default: the amplitude method's own K)")
         ->check(CLI::Range(2, 1 << 30));
-  cmd->add_option("--interp", cli.interp, "Reconstruction: linear (the paper's) or slerp")
-      ->check(CLI::IsMember({"linear", "slerp"}))
+  cmd->add_option("--interp", cli.interp,
+                  "Reconstruction: linear (unwrapped), slerp, or raw (the stored values as they are, no unwrapping)")
+      ->check(CLI::IsMember({"linear", "slerp", "raw"}))
       ->capture_default_str();
   FlagBinder binder{cmd, {}};
   keyframes::for_each_field(cli.options.params, [&](const keyframes::MethodInfo& method, auto field) {
@@ -99,7 +100,7 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
 
 void finish_analysis_options(AnalysisCli& cli, const std::vector<std::string>& methods) {
   if (!eval::parse_interpolation(cli.interp, cli.options.params.interpolation))
-    throw CLI::ValidationError("--interp", "must be linear or slerp");
+    throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
   if (methods.empty()) throw CLI::ValidationError("name at least one key-frame method");
   try {
     keyframes::validate_settings(cli.options.params);

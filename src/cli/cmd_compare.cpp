@@ -89,7 +89,8 @@ void print_markdown(const std::vector<ClipRow>& rows) {
     }
   std::cout << "Cells: paper error (eq. 2) · max joint-position error, % of skeleton height (cm where the "
                "file's unit is known). **Bold**: best of the row, per metric, without "
-            << bound_names() << " (bounds, not contenders).\n\n";
+            << bound_names() << " (bounds, not contenders). Rows: `amplitude` is the paper's method, `uniform` the "
+               "baseline, `saliency` and `quaternion` the paper's other baselines, `chord` and `nearopt` ours.\n\n";
   std::cout << "| clip | frames | K | ratio % |";
   for (const auto& m : methods) std::cout << ' ' << m << " |";
   std::cout << "\n|---|---:|---:|---:|";

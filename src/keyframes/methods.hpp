@@ -15,7 +15,9 @@
 #include "keyframes/amplitude.hpp"
 #include "keyframes/budget.hpp"
 #include "keyframes/chord.hpp"
+#include "keyframes/exact.hpp"
 #include "keyframes/method.hpp"
+#include "keyframes/nearopt.hpp"
 #include "keyframes/optimal.hpp"
 #include "keyframes/quaternion.hpp"
 #include "keyframes/saliency.hpp"
@@ -36,7 +38,7 @@ struct MethodTable {
 };
 
 // In this order on the command line, in --help and in the docs.
-using Methods = MethodTable<Amplitude, Uniform, Saliency, Quaternion, Chord, Optimal, Budget>;
+using Methods = MethodTable<Amplitude, Uniform, Saliency, Quaternion, Chord, Nearopt, Optimal, Budget, BudgetExact>;
 
 // Methods that need K and are given none take this method's count (the paper's Table 3 compares
 // every method at the compression the amplitude method chose).

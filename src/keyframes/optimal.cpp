@@ -8,6 +8,7 @@
 // and never stored: O(T · Lmax · C) for the costs, O(K · T · Lmax) for the DP, O(K · T) memory.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -22,14 +23,15 @@ namespace {
 
 int automatic_max_segment(int frames, int k) { return std::min(frames - 1, std::max(4 * frames / k, 64)); }
 
-std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_segment) {
-  const int frames = static_cast<int>(u.rows());
+}  // namespace
+
+std::vector<int> least_cost_keys(int frames, int k, int max_segment,
+                                 const std::function<void(int, std::vector<double>&)>& costs_from) {
   const auto width = static_cast<std::size_t>(frames);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   std::vector<double> f(static_cast<std::size_t>(k) * width, kInf);
   std::vector<int> parent(static_cast<std::size_t>(k) * width, -1);
   std::vector<double> cost(static_cast<std::size_t>(max_segment) + 1);
-  std::vector<double> sum_ty(static_cast<std::size_t>(u.cols()));
   f[0] = 0.0;
 
   for (int a = 0; a + 1 < frames; ++a) {
@@ -40,7 +42,8 @@ std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_seg
     for (int layer = 0; layer <= top && !any; ++layer) any = f[static_cast<std::size_t>(layer) * width + a] < kInf;
     if (!any) continue;
     const int longest = std::min(max_segment, frames - 1 - a);
-    costs_from(u, a, a + longest, cost, sum_ty);  // cost[len]: segment [a, a + len]
+    cost.resize(static_cast<std::size_t>(longest) + 1);
+    costs_from(a, cost);  // cost[len]: segment [a, a + len]
     for (int layer = 0; layer <= top; ++layer) {
       const double fa = f[static_cast<std::size_t>(layer) * width + a];
       if (!(fa < kInf)) continue;
@@ -71,8 +74,6 @@ std::vector<int> optimal_keys(const motion::ChannelMatrix& u, int k, int max_seg
   return keys;
 }
 
-}  // namespace
-
 void Optimal::Settings::validate() const {
   if (max_segment < 0) throw std::invalid_argument("optimal: max_segment must be >= 0, got " + std::to_string(max_segment));
 }
@@ -86,7 +87,13 @@ std::vector<int> Optimal::select(const SelectionInput& input, const Request& req
   if (static_cast<long long>(k - 1) * max_segment < frames - 1)
     throw std::invalid_argument("optimal: " + std::to_string(k - 1) + " segments of at most " + std::to_string(max_segment) +
                                 " frames cannot cover the " + std::to_string(frames) + " frames of " + clip.source);
-  return optimal_keys(eval::unwrap_rotation_channels(clip), k, max_segment);
+  // Raw interpolation: the cost of the values as stored (no unwrapping), as raw eq. 2 measures.
+  const bool raw = request.interpolation == eval::Interpolation::Raw;
+  const Trajectory u = raw ? Trajectory(clip.values) : Trajectory(eval::unwrap_rotation_channels(clip));
+  std::vector<double> sum_ty(static_cast<std::size_t>(u.cols()));
+  return least_cost_keys(frames, k, max_segment, [&](int a, std::vector<double>& cost) {
+    costs_from(u, a, a + static_cast<int>(cost.size()) - 1, cost, sum_ty);
+  });
 }
 
 }  // namespace mocapkf::keyframes

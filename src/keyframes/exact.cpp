@@ -1,0 +1,93 @@
+// 'budget-exact' and the exact least-position-error key set: the references the fast selectors
+// are measured against.
+#include "keyframes/exact.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "eval/interpolator.hpp"
+#include "eval/position_error.hpp"
+#include "keyframes/frame_sets.hpp"
+#include "keyframes/optimal.hpp"
+#include "keyframes/segment_check.hpp"
+
+namespace mocapkf::keyframes::exact {
+
+std::vector<int> fewest_keys(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
+                             int max_segment, long long* frames_checked) {
+  const int frames = input.clip.frames();
+  if (frames == 1) return {0};
+  const int longest = max_segment > 0 ? std::min(max_segment, frames - 1) : frames - 1;
+  SegmentChecker checker(input, interpolation, tolerance);
+  // Breadth first: every frame gets the fewest keys that reach it the first time a segment
+  // reaches it, so later starts skip it. Segments of length 1 always pass, so the end is reached.
+  std::vector<int> parent(static_cast<std::size_t>(frames), -1);
+  std::vector<int> layer{0}, next;
+  parent[0] = 0;
+  while (parent[static_cast<std::size_t>(frames - 1)] < 0) {
+    next.clear();
+    for (int a : layer)
+      for (int b = a + 1; b <= std::min(frames - 1, a + longest); ++b) {
+        if (parent[static_cast<std::size_t>(b)] >= 0) continue;
+        if (!checker.feasible(a, b)) continue;
+        parent[static_cast<std::size_t>(b)] = a;
+        next.push_back(b);
+      }
+    std::sort(next.begin(), next.end());
+    layer.swap(next);
+  }
+  if (frames_checked) *frames_checked = checker.frames_checked();
+  std::vector<int> keys;
+  for (int b = frames - 1; b != 0; b = parent[static_cast<std::size_t>(b)]) keys.push_back(b);
+  keys.push_back(0);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
+}
+
+std::vector<int> least_position_error_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
+                                           int max_segment) {
+  const motion::Clip& clip = input.clip;
+  const int frames = clip.frames();
+  if (k >= frames) return all_frames(frames);
+  if (k < 2) throw std::invalid_argument("least_position_error_keys: K must be at least 2");
+  const int longest = std::min(max_segment > 0 ? max_segment : frames - 1, frames - 1);
+  if (static_cast<long long>(k - 1) * longest < frames - 1)
+    throw std::invalid_argument("least_position_error_keys: segments of " + std::to_string(longest) +
+                                " frames cannot cover the clip with K = " + std::to_string(k));
+  eval::Interpolator interpolator(clip, interpolation);
+  motion::ForwardKinematics fk(clip.skeleton);
+  motion::FramePositions positions(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
+  std::vector<double> row(static_cast<std::size_t>(clip.channels()));
+  auto segment_error = [&](int a, int b) {
+    interpolator.set_segment(a, b);
+    double sum = 0.0;
+    for (int t = a + 1; t < b; ++t) {
+      interpolator.frame(t, row.data());
+      fk.frame(row.data(), positions);
+      sum += eval::frame_position_error(positions, input.positions.row(t).data()).sum;
+    }
+    return sum;
+  };
+  return least_cost_keys(frames, k, longest, [&](int a, std::vector<double>& cost) {
+    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_error(a, a + static_cast<int>(len));
+  });
+}
+
+}  // namespace mocapkf::keyframes::exact
+
+namespace mocapkf::keyframes {
+
+void BudgetExact::Settings::validate() const {
+  if (budget && (!std::isfinite(*budget) || *budget < 0.0))
+    throw std::invalid_argument("budget-exact: the tolerance " + std::to_string(*budget) + " must be a finite value >= 0");
+  if (max_segment < 0)
+    throw std::invalid_argument("budget-exact: max_segment must be >= 0, got " + std::to_string(max_segment));
+}
+
+std::vector<int> BudgetExact::select(const SelectionInput& input, const Request& request, const Settings& settings) {
+  return exact::fewest_keys(input, request.interpolation, *settings.budget, settings.max_segment);
+}
+
+}  // namespace mocapkf::keyframes
