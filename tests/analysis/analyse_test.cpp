@@ -20,7 +20,8 @@ using mocapkf::testing::knee_bend_clip;
 const std::string kData = MOCAPKF_TEST_DATA;
 
 // The cgspeed DAZ conversion of CMU 09_06: 142 frames, the first an inserted T-pose (the AMC of
-// the same trial has 141; tests/data/README.md).
+// the same trial has 141; tests/data/README.md), then 4 frames that blend out of it, so the
+// analysis covers file frames 5..141 (137 frames).
 motion::Clip daz_run() { return io::read_bvh(kData + "/cmu_daz/09_06.bvh"); }
 
 TEST(Analyse, LeavesTheInsertedTPoseOutUnlessAskedToKeepIt) {
@@ -28,13 +29,14 @@ TEST(Analyse, LeavesTheInsertedTPoseOutUnlessAskedToKeepIt) {
   analysis::AnalysisOptions options;
   const analysis::ClipAnalysis a = analysis::analyse_clip(clip, options);
   EXPECT_EQ(a.file_frames, 142);
-  EXPECT_EQ(a.first_frame, 1);
-  EXPECT_EQ(a.frames, 141);
+  EXPECT_EQ(a.first_frame, 5);
+  EXPECT_EQ(a.blend_frames, 4);
+  EXPECT_EQ(a.frames, 137);
   ASSERT_EQ(a.methods.size(), 2u);
   for (const auto& m : a.methods) {
-    EXPECT_EQ(m.metrics.frames, 141) << m.method;
+    EXPECT_EQ(m.metrics.frames, 137) << m.method;
     EXPECT_EQ(m.keyframes.front(), 0) << m.method;
-    EXPECT_EQ(m.keyframes.back(), 140) << m.method;
+    EXPECT_EQ(m.keyframes.back(), 136) << m.method;
   }
   options.keep_tpose = true;
   const analysis::ClipAnalysis kept = analysis::analyse_clip(clip, options);
@@ -51,12 +53,12 @@ TEST(Analyse, MethodsThatNeedKRunAtAmplitudesK) {
   const int k = a.methods[0].metrics.k;
   EXPECT_EQ(static_cast<int>(a.methods[0].keyframes.size()), k);
   EXPECT_EQ(a.methods[1].metrics.k, k);
-  // Uniform: round(140 · i / (k − 1)).
+  // Uniform: round(136 · i / (k − 1)).
   std::vector<int> uniform;
-  for (int i = 0; i < k; ++i) uniform.push_back(static_cast<int>(std::lround(140.0 * i / (k - 1))));
+  for (int i = 0; i < k; ++i) uniform.push_back(static_cast<int>(std::lround(136.0 * i / (k - 1))));
   EXPECT_EQ(a.methods[1].keyframes, uniform);
   for (const auto& m : a.methods) {
-    EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 100.0 * k / 141) << m.method;
+    EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 100.0 * k / 137) << m.method;
     EXPECT_DOUBLE_EQ(m.metrics.paper_rmse, std::sqrt(m.metrics.paper_error)) << m.method;
     EXPECT_GT(m.metrics.pos_mean_pct, 0.0) << m.method;
     EXPECT_GE(m.metrics.pos_max_pct, m.metrics.pos_mean_pct) << m.method;
@@ -69,11 +71,11 @@ TEST(Analyse, AGivenKIsUsedByEveryMethod) {
   options.params.k = 5;
   const analysis::ClipAnalysis a = analysis::analyse_clip(daz_run(), options);
   ASSERT_EQ(a.methods.size(), 3u);
-  EXPECT_EQ(a.methods[0].keyframes, (std::vector<int>{0, 35, 70, 105, 140}));  // 140 · i / 4
+  EXPECT_EQ(a.methods[0].keyframes, (std::vector<int>{0, 34, 68, 102, 136}));  // 136 · i / 4
   for (const auto& m : a.methods) {
     EXPECT_EQ(m.metrics.k, 5) << m.method;
     EXPECT_EQ(m.keyframes.size(), 5u) << m.method;
-    EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 500.0 / 141) << m.method;
+    EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 500.0 / 137) << m.method;
   }
 }
 

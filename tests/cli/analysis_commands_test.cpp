@@ -23,9 +23,10 @@ using mocapkf::testing::run_cli;
 using mocapkf::testing::TempDir;
 
 const fs::path kData = MOCAPKF_TEST_DATA;
-// cgspeed DAZ 09_06: 142 frames, frame 0 an inserted T-pose, so 141 analysed (frames 1..141).
+// cgspeed DAZ 09_06: 142 frames, frame 0 an inserted T-pose and frames 1–4 blending out of it,
+// so 137 analysed (file frames 5..141).
 const std::string kRun = (kData / "cmu_daz/09_06.bvh").string();
-// cgspeed DAZ 02_03: 174 frames, also with the T-pose: 173 analysed.
+// cgspeed DAZ 02_03: 174 frames, also with the T-pose and a 4-frame blend-in: 169 analysed.
 const std::string kJog = (kData / "cmu_daz/02_03.bvh").string();
 
 std::string slurp(const fs::path& p) {
@@ -45,12 +46,13 @@ TEST(ExtractCli, UniformAtKFiveOnARealClip) {
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["file"], kRun);
   EXPECT_EQ(j["method"], "uniform");
-  EXPECT_EQ(j["frames"], 141);
+  EXPECT_EQ(j["frames"], 137);
   EXPECT_EQ(j["file_frames"], 142);
-  EXPECT_EQ(j["first_frame"], 1);
+  EXPECT_EQ(j["first_frame"], 5);
+  EXPECT_EQ(j["blend_frames"], 4);
   EXPECT_EQ(j["k"], 5);
-  EXPECT_EQ(j["keyframes"], nlohmann::json::array({0, 35, 70, 105, 140}));  // round(140 · i / 4)
-  EXPECT_NEAR(j["ratio_pct"].get<double>(), 500.0 / 141, 1e-9);
+  EXPECT_EQ(j["keyframes"], nlohmann::json::array({0, 34, 68, 102, 136}));  // round(136 · i / 4)
+  EXPECT_NEAR(j["ratio_pct"].get<double>(), 500.0 / 137, 1e-9);
   EXPECT_NEAR(j["paper_rmse"].get<double>(), std::sqrt(j["paper_error"].get<double>()), 1e-9);
   EXPECT_GT(j["paper_error"].get<double>(), 0.0);
 }
@@ -81,9 +83,9 @@ TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
   for (std::string line; std::getline(lines, line);) rows.push_back(nlohmann::json::parse(line));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0]["file"], kRun);
-  EXPECT_EQ(rows[0]["frames"], 141);
+  EXPECT_EQ(rows[0]["frames"], 137);
   EXPECT_EQ(rows[1]["file"], kJog);
-  EXPECT_EQ(rows[1]["frames"], 173);
+  EXPECT_EQ(rows[1]["frames"], 169);
   for (const auto& row : rows) {
     EXPECT_EQ(row["k"], 6);
     std::vector<std::string> names;
@@ -92,10 +94,10 @@ TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
       EXPECT_EQ(m["k"], 6) << m["method"];
       EXPECT_NEAR(m["ratio_pct"].get<double>(), 600.0 / row["frames"].get<int>(), 1e-9) << m["method"];
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"amplitude", "uniform", "saliency", "quaternion", "chord", "optimal"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal"}));
     // optimal has the least eq. 2 error of any K frames whose segments are at most its bound,
     // max(4T/K, 64) frames: uniform's and chord's (moved within their uniform neighbours) are.
-    const double optimal = row["methods"][5]["paper_error"].get<double>();
+    const double optimal = row["methods"][6]["paper_error"].get<double>();
     EXPECT_LE(optimal, row["methods"][1]["paper_error"].get<double>() + 1e-9);
     EXPECT_LE(optimal, row["methods"][4]["paper_error"].get<double>() + 1e-9);
   }
@@ -126,14 +128,14 @@ TEST(PlotCli, WritesTheCurveAndThePosesOfTheChosenMethod) {
   const std::string svg = slurp(curve);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find(">09_06.bvh</text>"), std::string::npos);
-  EXPECT_NE(svg.find("uniform: 4 key frames of 141 (2.84 %)"), std::string::npos);
+  EXPECT_NE(svg.find("uniform: 4 key frames of 137 (2.92 %)"), std::string::npos);
   EXPECT_EQ(count(svg, "stroke=\"#7f7f7f\" stroke-width=\"1.8\""), 4u + 1u);  // keys + the legend's (uniform's colour)
   EXPECT_EQ(count(svg, "<polyline"), 2u + 9u);                                // curve, Lowess, 9 distances
-  // The key poses are labelled with file frames: analysed 0, 47, 93, 140 (round(140 · i / 3))
-  // are file frames 1, 48, 94, 141 once the T-pose is left out.
+  // The key poses are labelled with file frames: analysed 0, 45, 91, 136 (round(136 · i / 3))
+  // are file frames 5, 50, 96, 141 once the T-pose and its blend-in are left out.
   const std::string strip = slurp(poses);
   EXPECT_EQ(count(strip, "<g class=\"pose\""), 4u);
-  for (int f : {1, 48, 94, 141})
+  for (int f : {5, 50, 96, 141})
     EXPECT_NE(strip.find(">" + std::to_string(f) + " · "), std::string::npos) << f;
   EXPECT_NE(r.err.find("wrote " + curve.string()), std::string::npos);
 }

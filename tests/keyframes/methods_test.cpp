@@ -84,7 +84,7 @@ TEST(MethodTable, IdsAreUniqueAndLookedUpByName) {
     EXPECT_EQ(&find_method(m.id), &m);
     EXPECT_FALSE(m.summary.empty()) << m.id;
   }
-  EXPECT_EQ(method_list(), "amplitude, uniform, saliency, quaternion, chord, optimal, budget");
+  EXPECT_EQ(method_list(), "amplitude, uniform, saliency, quaternion, chord, nearopt, optimal, budget, budget-exact");
   try {
     find_method("amplitud");
     FAIL() << "no exception";
@@ -116,7 +116,9 @@ TEST(ParamsKey, ChangesWithEveryFieldOfEveryMethod) {
       EXPECT_NE(analysis::params_key(changed), base) << M::info.id << " field " << i;
     }
   });
-  EXPECT_EQ(fields, 8);  // tau, s, min_gap_s, sigmas_s, min_gap_s, max_sweeps, max_segment, budget
+  // tau, s, min_gap_s | sigmas_s, min_gap_s | max_sweeps | position_cost | max_segment | budget |
+  // budget, max_segment (budget-exact)
+  EXPECT_EQ(fields, 11);
 }
 
 TEST(ParamsKey, HoldsTheSettingsOfTheMethodsThatDecide) {
@@ -151,6 +153,7 @@ TEST(SharedChecks, ApplyToEveryMethod) {
   Params params;
   params.k = 5;
   params.of<Budget>().budget = 1.0;
+  params.of<BudgetExact>().budget = 1.0;
   Methods::for_each([&]<class M>(std::type_identity<M>) {
     const std::string id(M::info.id);
     const std::vector<int> keys = select(id, s.input(), params);
