@@ -5,8 +5,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dir=build
-[ "${1:-}" = "--sanitize" ] && dir=build-asan
-"./scripts/build.sh" "$@" >/dev/null
+build_args=(--bench)  # the release build compiles the micro-benchmarks too, so they cannot rot unseen
+[ "${1:-}" = "--sanitize" ] && dir=build-asan && build_args=(--sanitize)
+"./scripts/build.sh" "${build_args[@]}" >/dev/null
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 ctest --test-dir "$dir" --output-on-failure -j "$(nproc 2>/dev/null || echo 2)"

@@ -15,7 +15,9 @@
 namespace mocapkf::analysis {
 
 struct AnalysisOptions {
-  std::vector<std::string> methods{"amplitude", "uniform"};
+  // The paper's method (kept for reproduction), the baseline, ours at the paper's K, and the
+  // fewest keys within the default budget: what `index` stores unless told otherwise.
+  std::vector<std::string> methods{"amplitude", "uniform", "nearopt", "budget"};
   keyframes::Params params;          // params.k unset: methods that need K use the default-K method's K
   features::CurveOptions curve;
   bool keep_tpose = false;           // analyse an inserted T-pose frame 0 too

@@ -30,12 +30,20 @@ std::vector<std::string> compared_methods() {
 
 // A bound (optimal: least eq. 2 error) is shown but is no contender: --markdown marks the best
 // of the others.
-bool is_bound(const std::string& method) { return keyframes::find_method(method).bound; }
+bool is_bound(const std::string& method) { return keyframes::find_method(method).role == keyframes::Role::Bound; }
 
 std::string bound_names() {
   std::string out;
   for (const keyframes::MethodInfo& m : keyframes::method_infos())
-    if (m.bound) out += (out.empty() ? "`" : ", `") + std::string(m.id) + "`";
+    if (m.role == keyframes::Role::Bound) out += (out.empty() ? "`" : ", `") + std::string(m.id) + "`";
+  return out;
+}
+
+// "`amplitude` (paper), `uniform` (baseline), ...": every table says which row is which.
+std::string roles_legend(const std::vector<std::string>& methods) {
+  std::string out;
+  for (const std::string& m : methods)
+    out += (out.empty() ? "`" : ", `") + m + "` (" + std::string(keyframes::role_label(m)) + ")";
   return out;
 }
 
@@ -89,8 +97,7 @@ void print_markdown(const std::vector<ClipRow>& rows) {
     }
   std::cout << "Cells: paper error (eq. 2) · max joint-position error, % of skeleton height (cm where the "
                "file's unit is known). **Bold**: best of the row, per metric, without "
-            << bound_names() << " (bounds, not contenders). Rows: `amplitude` is the paper's method, `uniform` the "
-               "baseline, `saliency` and `quaternion` the paper's other baselines, `chord` and `nearopt` ours.\n\n";
+            << bound_names() << " (bounds, not contenders). Methods: " << roles_legend(methods) << ".\n\n";
   std::cout << "| clip | frames | K | ratio % |";
   for (const auto& m : methods) std::cout << ' ' << m << " |";
   std::cout << "\n|---|---:|---:|---:|";

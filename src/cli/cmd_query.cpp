@@ -35,7 +35,7 @@ using Align = TextTable::Align;
 
 void add_summary_rows(TextTable& table, const std::vector<db::SummaryRow>& rows, const char* type_label) {
   for (const auto& r : rows) {
-    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, r.method, format_int(r.clips),
+    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, method_cell(r.method), format_int(r.clips),
                    format_int(r.frames), format_number(r.hours, 2), format_number(r.mean_ratio_pct, 2),
                    format_number(r.median_ratio_pct, 2), format_number(r.mean_paper_error, 3),
                    format_number(r.mean_pos_mean_pct, 2), format_number(r.max_pos_max_pct, 2),
@@ -74,7 +74,7 @@ void print_clips(const std::vector<db::ClipRow>& clips) {
     for (std::size_t i = 0; i < c.methods.size(); ++i) {
       const db::MethodStats& m = c.methods[i];
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
-      row.insert(row.end(), {m.method, format_int(m.k), format_number(m.ratio_pct, 2),
+      row.insert(row.end(), {method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2),
                              format_number(m.paper_error, 3), format_number(m.pos_mean_pct, 2),
                              format_number(m.pos_max_pct, 2), format_number(m.pos_mean_cm, 2)});
       table.add_row(std::move(row));
@@ -98,7 +98,8 @@ void print_failures(const std::vector<db::FailureRow>& failures) {
 int run_query(const QueryOptions& o) {
   db::IndexReader reader(o.db);
   if (o.summary) {
-    const auto s = reader.summary(o.type_option->count() ? std::optional<std::string>(o.type) : std::nullopt);
+    auto s = reader.summary(o.type_option->count() ? std::optional<std::string>(o.type) : std::nullopt);
+    order_methods(s);
     if (o.json)
       std::cout << json_text(to_json(s), 2) << '\n';
     else
@@ -119,7 +120,8 @@ int run_query(const QueryOptions& o) {
     if (o.min_frames_option->count()) filter.min_frames = o.min_frames;
     if (o.method_option->count()) filter.method = o.method;
     if (o.limit_option->count()) filter.limit = o.limit;
-    const auto clips = reader.list_clips(filter);
+    auto clips = reader.list_clips(filter);
+    order_methods(clips);
     if (o.json) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto& c : clips) out.push_back(to_json(c));

@@ -69,7 +69,7 @@ void print_detail(const db::ClipDetail& d) {
                    {"rmse", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
                    {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}});
   for (const auto& m : c.methods)
-    table.add_row({m.method, format_int(m.k), format_number(m.ratio_pct, 2), format_number(m.paper_error, 3),
+    table.add_row({method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2), format_number(m.paper_error, 3),
                    format_number(m.paper_rmse, 3), format_number(m.pos_mean_pct, 2), format_number(m.pos_max_pct, 2),
                    format_number(m.pos_mean_cm, 2), format_number(m.pos_max_cm, 2)});
   table.print(std::cout);
@@ -82,7 +82,8 @@ void print_detail(const db::ClipDetail& d) {
 
 int run_show(const ShowOptions& o) {
   db::IndexReader reader(o.db);
-  const auto found = reader.find_clips(o.clip);
+  auto found = reader.find_clips(o.clip);
+  for (db::ClipDetail& d : found) order_methods(d);
   if (found.size() == 1) {
     if (o.json)
       std::cout << json_text(to_json(found[0]), 2) << '\n';

@@ -1,6 +1,7 @@
 #include "cli/index_tables.hpp"
 
 #include "cli/text_output.hpp"
+#include "keyframes/methods.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -79,10 +80,41 @@ std::string truncate(const std::string& text, std::size_t width) {
   return text.substr(0, width - 3) + "...";
 }
 
+namespace {
+
+template <class Row>
+void order_by_method(std::vector<Row>& rows) {
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
+    return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
+  });
+}
+
+}  // namespace
+
+void order_methods(db::Summary& summary) {
+  // by_type stays grouped by motion type; within a type, table order.
+  std::stable_sort(summary.by_type.begin(), summary.by_type.end(), [](const db::SummaryRow& a, const db::SummaryRow& b) {
+    if (a.motion_type != b.motion_type) return a.motion_type < b.motion_type;
+    return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
+  });
+  order_by_method(summary.all_types);
+}
+
+void order_methods(std::vector<db::ClipRow>& clips) {
+  for (db::ClipRow& c : clips) order_by_method(c.methods);
+}
+
+void order_methods(db::ClipDetail& detail) { order_by_method(detail.clip.methods); }
+
+std::string method_cell(const std::string& method) {
+  return method + " (" + std::string(keyframes::role_label(method)) + ")";
+}
+
 nlohmann::json to_json(const db::SummaryRow& row) {
   nlohmann::json j;
   if (!row.motion_type.empty()) j["motion_type"] = row.motion_type;
   j["method"] = row.method;
+  j["role"] = std::string(keyframes::role_label(row.method));
   j["clips"] = row.clips;
   j["frames"] = row.frames;
   j["hours"] = row.hours;
@@ -107,6 +139,7 @@ nlohmann::json to_json(const db::Summary& summary) {
 
 nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
   nlohmann::json j{{"method", m.method},
+                   {"role", std::string(keyframes::role_label(m.method))},
                    {"k", m.k},
                    {"ratio_pct", m.ratio_pct},
                    {"paper_error", optional_json(m.paper_error)},

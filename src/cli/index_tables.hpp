@@ -38,6 +38,14 @@ std::string format_int(long long value);
 // At most `width` characters, "..." marking a cut.
 std::string truncate(const std::string& text, std::size_t width);
 
+// Puts methods in the method table's order (keyframes/methods.hpp), as every output shows them;
+// the index returns them by name.
+void order_methods(db::Summary& summary);
+void order_methods(std::vector<db::ClipRow>& clips);
+void order_methods(db::ClipDetail& detail);
+// "amplitude (paper)": a method and its role, for text tables.
+std::string method_cell(const std::string& method);
+
 nlohmann::json to_json(const db::SummaryRow& row);
 nlohmann::json to_json(const db::Summary& summary);
 nlohmann::json to_json(const db::MethodStats& stats, bool with_frames);

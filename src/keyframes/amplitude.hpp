@@ -14,7 +14,7 @@ namespace mocapkf::keyframes {
 // frames crowd. Its K is the default K of the methods that need one.
 struct Amplitude {
   static constexpr MethodInfo info{"amplitude", "the paper's: extrema of the feature curve, split by amplitude, merged",
-                                   KUse::Optional};
+                                   KUse::Optional, Role::Paper};
   struct Settings {
     double tau = 0.5;        // curve std devs: an amplitude <= tau between neighbours inserts nothing
     double s = 1.0;          // curve std devs: one inserted frame per s of amplitude above that

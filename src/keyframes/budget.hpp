@@ -7,11 +7,15 @@
 
 namespace mocapkf::keyframes {
 
+// 1 cm (or 1 % of the skeleton height where the unit is unknown): below what a viewer notices
+// on a full-body pose, so every indexed clip has a "fewest keys that look right" answer.
+inline constexpr double kDefaultBudget = 1.0;
+
 struct Budget {
   static constexpr MethodInfo info{"budget", "the fewest key frames keeping every joint within --budget (greedy reach)",
-                                   KUse::None};
+                                   KUse::None, Role::Ours};
   struct Settings {
-    std::optional<double> budget;  // max joint-position error: cm when the unit is known, else % of height
+    std::optional<double> budget = kDefaultBudget;  // max joint-position error: cm when the unit is known, else % of height
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {
       f(Field{"budget", x.budget, "budget",

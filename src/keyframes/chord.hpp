@@ -11,7 +11,7 @@ namespace mocapkf::keyframes {
 
 struct Chord {
   static constexpr MethodInfo info{"chord", "uniform keys moved to where straight chords follow the joint paths best",
-                                   KUse::Required};
+                                   KUse::Required, Role::Ours};
   struct Settings {
     int max_sweeps = 50;  // local moves stop when a sweep moves no key, or after this many sweeps
     template <class S, class F>

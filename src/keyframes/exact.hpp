@@ -4,6 +4,7 @@
 
 #include <optional>
 
+#include "keyframes/budget.hpp"
 #include "keyframes/method.hpp"
 
 namespace mocapkf::keyframes {
@@ -12,9 +13,9 @@ namespace mocapkf::keyframes {
 struct BudgetExact {
   static constexpr MethodInfo info{"budget-exact",
                                    "the exact fewest key frames within --budget (shortest path; slow, a bound)",
-                                   KUse::None, /*bound=*/true};
+                                   KUse::None, Role::Bound};
   struct Settings {
-    std::optional<double> budget;  // as budget's: cm when the unit is known, else % of height
+    std::optional<double> budget = kDefaultBudget;  // as budget's: cm when the unit is known, else % of height
     int max_segment = 0;           // longest segment searched, frames; 0: any length
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {

@@ -51,11 +51,20 @@ enum class KUse {
   Required,  // needs K; when none is given, the analysis passes the default-K method's count
 };
 
+// What a method is there for, in every table that compares methods.
+enum class Role {
+  Paper,     // the paper's method, kept for reproduction
+  Baseline,  // what the paper compares against
+  Ours,      // ours: the ones to use
+  Bound,     // exact but slow: a bound to measure the others against, not a contender
+};
+std::string_view to_string(Role role);  // "paper", "baseline", "ours", "bound"
+
 struct MethodInfo {
   std::string_view id;       // the name on the command line and in the index
   std::string_view summary;  // one line for --help and the docs
   KUse k = KUse::Required;
-  bool bound = false;        // a bound to compare against, not a contender (compare --markdown)
+  Role role = Role::Ours;
 };
 
 // One member of a method's Settings, as its `fields` function lists it. `value` is const when

@@ -71,6 +71,34 @@ const MethodInfo& find_method(std::string_view id) {
   throw std::invalid_argument("unknown key-frame method '" + std::string(id) + "' (known: " + method_list() + ")");
 }
 
+const MethodInfo* lookup_method(std::string_view id) {
+  for (const MethodInfo& m : method_infos())
+    if (m.id == id) return &m;
+  return nullptr;
+}
+
+std::string_view to_string(Role role) {
+  switch (role) {
+    case Role::Paper: return "paper";
+    case Role::Baseline: return "baseline";
+    case Role::Ours: return "ours";
+    case Role::Bound: return "bound";
+  }
+  return "ours";
+}
+
+std::size_t method_rank(std::string_view id) {
+  const std::vector<MethodInfo>& infos = method_infos();
+  std::size_t i = 0;
+  while (i < infos.size() && infos[i].id != id) ++i;
+  return i;
+}
+
+std::string_view role_label(std::string_view id) {
+  const MethodInfo* m = lookup_method(id);
+  return m ? to_string(m->role) : std::string_view("unknown");
+}
+
 void validate_settings(const Params& params) {
   Methods::for_each([&]<class M>(std::type_identity<M>) { params.of<M>().validate(); });
 }

@@ -37,8 +37,10 @@ struct MethodTable {
   }
 };
 
-// In this order on the command line, in --help and in the docs.
-using Methods = MethodTable<Amplitude, Uniform, Saliency, Quaternion, Chord, Nearopt, Optimal, Budget, BudgetExact>;
+// In this order on the command line, in --help, in the docs and in every table of results:
+// budget (the fewest keys that look right) next to the paper's amplitude, whose own K can be far
+// too small for long clips.
+using Methods = MethodTable<Amplitude, Budget, Uniform, Saliency, Quaternion, Chord, Nearopt, Optimal, BudgetExact>;
 
 // Methods that need K and are given none take this method's count (the paper's Table 3 compares
 // every method at the compression the amplitude method chose).
@@ -63,6 +65,12 @@ std::string method_list();
 // The method called `id`; std::invalid_argument naming the known methods otherwise.
 const MethodInfo& find_method(std::string_view id);
 
+// The method called `id`, or nullptr (e.g. a method stored by another version of mocapkf).
+const MethodInfo* lookup_method(std::string_view id);
+// Where method `id` stands in the table (0 first); methods not in it come after every row.
+std::size_t method_rank(std::string_view id);
+// "paper", "baseline", "ours" or "bound" for method `id`; "unknown" for a method not in the table.
+std::string_view role_label(std::string_view id);
 // Checks every method's settings (validate()), whether or not it runs: std::invalid_argument.
 void validate_settings(const Params& params);
 // Checks that method `id` can run with `params`: known, its settings valid, and every optional

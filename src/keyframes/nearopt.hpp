@@ -15,7 +15,7 @@ namespace mocapkf::keyframes {
 
 struct Nearopt {
   static constexpr MethodInfo info{"nearopt", "exactly K key frames within a few per cent of optimal's eq. 2 error, fast (ours)",
-                                   KUse::Required};
+                                   KUse::Required, Role::Ours};
   struct Settings {
     bool position_cost = false;  // minimise channel errors weighted by the joint-position error they cause
     template <class S, class F>

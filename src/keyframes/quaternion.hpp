@@ -11,7 +11,7 @@ namespace mocapkf::keyframes {
 
 struct Quaternion {
   static constexpr MethodInfo info{"quaternion", "K frames evenly spaced along the cumulative joint-rotation distance",
-                                   KUse::Required};
+                                   KUse::Required, Role::Baseline};
   struct Settings {
     template <class S, class F>
     static constexpr void fields(S&, F&&) {}

@@ -12,7 +12,7 @@ namespace mocapkf::keyframes {
 
 struct Saliency {
   static constexpr MethodInfo info{"saliency", "curve saliency (Bulut & Capin): where the joint paths bend, across scales",
-                                   KUse::Required};
+                                   KUse::Required, Role::Baseline};
   struct Settings {
     std::vector<double> sigmas_s{0.025, 0.05, 0.1, 0.2};  // Gaussian scales, seconds
     double min_gap_s = 0.05;                              // seconds kept between chosen peaks

@@ -3,24 +3,10 @@
 #include <set>
 
 #include "batch/scan.hpp"
+#include "keyframes/methods.hpp"
 #include "site/site.hpp"
 
 namespace mocapkf::site {
-
-MethodRole method_role(const std::string& method) {
-  if (method == "amplitude") return MethodRole::Paper;
-  if (method == "uniform" || method == "saliency" || method == "quaternion") return MethodRole::Baseline;
-  return MethodRole::Ours;
-}
-
-std::string_view to_string(MethodRole role) {
-  switch (role) {
-    case MethodRole::Paper: return "paper";
-    case MethodRole::Baseline: return "baseline";
-    case MethodRole::Ours: return "ours";
-  }
-  return "ours";
-}
 
 std::string_view to_string(SourceState state) {
   switch (state) {
@@ -96,8 +82,9 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
     model.clips.push_back(std::move(page));
   }
   model.methods.assign(methods.begin(), methods.end());
+  // In the method table's order (methods it does not know last), as every table shows them.
   std::stable_sort(model.methods.begin(), model.methods.end(), [](const std::string& a, const std::string& b) {
-    return static_cast<int>(method_role(a)) < static_cast<int>(method_role(b));
+    return keyframes::method_rank(a) < keyframes::method_rank(b);
   });
   return model;
 }

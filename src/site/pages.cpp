@@ -1,5 +1,7 @@
 #include "site/pages.hpp"
 
+#include "keyframes/methods.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -59,7 +61,7 @@ std::string head(const std::string& title, const std::string& prefix) {
 }
 
 std::string role_badge(const std::string& method) {
-  const std::string role(to_string(method_role(method)));
+  const std::string role(keyframes::role_label(method));
   return "<span class=\"role role-" + role + "\">" + role + "</span>";
 }
 
@@ -268,7 +270,7 @@ std::string library_data_js(const SiteModel& model) {
   lib["db"] = model.db_path.string();
   json methods = json::array();
   for (const std::string& m : model.methods)
-    methods.push_back({{"name", m}, {"role", std::string(to_string(method_role(m)))}, {"colour", report::method_colour(m)}});
+    methods.push_back({{"name", m}, {"role", std::string(keyframes::role_label(m))}, {"colour", report::method_colour(m)}});
   lib["methods"] = methods;
   auto summary_row = [](const db::SummaryRow& r) {
     return json{{"type", r.motion_type}, {"method", r.method}, {"clips", r.clips}, {"frames", r.frames},

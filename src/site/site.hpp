@@ -18,11 +18,6 @@
 
 namespace mocapkf::site {
 
-// Where a method stands in the comparison the site shows.
-enum class MethodRole { Paper, Baseline, Ours };
-MethodRole method_role(const std::string& method);
-std::string_view to_string(MethodRole role);  // "paper", "baseline", "ours"
-
 // What `browse` found of a clip's source file.
 enum class SourceState { Available, Missing, Changed };
 std::string_view to_string(SourceState state);  // "available", "missing", "changed"

@@ -32,7 +32,7 @@ TEST(Analyse, LeavesTheInsertedTPoseOutUnlessAskedToKeepIt) {
   EXPECT_EQ(a.first_frame, 5);
   EXPECT_EQ(a.blend_frames, 4);
   EXPECT_EQ(a.frames, 137);
-  ASSERT_EQ(a.methods.size(), 2u);
+  ASSERT_EQ(a.methods.size(), 4u);  // the defaults: amplitude, uniform, nearopt, budget
   for (const auto& m : a.methods) {
     EXPECT_EQ(m.metrics.frames, 137) << m.method;
     EXPECT_EQ(m.keyframes.front(), 0) << m.method;
@@ -47,10 +47,15 @@ TEST(Analyse, LeavesTheInsertedTPoseOutUnlessAskedToKeepIt) {
 
 TEST(Analyse, MethodsThatNeedKRunAtAmplitudesK) {
   const analysis::ClipAnalysis a = analysis::analyse_clip(daz_run(), {});
-  ASSERT_EQ(a.methods.size(), 2u);
+  ASSERT_EQ(a.methods.size(), 4u);
   EXPECT_EQ(a.methods[0].method, "amplitude");
   EXPECT_EQ(a.methods[1].method, "uniform");
+  EXPECT_EQ(a.methods[2].method, "nearopt");
+  EXPECT_EQ(a.methods[3].method, "budget");
+  EXPECT_EQ(a.methods[3].params["budget"], 1.0);  // 1 % of the height: this DAZ file has no unit
+  EXPECT_LE(a.methods[3].metrics.pos_max_pct, 1.0);
   const int k = a.methods[0].metrics.k;
+  EXPECT_EQ(a.methods[2].metrics.k, k);
   EXPECT_EQ(static_cast<int>(a.methods[0].keyframes.size()), k);
   EXPECT_EQ(a.methods[1].metrics.k, k);
   // Uniform: round(136 · i / (k − 1)).
@@ -58,7 +63,9 @@ TEST(Analyse, MethodsThatNeedKRunAtAmplitudesK) {
   for (int i = 0; i < k; ++i) uniform.push_back(static_cast<int>(std::lround(136.0 * i / (k - 1))));
   EXPECT_EQ(a.methods[1].keyframes, uniform);
   for (const auto& m : a.methods) {
-    EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 100.0 * k / 137) << m.method;
+    if (m.method != "budget") {
+      EXPECT_DOUBLE_EQ(m.metrics.ratio_pct, 100.0 * k / 137) << m.method;
+    }
     EXPECT_DOUBLE_EQ(m.metrics.paper_rmse, std::sqrt(m.metrics.paper_error)) << m.method;
     EXPECT_GT(m.metrics.pos_mean_pct, 0.0) << m.method;
     EXPECT_GE(m.metrics.pos_max_pct, m.metrics.pos_mean_pct) << m.method;

@@ -143,8 +143,9 @@ TEST_F(IndexGraph, EveryJobIsWrittenOnceAndFailuresAreRecords) {
     if (!bad) {
       EXPECT_GT(r.meta.frames, 0);
       EXPECT_GT(r.meta.height, 0.0);
-      ASSERT_EQ(r.analysis->methods.size(), 2u);  // amplitude + uniform by default
+      ASSERT_EQ(r.analysis->methods.size(), 4u);  // amplitude, uniform, nearopt, budget by default
       EXPECT_EQ(r.analysis->methods[0].keyframes.size(), r.analysis->methods[1].keyframes.size());
+      EXPECT_EQ(r.analysis->methods[0].keyframes.size(), r.analysis->methods[2].keyframes.size());
     }
   }
   EXPECT_GE(sink.commits, 1);

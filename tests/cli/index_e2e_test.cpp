@@ -138,9 +138,14 @@ TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
     ASSERT_TRUE(by_path.count(g)) << g;
     const json& c = by_path[g];
     EXPECT_GT(c["frames"].get<int>(), 0) << g;
-    ASSERT_EQ(c["methods"].size(), 2u) << g;  // amplitude and uniform, at the same K
-    const int k = c["methods"][0]["k"];
-    EXPECT_EQ(c["methods"][1]["k"], k) << g;
+    ASSERT_EQ(c["methods"].size(), 4u) << g;  // amplitude, uniform and nearopt at the same K; budget
+    std::map<std::string, json> by_method;
+    for (const json& m : c["methods"]) by_method[m["method"]] = m;
+    ASSERT_EQ(by_method.size(), 4u) << g;
+    const int k = by_method["amplitude"]["k"];
+    EXPECT_EQ(by_method["uniform"]["k"], k) << g;
+    EXPECT_EQ(by_method["nearopt"]["k"], k) << g;
+    ASSERT_TRUE(by_method.count("budget")) << g;
     EXPECT_GE(k, 2);
     EXPECT_LE(k, c["frames"].get<int>());
   }

@@ -146,10 +146,12 @@ TEST_F(QueryCli, SummaryTable) {
   std::getline(lines, header);
   std::getline(lines, rule);
   std::getline(lines, first);
-  EXPECT_EQ(header.rfind("type   method     clips  frames  hours  ratio %  median %  paper err", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("type   method              clips  frames  hours  ratio %  median %  paper err", 0), 0u) << header;
   EXPECT_EQ(rule.find_first_not_of('-'), std::string::npos);
-  EXPECT_EQ(first.rfind("jump   amplitude      2    5503   0.01     5.00      5.00      2.000        0.25       2.00         0.90        3.50", 0), 0u) << first;
-  EXPECT_TRUE(contains(r.out, "\n(all)  amplitude")) << r.out;
+  // Every row says its method's role (paper, baseline, ours, bound).
+  EXPECT_EQ(first.rfind("jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00         0.90        3.50", 0), 0u) << first;
+  EXPECT_TRUE(contains(r.out, "\n(all)  amplitude (paper)")) << r.out;
+  EXPECT_TRUE(contains(r.out, "uniform (baseline)")) << r.out;
 }
 
 TEST_F(QueryCli, ListFiltersAndJson) {
@@ -193,7 +195,7 @@ TEST_F(QueryCli, ListFiltersAndJson) {
 TEST_F(QueryCli, ListTable) {
   const Output r = run("query --type run");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(contains(r.out, "cmu_daz/09_06.bvh  run      141  run          amplitude  14")) << r.out;
+  EXPECT_TRUE(contains(r.out, "cmu_daz/09_06.bvh  run      141  run          amplitude (paper)   14")) << r.out;
   EXPECT_TRUE(contains(r.out, "\n1 clip\n")) << r.out;
   const Output none = run("query --type swim");
   EXPECT_EQ(none.exit_code, 0);

@@ -84,12 +84,12 @@ TEST(MethodTable, IdsAreUniqueAndLookedUpByName) {
     EXPECT_EQ(&find_method(m.id), &m);
     EXPECT_FALSE(m.summary.empty()) << m.id;
   }
-  EXPECT_EQ(method_list(), "amplitude, uniform, saliency, quaternion, chord, nearopt, optimal, budget, budget-exact");
+  EXPECT_EQ(method_list(), "amplitude, budget, uniform, saliency, quaternion, chord, nearopt, optimal, budget-exact");
   try {
     find_method("amplitud");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'amplitud' (known: amplitude, uniform"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'amplitud' (known: amplitude, budget, uniform"), std::string::npos) << e.what();
   }
 }
 

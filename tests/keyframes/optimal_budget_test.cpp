@@ -250,9 +250,12 @@ TEST(Budget, ZeroToleranceKeepsEveryFrameOfCurvedMotion) {
   EXPECT_EQ(p.measure(keys).pos_max, 0.0);
 }
 
-TEST(Budget, MissingOrNegativeToleranceThrows) {
+TEST(Budget, DefaultsTo1AndANegativeToleranceThrows) {
   const Prepared p(cmu_like_clip(20, 25));
-  EXPECT_THROW(select("budget", p, keyframes::Params{}), std::invalid_argument);
+  EXPECT_EQ(select("budget", p, keyframes::Params{}), select("budget", p, with_budget(1.0)));
+  keyframes::Params unset;
+  unset.of<keyframes::Budget>().budget.reset();
+  EXPECT_THROW(select("budget", p, unset), std::invalid_argument);
   EXPECT_THROW(select("budget", p, with_budget(-1.0)), std::invalid_argument);
   EXPECT_THROW(select("budget", p, with_budget(std::nan(""))), std::invalid_argument);
   EXPECT_EQ(keyframes::find_method("budget").k, keyframes::KUse::None);
@@ -489,5 +492,7 @@ TEST(BudgetExact, EqualsBruteForceOnSmallClips) {
           EXPECT_GE(select("budget", p, with_budget(cm, interp)).size(), keys.size());
         }
       }
-  EXPECT_THROW(select("budget-exact", Prepared(random_small_clip(8, 1)), keyframes::Params{}), std::invalid_argument);
+  keyframes::Params unset;
+  unset.of<keyframes::BudgetExact>().budget.reset();
+  EXPECT_THROW(select("budget-exact", Prepared(random_small_clip(8, 1)), unset), std::invalid_argument);
 }

@@ -153,7 +153,9 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   const std::string html = read_text(out / "clips" / (model.clips[0].slug + ".html"));
   for (const auto& m : model.clips[0].detail.clip.methods)
     EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.k) + "\""), std::string::npos);
-  EXPECT_EQ(count_of(html, "class=\"pose\""), 2u * static_cast<std::size_t>(model.clips[0].detail.clip.methods[0].k));
+  std::size_t poses = 0;  // one strip per method, one figure per key
+  for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.k);
+  EXPECT_EQ(count_of(html, "class=\"pose\""), poses);
   const site::WriteReport second = site::write_site(model, out, {});
   EXPECT_EQ(second.written, 0);
   EXPECT_EQ(second.unchanged, 1);
