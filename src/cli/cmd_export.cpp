@@ -16,6 +16,7 @@
 #include "db/sqlite.hpp"
 #include "eval/reconstruct.hpp"
 #include "io/bvh.hpp"
+#include "io/bvh_names.hpp"
 #include "io/load.hpp"
 
 namespace mocapkf::cli {
@@ -118,6 +119,14 @@ int run_export(const ExportOptions& o) {
   }
 
   nlohmann::json report{{"clip", d.clip.path}, {"method", o.method}, {"k", method->frames.size()}};
+  // A BVH name is one unique word: say which joints the written files call differently.
+  nlohmann::json renamed = nlohmann::json::array();
+  for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
+    renamed.push_back({{"joint", r.name}, {"written", r.written}});
+    std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
+              << "' (BVH joint names are single unique words)\n";
+  }
+  report["renamed_joints"] = renamed;
   if (o.keyframes_out) {
     io::BvhWriteOptions write;
     write.frames = &file_frames;

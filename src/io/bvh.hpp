@@ -32,7 +32,8 @@ struct BvhWriteOptions {
 // "Frames:" and "Frame Time:" lines), with enough digits to re-read values to 1e-6 relative.
 // Joints a BVH cannot express directly (ASF bone axes, fewer than 3 rotation channels, or a
 // rotation order other than the channel order) are written as 3 rotation channels holding the
-// same local rotation, so FK of the written file equals FK of the clip.
+// same local rotation, so FK of the written file equals FK of the clip. Joint names are those of
+// bvh_joint_names() (bvh_names.hpp): single words, unique, so the file reads back.
 void write_bvh(const motion::Clip& clip, std::ostream& out, const BvhWriteOptions& options = {});
 void write_bvh_file(const motion::Clip& clip, const std::filesystem::path& path, const BvhWriteOptions& options = {});
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "io/bvh.hpp"
+#include "io/bvh_names.hpp"
 #include "io/text_file.hpp"
 #include "motion/fk.hpp"
 #include "motion/rotation.hpp"
@@ -69,14 +70,6 @@ void append_number(std::string& out, double value, int significant_digits) {
   out.append(buffer, result.ptr);
 }
 
-// A name the reader (and Blender) read back as one word.
-std::string written_name(const Joint& joint, int index) {
-  std::string name = joint.name;
-  for (char& c : name)
-    if (static_cast<unsigned char>(c) <= ' ' || c == '{' || c == '}') c = '_';
-  return name.empty() ? "joint" + std::to_string(index) : name;
-}
-
 // `angle` plus the multiple of 2π that brings it nearest to `reference`.
 double nearest_turn(double angle, double reference) {
   constexpr double kTurn = 2.0 * motion::kPi;
@@ -103,7 +96,8 @@ Eigen::Vector3d continuous_angles(const Eigen::Vector3d& angles, const Eigen::Ve
 
 class BvhWriter {
  public:
-  BvhWriter(const motion::Clip& clip, std::ostream& out) : clip_(clip), out_(out) {
+  BvhWriter(const motion::Clip& clip, std::ostream& out)
+      : clip_(clip), out_(out), names_(bvh_joint_names(clip.skeleton)) {
     const auto& joints = clip.skeleton.joints;
     if (joints.empty()) throw std::invalid_argument("write_bvh: the skeleton has no joints");
     children_.resize(joints.size());
@@ -169,7 +163,7 @@ class BvhWriter {
       text += indent + "}\n";
       return;
     }
-    text += indent + (depth == 0 ? "ROOT " : "JOINT ") + written_name(joint, index) + '\n' + indent + "{\n";
+    text += indent + (depth == 0 ? "ROOT " : "JOINT ") + names_[static_cast<std::size_t>(index)] + '\n' + indent + "{\n";
     write_offset(text, joint, indent + '\t');
 
     WrittenJoint written;
@@ -231,6 +225,7 @@ class BvhWriter {
 
   const motion::Clip& clip_;
   std::ostream& out_;
+  std::vector<std::string> names_;  // written name per joint (bvh_names.hpp)
   int root_ = 0;
   std::vector<std::vector<int>> children_;
   std::vector<WrittenJoint> written_;  // joints with channels, in written (depth-first) order

@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -241,4 +242,53 @@ TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibra
     EXPECT_NE(r.err.find("is a file of the indexed library"), std::string::npos) << r.err;
   }
   EXPECT_EQ(slurp(lib_ / "05_06.bvh"), source_before);
+}
+
+// A hand-made BVH whose joints `Left Arm` and `Left_Arm` are one word apart: export used to write
+// `Left_Arm` twice, a file no reader accepts. Now the written names are unique, the mapping is
+// on stderr and in --json, and the file reads back with the clip's motion.
+TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
+  std::ostringstream bvh;
+  bvh << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         "\tJOINT Left Arm\n\t{\n\t\tOFFSET 0 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "\t\tJOINT Left_Arm\n\t\t{\n\t\t\tOFFSET 0 10 0\n\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "\t\t\tEnd Site\n\t\t\t{\n\t\t\t\tOFFSET 0 10 0\n\t\t\t}\n\t\t}\n\t}\n}\n"
+         "MOTION\nFrames: 60\nFrame Time: 0.0333333\n";
+  for (int f = 0; f < 60; ++f)
+    bvh << f << " 90 0 0 0 0 " << (f % 20) * 4 << " 0 0 " << 80 - (f % 30) * 2 << " 10 0\n";
+  std::ofstream(lib_ / "names.bvh") << bvh.str();
+  ASSERT_EQ(index().code, 0);
+
+  const fs::path keys = dir_ / "keys.bvh";
+  const fs::path rebuilt = dir_ / "rebuilt.bvh";
+  const Result r = run("export names --db '" + db_.string() + "' --json --keyframes '" + keys.string() +
+                       "' --reconstructed '" + rebuilt.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json report = json::parse(r.out);
+  ASSERT_EQ(report["renamed_joints"].size(), 1u) << r.out;
+  EXPECT_EQ(report["renamed_joints"][0]["joint"], "Left Arm");
+  EXPECT_EQ(report["renamed_joints"][0]["written"], "Left_Arm_2");
+  EXPECT_NE(r.err.find("joint 'Left Arm' is written as 'Left_Arm_2'"), std::string::npos) << r.err;
+
+  // Both files read back (info exits 0 only when every file parses) with the clip's channels.
+  const Result info = run("info --json '" + keys.string() + "' '" + rebuilt.string() + "'");
+  ASSERT_EQ(info.code, 0) << info.err;
+  std::istringstream lines(info.out);
+  std::string line;
+  std::vector<json> files;
+  while (std::getline(lines, line)) files.push_back(json::parse(line));
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0]["channels"], 12);
+  EXPECT_EQ(files[0]["frames"], report["k"]);
+  EXPECT_EQ(files[1]["frames"], 60);
+  const std::string text = slurp(keys);
+  EXPECT_NE(text.find("JOINT Left_Arm_2\n"), std::string::npos);
+  EXPECT_NE(text.find("JOINT Left_Arm\n"), std::string::npos);
+
+  // A clip with nothing to rename says so with an empty list.
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  ASSERT_EQ(index().code, 0);
+  const Result plain = run("export 05_06 --db '" + db_.string() + "' --json --keyframes '" + (dir_ / "plain.bvh").string() + "'");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_TRUE(json::parse(plain.out)["renamed_joints"].empty());
 }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "io/bvh.hpp"
+#include "io/bvh_names.hpp"
 #include "io/parse_error.hpp"
 #include "motion/fk.hpp"
 #include "motion/rotation.hpp"
@@ -594,6 +595,52 @@ TEST(BvhWriter, GeneralSkeletonIsWrittenDepthFirst) {
     const int k = again.skeleton.find(clip.skeleton.joints[static_cast<std::size_t>(j)].name);
     for (int i = 0; i < 3; ++i) EXPECT_NEAR(a(1, 3 * j + i), b(1, 3 * k + i), 1e-9);
   }
+}
+
+TEST(BvhWriter, NamesThatCollideAsWordsGetUniqueSuffixesAndReadBack) {
+  // `Left Arm` and `Left_Arm` are two joints to the reader but one BVH word: the file written
+  // before the fix held `Left_Arm` twice and no reader (ours included) accepted it.
+  Clip clip;
+  auto add = [&](const char* name, int parent) {
+    Joint j;
+    j.name = name;
+    j.parent = parent;
+    j.offset = Eigen::Vector3d(0, parent + 2.0, 0);
+    j.channels = {ChannelKind::Zrotation, ChannelKind::Xrotation, ChannelKind::Yrotation};
+    j.rotation_order = {0, 1, 2};
+    clip.skeleton.joints.push_back(std::move(j));
+  };
+  add("Hips", -1);
+  add("Left Arm", 0);
+  add("Left_Arm", 1);
+  add("", 2);          // no name: joint<index>
+  add("joint3 x", 0);  // becomes joint3_x
+  add("joint3_x", 0);  // a valid name is kept; the renamed one above moves aside
+  add("a{b}", 0);
+  clip.skeleton.assign_channel_columns();
+  clip.values = motion::ChannelMatrix::Zero(2, 21);
+  for (int c = 0; c < 21; ++c) clip.values(1, c) = 3.0 * c;
+
+  const std::vector<std::string> expected{"Hips", "Left_Arm_2", "Left_Arm", "joint3", "joint3_x_2", "joint3_x", "a_b_"};
+  EXPECT_EQ(io::bvh_joint_names(clip.skeleton), expected);
+  const std::vector<io::RenamedJoint> renamed = io::bvh_renamed_joints(clip.skeleton);
+  ASSERT_EQ(renamed.size(), 4u);
+  EXPECT_EQ(renamed[0].joint, 1);
+  EXPECT_EQ(renamed[0].name, "Left Arm");
+  EXPECT_EQ(renamed[0].written, "Left_Arm_2");
+  EXPECT_EQ(renamed[1].written, "joint3");
+  EXPECT_EQ(renamed[2].name, "joint3 x");
+  EXPECT_EQ(renamed[2].written, "joint3_x_2");
+  EXPECT_EQ(renamed[3].written, "a_b_");
+
+  const Clip again = io::parse_bvh(write_to_string(clip), "names.bvh");
+  ASSERT_EQ(again.skeleton.joints.size(), clip.skeleton.joints.size());
+  // Depth first: Hips, Left Arm, Left_Arm, "", then the siblings in order.
+  const char* order[] = {"Hips", "Left_Arm_2", "Left_Arm", "joint3", "joint3_x_2", "joint3_x", "a_b_"};
+  for (std::size_t j = 0; j < 7; ++j) EXPECT_EQ(again.skeleton.joints[j].name, order[j]) << j;
+  EXPECT_TRUE(again.values.isApprox(clip.values, 1e-12));
+  // Names the writer keeps are unchanged, and a clean skeleton renames nothing.
+  EXPECT_TRUE(io::bvh_renamed_joints(again.skeleton).empty());
 }
 
 TEST(BvhWriter, RejectsSkeletonsBvhCannotHold) {
