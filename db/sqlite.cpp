@@ -18,21 +18,71 @@ std::string excerpt(std::string_view sql) {
   return out;
 }
 
+// `path` as an SQLite URI filename: '%', '?' and '#' (and anything outside printable ASCII)
+// percent-encoded so that the query string is ours.
+std::string file_uri(const std::filesystem::path& path) {
+  static constexpr char kHex[] = "0123456789ABCDEF";
+  std::string out = "file:";
+  for (const char ch : std::filesystem::absolute(path).string()) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c <= ' ' || c >= 0x7F || c == '%' || c == '?' || c == '#') {
+      out += '%';
+      out += kHex[c >> 4];
+      out += kHex[c & 0xF];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+sqlite3* open_or_throw(const std::filesystem::path& path, const char* filename, int flags) {
+  sqlite3* db = nullptr;
+  const int rc = sqlite3_open_v2(filename, &db, flags | SQLITE_OPEN_NOMUTEX, nullptr);
+  if (rc != SQLITE_OK) {
+    const std::string message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    sqlite3_close(db);
+    throw DbError(path.string() + ": cannot open the index database: " + message);
+  }
+  sqlite3_extended_result_codes(db, 1);
+  return db;
+}
+
+// True when reading fails only because SQLite cannot create the WAL's shared-memory file next to
+// the database (a read-only folder): the first read of a WAL database needs `<db>-shm`.
+bool cannot_open_wal_index(sqlite3* db) {
+  const int rc = sqlite3_exec(db, "SELECT 1 FROM sqlite_schema LIMIT 1", nullptr, nullptr, nullptr);
+  const int primary = sqlite3_extended_errcode(db) & 0xFF;
+  return rc != SQLITE_OK && (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN);
+}
+
 }  // namespace
 
 // ---- Connection -----------------------------------------------------------------------------
 
 Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(path) {
-  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
-                                           : SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE;
-  const int rc = sqlite3_open_v2(path.c_str(), &db_, flags | SQLITE_OPEN_NOMUTEX, nullptr);
-  if (rc != SQLITE_OK) {
-    const std::string message = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
-    sqlite3_close(db_);
-    db_ = nullptr;
-    throw DbError(path.string() + ": cannot open the index database: " + message);
+  if (mode == Mode::ReadWriteCreate) {
+    db_ = open_or_throw(path, path.c_str(), SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    return;
   }
-  sqlite3_extended_result_codes(db_, 1);
+  db_ = open_or_throw(path, path.c_str(), SQLITE_OPEN_READONLY);
+  if (!cannot_open_wal_index(db_)) return;
+  sqlite3_close(db_);
+  db_ = nullptr;
+  // A WAL index in a folder we cannot write. Without a `-wal` file every commit is in the
+  // database file itself (the last writer checkpointed and removed it on close), so it can be
+  // read as immutable: no -shm, no locks. With one, a writer is running or was killed, and its
+  // commits are only in the log, which a reader can neither replay nor ignore.
+  for (const char* log : {"-wal", "-journal"}) {
+    std::error_code ec;
+    const std::filesystem::path file = path.string() + log;
+    if (std::filesystem::exists(file, ec))
+      throw DbError(path.string() + ": cannot read the index: its folder is not writable and it has a log (" +
+                    file.filename().string() + ") from a run that is still going or was killed; let it finish, or run "
+                    "'mocapkf index' once as a user who can write there");
+  }
+  db_ = open_or_throw(path, (file_uri(path) + "?immutable=1").c_str(), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+  immutable_ = true;
 }
 
 Connection::~Connection() {

@@ -70,7 +70,9 @@ class Statement {
 class Connection {
  public:
   enum class Mode { ReadWriteCreate, ReadOnly };
-  // ReadOnly never creates a file: a missing database is a DbError naming the path.
+  // ReadOnly never creates or writes a file: a missing database is a DbError naming the path.
+  // A WAL database in a folder we cannot write (where SQLite cannot create `<db>-shm`) is read
+  // as immutable when it has no `-wal` file, and is a DbError saying why when it has one.
   Connection(const std::filesystem::path& path, Mode mode);
   ~Connection();
   Connection(const Connection&) = delete;
@@ -81,6 +83,9 @@ class Connection {
   std::int64_t last_insert_rowid() const;
   int changes() const;  // rows changed by the last statement
   bool in_transaction() const;
+  // True when opened read-only as immutable (see the constructor): no locks are taken, so a
+  // writer that starts meanwhile is not seen.
+  bool immutable() const { return immutable_; }
 
   const std::filesystem::path& path() const { return path_; }
   sqlite3* handle() const { return db_; }
@@ -90,6 +95,7 @@ class Connection {
  private:
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
+  bool immutable_ = false;
 };
 
 }  // namespace mocapkf::db

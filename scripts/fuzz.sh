@@ -2,7 +2,10 @@
 # Builds the libFuzzer targets (clang, ASan+UBSan) into build-fuzz/ and runs each of them.
 #   ./scripts/fuzz.sh                     every target for 1 minute
 #   ./scripts/fuzz.sh --minutes 30 bvh    one target for 30 minutes
-#   ./scripts/fuzz.sh --seconds 60        every target for 60 s (what CI runs)
+#   ./scripts/fuzz.sh --seconds 60        every target for 60 s (what the ctest label fuzz runs)
+#   ./scripts/fuzz.sh --runs 10000000 --minutes 25 bvh   stop at 10 M executions or 25 minutes
+#   ./scripts/fuzz.sh --no-build --seconds 60 bvh        run an existing build-fuzz/ (ctest uses it)
+#   --max-len N: the largest input in bytes (default 65536; 4096 runs several times faster)
 # Targets: bvh asf amc analysis. Seeds come from tests/data, dictionaries from tests/fuzz/.
 # The working corpus grows in build-fuzz/corpus/<target>/; a crasher is written to
 # build-fuzz/crashers/ and the script fails. Copy a crasher to tests/data/fuzz-crashers/<target>/
@@ -11,26 +14,35 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=60
+runs=-1  # libFuzzer's -runs: -1 is no limit
+max_len=65536
+build=1
 targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) seconds=$(( $2 * 60 )); shift 2 ;;
     --seconds) seconds=$2; shift 2 ;;
+    --runs) runs=$2; shift 2 ;;
+    --max-len) max_len=$2; shift 2 ;;  # bytes per input; smaller inputs run faster
+    --no-build) build=0; shift ;;
     bvh|asf|amc|analysis) targets+=("$1"); shift ;;
-    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
 [ ${#targets[@]} -eq 0 ] && targets=(bvh asf amc analysis)
 
-"./scripts/setup.sh" >/dev/null
-args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMOCAPKF_FUZZ=ON -DMOCAPKF_TESTS=OFF)
-if command -v ccache >/dev/null 2>&1; then
-  args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-  export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$PWD")} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+if [ $build -eq 1 ]; then
+  "./scripts/setup.sh" >/dev/null
+  args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMOCAPKF_FUZZ=ON -DMOCAPKF_TESTS=OFF)
+  if command -v ccache >/dev/null 2>&1; then
+    args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+    export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$PWD")} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
+  fi
+  cmake -S . -B build-fuzz "${args[@]}" >/dev/null
+  cmake --build build-fuzz -j "$(nproc 2>/dev/null || echo 2)" --target "${targets[@]/#/fuzz_}" >&2
 fi
-cmake -S . -B build-fuzz "${args[@]}" >/dev/null
-cmake --build build-fuzz -j "$(nproc 2>/dev/null || echo 2)" --target "${targets[@]/#/fuzz_}" >&2
+bin=build-fuzz/tests/fuzz
 
 seed() {  # seed() target: the fixtures of its format (the analysis target: BVHs under 64 KB)
   case "$1" in
@@ -54,12 +66,14 @@ for t in "${targets[@]}"; do
   seed "$t" | while read -r f; do cp -n "$f" "$corpus/" 2>/dev/null || true; done
   log=build-fuzz/fuzz_$t.log
   # -rss_limit_mb: a clip that needs more than the limits allow is itself a finding.
-  if ! "build-fuzz/fuzz_$t" "$corpus" -dict="$(dict "$t")" -max_total_time="$seconds" -max_len=65536 \
+  start=$(date +%s)
+  if ! "$bin/fuzz_$t" "$corpus" -dict="$(dict "$t")" -max_total_time="$seconds" -runs="$runs" -max_len="$max_len" \
         -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 -artifact_prefix="build-fuzz/crashers/$t-" >"$log" 2>&1; then
     status=1
     echo "fuzz $t: FAILED, see $log and build-fuzz/crashers/" >&2
   fi
-  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
-  echo "fuzz $t: ${runs:-?} executions in ${seconds} s ($(( ${runs:-0} / (seconds > 0 ? seconds : 1) ))/s), corpus $(ls "$corpus" | wc -l) inputs"
+  took=$(( $(date +%s) - start ))
+  done_runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  echo "fuzz $t: ${done_runs:-?} executions in ${took} s ($(( ${done_runs:-0} / (took > 0 ? took : 1) ))/s), corpus $(ls "$corpus" | wc -l) inputs"
 done
 exit $status

@@ -292,3 +292,56 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
   ASSERT_EQ(plain.code, 0) << plain.err;
   EXPECT_TRUE(json::parse(plain.out)["renamed_joints"].empty());
 }
+
+// An index in a folder its reader cannot write, the database file read-only too. Readers open it
+// read-only; a WAL database's first read wants to create `<db>-shm` next to it, which used to
+// fail every reader with "attempt to write a readonly database". Root writes whatever the
+// modes, so as root the readers run as nobody (as the unreadable-folder test does).
+TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  ASSERT_EQ(index().code, 0);
+  ASSERT_FALSE(fs::exists(db_.string() + "-wal"));  // the writer checkpointed and removed its log
+  const bool root = ::geteuid() == 0;
+  if (root && run("--version", "", true).code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  fs::permissions(out, fs::perms::all);
+  // Read-only for the reader: as nobody, the root-owned 0755 folder and 0644 file already are.
+  fs::permissions(db_, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  if (root)
+    fs::permissions(dir_.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                     fs::perms::others_read | fs::perms::others_exec);
+  else
+    fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  auto listing = [&] {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_.path())) names.insert(e.path().filename().string());
+    return names;
+  };
+  const std::set<std::string> before = listing();
+  const std::string db = " --db '" + db_.string() + "'";
+
+  const Result q = run("query --json" + db, "", root);
+  ASSERT_EQ(q.code, 0) << q.err;
+  ASSERT_EQ(json::parse(q.out).size(), 1u);
+  EXPECT_EQ(json::parse(q.out)[0]["path"], "05_06.bvh");
+  const Result show = run("show 05_06 --json" + db, "", root);
+  ASSERT_EQ(show.code, 0) << show.err;
+  EXPECT_EQ(json::parse(show.out)["frames"], 885);
+  const Result exported = run("export 05_06 --keyframes '" + (out / "k.bvh").string() + "'" + db, "", root);
+  EXPECT_EQ(exported.code, 0) << exported.err;
+  EXPECT_TRUE(fs::exists(out / "k.bvh"));
+  const Result site = run("browse --out '" + (out / "site").string() + "' --threads 1" + db, "", root);
+  EXPECT_EQ(site.code, 0) << site.err;
+  EXPECT_TRUE(fs::exists(out / "site/index.html"));
+  EXPECT_EQ(listing(), before);  // no -shm, no -wal: nothing written next to the index
+
+  // A log left by a running or killed writer cannot be replayed read-only: said, not misread.
+  if (!root) fs::permissions(dir_.path(), fs::perms::owner_all);
+  std::ofstream(db_.string() + "-wal").put('x');
+  if (!root) fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  const Result stale = run("query" + db, "", root);
+  EXPECT_EQ(stale.code, 4);
+  EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos) << stale.err;
+  fs::permissions(dir_.path(), fs::perms::owner_all);
+}
