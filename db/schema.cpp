@@ -4,6 +4,8 @@
 #include <string_view>
 #include <vector>
 
+#include "db/transaction.hpp"
+
 namespace mocapkf::db {
 
 namespace {
@@ -167,17 +169,13 @@ void migrate(Connection& connection) {
                   " is newer than this mocapkf supports (" + std::to_string(latest) + ")");
   for (; version < latest; ++version) {
     // IMMEDIATE takes the write lock first, so two processes cannot apply the same migration.
-    connection.exec("BEGIN IMMEDIATE");
-    try {
-      if (schema_version(connection) == version) {
-        connection.exec(migrations()[static_cast<std::size_t>(version)]);
-        connection.exec("PRAGMA user_version = " + std::to_string(version + 1));
-      }
-      connection.exec("COMMIT");
-    } catch (...) {
-      connection.exec("ROLLBACK");
-      throw;
+    // A failure rolls back without masking its cause (a full disk, not "cannot rollback").
+    Transaction transaction(connection, Transaction::Kind::Immediate);
+    if (schema_version(connection) == version) {
+      connection.exec(migrations()[static_cast<std::size_t>(version)]);
+      connection.exec("PRAGMA user_version = " + std::to_string(version + 1));
     }
+    transaction.commit();
   }
 }
 

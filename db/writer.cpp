@@ -6,6 +6,7 @@
 
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "db/transaction.hpp"
 
 namespace mocapkf::db {
 
@@ -242,8 +243,17 @@ void IndexWriter::write(const ClipRecord& record) {
       impl_->write_clip(record);
     impl_->release.run();
   } catch (...) {
-    impl_->rollback_to.run();
-    impl_->release.run();
+    // Undo this record only. After a full disk or an I/O error SQLite may have rolled back the
+    // whole batch already; then there is no savepoint left, and the record's own error (not
+    // "no such savepoint") is what the caller must see.
+    if (impl_->connection.in_transaction()) {
+      try {
+        impl_->rollback_to.run();
+        impl_->release.run();
+      } catch (const DbError&) {
+        rollback_quietly(impl_->connection);
+      }
+    }
     throw;
   }
   ++impl_->pending;

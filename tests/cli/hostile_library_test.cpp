@@ -345,3 +345,22 @@ TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
   EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos) << stale.err;
   fs::permissions(dir_.path(), fs::perms::owner_all);
 }
+
+// A write that fails in the OS before the schema exists, as on a full disk. `ulimit -f 64` caps
+// every file at 32 KiB (SIGXFSZ ignored, so write() fails instead of killing the process): the
+// write-ahead log of the schema transaction fails at its first frames. SQLite then has rolled
+// the transaction back by itself, and the migration's own ROLLBACK used to fail and replace the
+// cause with "cannot rollback - no transaction is active".
+TEST_F(Hostile, AWriteFailureBeforeTheSchemaExistsNamesTheCause) {
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  const Result r = index("", "trap '' XFSZ; ulimit -f 64; ");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(r.err.find("cannot rollback"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("mocapkf index: " + db_.string() + ": ", 0), 0u) << r.err;
+  const bool cause = r.err.find("database or disk is full") != std::string::npos ||
+                     r.err.find("disk I/O error") != std::string::npos;
+  EXPECT_TRUE(cause) << r.err;
+  // Room again: the same database is built from scratch.
+  EXPECT_EQ(index().code, 0);
+  EXPECT_EQ(indexed_paths(), std::set<std::string>{"05_06.bvh"});
+}

@@ -14,6 +14,7 @@
 #include "db/queries.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "db/transaction.hpp"
 #include "db/writer.hpp"
 #include "support/db_fixtures.hpp"
 
@@ -113,6 +114,53 @@ TEST(Schema, RefusesNewerAndForeignDatabases) {
   }
   EXPECT_EQ(db_error([&] { db::IndexReader r(foreign); }),
             foreign.string() + ": not a mocapkf index (no schema version; build one with 'mocapkf index')");
+}
+
+// No room before the schema exists, as SQLite's max_page_count makes it: SQLITE_FULL ("database or
+// disk is full") at the first page. Here SQLite rolls back the statement only and the migration's
+// guard the rest; the case where SQLite has already rolled back the whole transaction (a write
+// that fails in the OS, which made the old code say "cannot rollback - no transaction is
+// active") is Hostile.AWriteFailureBeforeTheSchemaExistsNamesTheCause.
+TEST(Schema, ADiskFullBeforeTheSchemaExistsSaysSo) {
+  TempDir dir("db_test_full");
+  const auto file = dir / "index.sqlite";
+  db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+  db::configure(c, true);
+  c.exec("PRAGMA max_page_count = 2");
+  const std::string error = db_error([&] { db::migrate(c); });
+  EXPECT_NE(error.find("database or disk is full"), std::string::npos) << error;
+  EXPECT_EQ(error.find("cannot rollback"), std::string::npos) << error;
+  EXPECT_EQ(error.rfind(file.string() + ": ' CREATE TABLE runs (", 0), 0u) << error;  // names the file and the statement
+  EXPECT_FALSE(c.in_transaction());
+  EXPECT_EQ(db::schema_version(c), 0);  // nothing half-made
+  // Room again: the same connection migrates.
+  c.exec("PRAGMA max_page_count = 1000000");
+  db::migrate(c);
+  EXPECT_EQ(db::schema_version(c), db::latest_schema_version());
+}
+
+// The same for a transaction that is still open when its statement fails (no automatic rollback):
+// the guard rolls back, and the statement's error is what the caller sees.
+TEST(Transaction, RollsBackUnlessCommittedAndNeverMasksTheError) {
+  TempDir dir("db_test_tx");
+  const auto file = dir / "t.sqlite";
+  db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+  c.exec("CREATE TABLE t(x INTEGER PRIMARY KEY)");
+  const std::string error = db_error([&] {
+    db::Transaction tx(c);
+    c.exec("INSERT INTO t VALUES (1)");
+    c.exec("INSERT INTO t VALUES (1)");  // constraint failure: the transaction stays open
+    tx.commit();
+  });
+  EXPECT_NE(error.find("UNIQUE constraint failed: t.x"), std::string::npos) << error;
+  EXPECT_FALSE(c.in_transaction());
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM t"), 0);  // rolled back, first insert included
+  {
+    db::Transaction tx(c);
+    c.exec("INSERT INTO t VALUES (2)");
+    tx.commit();
+  }
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM t"), 1);
 }
 
 TEST(Reader, MissingDatabaseIsAnErrorAndIsNotCreated) {
