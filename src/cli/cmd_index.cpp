@@ -17,6 +17,7 @@
 #include "cli/text_output.hpp"
 #include "cli/progress.hpp"
 #include "db/labels.hpp"
+#include "db/run_lock.hpp"
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
 #include "db/writer.hpp"
@@ -51,6 +52,7 @@ struct IndexArgs {
   bool force = false;
   bool json = false;
   bool stats = false;
+  bool wait = false;
   AnalysisCli analysis;
 };
 
@@ -97,6 +99,20 @@ int run_index_command(IndexArgs& a) {
   }
   db::Labeler labeler = db::Labeler::builtin();
   if (a.labels) labeler.load_labels_file(*a.labels);
+
+  // One run per database: a second one would redo the same work and interleave its batches.
+  db::LockHolder holder;
+  std::optional<db::RunLock> lock = db::RunLock::try_acquire(a.db, holder);
+  if (!lock) {
+    const std::string who = holder.describe().empty() ? "" : " (" + printable(holder.describe()) + ")";
+    if (!a.wait) {
+      std::cerr << "mocapkf index: another index run holds " << a.db << who
+                << "; not starting a second one (pass --wait to wait for it)\n";
+      return kExitLocked;
+    }
+    std::cerr << "mocapkf index: waiting for the index run that holds " << a.db << who << '\n';
+    lock.emplace(db::RunLock::acquire(a.db));
+  }
 
   db::IndexWriter writer(a.db);
   batch::ScanReport scan = batch::scan_library(a.dir);
@@ -264,12 +280,14 @@ void add_index_command(CLI::App& app, int& exit_code) {
                   "Index only shard I of N (I/N, 0 <= I < N <= 65536), into its own --db file; slurm/N takes I from "
                   "SLURM_ARRAY_TASK_ID, auto takes I and N from the Slurm array. Merge with 'mocapkf merge'");
   cmd->add_flag("--force", a->force, "Re-index every file, even unchanged ones");
+  cmd->add_flag("--wait", a->wait, "If another index run holds the database, wait for it instead of exiting with 5");
   cmd->add_option("--max-in-flight", a->max_in_flight, "Clips loaded at once (0 = 2 × threads)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", a->json, "Print the final summary as JSON: seen, indexed, skipped, failed, frames, seconds");
   cmd->add_flag("--stats", a->stats, "With --json: also writer_busy_s, threads, pruned, cancelled");
   add_analysis_options(cmd, a->analysis);
   cmd->footer("Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
-              "4 fatal (DIR missing, database not writable), 130 interrupted (committed work is kept).");
+              "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
+              "130 interrupted (committed work is kept).");
   cmd->callback([a, &exit_code] {
     try {
       exit_code = run_index_command(*a);

@@ -12,6 +12,7 @@ enum ExitCode : int {
   kExitUsage = 2,       // bad command line
   kExitPartial = 3,     // index: completed, some files failed (recorded in the index)
   kExitFatal = 4,       // index/query: cannot proceed (DIR missing, database not writable, ...)
+  kExitLocked = 5,      // index: another run holds the database (without --wait)
   kExitInterrupted = 130,  // index: stopped by SIGINT/SIGTERM; what was written is committed
 };
 

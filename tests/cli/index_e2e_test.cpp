@@ -13,11 +13,16 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "db/run_lock.hpp"
+#include "db/shards.hpp"
 #include "db/sqlite.hpp"
 #include "io/bvh.hpp"
 
@@ -281,4 +286,83 @@ TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
   ASSERT_EQ(resumed.code, 3) << resumed.err;
   EXPECT_GE(json::parse(resumed.out)["skipped"].get<int>(), committed);
   EXPECT_EQ(content(db_), content(reference));
+}
+
+namespace {
+
+// Starts `mocapkf ARGS` in the background, stdout to /dev/null and stderr to `err`.
+pid_t spawn_mocapkf(std::vector<std::string> args, const fs::path& err) {
+  args.insert(args.begin(), kBinary);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int rc = posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+int exit_code_of(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+}  // namespace
+
+TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForIt) {
+  const std::string index = "index '" + lib_.string() + "' --db '" + db_.string() + "'";
+  {
+    // A holder of the run lock (this test process, as a running index would): refused, exit 5,
+    // its pid and host named, and the database not even created.
+    mocapkf::db::LockHolder none;
+    std::optional<mocapkf::db::RunLock> lock = mocapkf::db::RunLock::try_acquire(db_, none);
+    ASSERT_TRUE(lock.has_value());
+    const CommandResult refused = run(index);
+    EXPECT_EQ(refused.code, 5) << refused.err;
+    const std::string who = "(pid " + std::to_string(::getpid()) + " on host " + mocapkf::db::host_name() + " since ";
+    EXPECT_NE(refused.err.find("another index run holds " + db_.string() + " " + who), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("pass --wait to wait for it"), std::string::npos) << refused.err;
+    EXPECT_FALSE(fs::exists(db_));
+
+    // --wait: still waiting while the lock is held, runs once it is released.
+    const fs::path err = root_ / "wait.err";
+    const pid_t waiting = spawn_mocapkf({"index", lib_.string(), "--db", db_.string(), "--wait"}, err);
+    ASSERT_GT(waiting, 0);
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    int status = 0;
+    EXPECT_EQ(::waitpid(waiting, &status, WNOHANG), 0) << "--wait did not wait";
+    EXPECT_FALSE(fs::exists(db_));
+    lock.reset();
+    EXPECT_EQ(exit_code_of(waiting), 3);  // the fixture's bad files: completed with failures
+    EXPECT_NE(slurp(err).find("waiting for the index run that holds " + db_.string() + " " + who), std::string::npos) << slurp(err);
+    ASSERT_TRUE(fs::exists(db_));
+  }
+
+  // Two real runs: the second, started while the first works through 200 copies on one thread
+  // (over a second), names the first's pid and leaves the index to it.
+  fs::copy_file(kData / "cmu_mb/05_06.bvh", lib_ / "cmu/copy_0.bvh");
+  for (int i = 1; i < 200; ++i) {
+    const fs::path copy = lib_ / "cmu" / ("copy_" + std::to_string(i) + ".bvh");
+    std::error_code ec;
+    fs::create_hard_link(lib_ / "cmu/copy_0.bvh", copy, ec);
+    if (ec) fs::copy_file(lib_ / "cmu/copy_0.bvh", copy);
+  }
+  const pid_t first = spawn_mocapkf({"index", lib_.string(), "--db", db_.string(), "--threads", "1"}, root_ / "first.err");
+  ASSERT_GT(first, 0);
+  for (int tries = 0; tries < 5000 && mocapkf::db::read_lock_holder(db_).pid != first; ++tries)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  const CommandResult second = run(index);
+  EXPECT_EQ(second.code, 5) << second.err;
+  EXPECT_NE(second.err.find("(pid " + std::to_string(first) + " on host "), std::string::npos) << second.err;
+  EXPECT_EQ(exit_code_of(first), 0);  // the bad files failed before and are unchanged: skipped
+  // Only the first run and the waiting one above are recorded.
+  mocapkf::db::Connection c(db_, mocapkf::db::Connection::Mode::ReadOnly);
+  mocapkf::db::Statement runs(c, "SELECT count(*) FROM runs");
+  ASSERT_TRUE(runs.step());
+  EXPECT_EQ(runs.integer(0), 2);
 }
