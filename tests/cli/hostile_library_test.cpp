@@ -364,3 +364,29 @@ TEST_F(Hostile, AWriteFailureBeforeTheSchemaExistsNamesTheCause) {
   EXPECT_EQ(index().code, 0);
   EXPECT_EQ(indexed_paths(), std::set<std::string>{"05_06.bvh"});
 }
+
+// The walk and the reader name what a file is: the issue saw a link loop reported as "no such
+// file" and a FIFO as "vanished or a broken link?". Through `index` into `failures`, and `info`.
+TEST_F(Hostile, ALinkLoopABrokenLinkAndAFifoAreReportedForWhatTheyAre) {
+  copy("cmu_mb/05_06.bvh", "good.bvh");
+  fs::create_symlink("b.bvh", lib_ / "a.bvh");
+  fs::create_symlink("a.bvh", lib_ / "b.bvh");
+  fs::create_symlink("self.bvh", lib_ / "self.bvh");
+  fs::create_symlink("nowhere.bvh", lib_ / "dangling.bvh");
+  ASSERT_EQ(::mkfifo((lib_ / "pipe.bvh").c_str(), 0600), 0);
+  const Result r = index();
+  ASSERT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(json::parse(r.out)["failed"], 5);
+  const std::string loop = ": a symbolic link loop (too many levels of symbolic links)";
+  const std::map<std::string, std::string> expected{
+      {"a.bvh", "a.bvh" + loop},
+      {"b.bvh", "b.bvh" + loop},
+      {"self.bvh", "self.bvh" + loop},
+      {"dangling.bvh", "dangling.bvh: a broken symbolic link (its target does not exist)"},
+      {"pipe.bvh", "pipe.bvh: it is a FIFO (named pipe), not a regular file (only regular files are read)"}};
+  EXPECT_EQ(failures(), expected);
+  const Result info = run("info '" + (lib_ / "self.bvh").string() + "' '" + (lib_ / "pipe.bvh").string() + "'");
+  EXPECT_EQ(info.code, 1);
+  EXPECT_NE(info.err.find("self.bvh" + loop), std::string::npos) << info.err;
+  EXPECT_NE(info.err.find("pipe.bvh: it is a FIFO (named pipe), not a regular file"), std::string::npos) << info.err;
+}
