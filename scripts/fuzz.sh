@@ -43,6 +43,12 @@ if [ $build -eq 1 ]; then
   cmake --build build-fuzz -j "$(nproc 2>/dev/null || echo 2)" --target "${targets[@]/#/fuzz_}" >&2
 fi
 bin=build-fuzz/tests/fuzz
+if [ $build -eq 0 ]; then
+  for t in "${targets[@]}"; do
+    # 77: the ctest tests of label fuzz report "skipped" where there is no fuzz build (CI).
+    [ -x "$bin/fuzz_$t" ] || { echo "fuzz.sh: $bin/fuzz_$t is not built (run ./scripts/fuzz.sh once to build it)" >&2; exit 77; }
+  done
+fi
 
 seed() {  # seed() target: the fixtures of its format (the analysis target: BVHs under 64 KB)
   case "$1" in

@@ -49,3 +49,11 @@ set_tests_properties(browser.browse PROPERTIES TIMEOUT 300)
 # root only, skipped (exit 77) elsewhere. `ctest -L slurm` runs it alone.
 add_test(NAME slurm_array_job COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:mocapkf>)
 set_tests_properties(slurm_array_job PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
+
+# Each libFuzzer target for 60 s (`ctest -L fuzz`), from the fuzz build scripts/fuzz.sh makes in
+# build-fuzz/ (clang, a separate tree). Where that build does not exist (a fresh clone, CI) the
+# tests report themselves skipped (exit 77): they run only where someone built the targets.
+foreach(target bvh asf amc analysis)
+  add_test(NAME fuzz.${target} COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --no-build --seconds 60 ${target})
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 300)
+endforeach()
