@@ -81,8 +81,8 @@ Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(pat
                     file.filename().string() + ") from a run that is still going or was killed; let it finish, or run "
                     "'mocapkf index' once as a user who can write there");
   }
+  // Immutable takes no locks: a writer that starts meanwhile is not seen (docs/reliability.md).
   db_ = open_or_throw(path, (file_uri(path) + "?immutable=1").c_str(), SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
-  immutable_ = true;
 }
 
 Connection::~Connection() {

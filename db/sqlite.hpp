@@ -83,9 +83,6 @@ class Connection {
   std::int64_t last_insert_rowid() const;
   int changes() const;  // rows changed by the last statement
   bool in_transaction() const;
-  // True when opened read-only as immutable (see the constructor): no locks are taken, so a
-  // writer that starts meanwhile is not seen.
-  bool immutable() const { return immutable_; }
 
   const std::filesystem::path& path() const { return path_; }
   sqlite3* handle() const { return db_; }
@@ -95,7 +92,6 @@ class Connection {
  private:
   std::filesystem::path path_;
   sqlite3* db_ = nullptr;
-  bool immutable_ = false;
 };
 
 }  // namespace mocapkf::db
