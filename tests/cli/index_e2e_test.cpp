@@ -49,6 +49,29 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
+// Starts `mocapkf ARGS` in the background, stdout to /dev/null and stderr to `err`.
+pid_t spawn_mocapkf(std::vector<std::string> args, const fs::path& err) {
+  args.insert(args.begin(), kBinary);
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  const int rc = posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  return rc == 0 ? pid : -1;
+}
+
+int exit_code_of(pid_t pid) {
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+
 class Library : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -250,18 +273,8 @@ TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
   const fs::path reference = root_ / "reference.sqlite";
   ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + reference.string() + "' --threads 2").code, 3);
 
-  const std::string db_arg = "--db=" + db_.string();
-  std::vector<std::string> args{kBinary, "index", lib_.string(), db_arg, "--threads", "1"};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
-  ASSERT_EQ(posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&actions);
+  const pid_t pid = spawn_mocapkf({"index", lib_.string(), "--db=" + db_.string(), "--threads", "1"}, "/dev/null");
+  ASSERT_GT(pid, 0);
 
   // Kill it once some, but not all, clips are committed.
   int committed = 0;
@@ -287,32 +300,6 @@ TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
   EXPECT_GE(json::parse(resumed.out)["skipped"].get<int>(), committed);
   EXPECT_EQ(content(db_), content(reference));
 }
-
-namespace {
-
-// Starts `mocapkf ARGS` in the background, stdout to /dev/null and stderr to `err`.
-pid_t spawn_mocapkf(std::vector<std::string> args, const fs::path& err) {
-  args.insert(args.begin(), kBinary);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  const int rc = posix_spawn(&pid, kBinary.c_str(), &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  return rc == 0 ? pid : -1;
-}
-
-int exit_code_of(pid_t pid) {
-  int status = 0;
-  ::waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-}  // namespace
 
 TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForIt) {
   const std::string index = "index '" + lib_.string() + "' --db '" + db_.string() + "'";

@@ -42,6 +42,17 @@ std::string write_to_string(const Clip& clip, const io::BvhWriteOptions& options
   return out.str();
 }
 
+// Appends a joint with Z, X, Y rotation channels composed in that order.
+void add_zxy_joint(Clip& clip, const char* name, int parent, const Eigen::Vector3d& offset) {
+  Joint j;
+  j.name = name;
+  j.parent = parent;
+  j.offset = offset;
+  j.channels = {ChannelKind::Zrotation, ChannelKind::Xrotation, ChannelKind::Yrotation};
+  j.rotation_order = {0, 1, 2};
+  clip.skeleton.joints.push_back(std::move(j));
+}
+
 void expect_same_skeleton(const Skeleton& a, const Skeleton& b) {
   ASSERT_EQ(a.joints.size(), b.joints.size());
   for (std::size_t j = 0; j < a.joints.size(); ++j) {
@@ -563,15 +574,7 @@ TEST(BvhWriter, InexpressibleJointsKeepTheirForwardKinematics) {
 TEST(BvhWriter, GeneralSkeletonIsWrittenDepthFirst) {
   // Joints listed breadth-first (as an ASF hierarchy may be): the written file nests children.
   Clip clip;
-  auto add = [&](const char* name, int parent) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.offset = Eigen::Vector3d(parent + 1.0, 1, 0);
-    j.channels = {ChannelKind::Zrotation, ChannelKind::Xrotation, ChannelKind::Yrotation};
-    j.rotation_order = {0, 1, 2};
-    clip.skeleton.joints.push_back(std::move(j));
-  };
+  auto add = [&](const char* name, int parent) { add_zxy_joint(clip, name, parent, Eigen::Vector3d(parent + 1.0, 1, 0)); };
   add("root", -1);
   add("left", 0);
   add("right", 0);
@@ -601,15 +604,7 @@ TEST(BvhWriter, NamesThatCollideAsWordsGetUniqueSuffixesAndReadBack) {
   // `Left Arm` and `Left_Arm` are two joints to the reader but one BVH word: the file written
   // before the fix held `Left_Arm` twice and no reader (ours included) accepted it.
   Clip clip;
-  auto add = [&](const char* name, int parent) {
-    Joint j;
-    j.name = name;
-    j.parent = parent;
-    j.offset = Eigen::Vector3d(0, parent + 2.0, 0);
-    j.channels = {ChannelKind::Zrotation, ChannelKind::Xrotation, ChannelKind::Yrotation};
-    j.rotation_order = {0, 1, 2};
-    clip.skeleton.joints.push_back(std::move(j));
-  };
+  auto add = [&](const char* name, int parent) { add_zxy_joint(clip, name, parent, Eigen::Vector3d(0, parent + 2.0, 0)); };
   add("Hips", -1);
   add("Left Arm", 0);
   add("Left_Arm", 1);
