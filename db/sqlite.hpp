@@ -70,7 +70,9 @@ class Statement {
 class Connection {
  public:
   enum class Mode { ReadWriteCreate, ReadOnly };
-  // ReadOnly never creates a file: a missing database is a DbError naming the path.
+  // ReadOnly never creates or writes a file: a missing database is a DbError naming the path.
+  // A WAL database in a folder we cannot write (where SQLite cannot create `<db>-shm`) is read
+  // as immutable when it has no `-wal` file, and is a DbError saying why when it has one.
   Connection(const std::filesystem::path& path, Mode mode);
   ~Connection();
   Connection(const Connection&) = delete;

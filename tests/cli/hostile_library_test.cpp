@@ -16,6 +16,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -241,4 +242,151 @@ TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibra
     EXPECT_NE(r.err.find("is a file of the indexed library"), std::string::npos) << r.err;
   }
   EXPECT_EQ(slurp(lib_ / "05_06.bvh"), source_before);
+}
+
+// A hand-made BVH whose joints `Left Arm` and `Left_Arm` are one word apart: export used to write
+// `Left_Arm` twice, a file no reader accepts. Now the written names are unique, the mapping is
+// on stderr and in --json, and the file reads back with the clip's motion.
+TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
+  std::ostringstream bvh;
+  bvh << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+         "\tJOINT Left Arm\n\t{\n\t\tOFFSET 0 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "\t\tJOINT Left_Arm\n\t\t{\n\t\t\tOFFSET 0 10 0\n\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
+         "\t\t\tEnd Site\n\t\t\t{\n\t\t\t\tOFFSET 0 10 0\n\t\t\t}\n\t\t}\n\t}\n}\n"
+         "MOTION\nFrames: 60\nFrame Time: 0.0333333\n";
+  for (int f = 0; f < 60; ++f)
+    bvh << f << " 90 0 0 0 0 " << (f % 20) * 4 << " 0 0 " << 80 - (f % 30) * 2 << " 10 0\n";
+  std::ofstream(lib_ / "names.bvh") << bvh.str();
+  ASSERT_EQ(index().code, 0);
+
+  const fs::path keys = dir_ / "keys.bvh";
+  const fs::path rebuilt = dir_ / "rebuilt.bvh";
+  const Result r = run("export names --db '" + db_.string() + "' --json --keyframes '" + keys.string() +
+                       "' --reconstructed '" + rebuilt.string() + "'");
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json report = json::parse(r.out);
+  ASSERT_EQ(report["renamed_joints"].size(), 1u) << r.out;
+  EXPECT_EQ(report["renamed_joints"][0]["joint"], "Left Arm");
+  EXPECT_EQ(report["renamed_joints"][0]["written"], "Left_Arm_2");
+  EXPECT_NE(r.err.find("joint 'Left Arm' is written as 'Left_Arm_2'"), std::string::npos) << r.err;
+
+  // Both files read back (info exits 0 only when every file parses) with the clip's channels.
+  const Result info = run("info --json '" + keys.string() + "' '" + rebuilt.string() + "'");
+  ASSERT_EQ(info.code, 0) << info.err;
+  std::istringstream lines(info.out);
+  std::string line;
+  std::vector<json> files;
+  while (std::getline(lines, line)) files.push_back(json::parse(line));
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0]["channels"], 12);
+  EXPECT_EQ(files[0]["frames"], report["k"]);
+  EXPECT_EQ(files[1]["frames"], 60);
+  const std::string text = slurp(keys);
+  EXPECT_NE(text.find("JOINT Left_Arm_2\n"), std::string::npos);
+  EXPECT_NE(text.find("JOINT Left_Arm\n"), std::string::npos);
+
+  // A clip with nothing to rename says so with an empty list.
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  ASSERT_EQ(index().code, 0);
+  const Result plain = run("export 05_06 --db '" + db_.string() + "' --json --keyframes '" + (dir_ / "plain.bvh").string() + "'");
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_TRUE(json::parse(plain.out)["renamed_joints"].empty());
+}
+
+// An index in a folder its reader cannot write, the database file read-only too. Readers open it
+// read-only; a WAL database's first read wants to create `<db>-shm` next to it, which used to
+// fail every reader with "attempt to write a readonly database". Root writes whatever the
+// modes, so as root the readers run as nobody (as the unreadable-folder test does).
+TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  ASSERT_EQ(index().code, 0);
+  ASSERT_FALSE(fs::exists(db_.string() + "-wal"));  // the writer checkpointed and removed its log
+  const bool root = ::geteuid() == 0;
+  if (root && run("--version", "", true).code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out);
+  fs::permissions(out, fs::perms::all);
+  // Read-only for the reader: as nobody, the root-owned 0755 folder and 0644 file already are.
+  fs::permissions(db_, fs::perms::owner_read | fs::perms::group_read | fs::perms::others_read);
+  if (root)
+    fs::permissions(dir_.path(), fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
+                                     fs::perms::others_read | fs::perms::others_exec);
+  else
+    fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  auto listing = [&] {
+    std::set<std::string> names;
+    for (const auto& e : fs::directory_iterator(dir_.path())) names.insert(e.path().filename().string());
+    return names;
+  };
+  const std::set<std::string> before = listing();
+  const std::string db = " --db '" + db_.string() + "'";
+
+  const Result q = run("query --json" + db, "", root);
+  ASSERT_EQ(q.code, 0) << q.err;
+  ASSERT_EQ(json::parse(q.out).size(), 1u);
+  EXPECT_EQ(json::parse(q.out)[0]["path"], "05_06.bvh");
+  const Result show = run("show 05_06 --json" + db, "", root);
+  ASSERT_EQ(show.code, 0) << show.err;
+  EXPECT_EQ(json::parse(show.out)["frames"], 885);
+  const Result exported = run("export 05_06 --keyframes '" + (out / "k.bvh").string() + "'" + db, "", root);
+  EXPECT_EQ(exported.code, 0) << exported.err;
+  EXPECT_TRUE(fs::exists(out / "k.bvh"));
+  const Result site = run("browse --out '" + (out / "site").string() + "' --threads 1" + db, "", root);
+  EXPECT_EQ(site.code, 0) << site.err;
+  EXPECT_TRUE(fs::exists(out / "site/index.html"));
+  EXPECT_EQ(listing(), before);  // no -shm, no -wal: nothing written next to the index
+
+  // A log left by a running or killed writer cannot be replayed read-only: said, not misread.
+  if (!root) fs::permissions(dir_.path(), fs::perms::owner_all);
+  std::ofstream(db_.string() + "-wal").put('x');
+  if (!root) fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
+  const Result stale = run("query" + db, "", root);
+  EXPECT_EQ(stale.code, 4);
+  EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos) << stale.err;
+  fs::permissions(dir_.path(), fs::perms::owner_all);
+}
+
+// A write that fails in the OS before the schema exists, as on a full disk. `ulimit -f 64` caps
+// every file at 32 KiB (SIGXFSZ ignored, so write() fails instead of killing the process): the
+// write-ahead log of the schema transaction fails at its first frames. SQLite then has rolled
+// the transaction back by itself, and the migration's own ROLLBACK used to fail and replace the
+// cause with "cannot rollback - no transaction is active".
+TEST_F(Hostile, AWriteFailureBeforeTheSchemaExistsNamesTheCause) {
+  copy("cmu_mb/05_06.bvh", "05_06.bvh");
+  const Result r = index("", "trap '' XFSZ; ulimit -f 64; ");
+  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(r.err.find("cannot rollback"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.rfind("mocapkf index: " + db_.string() + ": ", 0), 0u) << r.err;
+  const bool cause = r.err.find("database or disk is full") != std::string::npos ||
+                     r.err.find("disk I/O error") != std::string::npos;
+  EXPECT_TRUE(cause) << r.err;
+  // Room again: the same database is built from scratch.
+  EXPECT_EQ(index().code, 0);
+  EXPECT_EQ(indexed_paths(), std::set<std::string>{"05_06.bvh"});
+}
+
+// The walk and the reader name what a file is: the issue saw a link loop reported as "no such
+// file" and a FIFO as "vanished or a broken link?". Through `index` into `failures`, and `info`.
+TEST_F(Hostile, ALinkLoopABrokenLinkAndAFifoAreReportedForWhatTheyAre) {
+  copy("cmu_mb/05_06.bvh", "good.bvh");
+  fs::create_symlink("b.bvh", lib_ / "a.bvh");
+  fs::create_symlink("a.bvh", lib_ / "b.bvh");
+  fs::create_symlink("self.bvh", lib_ / "self.bvh");
+  fs::create_symlink("nowhere.bvh", lib_ / "dangling.bvh");
+  ASSERT_EQ(::mkfifo((lib_ / "pipe.bvh").c_str(), 0600), 0);
+  const Result r = index();
+  ASSERT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(json::parse(r.out)["failed"], 5);
+  const std::string loop = ": a symbolic link loop (too many levels of symbolic links)";
+  const std::map<std::string, std::string> expected{
+      {"a.bvh", "a.bvh" + loop},
+      {"b.bvh", "b.bvh" + loop},
+      {"self.bvh", "self.bvh" + loop},
+      {"dangling.bvh", "dangling.bvh: a broken symbolic link (its target does not exist)"},
+      {"pipe.bvh", "pipe.bvh: it is a FIFO (named pipe), not a regular file (only regular files are read)"}};
+  EXPECT_EQ(failures(), expected);
+  const Result info = run("info '" + (lib_ / "self.bvh").string() + "' '" + (lib_ / "pipe.bvh").string() + "'");
+  EXPECT_EQ(info.code, 1);
+  EXPECT_NE(info.err.find("self.bvh" + loop), std::string::npos) << info.err;
+  EXPECT_NE(info.err.find("pipe.bvh: it is a FIFO (named pipe), not a regular file"), std::string::npos) << info.err;
 }
