@@ -2,7 +2,8 @@
 # Throughput benchmark on a CMU-sized synthetic library (see README "Performance").
 #   scripts/bench.sh [--small] [--clips N] [--frames-total F] [--keep DIR] [--runs R] [--micro]
 # Measures, on the same files in one run: the parse floor (1 and 2 threads), `mocapkf index`
-# with 1 and 2 threads (default methods, then --methods amplitude), each the median of R runs
+# with 1 and 2 threads (default methods, then --methods amplitude,uniform: the two cheapest, the
+# defaults before nearopt and budget joined them), each the median of R runs
 # (default 3, interleaved in rounds) with a fresh index; prints a table, writes bench/results.json.
 # --micro runs the Google Benchmark micro-benchmarks instead.
 set -euo pipefail
@@ -63,8 +64,8 @@ cmd_floor1=("$build/bench/parse_floor" "$lib" 1)
 cmd_floor2=("$build/bench/parse_floor" "$lib" 2)
 cmd_index1=("$bin" index "$lib" --db "$work/idx.sqlite" --threads 1 --json --stats)
 cmd_index2=("$bin" index "$lib" --db "$work/idx.sqlite" --threads 2 --json --stats)
-cmd_amp1=("${cmd_index1[@]}" --methods amplitude)
-cmd_amp2=("${cmd_index2[@]}" --methods amplitude)
+cmd_amp1=("${cmd_index1[@]}" --methods amplitude,uniform)
+cmd_amp2=("${cmd_index2[@]}" --methods amplitude,uniform)
 names=(floor1 floor2 index1 index2 amp1 amp2)
 
 # R rounds, each running all six once (fresh index each time): a shared machine's speed drifts
@@ -106,10 +107,10 @@ row() {  # name label
   row floor2 "parse floor, 2 threads"
   row index1 "index, default methods, 1 thread"
   row index2 "index, default methods, 2 threads"
-  row amp1 "index, amplitude only, 1 thread"
-  row amp2 "index, amplitude only, 2 threads"
+  row amp1 "index, amplitude + uniform, 1 thread"
+  row amp2 "index, amplitude + uniform, 2 threads"
   awk -v a="${wall[index1]}" -v b="${wall[index2]}" -v c="${wall[amp1]}" -v d="${wall[amp2]}" -v busy="$busy" -v w2="${wall[index2]}" 'BEGIN {
-    printf "\n1→2-thread speed-up: default methods %.2f×, amplitude only %.2f×; SQLite writer busy %.1f%% of the 2-thread run\n", a/b, c/d, 100*busy/w2 }'
+    printf "\n1→2-thread speed-up: default methods %.2f×, amplitude + uniform %.2f×; SQLite writer busy %.1f%% of the 2-thread run\n", a/b, c/d, 100*busy/w2 }'
 } | tee "$work/table.txt"
 
 mkdir -p bench
