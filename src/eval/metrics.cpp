@@ -41,6 +41,11 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
   return sum / static_cast<double>(values.size());
 }
 
+int nearest_rank(double p, int n) {
+  // The small tolerance keeps 0.99 · 100 (99.00000000000001 in binary) at rank 99.
+  return std::clamp(static_cast<int>(std::ceil(p / 100.0 * n - 1e-9)), 1, std::max(n, 1));
+}
+
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions, const std::vector<int>& keys,
                 Interpolation interpolation, double height) {
   const int frames = clip.frames();
@@ -65,19 +70,34 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   motion::ForwardKinematics fk(clip.skeleton);
   motion::ClipPositions rebuilt_positions;
   fk.clip(rebuilt, rebuilt_positions);
+  // Each frame's worst joint, kept for the percentile; the buffer keeps its capacity across the
+  // methods and clips a worker thread measures.
+  thread_local std::vector<double> worst;
+  worst.resize(static_cast<std::size_t>(frames));
   double sum = 0.0;
   double max = 0.0;
   for (int t = 0; t < frames; ++t) {
     const FrameError e = frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
     sum += e.sum;
     max = std::max(max, e.max);
+    worst[static_cast<std::size_t>(t)] = e.max;
   }
+  if (clip.skeleton.unit_to_cm > 0.0) {
+    int within = 0;
+    for (const double w : worst) within += length_to_cm(w, clip.skeleton) <= 1.0;
+    m.frames_within_1cm = within;
+  }
+  const auto p99 = worst.begin() + (nearest_rank(99.0, frames) - 1);
+  std::nth_element(worst.begin(), p99, worst.end());
+  m.pos_p99 = *p99;
   m.pos_mean = joints > 0 ? sum / (static_cast<double>(frames) * static_cast<double>(joints)) : 0.0;
   m.pos_max = max;
   m.pos_mean_pct = length_to_pct(m.pos_mean, height);
   m.pos_max_pct = length_to_pct(m.pos_max, height);
   m.pos_mean_cm = length_to_cm(m.pos_mean, clip.skeleton);
   m.pos_max_cm = length_to_cm(m.pos_max, clip.skeleton);
+  m.pos_p99_pct = length_to_pct(m.pos_p99, height);
+  m.pos_p99_cm = length_to_cm(m.pos_p99, clip.skeleton);
   return m;
 }
 

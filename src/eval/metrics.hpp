@@ -1,6 +1,7 @@
 #pragma once
 // How good a key-frame set is: compression ratio and reconstruction errors.
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "eval/reconstruct.hpp"
@@ -21,7 +22,18 @@ struct Metrics {
   double pos_max_pct = 0.0;
   double pos_mean_cm = std::numeric_limits<double>::quiet_NaN();  // NaN when the unit is unknown
   double pos_max_cm = std::numeric_limits<double>::quiet_NaN();
+  // Of each frame's worst-joint error, over every frame (no sampling): the 99th percentile, the
+  // nearest_rank(99, frames)-th smallest value (the largest when there are fewer than 100 frames),
+  // and the count of frames within 1 cm (≤, as budget's tolerance), unset when the unit is unknown.
+  double pos_p99 = 0.0;
+  double pos_p99_pct = 0.0;
+  double pos_p99_cm = std::numeric_limits<double>::quiet_NaN();
+  std::optional<int> frames_within_1cm;
 };
+
+// The percentile definition every figure uses: the p-th percentile (0 < p ≤ 100) of n values is
+// their ⌈p/100 · n⌉-th smallest (nearest rank; 1-based, at least 1), always one of the values.
+int nearest_rank(double p, int n);
 
 // Eq. 2 between two T × C matrices; rotation differences wrapped into (−180°, 180°] unless
 // `wrap` is false (the raw reading: differences of the values as stored).

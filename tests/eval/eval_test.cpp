@@ -214,12 +214,55 @@ TEST(Metrics, RootPositionPerturbationMovesEveryJoint) {
     EXPECT_NEAR(m.pos_mean_pct, 2.0 / 3.0 / 15.0 * 100.0, 1e-10);
     EXPECT_NEAR(m.pos_max_cm, 5.08, 1e-12);
     EXPECT_NEAR(m.pos_mean_cm, 2.54 * 2.0 / 3.0, 1e-12);
+    EXPECT_NEAR(m.pos_p99, 2.0, 1e-12);  // 3 frames: the 99th percentile is the largest
+    EXPECT_NEAR(m.pos_p99_pct, 2.0 / 15.0 * 100.0, 1e-10);
+    EXPECT_NEAR(m.pos_p99_cm, 5.08, 1e-12);
+    EXPECT_EQ(m.frames_within_1cm, 2);  // the keys; frame 1 is 5.08 cm off
   }
   const motion::Clip unknown = clip(joints, v, 0.0);
   const eval::Metrics m = eval::measure(unknown, motion::forward_kinematics(unknown), {0, 2}, Interpolation::Linear, height);
   EXPECT_TRUE(std::isnan(m.pos_max_cm));
   EXPECT_TRUE(std::isnan(m.pos_mean_cm));
   EXPECT_NEAR(m.pos_max, 2.0, 1e-12);
+  EXPECT_NEAR(m.pos_p99, 2.0, 1e-12);
+  EXPECT_TRUE(std::isnan(m.pos_p99_cm));
+  EXPECT_FALSE(m.frames_within_1cm.has_value());
+}
+
+TEST(Metrics, NearestRank) {
+  EXPECT_EQ(eval::nearest_rank(99, 1), 1);
+  EXPECT_EQ(eval::nearest_rank(99, 99), 99);    // below 100 values: the largest
+  EXPECT_EQ(eval::nearest_rank(99, 100), 99);   // 0.99 · 100 is not rounded up to 100
+  EXPECT_EQ(eval::nearest_rank(99, 101), 100);  // ⌈99.99⌉
+  EXPECT_EQ(eval::nearest_rank(99, 200), 198);
+  EXPECT_EQ(eval::nearest_rank(50, 4), 2);
+  EXPECT_EQ(eval::nearest_rank(100, 7), 7);
+}
+
+TEST(Metrics, P99AndFramesWithin1cmOfKnownFrameErrors) {
+  // A root that only translates, in cm, keyed at its two ends where x = 0: linear interpolation
+  // rebuilds x = 0 everywhere, so frame t's worst (every) joint is off by exactly |x_t|. The 198
+  // inner frames hold x = v/100 + 0.005 cm for v = 1..198, shuffled (37 is prime to 198).
+  const int frames = 200;
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(frames, 3);
+  for (int t = 1; t <= 198; ++t) v(t, 0) = ((t * 37) % 198 + 1) / 100.0 + 0.005;
+  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
+                               joint("tip", 0, {0, 10, 0}, {})},
+                              v, 1.0);
+  const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), {0, frames - 1}, Interpolation::Linear, 10.0);
+  // Sorted errors: 0, 0 (the keys), 0.015, 0.025, ..., 1.985. Nearest rank 198 of 200 is index
+  // 197: v = 196, 1.965 cm. Within 1 cm: the 2 keys and v = 1..99 (0.995 cm); v = 100 is 1.005.
+  EXPECT_NEAR(m.pos_max, 1.985, 1e-12);
+  EXPECT_NEAR(m.pos_p99, 1.965, 1e-12);
+  EXPECT_NEAR(m.pos_p99_cm, 1.965, 1e-12);
+  EXPECT_NEAR(m.pos_p99_pct, 19.65, 1e-10);  // of a 10 cm height
+  EXPECT_EQ(m.frames_within_1cm, 101);
+  // The same clip in inches: the same frames, 2.54 × the centimetres, so only x ≤ 1/2.54 count.
+  const motion::Clip inches = clip(c.skeleton.joints, v, 2.54);
+  const eval::Metrics in = eval::measure(inches, motion::forward_kinematics(inches), {0, frames - 1}, Interpolation::Linear, 10.0);
+  EXPECT_NEAR(in.pos_p99, 1.965, 1e-12);
+  EXPECT_NEAR(in.pos_p99_cm, 1.965 * 2.54, 1e-12);
+  EXPECT_EQ(in.frames_within_1cm, 2 + 38);  // v/100 + 0.005 ≤ 0.3937: v ≤ 38
 }
 
 TEST(Metrics, PositionErrorMatchesFullForwardKinematicsOfTheReconstruction) {

@@ -226,6 +226,10 @@ TEST(Budget, MeetsItsToleranceAndNeverLosesKeysAsItTightens) {
         expect_valid_keys(keys, 480);
         const eval::Metrics m = p.measure(keys, interp);
         EXPECT_LE(m.pos_max_cm, budget) << "seed " << seed << " budget " << budget;
+        // measure's within-1 cm count judges a frame as budget does: at ≤ 1 cm every frame is in.
+        if (budget <= 1.0) {
+          EXPECT_EQ(m.frames_within_1cm, m.frames) << "seed " << seed << " budget " << budget;
+        }
         EXPECT_GE(static_cast<int>(keys.size()), previous) << "seed " << seed << " budget " << budget;
         previous = static_cast<int>(keys.size());
       }
