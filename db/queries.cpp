@@ -10,10 +10,17 @@ namespace mocapkf::db {
 
 namespace {
 
+std::optional<std::int64_t> optional_int(const Statement& s, int column) {
+  if (s.is_null(column)) return std::nullopt;
+  return s.int64(column);
+}
+
 // The columns of a keyframes row that MethodStats holds, starting at `first`.
 constexpr std::string_view kMethodColumns =
     "k.method, k.k, k.ratio_pct, k.paper_error, k.paper_rmse, k.pos_mean, k.pos_max,"
-    " k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm";
+    " k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm,"
+    " k.pos_p99, k.pos_p99_pct, k.pos_p99_cm, k.frames_within_1cm";
+constexpr int kMethodColumnCount = 15;
 
 MethodStats read_method(const Statement& s, int first) {
   MethodStats m;
@@ -28,13 +35,19 @@ MethodStats read_method(const Statement& s, int first) {
   m.pos_max_pct = s.optional_real(first + 8);
   m.pos_mean_cm = s.optional_real(first + 9);
   m.pos_max_cm = s.optional_real(first + 10);
+  m.pos_p99 = s.optional_real(first + 11);
+  m.pos_p99_pct = s.optional_real(first + 12);
+  m.pos_p99_cm = s.optional_real(first + 13);
+  m.frames_within_1cm = optional_int(s, first + 14);
   return m;
 }
 
 // Columns of the summary views after their grouping columns.
 constexpr std::string_view kSummaryColumns =
     "clips, frames, hours, mean_ratio_pct, median_ratio_pct, mean_paper_error, mean_pos_mean_pct,"
-    " max_pos_max_pct, mean_pos_mean_cm, max_pos_max_cm, clips_with_cm";
+    " max_pos_max_pct, mean_pos_mean_cm, max_pos_max_cm, clips_with_cm, max_pos_p99_pct,"
+    " frame_mean_pos_p99_pct, max_pos_p99_cm, frame_mean_pos_p99_cm, frames_within_1cm, frames_with_cm,"
+    " within_1cm_pct";
 
 void read_summary(const Statement& s, int first, SummaryRow& row) {
   row.clips = s.int64(first);
@@ -48,11 +61,13 @@ void read_summary(const Statement& s, int first, SummaryRow& row) {
   row.mean_pos_mean_cm = s.optional_real(first + 8);
   row.max_pos_max_cm = s.optional_real(first + 9);
   row.clips_with_cm = s.int64(first + 10);
-}
-
-std::optional<std::int64_t> optional_int(const Statement& s, int column) {
-  if (s.is_null(column)) return std::nullopt;
-  return s.int64(column);
+  row.max_pos_p99_pct = s.optional_real(first + 11);
+  row.frame_mean_pos_p99_pct = s.optional_real(first + 12);
+  row.max_pos_p99_cm = s.optional_real(first + 13);
+  row.frame_mean_pos_p99_cm = s.optional_real(first + 14);
+  row.frames_within_1cm = s.int64(first + 15);  // SUM of none is NULL: read as 0
+  row.frames_with_cm = s.int64(first + 16);
+  row.within_1cm_pct = s.optional_real(first + 17);
 }
 
 FailureRow read_failure(const Statement& s) {
@@ -227,8 +242,8 @@ void read_details(Statement& s, std::vector<ClipDetail>& out) {
 // A keyframes row read with kMethodColumns, then params and frames.
 MethodStats read_full_method(const Statement& s, int first, const std::filesystem::path& db) {
   MethodStats m = read_method(s, first);
-  m.params = nlohmann::json::parse(s.text(first + 11), nullptr, false);
-  m.frames = parse_frames(s.text(first + 12), db);
+  m.params = nlohmann::json::parse(s.text(first + kMethodColumnCount), nullptr, false);
+  m.frames = parse_frames(s.text(first + kMethodColumnCount + 1), db);
   return m;
 }
 

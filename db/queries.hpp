@@ -18,7 +18,8 @@ namespace mocapkf::db {
 
 // One (motion type, method) group, or one method over every type. Errors are means over the
 // clips of the group; "max" is the largest per-clip maximum. std::nullopt where no clip had a
-// value (e.g. cm when no clip's length unit is known).
+// value (e.g. cm when no clip's length unit is known). The p99 and within-1 cm figures are
+// defined in db/schema.cpp (migration 3): per-clip p99s do not combine exactly, the share does.
 struct SummaryRow {
   std::string motion_type;  // empty in the all-types rows
   std::string method;
@@ -33,6 +34,13 @@ struct SummaryRow {
   std::optional<double> mean_pos_mean_cm;   // the same in cm, over clips whose unit is known
   std::optional<double> max_pos_max_cm;
   std::int64_t clips_with_cm = 0;
+  std::optional<double> max_pos_p99_pct;         // the worst clip's p99 (bounds the group's p99)
+  std::optional<double> frame_mean_pos_p99_pct;  // clips' p99s weighted by analysed frames
+  std::optional<double> max_pos_p99_cm;
+  std::optional<double> frame_mean_pos_p99_cm;
+  std::int64_t frames_within_1cm = 0;  // analysed frames whose worst joint is within 1 cm
+  std::int64_t frames_with_cm = 0;     // analysed frames of the clips with a known unit
+  std::optional<double> within_1cm_pct;  // 100 · frames_within_1cm / frames_with_cm
 };
 
 struct Summary {
@@ -53,6 +61,10 @@ struct MethodStats {
   std::optional<double> pos_max_pct;
   std::optional<double> pos_mean_cm;
   std::optional<double> pos_max_cm;
+  std::optional<double> pos_p99;  // eval::Metrics: p99 over frames of the worst joint
+  std::optional<double> pos_p99_pct;
+  std::optional<double> pos_p99_cm;
+  std::optional<std::int64_t> frames_within_1cm;  // unset when the unit is unknown
   nlohmann::json params;   // filled by find_clips only
   std::vector<int> frames; // key frames, indices into the analysed frames; find_clips only
 };

@@ -1,5 +1,6 @@
 #include "db/schema.hpp"
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -10,14 +11,21 @@ namespace mocapkf::db {
 
 namespace {
 
+// What a migration adds to the summary views: columns of each joined row (each starting
+// ",\n"), and aggregates over them (likewise). Empty: the views as migration 1 made them.
+struct ViewAdditions {
+  std::string_view inputs;
+  std::string_view aggregates;
+};
+
 // Aggregates of keyframes joined to clips, grouped by `group_columns`. The median uses the window
 // rank of each row in its group: the middle one (odd counts) or the mean of the middle two.
 std::string summary_view(std::string_view name, std::string_view group_columns,
-                         std::string_view select_columns) {
+                         std::string_view select_columns, ViewAdditions additions = {}) {
   const std::string g(group_columns);
   std::string sql = "CREATE VIEW " + std::string(name) + " AS\nWITH r AS (\n  SELECT c.motion_type, k.method,"
       " c.frames, c.fps, k.ratio_pct, k.paper_error,\n"
-      "         k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm,\n"
+      "         k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm" + std::string(additions.inputs) + ",\n"
       "         ROW_NUMBER() OVER (PARTITION BY " + g + " ORDER BY k.ratio_pct) AS rn,\n"
       "         COUNT(*) OVER (PARTITION BY " + g + ") AS n\n"
       "  FROM keyframes k JOIN clips c ON c.id = k.clip_id)\n"
@@ -32,7 +40,7 @@ std::string summary_view(std::string_view name, std::string_view group_columns,
       "       MAX(pos_max_pct) AS max_pos_max_pct,\n"
       "       AVG(pos_mean_cm) AS mean_pos_mean_cm,\n"
       "       MAX(pos_max_cm) AS max_pos_max_cm,\n"
-      "       COUNT(pos_mean_cm) AS clips_with_cm\n"
+      "       COUNT(pos_mean_cm) AS clips_with_cm" + std::string(additions.aggregates) + "\n"
       "FROM r GROUP BY " + g + ";\n";
   return sql;
 }
@@ -146,9 +154,44 @@ CREATE TABLE clip_assets (
 )sql";
 }
 
+// Each method's 99th-percentile frame error and its frames within 1 cm (eval::Metrics), and the
+// library figures in the summary views. Rows written before this migration hold NULL there; the
+// writer's fingerprints treat their clips as changed, so the next index run fills them in.
+//
+// Per-clip percentiles do not combine into the library's exactly, so the views give two honest
+// figures instead: max_pos_p99_* (the worst clip's p99: an upper bound on the p99 over all the
+// group's frames, since no clip has more than 1 % of its frames above it) and
+// frame_mean_pos_p99_* (the mean of the clips' p99s weighted by analysed frames). The share of
+// frames within 1 cm is exact: Σ frames within / Σ analysed frames, over clips with a known unit.
+std::string migration_3() {
+  std::string sql = R"sql(
+ALTER TABLE keyframes ADD COLUMN pos_p99 REAL;
+ALTER TABLE keyframes ADD COLUMN pos_p99_pct REAL;
+ALTER TABLE keyframes ADD COLUMN pos_p99_cm REAL;
+ALTER TABLE keyframes ADD COLUMN frames_within_1cm INTEGER;
+DROP VIEW type_summary;
+DROP VIEW method_summary;
+)sql";
+  const ViewAdditions additions{
+      ",\n         c.analysed_frames, k.pos_p99_pct, k.pos_p99_cm, k.frames_within_1cm",
+      ",\n       MAX(pos_p99_pct) AS max_pos_p99_pct,\n"
+      "       SUM(pos_p99_pct * analysed_frames) / SUM(CASE WHEN pos_p99_pct IS NOT NULL THEN analysed_frames END)"
+      " AS frame_mean_pos_p99_pct,\n"
+      "       MAX(pos_p99_cm) AS max_pos_p99_cm,\n"
+      "       SUM(pos_p99_cm * analysed_frames) / SUM(CASE WHEN pos_p99_cm IS NOT NULL THEN analysed_frames END)"
+      " AS frame_mean_pos_p99_cm,\n"
+      "       SUM(frames_within_1cm) AS frames_within_1cm,\n"
+      "       SUM(CASE WHEN frames_within_1cm IS NOT NULL THEN analysed_frames END) AS frames_with_cm,\n"
+      "       100.0 * SUM(frames_within_1cm) / SUM(CASE WHEN frames_within_1cm IS NOT NULL THEN analysed_frames END)"
+      " AS within_1cm_pct"};
+  sql += summary_view("type_summary", "motion_type, method", "motion_type, method", additions);
+  sql += summary_view("method_summary", "method", "method", additions);
+  return sql;
+}
+
 // Append migration N+1 here; never edit a migration that has shipped.
 const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> all{migration_1(), migration_2()};
+  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3()};
   return all;
 }
 
@@ -161,13 +204,13 @@ int schema_version(Connection& connection) {
   return stmt.step() ? stmt.integer(0) : 0;
 }
 
-void migrate(Connection& connection) {
+void migrate(Connection& connection, int target) {
   const int latest = latest_schema_version();
   int version = schema_version(connection);
   if (version > latest)
     throw DbError(connection.path().string() + ": index schema version " + std::to_string(version) +
                   " is newer than this mocapkf supports (" + std::to_string(latest) + ")");
-  for (; version < latest; ++version) {
+  for (; version < std::min(target, latest); ++version) {
     // IMMEDIATE takes the write lock first, so two processes cannot apply the same migration.
     // A failure rolls back without masking its cause (a full disk, not "cannot rollback").
     Transaction transaction(connection, Transaction::Kind::Immediate);

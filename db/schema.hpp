@@ -11,9 +11,10 @@ int latest_schema_version();
 // The database's PRAGMA user_version (0 for a new or foreign file).
 int schema_version(Connection& connection);
 
-// Applies every missing migration, each in its own transaction; a no-op on an up-to-date index.
-// Throws DbError for a database newer than this build.
-void migrate(Connection& connection);
+// Applies every missing migration up to `target` (default: the latest), each in its own
+// transaction; a no-op on an up-to-date index. Throws DbError for a database newer than this
+// build. A lower target makes an index as an older build wrote it (the upgrade tests do).
+void migrate(Connection& connection, int target = latest_schema_version());
 
 // The connection settings every mocapkf connection uses: WAL, synchronous=NORMAL, foreign keys,
 // and a busy timeout so a reader waits for a checkpointing writer instead of failing.

@@ -84,8 +84,9 @@ struct IndexWriter::Impl {
             " ?19, ?20, ?21, ", ")")),
         insert_keyframes(connection,
             "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse,"
-            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)"),
+            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames,"
+            " pos_p99, pos_p99_pct, pos_p99_cm, frames_within_1cm)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)"),
         insert_assets(connection,
             "INSERT INTO clip_assets (clip_id, parents, pose_frames, poses, curve_frames, curve, candidates)"
             " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"),
@@ -164,6 +165,10 @@ void IndexWriter::Impl::write_clip(const ClipRecord& record) {
         .bind(12, x.pos_mean_cm)
         .bind(13, x.pos_max_cm)
         .bind(14, frames_json)
+        .bind(15, x.pos_p99)
+        .bind(16, x.pos_p99_pct)
+        .bind(17, x.pos_p99_cm)
+        .bind(18, x.frames_within_1cm)
         .run();
   }
   write_assets(clip_id, a.assets);  // always a row: a missing one means "indexed before schema 2"
@@ -280,10 +285,12 @@ void IndexWriter::finish_run(const RunCounts& counts) {
 Fingerprints IndexWriter::fingerprints() {
   Fingerprints out;
   Statement select(impl_->connection,
-                   // A clip without browse assets (indexed before schema 2) gets an empty params
-                   // key, so the next run re-indexes it.
+                   // A clip without browse assets (indexed before schema 2), or with a method
+                   // row without its p99 (before schema 3; written for every row since), gets an
+                   // empty params key, so the next run re-indexes it.
                    "SELECT path, size, mtime_ns,"
                    " CASE WHEN EXISTS (SELECT 1 FROM clip_assets a WHERE a.clip_id = clips.id)"
+                   " AND NOT EXISTS (SELECT 1 FROM keyframes k WHERE k.clip_id = clips.id AND k.pos_p99 IS NULL)"
                    " THEN params_key ELSE '' END, 0 FROM clips"
                    " UNION ALL SELECT path, size, mtime_ns, params_key, 1 FROM failures");
   while (select.step())

@@ -151,7 +151,10 @@ nlohmann::json metrics_json(const eval::Metrics& m) {
           {"pos_mean", json_number(m.pos_mean_pct)},
           {"pos_max", json_number(m.pos_max_pct)},
           {"pos_mean_cm", json_number(m.pos_mean_cm)},
-          {"pos_max_cm", json_number(m.pos_max_cm)}};
+          {"pos_max_cm", json_number(m.pos_max_cm)},
+          {"pos_p99", json_number(m.pos_p99_pct)},
+          {"pos_p99_cm", json_number(m.pos_p99_cm)},
+          {"frames_within_1cm", m.frames_within_1cm ? nlohmann::json(*m.frames_within_1cm) : nlohmann::json(nullptr)}};
 }
 
 }  // namespace mocapkf::cli

@@ -43,8 +43,9 @@ std::vector<std::string> split_methods(const std::string& text);
 // NaN and inf become null: JSON has no such numbers.
 nlohmann::json json_number(double value);
 
-// The keys `ratio_pct, paper_error, paper_rmse, pos_mean, pos_max, pos_mean_cm, pos_max_cm`
-// (pos_mean/pos_max in % of skeleton height; *_cm null when the unit is unknown), plus `k`.
+// The keys `ratio_pct, paper_error, paper_rmse, pos_mean, pos_max, pos_mean_cm, pos_max_cm,
+// pos_p99, pos_p99_cm, frames_within_1cm` (pos_mean/pos_max/pos_p99 in % of skeleton height;
+// *_cm and frames_within_1cm null when the unit is unknown), plus `k`.
 nlohmann::json metrics_json(const eval::Metrics& metrics);
 
 }  // namespace mocapkf::cli

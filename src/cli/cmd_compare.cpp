@@ -61,6 +61,11 @@ struct ClipRow {
   std::string error;
 };
 
+// "`amplitude` (paper)": a method and its role, for a table row.
+std::string method_md(const std::string& method) {
+  return "`" + method + "` (" + std::string(keyframes::role_label(method)) + ")";
+}
+
 std::string fixed(double value, int digits) {
   if (!std::isfinite(value)) return "n/a";
   std::ostringstream out;
@@ -83,6 +88,78 @@ std::string short_name(const std::string& file) {
   const std::filesystem::path p(file);
   const std::string parent = p.parent_path().filename().string();
   return parent.empty() ? p.filename().string() : parent + "/" + p.filename().string();
+}
+
+// Millimetres for the field's tables (the metrics are in cm); "unit unknown" where no unit is known.
+std::string mm_cell(double cm, int digits) { return std::isfinite(cm) ? fixed(10.0 * cm, digits) : "unit unknown"; }
+
+// The per-clip joint-position errors in mm, one row per clip and method, as key-pose papers
+// report them; % of height alongside, the only figure for clips whose unit is unknown.
+void print_mm_table(const std::vector<ClipRow>& rows, std::size_t methods) {
+  std::cout << "\nJoint-position error per clip in mm (max and mean over frames and joints; \"unit unknown\" where "
+               "the file's length unit is not known) and in % of skeleton height:\n\n"
+            << "| clip | method | K | ratio % | max mm | mean mm | max % h | mean % h |\n"
+            << "|---|---|---:|---:|---:|---:|---:|---:|\n";
+  for (const ClipRow& r : rows) {
+    if (!r.result || r.result->methods.size() != methods) continue;
+    for (const analysis::MethodResult& m : r.result->methods) {
+      const eval::Metrics& e = m.metrics;
+      std::cout << "| " << cell_text(short_name(r.file)) << " | " << method_md(m.method) << " | " << e.k << " | "
+                << fixed(e.ratio_pct, 1) << " | " << mm_cell(e.pos_max_cm, 1) << " | " << mm_cell(e.pos_mean_cm, 2)
+                << " | " << fixed(e.pos_max_pct, 2) << " | " << fixed(e.pos_mean_pct, 3) << " |\n";
+    }
+  }
+}
+
+// The library-wide figures of ACL's regression reports, per method, over the clips whose unit is
+// known. As in the index's summary views (db/schema.cpp, migration 3): clips' p99s do not combine
+// exactly, so the worst clip's (an upper bound on the p99 over all frames) and their frame-weighted
+// mean are given; the share of frames within 1 cm is exact.
+void print_library_summary(const std::vector<ClipRow>& rows, const std::vector<std::string>& methods) {
+  struct Tally {
+    long long clips = 0, frames = 0, keys = 0, within = 0;
+    double max_cm = 0.0, max_p99_cm = 0.0, p99_frames_cm = 0.0;
+  };
+  std::vector<Tally> tally(methods.size());
+  int unknown = 0;
+  for (const ClipRow& r : rows) {
+    if (!r.result || r.result->methods.size() != methods.size()) continue;
+    if (!r.result->methods.front().metrics.frames_within_1cm) {  // the unit is the clip's: no method has it
+      ++unknown;
+      continue;
+    }
+    for (std::size_t i = 0; i < methods.size(); ++i) {
+      const eval::Metrics& e = r.result->methods[i].metrics;
+      Tally& t = tally[i];
+      ++t.clips;
+      t.frames += e.frames;
+      t.keys += e.k;
+      t.within += *e.frames_within_1cm;
+      t.max_cm = std::max(t.max_cm, e.pos_max_cm);
+      t.max_p99_cm = std::max(t.max_p99_cm, e.pos_p99_cm);
+      t.p99_frames_cm += e.pos_p99_cm * e.frames;
+    }
+  }
+  if (tally.empty() || tally.front().clips == 0) {
+    std::cout << "\nNo clip has a known length unit: no library figures in mm.\n";
+    return;
+  }
+  const auto clips = [](long long n) { return std::to_string(n) + (n == 1 ? " clip" : " clips"); };
+  std::cout << "\nLibrary-wide, over the " << clips(tally.front().clips) << " whose length unit is known"
+            << (unknown > 0 ? " (" + clips(unknown) + " without one left out)" : std::string()) << ". Ratio: "
+            << "Σ K / Σ frames. p99: each clip's 99th percentile over frames of the worst joint's error (nearest rank); "
+               "worst clip: the largest, an upper bound on the p99 over all frames; weighted: their mean weighted by "
+               "frames. Within 1 cm: frames whose worst joint is within 1 cm, of all frames.\n\n"
+            << "| method | clips | frames | ratio % | max mm | p99 mm (worst clip) | p99 mm (weighted) | within 1 cm % |\n"
+            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < methods.size(); ++i) {
+    const Tally& t = tally[i];
+    const double frames = static_cast<double>(t.frames);
+    std::cout << "| " << method_md(methods[i]) << " | " << t.clips << " | " << t.frames << " | "
+              << fixed(100.0 * static_cast<double>(t.keys) / frames, 2) << " | " << mm_cell(t.max_cm, 1) << " | "
+              << mm_cell(t.max_p99_cm, 1) << " | " << mm_cell(t.p99_frames_cm / frames, 1) << " | "
+              << fixed(100.0 * static_cast<double>(t.within) / frames, 1) << " |\n";
+  }
 }
 
 // The per-clip table, then a summary table over the clips that were analysed. A cell is
@@ -167,6 +244,8 @@ void print_markdown(const std::vector<ClipRow>& rows) {
       std::cout << le_uniform_paper[i] << " / " << le_uniform_mean[i] << " / " << le_uniform_max[i] << " of " << analysed;
     std::cout << " |\n";
   }
+  print_mm_table(rows, n);
+  print_library_summary(rows, methods);
 }
 
 void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
@@ -203,7 +282,8 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                              "pos_mean, pos_max}] (pos_* in % of height)");
   cmd->add_flag("--markdown", args->markdown,
                 "All files in one markdown table (paper error · max position error per method, best in bold), "
-                "then a summary table over the clips")
+                "a summary table over the clips, errors per clip and method in mm, and library-wide figures (ratio, "
+                "max, p99, share of frames within 1 cm)")
       ->excludes(json);
   add_analysis_options(cmd, args->analysis);
   cmd->callback([args, &exit_code] {

@@ -39,7 +39,9 @@ void add_summary_rows(TextTable& table, const std::vector<db::SummaryRow>& rows,
                    format_int(r.frames), format_number(r.hours, 2), format_number(r.mean_ratio_pct, 2),
                    format_number(r.median_ratio_pct, 2), format_number(r.mean_paper_error, 3),
                    format_number(r.mean_pos_mean_pct, 2), format_number(r.max_pos_max_pct, 2),
-                   format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2)});
+                   format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2),
+                   format_number(r.max_pos_p99_pct, 2), format_number(r.max_pos_p99_cm, 2),
+                   format_number(r.frame_mean_pos_p99_cm, 2), format_number(r.within_1cm_pct, 1)});
   }
 }
 
@@ -51,13 +53,18 @@ void print_summary(const db::Summary& s) {
   TextTable table({{"type"}, {"method"}, {"clips", Align::Right}, {"frames", Align::Right},
                    {"hours", Align::Right}, {"ratio %", Align::Right}, {"median %", Align::Right},
                    {"paper err", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
-                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}});
+                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}, {"p99 max %", Align::Right},
+                   {"p99 max cm", Align::Right}, {"p99 fw cm", Align::Right}, {"within 1cm %", Align::Right}});
   add_summary_rows(table, s.by_type, "");
   if (!s.all_types.empty()) {
     table.add_separator();
     add_summary_rows(table, s.all_types, "(all)");
   }
   table.print(std::cout);
+  // The columns' names are short; what they mean is said once, under the table.
+  std::cout << "p99: a clip's 99th-percentile frame error (nearest rank over its frames' worst joint); max: the worst\n"
+               "clip's, an upper bound on the group's; fw: the clips' mean weighted by frames. within 1cm: share of the\n"
+               "frames whose worst joint is within 1 cm. cm columns: over the clips whose length unit is known.\n";
 }
 
 void print_clips(const std::vector<db::ClipRow>& clips) {
@@ -139,7 +146,7 @@ void add_query_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<QueryOptions>();
   auto* cmd = app.add_subcommand("query", "List the index's clips, its summary per motion type, or its failures");
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
-  auto* summary = cmd->add_flag("--summary", o->summary, "Per motion type and method: clips, hours, ratio, errors");
+  auto* summary = cmd->add_flag("--summary", o->summary, "Per motion type and method: clips, hours, ratio, errors, p99, share of frames within 1 cm");
   auto* failures = cmd->add_flag("--failures", o->failures, "The files that could not be indexed, and why");
   o->type_option = cmd->add_option("--type", o->type, "Only this motion type (walk, run, jump, ...)");
   o->search_option = cmd->add_option("--search", o->search,

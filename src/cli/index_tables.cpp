@@ -126,6 +126,13 @@ nlohmann::json to_json(const db::SummaryRow& row) {
   j["mean_pos_mean_cm"] = optional_json(row.mean_pos_mean_cm);
   j["max_pos_max_cm"] = optional_json(row.max_pos_max_cm);
   j["clips_with_cm"] = row.clips_with_cm;
+  j["max_pos_p99_pct"] = optional_json(row.max_pos_p99_pct);
+  j["frame_mean_pos_p99_pct"] = optional_json(row.frame_mean_pos_p99_pct);
+  j["max_pos_p99_cm"] = optional_json(row.max_pos_p99_cm);
+  j["frame_mean_pos_p99_cm"] = optional_json(row.frame_mean_pos_p99_cm);
+  j["frames_within_1cm"] = row.frames_within_1cm;
+  j["frames_with_cm"] = row.frames_with_cm;
+  j["within_1cm_pct"] = optional_json(row.within_1cm_pct);
   return j;
 }
 
@@ -149,7 +156,11 @@ nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
                    {"pos_mean_pct", optional_json(m.pos_mean_pct)},
                    {"pos_max_pct", optional_json(m.pos_max_pct)},
                    {"pos_mean_cm", optional_json(m.pos_mean_cm)},
-                   {"pos_max_cm", optional_json(m.pos_max_cm)}};
+                   {"pos_max_cm", optional_json(m.pos_max_cm)},
+                   {"pos_p99", optional_json(m.pos_p99)},
+                   {"pos_p99_pct", optional_json(m.pos_p99_pct)},
+                   {"pos_p99_cm", optional_json(m.pos_p99_cm)},
+                   {"frames_within_1cm", optional_json(m.frames_within_1cm)}};
   if (with_frames) {
     j["params"] = m.params;
     j["keyframes"] = m.frames;

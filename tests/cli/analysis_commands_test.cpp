@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstddef>
 #include <filesystem>
 #include <fstream>
@@ -101,6 +102,56 @@ TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
     EXPECT_LE(optimal, row["methods"][1]["paper_error"].get<double>() + 1e-9);
     EXPECT_LE(optimal, row["methods"][4]["paper_error"].get<double>() + 1e-9);
   }
+}
+
+std::string fixed(double value, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof buffer, "%.*f", digits, value);
+  return buffer;
+}
+
+// The mm table and the library-wide figures of --markdown agree with the metrics of --json (the
+// p99 and within-1 cm counts themselves are checked by hand in tests/eval): mm = 10 · cm, "unit
+// unknown" for the DAZ BVH, and the library rows over the one clip with a unit (the ASF/AMC run).
+TEST(CompareCli, MarkdownHasTheMillimetreTableAndTheLibraryFigures) {
+  const std::string amc = (kData / "cmu_asfamc/09_06-run.amc").string();
+  const auto md = run_cli({"compare", kRun, amc, "--k", "6", "--markdown"});
+  ASSERT_EQ(md.exit_code, 0) << md.err;
+  const auto js = run_cli({"compare", kRun, amc, "--k", "6", "--json"});
+  ASSERT_EQ(js.exit_code, 0) << js.err;
+  std::istringstream lines(js.out);
+  std::string daz_line, amc_line;
+  std::getline(lines, daz_line);
+  std::getline(lines, amc_line);
+  const nlohmann::json daz = nlohmann::json::parse(daz_line);
+  const nlohmann::json run = nlohmann::json::parse(amc_line);
+  EXPECT_NE(md.out.find("| clip | method | K | ratio % | max mm | mean mm | max % h | mean % h |"), std::string::npos)
+      << md.out;
+  const auto& u = run["methods"][1];
+  ASSERT_EQ(u["method"], "uniform");
+  const int frames = run["frames"].get<int>();
+  const std::string row = "| cmu_asfamc/09_06-run.amc | `uniform` (baseline) | 6 | " +
+                          fixed(u["ratio_pct"].get<double>(), 1) + " | " + fixed(10 * u["pos_max_cm"].get<double>(), 1) +
+                          " | " + fixed(10 * u["pos_mean_cm"].get<double>(), 2) + " | " +
+                          fixed(u["pos_max"].get<double>(), 2) + " | " + fixed(u["pos_mean"].get<double>(), 3) + " |\n";
+  EXPECT_NE(md.out.find(row), std::string::npos) << row << md.out;
+  EXPECT_NE(md.out.find("| cmu_daz/09_06.bvh | `uniform` (baseline) | 6 | " + fixed(daz["methods"][1]["ratio_pct"].get<double>(), 1) +
+                        " | unit unknown | unit unknown | " + fixed(daz["methods"][1]["pos_max"].get<double>(), 2) + " | "),
+            std::string::npos)
+      << md.out;
+  EXPECT_TRUE(daz["methods"][1]["frames_within_1cm"].is_null());
+
+  EXPECT_NE(md.out.find("over the 1 clip whose length unit is known (1 clip without one left out)"), std::string::npos) << md.out;
+  const double p99 = u["pos_p99_cm"].get<double>();
+  const int within = u["frames_within_1cm"].get<int>();
+  EXPECT_LE(p99, u["pos_max_cm"].get<double>());
+  EXPECT_GT(p99, 0.0);
+  EXPECT_GE(within, 6);  // at least the keys
+  EXPECT_LT(within, frames);
+  const std::string library = "| `uniform` (baseline) | 1 | " + std::to_string(frames) + " | " + fixed(600.0 / frames, 2) +
+                              " | " + fixed(10 * u["pos_max_cm"].get<double>(), 1) + " | " + fixed(10 * p99, 1) + " | " +
+                              fixed(10 * p99, 1) + " | " + fixed(100.0 * within / frames, 1) + " |\n";
+  EXPECT_NE(md.out.find(library), std::string::npos) << library << md.out;
 }
 
 TEST(CompareCli, OneBadFileOfTwoIsExitOneAndTheOtherIsStillCompared) {

@@ -71,7 +71,8 @@ class QueryCli : public ::testing::Test {
     const std::string jumps = "playground - forward jumps, turn around";
     w.write(clip("cmu_mb/01_01.bvh", "01_01", "jump", jumps, 2752,
                  {{.method = "amplitude", .ratio_pct = 4, .paper_error = 1, .pos_mean_pct = 0.5, .pos_max_pct = 2,
-                   .pos_mean_cm = 0.9, .pos_max_cm = 3.5, .keyframes = {0, 40, 90, 2751}},
+                   .pos_mean_cm = 0.9, .pos_max_cm = 3.5, .pos_p99_pct = 1.5, .pos_p99_cm = 2.5,
+                   .frames_within_1cm = 2000, .keyframes = {0, 40, 90, 2751}},
                   {.method = "uniform", .ratio_pct = 5, .paper_error = 7}}));
     w.write(clip("cmu_asfamc/01_01.amc", "01_01", "jump", jumps, 2751,
                  {{.method = "amplitude", .ratio_pct = 6, .paper_error = 3}, {.method = "uniform", .ratio_pct = 5}}));
@@ -123,6 +124,15 @@ TEST_F(QueryCli, SummaryJson) {
   EXPECT_NEAR(jump["mean_paper_error"].get<double>(), 2.0, 1e-12);
   EXPECT_NEAR(jump["mean_pos_mean_cm"].get<double>(), 0.9, 1e-12);
   EXPECT_EQ(jump["clips_with_cm"], 1);
+  EXPECT_NEAR(jump["max_pos_p99_pct"].get<double>(), 1.5, 1e-12);  // the other jump clip's is 0
+  EXPECT_NEAR(jump["frame_mean_pos_p99_pct"].get<double>(), 1.5 * 2752 / (2752 + 2751), 1e-12);
+  EXPECT_NEAR(jump["max_pos_p99_cm"].get<double>(), 2.5, 1e-12);
+  EXPECT_NEAR(jump["frame_mean_pos_p99_cm"].get<double>(), 2.5, 1e-12);  // one clip with cm
+  EXPECT_EQ(jump["frames_within_1cm"], 2000);
+  EXPECT_EQ(jump["frames_with_cm"], 2752);
+  EXPECT_NEAR(jump["within_1cm_pct"].get<double>(), 100.0 * 2000 / 2752, 1e-12);
+  EXPECT_TRUE(j["by_type"][2]["within_1cm_pct"].is_null());  // kick
+  EXPECT_NEAR(j["all_types"][0]["within_1cm_pct"].get<double>(), 100.0 * 2000 / 2752, 1e-12);
   EXPECT_TRUE(j["by_type"][2]["mean_pos_mean_cm"].is_null());  // kick: no unit known
   ASSERT_EQ(j["all_types"].size(), 2u);
   EXPECT_EQ(j["all_types"][0]["method"], "amplitude");
@@ -146,10 +156,14 @@ TEST_F(QueryCli, SummaryTable) {
   std::getline(lines, header);
   std::getline(lines, rule);
   std::getline(lines, first);
-  EXPECT_EQ(header.rfind("type   method              clips  frames  hours  ratio %  median %  paper err", 0), 0u) << header;
+  EXPECT_EQ(header, "type   method              clips  frames  hours  ratio %  median %  paper err  pos mean %  pos max %"
+                    "  pos mean cm  pos max cm  p99 max %  p99 max cm  p99 fw cm  within 1cm %") << header;
   EXPECT_EQ(rule.find_first_not_of('-'), std::string::npos);
-  // Every row says its method's role (paper, baseline, ours, bound).
-  EXPECT_EQ(first.rfind("jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00         0.90        3.50", 0), 0u) << first;
+  // Every row says its method's role (paper, baseline, ours, bound). jump/amplitude: p99 1.5 % and
+  // 0 % → max 1.50; the cm figures and the share from the one clip with a unit: 2000 of 2752 frames.
+  EXPECT_EQ(first, "jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00"
+                   "         0.90        3.50       1.50        2.50       2.50          72.7") << first;
+  EXPECT_TRUE(contains(r.out, "\np99: a clip's 99th-percentile frame error")) << r.out;
   EXPECT_TRUE(contains(r.out, "\n(all)  amplitude (paper)")) << r.out;
   EXPECT_TRUE(contains(r.out, "uniform (baseline)")) << r.out;
 }
@@ -169,6 +183,11 @@ TEST_F(QueryCli, ListFiltersAndJson) {
   EXPECT_EQ(j[2]["methods"][0]["k"], 110);  // round(4 % of 2752)
   EXPECT_NEAR(j[2]["methods"][0]["pos_max_cm"].get<double>(), 3.5, 1e-12);
   EXPECT_TRUE(j[2]["methods"][1]["pos_max_cm"].is_null());
+  EXPECT_NEAR(j[2]["methods"][0]["pos_p99"].get<double>(), 1.5 * 0.7, 1e-12);
+  EXPECT_NEAR(j[2]["methods"][0]["pos_p99_pct"].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(j[2]["methods"][0]["pos_p99_cm"].get<double>(), 2.5, 1e-12);
+  EXPECT_EQ(j[2]["methods"][0]["frames_within_1cm"], 2000);
+  EXPECT_TRUE(j[2]["methods"][1]["frames_within_1cm"].is_null());
 
   auto count = [](const std::string& args) {
     const Output x = run(args + " --json");

@@ -77,7 +77,7 @@ TEST(Schema, MigrationsAreIdempotent) {
   const auto file = dir / "index.sqlite";
   { db::IndexWriter w(file); }
   EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
-  EXPECT_EQ(db::latest_schema_version(), 2);  // 1: the index; 2: clip_assets (browse)
+  EXPECT_EQ(db::latest_schema_version(), 3);  // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm
   const std::int64_t objects = scalar(file, "SELECT COUNT(*) FROM sqlite_master");
   EXPECT_GE(objects, 10);  // 4 tables, the FTS table and its shadows, 3 triggers, 2 views, indexes
   {
@@ -91,9 +91,64 @@ TEST(Schema, MigrationsAreIdempotent) {
     db::migrate(c);
   }
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM sqlite_master"), objects);
-  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 2);
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 3);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM clips"), 1);
   EXPECT_EQ(text_scalar(file, "PRAGMA journal_mode"), "wal");
+}
+
+// An index as the schema-2 build wrote it (its keyframes columns, no p99): opening it for
+// writing migrates it, its old rows read as "no value" (not 0), its clip is due for re-indexing,
+// and what the writer writes next carries the new figures.
+TEST(Schema, Migration3UpgradesASchema2Index) {
+  TempDir dir("db_test_migrate3");
+  const auto file = dir / "index.sqlite";
+  {
+    db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+    db::configure(c, true);
+    db::migrate(c, 2);
+    ASSERT_EQ(db::schema_version(c), 2);
+    c.exec("INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+           " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
+           " VALUES (1, 'old.bvh', 10, 20, 'bvh', 'walk', 100, 100.0, 70.0, 'cm', 0, 100, '[]', 'key', 'then');"
+           "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
+           "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
+           " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
+           " VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0, '[0,99]')");
+  }
+  {
+    db::IndexWriter w(file);
+    EXPECT_EQ(scalar(file, "PRAGMA user_version"), 3);
+    const db::Fingerprints fingerprints = w.fingerprints();
+    ASSERT_NE(fingerprints.find("old.bvh"), nullptr);
+    EXPECT_EQ(fingerprints.find("old.bvh")->params_key, "");  // never matches: the next run re-analyses it
+  }
+  {
+    db::IndexReader r(file);
+    const auto found = r.find_clips("old.bvh");
+    ASSERT_EQ(found.size(), 1u);
+    const db::MethodStats& m = found[0].clip.methods.at(0);
+    EXPECT_DOUBLE_EQ(*m.pos_max_cm, 1.0);  // kept
+    EXPECT_FALSE(m.pos_p99.has_value());
+    EXPECT_FALSE(m.frames_within_1cm.has_value());
+    const db::Summary s = r.summary();
+    ASSERT_EQ(s.all_types.size(), 1u);
+    EXPECT_EQ(s.all_types[0].clips, 1);
+    EXPECT_FALSE(s.all_types[0].max_pos_p99_cm.has_value());
+    EXPECT_FALSE(s.all_types[0].within_1cm_pct.has_value());
+    EXPECT_EQ(s.all_types[0].frames_with_cm, 0);
+  }
+  {
+    db::IndexWriter w(file);
+    w.write(make_record(ClipSpec{.path = "old.bvh", .motion_type = "walk", .frames = 100,
+                                 .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 2, .pos_p99_pct = 1.0,
+                                                        .pos_p99_cm = 0.7, .frames_within_1cm = 90}}}));
+    w.commit();
+    EXPECT_NE(w.fingerprints().find("old.bvh")->params_key, "");
+  }
+  db::IndexReader r(file);
+  const db::Summary s = r.summary();
+  EXPECT_NEAR(*s.all_types.at(0).within_1cm_pct, 90.0, 1e-12);
+  EXPECT_NEAR(*s.all_types.at(0).max_pos_p99_cm, 0.7, 1e-12);
 }
 
 TEST(Schema, RefusesNewerAndForeignDatabases) {
@@ -104,9 +159,9 @@ TEST(Schema, RefusesNewerAndForeignDatabases) {
     c.exec("CREATE TABLE t(x); PRAGMA user_version = 7");
   }
   EXPECT_EQ(db_error([&] { db::IndexWriter w(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (2)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (3)");
   EXPECT_EQ(db_error([&] { db::IndexReader r(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (2)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (3)");
   const auto foreign = dir / "foreign.sqlite";
   {
     db::Connection c(foreign, db::Connection::Mode::ReadWriteCreate);
@@ -184,7 +239,8 @@ TEST(Writer, WritesAndReadsBackAClip) {
                 .trial = "01_01",
                 .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 5.0, .paper_error = 2.5,
                                        .pos_mean_pct = 0.8, .pos_max_pct = 3.0, .pos_mean_cm = 1.2,
-                                       .pos_max_cm = 4.5, .keyframes = {0, 17, 42, 2751}},
+                                       .pos_max_cm = 4.5, .pos_p99_pct = 2.5, .pos_p99_cm = 3.75,
+                                       .frames_within_1cm = 2000, .keyframes = {0, 17, 42, 2751}},
                             MethodSpec{.method = "uniform", .ratio_pct = 5.0, .paper_error = 9.0}}};
   auto record = make_record(spec);
   record.analysis->approximated_roles = {"left_toe"};
@@ -220,11 +276,17 @@ TEST(Writer, WritesAndReadsBackAClip) {
   EXPECT_DOUBLE_EQ(a.ratio_pct, 5.0);
   EXPECT_DOUBLE_EQ(*a.paper_error, 2.5);
   EXPECT_DOUBLE_EQ(*a.pos_max_cm, 4.5);
+  EXPECT_DOUBLE_EQ(*a.pos_p99, 2.5 * 0.7);
+  EXPECT_DOUBLE_EQ(*a.pos_p99_pct, 2.5);
+  EXPECT_DOUBLE_EQ(*a.pos_p99_cm, 3.75);
+  EXPECT_EQ(a.frames_within_1cm, 2000);
   EXPECT_EQ(a.frames, (std::vector<int>{0, 17, 42, 2751}));
   EXPECT_EQ(a.params, (nlohmann::json{{"interp", "linear"}}));
   const db::MethodStats& u = d.clip.methods[1];
   EXPECT_EQ(u.method, "uniform");
   EXPECT_FALSE(u.pos_mean_cm.has_value());  // NaN (unit unknown) is stored as NULL
+  EXPECT_FALSE(u.pos_p99_cm.has_value());
+  EXPECT_FALSE(u.frames_within_1cm.has_value());
   EXPECT_EQ(u.frames, (std::vector<int>{0, 2751}));
   // The key frames are a JSON array the sqlite3 shell can read.
   EXPECT_EQ(text_scalar(file, "SELECT frames FROM keyframes WHERE method = 'amplitude'"), "[0,17,42,2751]");
@@ -450,15 +512,17 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
     };
     w.write(clip("w1.bvh", "walk", 120, 120.0,
                  {{.method = "amplitude", .ratio_pct = 10, .paper_error = 1, .pos_mean_pct = 0.5, .pos_max_pct = 2,
-                   .pos_mean_cm = 1.0, .pos_max_cm = 4.0},
+                   .pos_mean_cm = 1.0, .pos_max_cm = 4.0, .pos_p99_pct = 1.5, .pos_p99_cm = 3.0, .frames_within_1cm = 100},
                   {.method = "uniform", .ratio_pct = 7, .paper_error = 8, .pos_mean_pct = 3, .pos_max_pct = 9}}));
     w.write(clip("w2.bvh", "walk", 240, 120.0,
                  {{.method = "amplitude", .ratio_pct = 20, .paper_error = 2, .pos_mean_pct = 1.0, .pos_max_pct = 5,
-                   .pos_mean_cm = 2.0, .pos_max_cm = 6.0}}));
+                   .pos_mean_cm = 2.0, .pos_max_cm = 6.0, .pos_p99_pct = 4, .pos_p99_cm = 5.0, .frames_within_1cm = 60}}));
     w.write(clip("w3.bvh", "walk", 360, 60.0,
-                 {{.method = "amplitude", .ratio_pct = 40, .paper_error = 3, .pos_mean_pct = 1.5, .pos_max_pct = 3}}));
+                 {{.method = "amplitude", .ratio_pct = 40, .paper_error = 3, .pos_mean_pct = 1.5, .pos_max_pct = 3,
+                   .pos_p99_pct = 2}}));
     w.write(clip("w4.bvh", "walk", 600, 30.0,
-                 {{.method = "amplitude", .ratio_pct = 90, .paper_error = 6, .pos_mean_pct = 1.0, .pos_max_pct = 4}}));
+                 {{.method = "amplitude", .ratio_pct = 90, .paper_error = 6, .pos_mean_pct = 1.0, .pos_max_pct = 4,
+                   .pos_p99_pct = 3}}));
     w.write(clip("r1.bvh", "run", 100, 100.0, {{.method = "amplitude", .ratio_pct = 5, .paper_error = 4}}));
     w.write(clip("r2.bvh", "run", 100, 100.0, {{.method = "amplitude", .ratio_pct = 50, .paper_error = 4}}));
     w.write(clip("r3.bvh", "run", 100, 100.0, {{.method = "amplitude", .ratio_pct = 8, .paper_error = 1}}));
@@ -479,6 +543,8 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
   EXPECT_NEAR(*run.mean_paper_error, 3.0, 1e-12);
   EXPECT_FALSE(run.mean_pos_mean_cm.has_value());  // no run clip has a known unit
   EXPECT_EQ(run.clips_with_cm, 0);
+  EXPECT_FALSE(run.within_1cm_pct.has_value());
+  EXPECT_EQ(run.frames_with_cm, 0);
 
   const db::SummaryRow& walk = s.by_type[1];
   EXPECT_EQ(walk.motion_type, "walk");
@@ -494,6 +560,15 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
   EXPECT_NEAR(*walk.mean_pos_mean_cm, 1.5, 1e-12);  // over the 2 clips with cm
   EXPECT_NEAR(*walk.max_pos_max_cm, 6.0, 1e-12);
   EXPECT_EQ(walk.clips_with_cm, 2);
+  // p99: the worst clip's, and the clips' weighted by frames: (1.5·120 + 4·240 + 2·360 + 3·600) / 1320.
+  EXPECT_NEAR(*walk.max_pos_p99_pct, 4.0, 1e-12);
+  EXPECT_NEAR(*walk.frame_mean_pos_p99_pct, 3660.0 / 1320.0, 1e-12);
+  EXPECT_NEAR(*walk.max_pos_p99_cm, 5.0, 1e-12);
+  EXPECT_NEAR(*walk.frame_mean_pos_p99_cm, (3.0 * 120 + 5.0 * 240) / 360.0, 1e-12);  // the 2 clips with cm
+  // Within 1 cm: (100 + 60) of the 120 + 240 frames whose unit is known.
+  EXPECT_EQ(walk.frames_within_1cm, 160);
+  EXPECT_EQ(walk.frames_with_cm, 360);
+  EXPECT_NEAR(*walk.within_1cm_pct, 100.0 * 160 / 360, 1e-12);
 
   const db::SummaryRow& uniform = s.by_type[2];
   EXPECT_EQ(uniform.method, "uniform");
@@ -508,6 +583,8 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
   EXPECT_EQ(all.frames, 1620);
   EXPECT_NEAR(all.mean_ratio_pct, 223.0 / 7.0, 1e-12);
   EXPECT_NEAR(all.median_ratio_pct, 20.0, 1e-12);
+  EXPECT_NEAR(*all.frame_mean_pos_p99_pct, 3660.0 / 1620.0, 1e-12);  // the run clips' p99 is 0
+  EXPECT_NEAR(*all.within_1cm_pct, 100.0 * 160 / 360, 1e-12);        // run clips: no unit, not counted
 
   const db::Summary runs_only = r.summary(std::string("run"));
   ASSERT_EQ(runs_only.by_type.size(), 1u);

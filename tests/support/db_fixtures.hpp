@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,9 @@ struct MethodSpec {
   double pos_max_pct = 0.0;
   double pos_mean_cm = std::numeric_limits<double>::quiet_NaN();
   double pos_max_cm = std::numeric_limits<double>::quiet_NaN();
+  double pos_p99_pct = 0.0;
+  double pos_p99_cm = std::numeric_limits<double>::quiet_NaN();
+  std::optional<int> frames_within_1cm{};
   std::vector<int> keyframes{};  // default: {0, frames − 1}
 };
 
@@ -75,6 +79,10 @@ inline db::ClipRecord make_record(const ClipSpec& spec) {
     res.metrics.pos_max = m.pos_max_pct * 0.7;
     res.metrics.pos_mean_cm = m.pos_mean_cm;
     res.metrics.pos_max_cm = m.pos_max_cm;
+    res.metrics.pos_p99 = m.pos_p99_pct * 0.7;
+    res.metrics.pos_p99_pct = m.pos_p99_pct;
+    res.metrics.pos_p99_cm = m.pos_p99_cm;
+    res.metrics.frames_within_1cm = m.frames_within_1cm;
     a.methods.push_back(std::move(res));
   }
   r.analysis = std::move(a);
