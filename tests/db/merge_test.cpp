@@ -8,6 +8,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <chrono>
 #include <fstream>
 #include <functional>
@@ -190,7 +191,7 @@ TEST_F(MergeEquality, SyntheticLibraryMergesToTheOneMachineIndex) {
   check_library(lib);
 }
 
-TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExport) {
+TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
   const fs::path one = dir_ / "one.sqlite";
   run("index " + q(kData) + " --db " + q(one));
   const std::vector<fs::path> shards = index_shards(kData, 3, "s");
@@ -235,6 +236,41 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExport) {
   ASSERT_EQ(e2.code, 0) << e2.err;
   EXPECT_EQ(slurp(dir_ / "a.bvh"), slurp(dir_ / "b.bvh"));
   EXPECT_GT(slurp(dir_ / "a.bvh").size(), 1000u);
+
+  // browse: the same site, file for file. The library page and its data differ only in the
+  // index's name; key-pose thumbnails not at all (clip pages also show run ids and times).
+  auto site_of = [&](const fs::path& db, const fs::path& site) {
+    const CommandResult b = run("browse --db " + q(db) + " --out " + q(site));
+    EXPECT_EQ(b.code, 0) << b.err;
+    std::map<std::string, std::string> files;
+    for (const auto& e : fs::recursive_directory_iterator(site))
+      if (e.is_regular_file()) files[fs::relative(e.path(), site).string()] = slurp(e.path());
+    return files;
+  };
+  const auto site_one = site_of(one, dir_ / "site-one");
+  const auto site_merged = site_of(out, dir_ / "site-merged");
+  std::vector<std::string> names_one, names_merged;
+  for (const auto& [name, text] : site_one) names_one.push_back(name);
+  for (const auto& [name, text] : site_merged) names_merged.push_back(name);
+  EXPECT_EQ(names_merged, names_one);
+  auto renamed = [&](std::string text) {
+    for (const std::string& from : {out.string(), out.filename().string()})
+      for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at))
+        text.replace(at, from.size(), from == out.string() ? one.string() : one.filename().string());
+    return text;
+  };
+  int thumbs = 0;
+  for (const auto& [name, text] : site_one) {
+    if (!site_merged.count(name)) continue;
+    if (name == "index.html" || name == "data/library.js") {
+      EXPECT_EQ(renamed(site_merged.at(name)), text) << name;
+    }
+    if (name.rfind("thumbs/", 0) == 0) {
+      ++thumbs;
+      EXPECT_EQ(site_merged.at(name), text) << name;
+    }
+  }
+  EXPECT_GT(thumbs, 5);
 }
 
 TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
