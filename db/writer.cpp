@@ -6,6 +6,7 @@
 
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "db/transaction.hpp"
 
 namespace mocapkf::db {
 
@@ -54,6 +55,13 @@ void Fingerprints::add(std::string path, Fingerprint fingerprint) {
   by_path_.insert_or_assign(std::move(path), std::move(fingerprint));
 }
 
+std::vector<std::string> Fingerprints::paths() const {
+  std::vector<std::string> out;
+  out.reserve(by_path_.size());
+  for (const auto& [path, fingerprint] : by_path_) out.push_back(path);
+  return out;
+}
+
 // ---- IndexWriter ----------------------------------------------------------------------------
 
 struct IndexWriter::Impl {
@@ -76,8 +84,12 @@ struct IndexWriter::Impl {
             " ?19, ?20, ?21, ", ")")),
         insert_keyframes(connection,
             "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse,"
-            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14)"),
+            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames,"
+            " pos_p99, pos_p99_pct, pos_p99_cm, frames_within_1cm)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)"),
+        insert_assets(connection,
+            "INSERT INTO clip_assets (clip_id, parents, pose_frames, poses, curve_frames, curve, candidates)"
+            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"),
         insert_failure(connection, with_now(
             "INSERT OR REPLACE INTO failures (path, error, size, mtime_ns, params_key, run_id, at)"
             " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ", ")")) {}
@@ -94,11 +106,12 @@ struct IndexWriter::Impl {
   }
   void write_clip(const analysis::ClipRecord& record);
   void write_failure(const analysis::ClipRecord& record);
+  void write_assets(std::int64_t clip_id, const analysis::ClipAssets& assets);
 
   Connection connection;
   bool migrated;
   Statement begin, commit, savepoint, release, rollback_to;
-  Statement delete_clip, delete_failure, insert_clip, insert_keyframes, insert_failure;
+  Statement delete_clip, delete_failure, insert_clip, insert_keyframes, insert_assets, insert_failure;
   std::optional<RunId> run;
   std::size_t pending = 0;
   std::string frames_json;  // reused buffer
@@ -152,8 +165,38 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
         .bind(12, x.pos_mean_cm)
         .bind(13, x.pos_max_cm)
         .bind(14, frames_json)
+        .bind(15, x.pos_p99)
+        .bind(16, x.pos_p99_pct)
+        .bind(17, x.pos_p99_cm)
+        .bind(18, x.frames_within_1cm)
         .run();
   }
+  write_assets(clip_id, a.assets);  // always a row: a missing one means "indexed before schema 2"
+}
+
+void IndexWriter::Impl::write_assets(std::int64_t clip_id, const analysis::ClipAssets& assets) {
+  std::string curve = "[";
+  char buffer[32];
+  for (std::size_t i = 0; i < assets.curve.size(); ++i) {
+    if (i > 0) curve.push_back(',');
+    // 4 decimals: the curve is in distance units of a skeleton height, drawn a few hundred px tall.
+    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, assets.curve[i], std::chars_format::fixed, 4);
+    curve.append(buffer, end);
+  }
+  curve.push_back(']');
+  std::string parents, pose_frames, curve_frames, candidates;
+  append_int_array(parents, assets.parents);
+  append_int_array(pose_frames, assets.pose_frames);
+  append_int_array(curve_frames, assets.curve_frames);
+  append_int_array(candidates, assets.candidates);
+  insert_assets.bind(1, clip_id)
+      .bind(2, parents)
+      .bind(3, pose_frames)
+      .bind(4, analysis::encode_int16(assets.poses))
+      .bind(5, curve_frames)
+      .bind(6, curve)
+      .bind(7, candidates)
+      .run();
 }
 
 void IndexWriter::Impl::write_failure(const analysis::ClipRecord& record) {
@@ -205,8 +248,17 @@ void IndexWriter::write(const analysis::ClipRecord& record) {
       impl_->write_clip(record);
     impl_->release.run();
   } catch (...) {
-    impl_->rollback_to.run();
-    impl_->release.run();
+    // Undo this record only. After a full disk or an I/O error SQLite may have rolled back the
+    // whole batch already; then there is no savepoint left, and the record's own error (not
+    // "no such savepoint") is what the caller must see.
+    if (impl_->connection.in_transaction()) {
+      try {
+        impl_->rollback_to.run();
+        impl_->release.run();
+      } catch (const DbError&) {
+        rollback_quietly(impl_->connection);
+      }
+    }
     throw;
   }
   ++impl_->pending;
@@ -233,7 +285,13 @@ void IndexWriter::finish_run(const RunCounts& counts) {
 Fingerprints IndexWriter::fingerprints() {
   Fingerprints out;
   Statement select(impl_->connection,
-                   "SELECT path, size, mtime_ns, params_key, 0 FROM clips"
+                   // A clip without browse assets (indexed before schema 2), or with a method
+                   // row without its p99 (before schema 3; written for every row since), gets an
+                   // empty params key, so the next run re-indexes it.
+                   "SELECT path, size, mtime_ns,"
+                   " CASE WHEN EXISTS (SELECT 1 FROM clip_assets a WHERE a.clip_id = clips.id)"
+                   " AND NOT EXISTS (SELECT 1 FROM keyframes k WHERE k.clip_id = clips.id AND k.pos_p99 IS NULL)"
+                   " THEN params_key ELSE '' END, 0 FROM clips"
                    " UNION ALL SELECT path, size, mtime_ns, params_key, 1 FROM failures");
   while (select.step())
     out.add(select.text(0), Fingerprint{select.int64(1), select.int64(2), select.text(3), select.int64(4) != 0});

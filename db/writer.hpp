@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 #include <unordered_set>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -44,6 +45,7 @@ class Fingerprints {
   bool unchanged(std::string_view path, std::int64_t size, std::int64_t mtime_ns,
                  std::string_view params_key) const;
   std::size_t size() const { return by_path_.size(); }
+  std::vector<std::string> paths() const;  // sorted
   void add(std::string path, Fingerprint fingerprint);
 
  private:

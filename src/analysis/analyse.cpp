@@ -8,11 +8,13 @@
 
 namespace mocapkf::analysis {
 
-motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame) {
-  first_frame = (!keep_tpose && motion::has_inserted_tpose(clip)) ? 1 : 0;
+motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames) {
+  const motion::InsertedPose inserted = keep_tpose ? motion::InsertedPose{} : motion::detect_inserted_pose(clip);
+  first_frame = inserted.skipped();
+  if (blend_frames) *blend_frames = inserted.blend_frames;
   if (first_frame == 0) return clip;
-  std::vector<int> rest(static_cast<std::size_t>(clip.frames() - 1));
-  std::iota(rest.begin(), rest.end(), 1);
+  std::vector<int> rest(static_cast<std::size_t>(clip.frames() - first_frame));
+  std::iota(rest.begin(), rest.end(), first_frame);
   return motion::select_frames(clip, rest);
 }
 
@@ -33,10 +35,24 @@ std::vector<std::string> methods_selected(const AnalysisOptions& options) {
   return out;
 }
 
+std::string params_key(const AnalysisOptions& options) {
+  const keyframes::Params& p = options.params;
+  nlohmann::json key;
+  key["methods"] = options.methods;
+  key["k"] = p.k ? nlohmann::json(*p.k) : nlohmann::json(nullptr);
+  key["interp"] = std::string(eval::to_string(p.interpolation));
+  key["lowess_span_fraction"] = options.curve.lowess_span_fraction;
+  key["lowess_min_span"] = options.curve.lowess_min_span;
+  key["keep_tpose"] = options.keep_tpose;
+  nlohmann::json& settings = key["settings"] = nlohmann::json::object();
+  for (const std::string& m : methods_selected(options)) settings[m] = keyframes::parameters_json(m, p);
+  return key.dump();  // nlohmann::json objects keep keys sorted: the dump is canonical
+}
+
 ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& options) {
   ClipAnalysis result;
   result.file_frames = input.frames();
-  const motion::Clip clip = analysed_frames(input, options.keep_tpose, result.first_frame);
+  const motion::Clip clip = analysed_frames(input, options.keep_tpose, result.first_frame, &result.blend_frames);
   result.frames = clip.frames();
   if (result.frames < 2)
     throw std::runtime_error("clip has " + std::to_string(result.frames) + " frame(s) to analyse; key frames need at least 2");
@@ -85,6 +101,10 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height);
     result.methods.push_back(std::move(method));
   }
+
+  std::vector<std::vector<int>> keys;
+  for (const MethodResult& m : result.methods) keys.push_back(m.keyframes);
+  result.assets = make_assets(clip.skeleton, positions, curve, keys, result.height);
 
   if (!options.keep_curve) {
     curve.distances.resize(0, 0);

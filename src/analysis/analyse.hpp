@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "analysis/assets.hpp"
 #include "eval/metrics.hpp"
 #include "features/curve.hpp"
 #include "keyframes/methods.hpp"
@@ -14,7 +15,9 @@
 namespace mocapkf::analysis {
 
 struct AnalysisOptions {
-  std::vector<std::string> methods{"amplitude", "uniform"};
+  // The paper's method (kept for reproduction), the baseline, ours at the paper's K, and the
+  // fewest keys within the default budget: what `index` stores unless told otherwise.
+  std::vector<std::string> methods{"amplitude", "uniform", "nearopt", "budget"};
   keyframes::Params params;          // params.k unset: methods that need K use the default-K method's K
   features::CurveOptions curve;
   bool keep_tpose = false;           // analyse an inserted T-pose frame 0 too
@@ -30,13 +33,15 @@ struct MethodResult {
 
 struct ClipAnalysis {
   int file_frames = 0;      // frames in the file
-  int first_frame = 0;      // 1 when an inserted T-pose frame 0 was left out, else 0
+  int first_frame = 0;      // frames left out at the start: an inserted T-pose and its blend-in
+  int blend_frames = 0;     // of those, the blend-in frames after the T-pose
   int frames = 0;           // frames analysed (file_frames − first_frame)
   double height = 0.0;      // skeleton height, file units
   double explained_variance = 0.0;
   std::vector<std::string> approximated_roles;
   features::FeatureCurve curve;  // full only with keep_curve; candidates are always kept
   std::vector<MethodResult> methods;
+  ClipAssets assets;             // key poses and a thinned curve, for browsing (see assets.hpp)
 };
 
 // Methods run in the order given; each is selected once (the default-K method's keys are reused
@@ -49,7 +54,13 @@ ClipAnalysis analyse_clip(const motion::Clip& clip, const AnalysisOptions& optio
 // method when one of them needs K and none is given.
 std::vector<std::string> methods_selected(const AnalysisOptions& options);
 
-// The clip actually analysed: `clip` without its inserted T-pose frame unless keep_tpose.
-motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame);
+// The canonical JSON of what determines a clip's analysis: equal keys mean a re-run would
+// produce the same rows, so an unchanged file can be skipped. Holds every setting of every
+// method in methods_selected, so a new setting changes the key without being named here.
+std::string params_key(const AnalysisOptions& options);
+
+// The clip actually analysed: `clip` without its inserted T-pose frame and blend-in unless
+// keep_tpose. `first_frame` receives the frames left out, `blend_frames` (if given) the blend-in.
+motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames = nullptr);
 
 }  // namespace mocapkf::analysis

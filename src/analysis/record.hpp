@@ -34,9 +34,4 @@ struct ClipRecord {
   std::string params_key;  // params_key(options): equal keys → no re-run
 };
 
-// The canonical JSON of what determines a clip's analysis: equal keys mean a re-run would
-// produce the same rows, so an unchanged file can be skipped. Holds every setting of every
-// method in methods_selected, so a new setting changes the key without being named here.
-std::string params_key(const AnalysisOptions& options);
-
 }  // namespace mocapkf::analysis

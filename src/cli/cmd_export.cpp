@@ -16,6 +16,7 @@
 #include "db/sqlite.hpp"
 #include "eval/reconstruct.hpp"
 #include "io/bvh.hpp"
+#include "io/bvh_names.hpp"
 #include "io/load.hpp"
 
 namespace mocapkf::cli {
@@ -33,7 +34,22 @@ struct ExportOptions {
   std::optional<std::string> root;
   std::optional<std::string> interp;  // default: the one the index used
   bool json = false;
+  bool force = false;
 };
+
+// Why `out` may not be written, or "" when it may: an existing file needs --force, and a file of
+// the indexed library (the source clip above all) is never overwritten, not even with --force.
+std::string refusal(const fs::path& out, const fs::path& root, bool force) {
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(out, ec))) return "";
+  const fs::path target = fs::weakly_canonical(out, ec);
+  const fs::path library = fs::weakly_canonical(root, ec);
+  const std::string relative = target.lexically_relative(library).generic_string();
+  if (!relative.empty() && relative.rfind("..", 0) != 0)
+    return out.string() + " is a file of the indexed library (" + library.string() + "); export never overwrites it";
+  if (!force) return out.string() + " exists; pass --force to overwrite it";
+  return "";
+}
 
 int run_export(const ExportOptions& o) {
   db::IndexReader reader(o.db);
@@ -70,6 +86,13 @@ int run_export(const ExportOptions& o) {
     return kExitInputFailed;
   }
   const fs::path file = root / d.clip.path;
+  for (const auto& out : {o.keyframes_out, o.reconstructed_out}) {
+    if (!out) continue;
+    if (const std::string why = refusal(*out, root, o.force); !why.empty()) {
+      std::cerr << "mocapkf export: " << why << '\n';
+      return kExitInputFailed;
+    }
+  }
   io::LoadOptions load;
   if (!d.asf_path.empty()) load.asf = root / d.asf_path;
   std::int64_t size = 0, mtime = 0;
@@ -96,6 +119,14 @@ int run_export(const ExportOptions& o) {
   }
 
   nlohmann::json report{{"clip", d.clip.path}, {"method", o.method}, {"k", method->frames.size()}};
+  // A BVH name is one unique word: say which joints the written files call differently.
+  nlohmann::json renamed = nlohmann::json::array();
+  for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
+    renamed.push_back({{"joint", r.name}, {"written", r.written}});
+    std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
+              << "' (BVH joint names are single unique words)\n";
+  }
+  report["renamed_joints"] = renamed;
   if (o.keyframes_out) {
     io::BvhWriteOptions write;
     write.frames = &file_frames;
@@ -106,7 +137,7 @@ int run_export(const ExportOptions& o) {
   if (o.reconstructed_out) {
     eval::Interpolation interpolation = eval::Interpolation::Linear;
     const std::string interp = o.interp ? *o.interp : method->params.value("interp", std::string("linear"));
-    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear or slerp");
+    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
     motion::Clip rebuilt = analysed;
     rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
     io::write_bvh_file(rebuilt, *o.reconstructed_out);
@@ -132,9 +163,10 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--reconstructed", o->reconstructed_out,
                             "BVH of every analysed frame rebuilt from the key frames by interpolation");
   cmd->add_option("--interp", o->interp, "linear or slerp for --reconstructed (default: what the index used)")
-      ->check(CLI::IsMember({"linear", "slerp"}));
+      ->check(CLI::IsMember({"linear", "slerp", "raw"}));
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
+  cmd->add_flag("--force", o->force, "Overwrite existing output files (never a file of the indexed library)");
   cmd->callback([o, &exit_code] {
     if (!o->keyframes_out && !o->reconstructed_out)
       throw CLI::ValidationError("export", "give --keyframes OUT.bvh and/or --reconstructed OUT.bvh");

@@ -35,11 +35,13 @@ using Align = TextTable::Align;
 
 void add_summary_rows(TextTable& table, const std::vector<db::SummaryRow>& rows, const char* type_label) {
   for (const auto& r : rows) {
-    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, r.method, format_int(r.clips),
+    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, method_cell(r.method), format_int(r.clips),
                    format_int(r.frames), format_number(r.hours, 2), format_number(r.mean_ratio_pct, 2),
                    format_number(r.median_ratio_pct, 2), format_number(r.mean_paper_error, 3),
                    format_number(r.mean_pos_mean_pct, 2), format_number(r.max_pos_max_pct, 2),
-                   format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2)});
+                   format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2),
+                   format_number(r.max_pos_p99_pct, 2), format_number(r.max_pos_p99_cm, 2),
+                   format_number(r.frame_mean_pos_p99_cm, 2), format_number(r.within_1cm_pct, 1)});
   }
 }
 
@@ -51,13 +53,18 @@ void print_summary(const db::Summary& s) {
   TextTable table({{"type"}, {"method"}, {"clips", Align::Right}, {"frames", Align::Right},
                    {"hours", Align::Right}, {"ratio %", Align::Right}, {"median %", Align::Right},
                    {"paper err", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
-                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}});
+                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}, {"p99 max %", Align::Right},
+                   {"p99 max cm", Align::Right}, {"p99 fw cm", Align::Right}, {"within 1cm %", Align::Right}});
   add_summary_rows(table, s.by_type, "");
   if (!s.all_types.empty()) {
     table.add_separator();
     add_summary_rows(table, s.all_types, "(all)");
   }
   table.print(std::cout);
+  // The columns' names are short; what they mean is said once, under the table.
+  std::cout << "p99: a clip's 99th-percentile frame error (nearest rank over its frames' worst joint); max: the worst\n"
+               "clip's, an upper bound on the group's; fw: the clips' mean weighted by frames. within 1cm: share of the\n"
+               "frames whose worst joint is within 1 cm. cm columns: over the clips whose length unit is known.\n";
 }
 
 void print_clips(const std::vector<db::ClipRow>& clips) {
@@ -74,7 +81,7 @@ void print_clips(const std::vector<db::ClipRow>& clips) {
     for (std::size_t i = 0; i < c.methods.size(); ++i) {
       const db::MethodStats& m = c.methods[i];
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
-      row.insert(row.end(), {m.method, format_int(m.k), format_number(m.ratio_pct, 2),
+      row.insert(row.end(), {method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2),
                              format_number(m.paper_error, 3), format_number(m.pos_mean_pct, 2),
                              format_number(m.pos_max_pct, 2), format_number(m.pos_mean_cm, 2)});
       table.add_row(std::move(row));
@@ -98,7 +105,8 @@ void print_failures(const std::vector<db::FailureRow>& failures) {
 int run_query(const QueryOptions& o) {
   db::IndexReader reader(o.db);
   if (o.summary) {
-    const auto s = reader.summary(o.type_option->count() ? std::optional<std::string>(o.type) : std::nullopt);
+    auto s = reader.summary(o.type_option->count() ? std::optional<std::string>(o.type) : std::nullopt);
+    order_methods(s);
     if (o.json)
       std::cout << json_text(to_json(s), 2) << '\n';
     else
@@ -119,7 +127,8 @@ int run_query(const QueryOptions& o) {
     if (o.min_frames_option->count()) filter.min_frames = o.min_frames;
     if (o.method_option->count()) filter.method = o.method;
     if (o.limit_option->count()) filter.limit = o.limit;
-    const auto clips = reader.list_clips(filter);
+    auto clips = reader.list_clips(filter);
+    order_methods(clips);
     if (o.json) {
       nlohmann::json out = nlohmann::json::array();
       for (const auto& c : clips) out.push_back(to_json(c));
@@ -137,7 +146,7 @@ void add_query_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<QueryOptions>();
   auto* cmd = app.add_subcommand("query", "List the index's clips, its summary per motion type, or its failures");
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
-  auto* summary = cmd->add_flag("--summary", o->summary, "Per motion type and method: clips, hours, ratio, errors");
+  auto* summary = cmd->add_flag("--summary", o->summary, "Per motion type and method: clips, hours, ratio, errors, p99, share of frames within 1 cm");
   auto* failures = cmd->add_flag("--failures", o->failures, "The files that could not be indexed, and why");
   o->type_option = cmd->add_option("--type", o->type, "Only this motion type (walk, run, jump, ...)");
   o->search_option = cmd->add_option("--search", o->search,

@@ -11,7 +11,7 @@
 
 namespace mocapkf::eval {
 
-double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed) {
+double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed, bool wrap) {
   const motion::ChannelMatrix& values = original.values;
   if (reconstructed.rows() != values.rows() || reconstructed.cols() != values.cols())
     throw std::invalid_argument("paper_error: reconstruction is " + std::to_string(reconstructed.rows()) + " × " +
@@ -23,7 +23,7 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
   std::vector<double> is_rotation(columns, 0.0);
   for (const motion::Joint& joint : original.skeleton.joints)
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
-      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
+      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = wrap && motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
   // Straight through each row with positions masked in, so the loop vectorises.
   const double* __restrict mask = is_rotation.data();
   double sum = 0.0;
@@ -39,6 +39,11 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
     sum += row;
   }
   return sum / static_cast<double>(values.size());
+}
+
+int nearest_rank(double p, int n) {
+  // The small tolerance keeps 0.99 · 100 (99.00000000000001 in binary) at rank 99.
+  return std::clamp(static_cast<int>(std::ceil(p / 100.0 * n - 1e-9)), 1, std::max(n, 1));
 }
 
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions, const std::vector<int>& keys,
@@ -57,7 +62,7 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.ratio_pct = 100.0 * m.k / frames;
 
   const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation);
-  m.paper_error = paper_error(clip, rebuilt);
+  m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
   m.paper_rmse = std::sqrt(m.paper_error);
 
   // FK of the whole reconstruction in one blocked pass (faster per frame than skipping the key
@@ -65,19 +70,34 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   motion::ForwardKinematics fk(clip.skeleton);
   motion::ClipPositions rebuilt_positions;
   fk.clip(rebuilt, rebuilt_positions);
+  // Each frame's worst joint, kept for the percentile; the buffer keeps its capacity across the
+  // methods and clips a worker thread measures.
+  thread_local std::vector<double> worst;
+  worst.resize(static_cast<std::size_t>(frames));
   double sum = 0.0;
   double max = 0.0;
   for (int t = 0; t < frames; ++t) {
     const FrameError e = frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
     sum += e.sum;
     max = std::max(max, e.max);
+    worst[static_cast<std::size_t>(t)] = e.max;
   }
+  if (clip.skeleton.unit_to_cm > 0.0) {
+    int within = 0;
+    for (const double w : worst) within += length_to_cm(w, clip.skeleton) <= 1.0;
+    m.frames_within_1cm = within;
+  }
+  const auto p99 = worst.begin() + (nearest_rank(99.0, frames) - 1);
+  std::nth_element(worst.begin(), p99, worst.end());
+  m.pos_p99 = *p99;
   m.pos_mean = joints > 0 ? sum / (static_cast<double>(frames) * static_cast<double>(joints)) : 0.0;
   m.pos_max = max;
   m.pos_mean_pct = length_to_pct(m.pos_mean, height);
   m.pos_max_pct = length_to_pct(m.pos_max, height);
   m.pos_mean_cm = length_to_cm(m.pos_mean, clip.skeleton);
   m.pos_max_cm = length_to_cm(m.pos_max, clip.skeleton);
+  m.pos_p99_pct = length_to_pct(m.pos_p99, height);
+  m.pos_p99_cm = length_to_cm(m.pos_p99, clip.skeleton);
   return m;
 }
 

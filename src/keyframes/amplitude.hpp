@@ -1,6 +1,7 @@
 #pragma once
-// The paper's split-and-merge by curve amplitude (METHOD.md, steps 5–7), as plain functions so
-// each step can be tested on a hand-made curve. Amplitude::select (amplitude.cpp) chains them.
+// The paper's split-and-merge by curve amplitude (docs/method.md, steps 5, 6 and "Exactly K"),
+// as plain functions so each step can be tested on a hand-made curve. Amplitude::select
+// (amplitude.cpp) chains them.
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,7 +14,7 @@ namespace mocapkf::keyframes {
 // frames crowd. Its K is the default K of the methods that need one.
 struct Amplitude {
   static constexpr MethodInfo info{"amplitude", "the paper's: extrema of the feature curve, split by amplitude, merged",
-                                   KUse::Optional};
+                                   KUse::Optional, Role::Paper};
   struct Settings {
     double tau = 0.5;        // curve std devs: an amplitude <= tau between neighbours inserts nothing
     double s = 1.0;          // curve std devs: one inserted frame per s of amplitude above that

@@ -16,6 +16,7 @@
 #include "db/labels.hpp"
 
 namespace db = mocapkf::db;
+namespace analysis = mocapkf::analysis;
 
 namespace {
 

@@ -132,7 +132,7 @@ TEST(LoadTest, ExplicitAsfOverridesPairing) {
   const fs::path amc = dir.touch("motion.amc", ":DEGREES\n1\nroot 0 0 0 0 0 0\nup 5\nside 1 2\n2\nroot 0 0 0 0 0 0\nup 6\nside 1 2\n");
   EXPECT_EQ(error_of([&] { io::load_clip(amc); }).kind(), Kind::MissingSkeleton);
   io::LoadOptions options;
-  options.asf = kData / "bad" / "asfamc" / "tiny.asf";
+  options.asf = fs::path(MOCAPKF_ERROR_CORPUS) / "asfamc" / "tiny.asf";
   const motion::Clip clip = io::load_clip(amc, options);
   EXPECT_EQ(clip.frames(), 2);
   EXPECT_EQ(clip.values(1, 6), 6.0);
@@ -179,4 +179,23 @@ TEST(LoadTest, CmuConversionsKeepingAsfBonesAreInAsfUnits) {
   EXPECT_EQ(io::load_clip(kData / "cmu_daz/09_06.bvh").skeleton.unit, motion::LengthUnit::Unknown);
   EXPECT_EQ(io::load_clip(kData / "other/bandai2_run_normal_001.bvh").skeleton.unit, motion::LengthUnit::Unknown);
   EXPECT_EQ(io::read_bvh(kData / "cmu_mb/05_06.bvh").skeleton.unit, motion::LengthUnit::Unknown);
+}
+
+TEST(InsertedPose, CgspeedConversionsAndCleanClips) {
+  const std::string data = MOCAPKF_TEST_DATA;
+  // DAZ: frame 0 the rest pose, frames 1–4 blending out of it (their steps 8–9, 8, 5 and 2× the
+  // clip's median), the motion proper from frame 5.
+  for (const char* daz : {"/cmu_daz/02_03.bvh", "/cmu_daz/09_06.bvh"}) {
+    const mocapkf::motion::InsertedPose p = mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + daz));
+    EXPECT_EQ(p.tpose_frames, 1) << daz;
+    EXPECT_EQ(p.blend_frames, 4) << daz;
+  }
+  // MB: a T-pose, then straight into the motion.
+  const mocapkf::motion::InsertedPose mb = mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + "/cmu_mb/01_01.bvh"));
+  EXPECT_EQ(mb.tpose_frames, 1);
+  EXPECT_EQ(mb.blend_frames, 0);
+  // No inserted pose: a re-saved MB file, an ASF-named BVH, the AMC, other rigs.
+  for (const char* clean : {"/cmu_mb/05_06.bvh", "/cmu_asfnames/16_01.bvh", "/cmu_asfamc/09_06-run.amc",
+                            "/other/bandai1_kick_normal_001.bvh", "/other/test_mocapbank_crlf.bvh"})
+    EXPECT_EQ(mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + clean)).skipped(), 0) << clean;
 }
