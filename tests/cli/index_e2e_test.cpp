@@ -25,6 +25,7 @@
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
 #include "io/bvh.hpp"
+#include "support/cli.hpp"
 
 extern char** environ;
 
@@ -103,16 +104,8 @@ class Library : public ::testing::Test {
   static void write(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
   CommandResult run(const std::string& args) const {
-    const fs::path err = root_ / "stderr.txt";
-    const std::string command = "'" + kBinary + "' " + args + " 2>'" + err.string() + "'";
-    CommandResult r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
-    return r;
+    mocapkf::testing::CliResult r = mocapkf::testing::run_cli_line(args);
+    return {r.exit_code, std::move(r.out), std::move(r.err)};
   }
   CommandResult index(const std::string& extra = "") const {
     return run("index '" + lib_.string() + "' --db '" + db_.string() + "' --json " + extra);

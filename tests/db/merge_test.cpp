@@ -20,6 +20,7 @@
 #include "db/merge.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "support/cli.hpp"
 #include "support/test_support.hpp"
 
 namespace fs = std::filesystem;
@@ -28,7 +29,6 @@ using nlohmann::json;
 namespace {
 
 const fs::path kData = MOCAPKF_TEST_DATA;
-const std::string kBinary = MOCAPKF_BINARY;
 
 struct CommandResult {
   int code = -1;
@@ -50,16 +50,8 @@ class MergeTest : public ::testing::Test {
   mocapkf::testing::TempDir dir_{"mocapkf_merge"};
 
   CommandResult run(const std::string& args) const {
-    const fs::path err = dir_ / "stderr.txt";
-    const std::string command = "'" + kBinary + "' " + args + " 2>" + q(err);
-    CommandResult r;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
-    return r;
+    mocapkf::testing::CliResult r = mocapkf::testing::run_cli_line(args);
+    return {r.exit_code, std::move(r.out), std::move(r.err)};
   }
 
   // Indexes every shard of `lib` into dir/<tag>/shard-I.sqlite; returns the files.

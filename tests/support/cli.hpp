@@ -19,28 +19,29 @@ struct CliResult {
   std::string err;
 };
 
-// Runs `MOCAPKF_BINARY ARGS...` through the shell (every argument single-quoted), stdout through
-// a pipe and stderr through a temporary file.
-inline CliResult run_cli(const std::vector<std::string>& args) {
+// `s` single-quoted for the shell.
+inline std::string shell_quoted(const std::string& s) {
+  // append() throughout: GCC 12's -Wrestrict misfires on `" " + std::string` here (-O2).
+  std::string q = "'";
+  for (char c : s) {
+    if (c == '\'')
+      q.append("'\\''");
+    else
+      q.push_back(c);
+  }
+  q.push_back('\'');
+  return q;
+}
+
+// Runs `MOCAPKF_BINARY ARGUMENTS` through the shell, `arguments` as written (quoted by the
+// caller, redirections allowed), stdout through a pipe and stderr through a temporary file.
+inline CliResult run_cli_line(const std::string& arguments) {
   static std::atomic<int> counter{0};
   std::string name = "mocapkf_cli_";
   name.append(std::to_string(::getpid())).append("_").append(std::to_string(counter++)).append(".err");
   const std::filesystem::path err_file = std::filesystem::temp_directory_path() / name;
-  // append() throughout: GCC 12's -Wrestrict misfires on `" " + std::string` here (-O2).
-  auto quoted = [](const std::string& s) {
-    std::string q = "'";
-    for (char c : s) {
-      if (c == '\'')
-        q.append("'\\''");
-      else
-        q.push_back(c);
-    }
-    q.push_back('\'');
-    return q;
-  };
-  std::string command = quoted(MOCAPKF_BINARY);
-  for (const std::string& a : args) command.append(" ").append(quoted(a));
-  command.append(" 2>").append(quoted(err_file.string()));
+  std::string command = shell_quoted(MOCAPKF_BINARY);
+  command.append(" ").append(arguments).append(" 2>").append(shell_quoted(err_file.string()));
   CliResult r;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -52,6 +53,13 @@ inline CliResult run_cli(const std::vector<std::string>& args) {
   r.err.assign(std::istreambuf_iterator<char>(err), {});
   std::filesystem::remove(err_file);
   return r;
+}
+
+// Runs `MOCAPKF_BINARY ARGS...`, every argument single-quoted.
+inline CliResult run_cli(const std::vector<std::string>& args) {
+  std::string line;
+  for (const std::string& a : args) line.append(line.empty() ? "" : " ").append(shell_quoted(a));
+  return run_cli_line(line);
 }
 
 }  // namespace mocapkf::testing
