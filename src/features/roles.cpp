@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <stdexcept>
+#include <unordered_map>
+#include <vector>
 
 namespace mocapkf::embedded {
 std::string_view role_table();  // generated from src/features/roles.tsv (cmake/Embed.cmake)
@@ -27,15 +29,41 @@ std::size_t index(Role role) { return static_cast<std::size_t>(role); }
 
 using motion::Skeleton;
 
+// Everything below runs in time linear in the joint count, whatever the skeleton's depth: a
+// hostile file may nest 100,000 joints, and walking every joint's chain would be quadratic.
+// Joints are stored parents first (parent < child), so one forward pass sees a parent first.
+
 bool is_ancestor_or_self(const Skeleton& s, int ancestor, int joint) {
-  for (int j = joint; j >= 0; j = s.joints[static_cast<std::size_t>(j)].parent)
+  for (int j = joint; j >= 0; j = s.joints[static_cast<std::size_t>(j)].parent) {
     if (j == ancestor) return true;
+    if (j < ancestor) return false;  // parents come first: the chain has passed `ancestor`
+  }
   return false;
 }
 
+// Per joint: 1 when `root` or one of its descendants.
+std::vector<char> subtree(const Skeleton& s, int root) {
+  std::vector<char> in(s.joints.size(), 0);
+  if (root < 0) return in;
+  in[static_cast<std::size_t>(root)] = 1;
+  for (std::size_t j = static_cast<std::size_t>(root) + 1; j < s.joints.size(); ++j) {
+    const int p = s.joints[j].parent;
+    if (p >= 0 && in[static_cast<std::size_t>(p)]) in[j] = 1;
+  }
+  return in;
+}
+
+// Per joint: 1 when `joint` or one of its ancestors.
+std::vector<char> chain(const Skeleton& s, int joint) {
+  std::vector<char> on(s.joints.size(), 0);
+  for (int j = joint; j >= 0; j = s.joints[static_cast<std::size_t>(j)].parent) on[static_cast<std::size_t>(j)] = 1;
+  return on;
+}
+
 int common_ancestor(const Skeleton& s, int a, int b) {
+  const std::vector<char> above_b = chain(s, b);
   for (int j = a; j >= 0; j = s.joints[static_cast<std::size_t>(j)].parent)
-    if (is_ancestor_or_self(s, j, b)) return j;
+    if (above_b[static_cast<std::size_t>(j)]) return j;
   return -1;
 }
 
@@ -47,9 +75,13 @@ int first_child(const Skeleton& s, int j, bool end_site) {
   return -1;
 }
 
-int depth(const Skeleton& s, int j) {
-  int d = 0;
-  for (int p = parent_of(s, j); p >= 0; p = parent_of(s, p)) ++d;
+// Depth of every joint (roots 0).
+std::vector<int> depths(const Skeleton& s) {
+  std::vector<int> d(s.joints.size(), 0);
+  for (std::size_t j = 0; j < s.joints.size(); ++j) {
+    const int p = s.joints[j].parent;
+    if (p >= 0) d[j] = d[static_cast<std::size_t>(p)] + 1;
+  }
   return d;
 }
 
@@ -60,22 +92,36 @@ struct SchemeMatch {
   int count = 0;
 };
 
-SchemeMatch match_scheme(const Skeleton& skeleton, const std::vector<std::string>& names,
-                         const RoleTable& table, const std::string& scheme) {
+// The first joint of each normalised name: any, and the first that is not an end site.
+struct FirstJoint {
+  int any = -1;
+  int with_channels = -1;
+};
+using FirstJoints = std::unordered_map<std::string, FirstJoint>;
+
+FirstJoints first_joints(const Skeleton& skeleton) {
+  FirstJoints out;
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    FirstJoint& f = out[normalise_joint_name(skeleton.joints[j].name)];
+    if (f.any < 0) f.any = static_cast<int>(j);
+    if (f.with_channels < 0 && !skeleton.joints[j].end_site) f.with_channels = static_cast<int>(j);
+  }
+  return out;
+}
+
+SchemeMatch match_scheme(const FirstJoints& first_joint, const RoleTable& table, const std::string& scheme) {
   SchemeMatch m{scheme, {}, 0};
   m.joints.fill(-1);
   for (const RoleEntry& e : table.entries) {
     if (e.scheme != scheme || m.joints[index(e.role)] >= 0) continue;
-    const std::string wanted = normalise_joint_name(e.joint);
-    for (std::size_t j = 0; j < names.size(); ++j) {
-      // Only the head top is an end site; every other role is a joint with channels.
-      if (skeleton.joints[j].end_site && e.role != Role::HeadTop) continue;
-      if (names[j] == wanted) {
-        m.joints[index(e.role)] = static_cast<int>(j);
-        ++m.count;
-        break;
-      }
-    }
+    // The first joint of that name; only the head top is an end site, every other role is a
+    // joint with channels.
+    const auto found = first_joint.find(normalise_joint_name(e.joint));
+    if (found == first_joint.end()) continue;
+    const int j = e.role == Role::HeadTop ? found->second.any : found->second.with_channels;
+    if (j < 0) continue;
+    m.joints[index(e.role)] = j;
+    ++m.count;
   }
   return m;
 }
@@ -142,14 +188,12 @@ const RoleTable& default_role_table() {
 
 RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
   if (skeleton.joints.empty()) throw std::invalid_argument("skeleton has no joints to bind roles to");
-  std::vector<std::string> names;
-  names.reserve(skeleton.joints.size());
-  for (const auto& j : skeleton.joints) names.push_back(normalise_joint_name(j.name));
+  const FirstJoints first_joint = first_joints(skeleton);
 
   SchemeMatch best{"", {}, 0};
   best.joints.fill(-1);
   for (const std::string& scheme : table.schemes) {
-    SchemeMatch m = match_scheme(skeleton, names, table, scheme);
+    SchemeMatch m = match_scheme(first_joint, table, scheme);
     if (m.count > best.count) best = std::move(m);
   }
 
@@ -196,16 +240,21 @@ RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
   if (at(Role::Head) < 0) {
     // The deepest joint under Spine1 outside the arms' subtrees: the end of the neck chain.
     const int spine = at(Role::Spine1);
+    const std::vector<char> under_spine = subtree(skeleton, spine);
+    // The arms' chains and subtrees: a joint on an arm's chain or below it is no neck.
+    std::vector<char> arm(skeleton.joints.size(), 0);
+    for (Role r : {Role::LeftArm, Role::LeftHand, Role::RightArm, Role::RightHand}) {
+      if (at(r) < 0) continue;
+      const std::vector<char> above = chain(skeleton, at(r)), below = subtree(skeleton, at(r));
+      for (std::size_t j = 0; j < arm.size(); ++j) arm[j] |= above[j] | below[j];
+    }
+    const std::vector<int> depth = depths(skeleton);
     int deepest = spine, deepest_depth = -1;
     for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
       const int ji = static_cast<int>(j);
-      if (skeleton.joints[j].end_site || !is_ancestor_or_self(skeleton, spine, ji)) continue;
-      bool arm = false;
-      for (Role r : {Role::LeftArm, Role::LeftHand, Role::RightArm, Role::RightHand})
-        if (at(r) >= 0 && (is_ancestor_or_self(skeleton, ji, at(r)) || is_ancestor_or_self(skeleton, at(r), ji)) && ji != spine)
-          arm = true;
-      if (arm) continue;
-      const int d = depth(skeleton, ji);
+      if (skeleton.joints[j].end_site || !under_spine[j]) continue;
+      if (arm[j] && ji != spine) continue;
+      const int d = depth[j];
       if (d > deepest_depth) {
         deepest = ji;
         deepest_depth = d;

@@ -1,5 +1,6 @@
 #include "keyframes/segment_check.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,7 +13,9 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
     : input_(input),
       interpolator_(input.clip, interpolation),
       fk_(input.clip.skeleton),
-      positions_(3, static_cast<Eigen::Index>(input.clip.skeleton.joints.size())),
+      rows_(static_cast<std::size_t>(kLanes * input.clip.channels()), 0.0),
+      positions_(static_cast<std::size_t>(kLanes * 3) * input.clip.skeleton.joints.size()),
+      queued_(static_cast<std::size_t>(input.clip.frames()), 0),
       row_(static_cast<std::size_t>(input.clip.channels())),
       tolerance_(tolerance),
       in_cm_(input.clip.skeleton.unit_to_cm > 0.0),
@@ -29,26 +32,67 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
 bool SegmentChecker::feasible(int a, int b) {
   if (b - a < 2) return true;
   interpolator_.set_segment(a, b);
-  // The frame that broke the last check is the likeliest to break this one: try it first.
-  if (last_failure_ > a && last_failure_ < b && !within(last_failure_)) return false;
-  for (int t = a + 1; t < b; ++t) {
-    if (t == last_failure_) continue;
-    if (!within(t)) {
+  // Most checks fail, and at the frame and joint that broke the last one: FK of that joint's
+  // chain alone rejects them at a fraction of a frame's cost. It only rejects, and only beyond a
+  // margin far above rounding, so what passes is judged by the blocked FK that measure() uses.
+  if (last_failure_ > a && last_failure_ < b) {
+    interpolator_.frame(last_failure_, row_.data());
+    const Eigen::Vector3d x = fk_.joint_position(row_.data(), last_failure_joint_);
+    const double* original = input_.positions.row(last_failure_).data() + 3 * last_failure_joint_;
+    const double d = std::sqrt((x[0] - original[0]) * (x[0] - original[0]) + (x[1] - original[1]) * (x[1] - original[1]) +
+                               (x[2] - original[2]) * (x[2] - original[2]));
+    if (in_unit(d) > tolerance_ + 1e-9 * (1.0 + tolerance_)) return false;
+  }
+  // Checking order: the frame that broke the last check, frames spread evenly over the segment
+  // (an interpolation error peaks away from the keys), then the rest in time order.
+  frames_.clear();
+  auto queue = [&](int t) {
+    if (t <= a || t >= b || queued_[static_cast<std::size_t>(t)]) return;
+    queued_[static_cast<std::size_t>(t)] = 1;
+    frames_.push_back(t);
+  };
+  queue(last_failure_);
+  const int length = b - a;
+  if (length - 1 > kLanes)
+    for (int k = 1; k < kLanes && static_cast<int>(frames_.size()) < kLanes; ++k) queue(a + static_cast<int>((static_cast<long long>(k) * length) / kLanes));
+  for (int t = a + 1; t < b; ++t) queue(t);
+  for (const int t : frames_) queued_[static_cast<std::size_t>(t)] = 0;
+  for (std::size_t from = 0; from < frames_.size(); from += kLanes)
+    if (!within(from, static_cast<int>(std::min<std::size_t>(kLanes, frames_.size() - from)))) return false;
+  return true;
+}
+
+double SegmentChecker::in_unit(double length) const {
+  return in_cm_ ? eval::length_to_cm(length, input_.clip.skeleton) : eval::length_to_pct(length, height_);
+}
+
+bool SegmentChecker::within(std::size_t from, int count) {
+  frames_checked_ += count;
+  const std::size_t channels = static_cast<std::size_t>(input_.clip.channels());
+  const std::size_t joints = input_.clip.skeleton.joints.size();
+  // Lanes past `count` keep whatever they held: finite values, computed and ignored.
+  for (int i = 0; i < count; ++i) interpolator_.frame(frames_[from + static_cast<std::size_t>(i)], rows_.data() + static_cast<std::size_t>(i) * channels);
+  fk_.lanes(rows_.data(), positions_.data());
+  for (int i = 0; i < count; ++i) {
+    const int t = frames_[from + static_cast<std::size_t>(i)];
+    const double* rebuilt = positions_.data() + static_cast<std::size_t>(i) * 3 * joints;
+    const double* original = input_.positions.row(t).data();
+    const double worst = eval::frame_position_error(rebuilt, original, static_cast<Eigen::Index>(joints)).max;
+    // Converted exactly as eval::measure converts pos_max, so a kept tolerance is a reported one.
+    if (!(in_unit(worst) <= tolerance_)) {
       last_failure_ = t;
+      double furthest = -1.0;
+      for (std::size_t j = 0; j < joints; ++j) {
+        const double d = eval::frame_position_error(rebuilt + 3 * j, original + 3 * j, 1).max;
+        if (d > furthest) {
+          furthest = d;
+          last_failure_joint_ = static_cast<int>(j);
+        }
+      }
       return false;
     }
   }
   return true;
-}
-
-bool SegmentChecker::within(int t) {
-  ++frames_checked_;
-  interpolator_.frame(t, row_.data());
-  fk_.frame(row_.data(), positions_);
-  const double worst = eval::frame_position_error(positions_, input_.positions.row(t).data()).max;
-  // Converted exactly as eval::measure converts pos_max, so a kept tolerance is a reported one.
-  const double error = in_cm_ ? eval::length_to_cm(worst, input_.clip.skeleton) : eval::length_to_pct(worst, height_);
-  return error <= tolerance_;
 }
 
 }  // namespace mocapkf::keyframes

@@ -15,22 +15,31 @@ class SegmentChecker {
  public:
   SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance);
 
-  // Stops at the first frame over the tolerance; tries first the frame that broke the last check.
+  // Stops at the first block of frames with one over the tolerance; the first block holds the
+  // frame that broke the last check and frames spread over the segment, the likeliest to break.
   bool feasible(int a, int b);
   long long frames_checked() const { return frames_checked_; }
 
  private:
-  bool within(int t);
+  // The first `count` ≤ kLanes entries of `frames_` from `from` on, through one lanes() pass.
+  bool within(std::size_t from, int count);
+  // A length in file units in the tolerance's unit, converted as eval::measure converts pos_max.
+  double in_unit(double length) const;
 
+  static constexpr int kLanes = motion::ForwardKinematics::kLanes;
   const SelectionInput& input_;
   eval::Interpolator interpolator_;
   motion::ForwardKinematics fk_;
-  motion::FramePositions positions_;
-  std::vector<double> row_;
+  std::vector<double> rows_;       // kLanes frames of channel values
+  std::vector<double> positions_;  // their joint positions, kLanes rows of 3J
+  std::vector<int> frames_;        // the current segment's frames in checking order
+  std::vector<char> queued_;       // per frame of the clip: already in frames_
+  std::vector<double> row_;        // one frame's values for the quick rejection
   double tolerance_;
   bool in_cm_;
   double height_;
   int last_failure_ = -1;
+  int last_failure_joint_ = 0;  // the joint furthest off at last_failure_
   long long frames_checked_ = 0;
 };
 

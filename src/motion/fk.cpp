@@ -48,7 +48,7 @@ Eigen::Quaterniond local_quaternion(const Joint& joint, const double* frame_valu
 }
 
 ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
-    : skeleton_(&skeleton), plan_(skeleton.joints.size()), global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {
+    : skeleton_(&skeleton), channels_(static_cast<std::size_t>(skeleton.channel_count())), plan_(skeleton.joints.size()), global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
     JointPlan& p = plan_[j];
@@ -75,6 +75,32 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
   }
 }
 
+Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, int joint) {
+  chain_.clear();
+  for (int j = joint; j >= 0; j = plan_[static_cast<std::size_t>(j)].parent) chain_.push_back(j);
+  Eigen::Matrix3d g = Eigen::Matrix3d::Identity();
+  Eigen::Vector3d x = Eigen::Vector3d::Zero();
+  for (auto it = chain_.rbegin(); it != chain_.rend(); ++it) {
+    const JointPlan& p = plan_[static_cast<std::size_t>(*it)];
+    Eigen::Vector3d translation = p.offset;
+    for (int axis = 0; axis < 3; ++axis)
+      if (p.position_column[static_cast<std::size_t>(axis)] >= 0)
+        translation[axis] = frame_values[p.position_column[static_cast<std::size_t>(axis)]];
+    if (p.parent < 0) {
+      x = translation;
+      g = p.has_axis ? p.axis : Eigen::Matrix3d::Identity();
+    } else {
+      x += g * translation;
+      if (p.has_axis) g = g * p.axis;
+    }
+    if (*it == joint) break;  // its own rotation moves only its children
+    for (int r = 0; r < p.rotations; ++r)
+      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)], frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
+    if (p.has_axis) g = g * p.axis.transpose();
+  }
+  return x;
+}
+
 void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositions> positions) {
   for (std::size_t j = 0; j < plan_.size(); ++j) {
     const JointPlan& p = plan_[j];
@@ -99,37 +125,30 @@ void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositi
   }
 }
 
-void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positions) {
-  const Eigen::Index joints = joint_count();
-  positions.resize(values.rows(), 3 * joints);
-  const std::size_t block = kBlock;
-  block_rotation_.resize(plan_.size() * 9 * block);
-  block_position_.resize(plan_.size() * 3 * block);
-  block_angle_.resize(slot_column_.size() * block);
-  block_sin_.resize(slot_column_.size() * block);
-  block_cos_.resize(slot_column_.size() * block);
-  for (Eigen::Index first = 0; first < values.rows(); first += kBlock)
-    clip_block(values, first, static_cast<int>(std::min<Eigen::Index>(kBlock, values.rows() - first)), positions);
+void ForwardKinematics::BlockWorkspace::resize(std::size_t joints, std::size_t slots, std::size_t width) {
+  rotation.resize(joints * 9 * width);
+  position.resize(joints * 3 * width);
+  angle.resize(slots * width);
+  sin.resize(slots * width);
+  cos.resize(slots * width);
 }
 
-// Like sincos_degrees: an AVX2 build and a baseline one, chosen at load time, identical results.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void ForwardKinematics::clip_block(const ChannelMatrix& values, Eigen::Index first, int n, ClipPositions& positions) {
-  constexpr std::size_t B = kBlock;
+template <std::size_t B>
+[[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns, int n, BlockWorkspace& ws,
+                                                           double* out) {
   // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
-  double* const rotation = block_rotation_.data();
-  double* const position = block_position_.data();
-  const std::size_t columns = static_cast<std::size_t>(values.cols());
-  const double* const rows = values.data() + static_cast<std::size_t>(first) * columns;
+  double* const rotation = ws.rotation.data();
+  double* const position = ws.position.data();
 
   // Every angle of the block at once: one vectorised sincos pass.
   for (std::size_t k = 0; k < slot_column_.size(); ++k)
     for (int i = 0; i < n; ++i)
-      block_angle_[k * B + static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(slot_column_[k])];
+      ws.angle[k * B + static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(slot_column_[k])];
   for (std::size_t k = 0; k < slot_column_.size(); ++k)
-    sincos_degrees(&block_angle_[k * B], static_cast<std::size_t>(n), &block_sin_[k * B], &block_cos_[k * B]);
+    for (int i = 0; i < n; ++i) {
+      const std::size_t u = k * B + static_cast<std::size_t>(i);
+      sincos_degrees(ws.angle[u], ws.sin[u], ws.cos[u]);
+    }
 
   double translation[3][B];
   for (std::size_t j = 0; j < plan_.size(); ++j) {
@@ -175,8 +194,8 @@ void ForwardKinematics::clip_block(const ChannelMatrix& values, Eigen::Index fir
     if (source != g && p.rotations == 0) std::copy(source, source + 9 * B, g);
     for (int r = 0; r < p.rotations; ++r) {
       const std::size_t slot = static_cast<std::size_t>(slot_of_joint_[j] + r);
-      const double* s = &block_sin_[slot * B];
-      const double* c = &block_cos_[slot * B];
+      const double* s = &ws.sin[slot * B];
+      const double* c = &ws.cos[slot * B];
       const int axis = static_cast<int>(p.rotation_axis[static_cast<std::size_t>(r)]);
       const std::size_t ci = static_cast<std::size_t>((axis + 1) % 3);
       const std::size_t cj = static_cast<std::size_t>((axis + 2) % 3);
@@ -205,11 +224,60 @@ void ForwardKinematics::clip_block(const ChannelMatrix& values, Eigen::Index fir
       }
     }
   }
+  const std::size_t out_columns = 3 * plan_.size();
   for (int i = 0; i < n; ++i) {
-    double* out = positions.row(first + i).data();
+    double* row = out + static_cast<std::size_t>(i) * out_columns;
     for (std::size_t j = 0; j < plan_.size(); ++j)
-      for (int a = 0; a < 3; ++a) out[3 * j + static_cast<std::size_t>(a)] = position[(j * 3 + static_cast<std::size_t>(a)) * B + static_cast<std::size_t>(i)];
+      for (int a = 0; a < 3; ++a) row[3 * j + static_cast<std::size_t>(a)] = position[(j * 3 + static_cast<std::size_t>(a)) * B + static_cast<std::size_t>(i)];
   }
+}
+
+void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positions) {
+  const Eigen::Index joints = joint_count();
+  positions.resize(values.rows(), 3 * joints);
+  const auto columns = static_cast<std::size_t>(values.cols());
+  // A kBlock-wide workspace costs ~10 KB per joint: beyond a few thousand joints (raised read
+  // limits) it would dwarf the clip, so such skeletons go kLanes frames at a time, the same
+  // arithmetic in a workspace 16 times smaller.
+  const std::size_t per_frame = sizeof(double) * (12 * plan_.size() + 3 * slot_column_.size());
+  if (per_frame * kBlock > kMaxBlockWorkspaceBytes) {
+    std::vector<double> rows(kLanes * columns), out(kLanes * 3 * plan_.size());
+    for (Eigen::Index first = 0; first < values.rows(); first += kLanes) {
+      const auto n = static_cast<std::size_t>(std::min<Eigen::Index>(kLanes, values.rows() - first));
+      std::copy_n(values.data() + static_cast<std::size_t>(first) * columns, n * columns, rows.data());
+      lanes(rows.data(), out.data());
+      std::copy_n(out.data(), n * 3 * plan_.size(), positions.row(first).data());
+    }
+    return;
+  }
+  clip_workspace_.resize(plan_.size(), slot_column_.size(), kBlock);
+  for (Eigen::Index first = 0; first < values.rows(); first += kBlock)
+    clip_block(values.data() + static_cast<std::size_t>(first) * columns, columns,
+               static_cast<int>(std::min<Eigen::Index>(kBlock, values.rows() - first)), positions.row(first).data());
+}
+
+void ForwardKinematics::lanes(const double* rows, double* out) {
+  lanes_block(rows, channels_, out);
+}
+
+// The two entry points of the blocked kernel, each compiled for AVX2 and for the x86-64 baseline
+// and picked at load time (like sincos_degrees): the kernel is inlined into both, so a lane of
+// lanes() and a row of clip() go through the same instructions' arithmetic.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void ForwardKinematics::clip_block(const double* rows, std::size_t columns, int n, double* out) {
+  block<kBlock>(rows, columns, n, clip_workspace_, out);
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, double* out) {
+  if (lanes_workspace_.angle.size() != slot_column_.size() * kLanes)
+    lanes_workspace_.resize(plan_.size(), slot_column_.size(), kLanes);
+  // n is the constant kLanes here: every loop over the frames has a fixed trip count.
+  block<kLanes>(rows, columns, kLanes, lanes_workspace_, out);
 }
 
 ClipPositions forward_kinematics(const Clip& clip) {

@@ -32,6 +32,14 @@ class ForwardKinematics {
   // so the inner loops run over frames and vectorise; same results as frame() to rounding.
   void clip(const ChannelMatrix& values, ClipPositions& positions);
 
+  // The position of one joint: FK down its chain only (O(depth)), same arithmetic as frame().
+  Eigen::Vector3d joint_position(const double* frame_values, int joint);
+
+  // kLanes frames at once through the same blocked arithmetic as clip(), so a frame gets the very
+  // bits clip() gives it: `rows` holds kLanes rows of C values, `out` receives kLanes rows of 3J.
+  static constexpr int kLanes = 4;
+  void lanes(const double* rows, double* out);
+
   int joint_count() const { return static_cast<int>(skeleton_->joints.size()); }
 
  private:
@@ -48,18 +56,31 @@ class ForwardKinematics {
     Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();
   };
 
-  void clip_block(const ChannelMatrix& values, Eigen::Index first, int count, ClipPositions& positions);
+  // Per joint 9 rotation and 3 position components; per rotation slot (joint, r) the angles,
+  // their sines and cosines; each `width` frames wide, stored per component across the frames.
+  struct BlockWorkspace {
+    std::vector<double> rotation, position, angle, sin, cos;
+    void resize(std::size_t joints, std::size_t slots, std::size_t width);
+  };
 
-  static constexpr int kBlock = 128;  // frames per block: the workspace stays in L2
+  // `n` ≤ Width frames (rows of `columns` values from `rows`) into `out` (rows of 3J values).
+  template <std::size_t Width>
+  void block(const double* rows, std::size_t columns, int n, BlockWorkspace& ws, double* out);
+  void clip_block(const double* rows, std::size_t columns, int n, double* out);
+  void lanes_block(const double* rows, std::size_t columns, double* out);
+
+  static constexpr std::size_t kMaxBlockWorkspaceBytes = 32u << 20;  // clip()'s workspace at most
+  static constexpr int kBlock = 64;  // frames per block of clip(): 32–64 measured fastest, the workspace stays in L2
 
   const Skeleton* skeleton_;
+  std::size_t channels_;  // values per frame
   std::vector<JointPlan> plan_;
   std::vector<Eigen::Matrix3d> global_;  // workspace of frame(): world rotation of each joint
-  // Workspace of clip(), kBlock frames wide: per joint 9 rotation and 3 position components; per
-  // rotation slot (joint, r) the angles, their sines and cosines.
+  std::vector<int> chain_;               // workspace of joint_position(): the joint and its ancestors
   std::vector<int> slot_of_joint_;       // first rotation slot of each joint
   std::vector<int> slot_column_;         // channel column of each rotation slot
-  std::vector<double> block_rotation_, block_position_, block_angle_, block_sin_, block_cos_;
+  BlockWorkspace clip_workspace_;        // kBlock frames wide, sized on first use
+  BlockWorkspace lanes_workspace_;       // kLanes frames wide
 };
 
 ClipPositions forward_kinematics(const Clip& clip);

@@ -271,6 +271,38 @@ TEST(Roles, BandaiNamesBindAndAnyEndSiteUnderTheHeadIsTheHeadTop) {
   EXPECT_EQ(bound_name(s, b, Role::Spine1), "Chest");
 }
 
+TEST(Roles, AHugeDeepSkeletonBindsLikeASmallOne) {
+  // Hips → a spine of 40,000 joints → two arms and a 20,000-joint unnamed neck: the shoulders
+  // are where the arms branch and the head is the neck's deepest joint. Walking every joint's
+  // chain (as role binding once did) costs ~10^9 steps here; the binding is linear now.
+  motion::Skeleton s;
+  auto add = [&](const char* prefix, int number, int parent, bool end_site = false) {
+    motion::Joint j;
+    j.name = prefix;  // appended, not `prefix + to_string`: GCC 12 warns falsely (-Wrestrict) on that
+    if (number >= 0) j.name += std::to_string(number);
+    j.parent = parent;
+    j.offset = {0, 1, 0};
+    j.end_site = end_site;
+    s.joints.push_back(std::move(j));
+    return static_cast<int>(s.joints.size()) - 1;
+  };
+  int spine = add("Hips", -1, -1);
+  for (int i = 0; i < 40000; ++i) spine = add("s", i, spine);
+  int arm = add("LeftArm", -1, spine);
+  add("LeftHand", -1, add("LeftForeArm", -1, arm));
+  arm = add("RightArm", -1, spine);
+  add("RightHand", -1, add("RightForeArm", -1, arm));
+  int neck = spine;
+  for (int i = 0; i < 20000; ++i) neck = add("n", i, neck);
+  add("n_End", -1, neck, true);
+  const RoleBinding b = bind_roles(s);
+  EXPECT_EQ(bound_name(s, b, Role::Spine1), "s39999");
+  EXPECT_EQ(bound_name(s, b, Role::Head), "n19999");
+  EXPECT_EQ(bound_name(s, b, Role::HeadTop), "n_End");
+  EXPECT_EQ(bound_name(s, b, Role::LeftHand), "LeftHand");
+  EXPECT_EQ(bound_name(s, b, Role::LeftUpLeg), "Hips");  // no legs: both stand in at the hips
+}
+
 TEST(Roles, MixamoPrefixIsIgnoredAndSpine2IsWhereTheArmsBranch) {
   std::vector<JointSpec> specs;
   for (JointSpec j : std::vector<JointSpec>{

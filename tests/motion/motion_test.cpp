@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "motion/clip.hpp"
 #include "motion/fast_trig.hpp"
@@ -244,9 +245,11 @@ TEST(FastTrig, MatchesLibmToRoundingOverAWideRange) {
   EXPECT_EQ(c90, 0.0);
 }
 
-TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
-  // Bone axes, 1- and 2-dof joints, non-root positions, end sites, and 300 frames (more than one
-  // block, and a partial last block).
+namespace {
+
+// Bone axes, 1- and 2-dof joints, non-root positions, end sites, and 300 frames (more than one
+// block, and a partial last block).
+Clip general_clip() {
   Skeleton s;
   s.joints.push_back(make_joint("Root", -1, v(0.5, 1, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   s.joints.push_back(make_joint("A", 0, v(0, 2, 0.5), {CK::Xrotation}));
@@ -263,6 +266,14 @@ TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
   clip.values.resize(300, s.channel_count());
   for (int t = 0; t < 300; ++t)
     for (int c = 0; c < s.channel_count(); ++c) clip.values(t, c) = 170.0 * std::sin(0.37 * t + 1.3 * c) + (c == 6 ? 400.0 : 0.0);
+  return clip;
+}
+
+}  // namespace
+
+TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
+  const Clip clip = general_clip();
+  const Skeleton& s = clip.skeleton;
   const ClipPositions all = forward_kinematics(clip);
   ForwardKinematics fk(s);
   FramePositions p(3, 5);
@@ -271,6 +282,59 @@ TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
     for (int j = 0; j < 5; ++j)
       EXPECT_TRUE(all.block(t, 3 * j, 1, 3).transpose().isApprox(p.col(j), 1e-12)) << "frame " << t << " joint " << j;
   }
+}
+
+TEST(ForwardKinematicsClip, LanesGiveTheBitsOfTheWholeClipPass) {
+  // The budget selector judges frames through lanes() and measure() reports clip(): a tolerance
+  // accepted by one must be the error reported by the other, to the last bit.
+  const Clip clip = general_clip();
+  const ClipPositions all = forward_kinematics(clip);
+  ForwardKinematics fk(clip.skeleton);
+  const int lanes = ForwardKinematics::kLanes;
+  const auto channels = static_cast<std::size_t>(clip.channels());
+  std::vector<double> rows(lanes * channels), out(static_cast<std::size_t>(lanes) * all.cols());
+  for (int first : {0, 7, 133, 296}) {
+    for (int i = 0; i < lanes; ++i)
+      for (std::size_t c = 0; c < channels; ++c) rows[i * channels + c] = clip.values(first + i, static_cast<Eigen::Index>(c));
+    fk.lanes(rows.data(), out.data());
+    for (int i = 0; i < lanes; ++i)
+      for (Eigen::Index c = 0; c < all.cols(); ++c)
+        EXPECT_EQ(out[static_cast<std::size_t>(i * all.cols() + c)], all(first + i, c)) << "frame " << first + i << " column " << c;
+  }
+}
+
+TEST(ForwardKinematicsClip, AHugeSkeletonGoesFourFramesAtATimeWithTheSameResults) {
+  // 4,000 chained joints: a 64-frame workspace would take 40 MB, so clip() takes the narrow path.
+  Skeleton s;
+  for (int j = 0; j < 4000; ++j) {
+    Joint joint = j == 0 ? make_joint("J", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation})
+                         : make_joint("J", j - 1, v(0.1, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation});
+    s.joints.push_back(joint);
+  }
+  s.assign_channel_columns();
+  Clip clip;
+  clip.skeleton = s;
+  clip.values.resize(7, s.channel_count());  // one group of 4 and a partial one
+  for (int t = 0; t < 7; ++t)
+    for (int c = 0; c < s.channel_count(); ++c) clip.values(t, c) = 0.05 * std::sin(0.3 * t + 0.7 * c);
+  const ClipPositions all = forward_kinematics(clip);
+  ForwardKinematics fk(s);
+  FramePositions p(3, 4000);
+  for (int t = 0; t < 7; ++t) {
+    fk.frame(clip.values.row(t).data(), p);
+    for (int j : {0, 1, 1999, 3999})
+      EXPECT_TRUE(all.block(t, 3 * j, 1, 3).transpose().isApprox(p.col(j), 1e-9)) << "frame " << t << " joint " << j;
+  }
+}
+
+TEST(ForwardKinematicsClip, OneJointsChainGivesItsPosition) {
+  const Clip clip = general_clip();
+  const ClipPositions all = forward_kinematics(clip);
+  ForwardKinematics fk(clip.skeleton);
+  for (int t : {0, 1, 150, 299})
+    for (int j = 0; j < 5; ++j)
+      EXPECT_TRUE(fk.joint_position(clip.values.row(t).data(), j).isApprox(all.block(t, 3 * j, 1, 3).transpose(), 1e-12))
+          << "frame " << t << " joint " << j;
 }
 
 namespace {
