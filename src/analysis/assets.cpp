@@ -1,6 +1,7 @@
 #include "analysis/assets.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -15,10 +16,15 @@ std::int16_t quantise(double value) {
   return static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
 }
 
-int base64_value(char c) {
-  const std::size_t at = kBase64.find(c);
-  return at == std::string_view::npos ? -1 : static_cast<int>(at);
-}
+// Value of each base64 character, −1 for the others (a table: decoding reads every pose of the index).
+constexpr std::array<signed char, 256> kBase64Values = [] {
+  std::array<signed char, 256> t{};
+  t.fill(-1);
+  for (std::size_t i = 0; i < kBase64.size(); ++i) t[static_cast<unsigned char>(kBase64[i])] = static_cast<signed char>(i);
+  return t;
+}();
+
+int base64_value(char c) { return kBase64Values[static_cast<unsigned char>(c)]; }
 
 }  // namespace
 

@@ -46,7 +46,7 @@ int run_browse(const BrowseOptions& o) {
   }
   for (const std::string& e : r.playback_errors) std::cerr << "mocapkf browse: no playback for " << e << '\n';
   if (o.json) {
-    std::cout << nlohmann::json{{"out", o.out},           {"pages", r.pages},        {"written", r.written},
+    std::cout << nlohmann::json{{"out", o.out},           {"pages", r.pages},        {"rendered", r.rendered},   {"written", r.written},
                                 {"unchanged", r.unchanged}, {"removed", r.removed},    {"playable", r.playable},
                                 {"missing", missing},       {"changed", changed},      {"failures", model.failures.size()},
                                 {"bytes", r.bytes},         {"seconds", seconds}}

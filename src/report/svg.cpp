@@ -1,6 +1,7 @@
 #include "report/svg.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -38,10 +39,21 @@ double nice_step(double span, int count) {
   return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * magnitude;
 }
 
+// Fixed-point text of v (to_chars: a browse site formats millions of these; a stream per
+// number took most of its time).
 std::string num(double v, int precision = 1) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(precision) << v;
-  return s.str();
+  char buffer[64];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, precision);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("0");
+}
+
+// Integer tenths as the shortest decimal text ("12.3", "12", "-0.5").
+void append_tenths(std::string& out, long tenths) {
+  if (tenths < 0) out.push_back('-'), tenths = -tenths;
+  char buffer[24];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, tenths / 10);
+  out.append(buffer, end);
+  if (tenths % 10 != 0) out.push_back('.'), out.push_back(static_cast<char>('0' + tenths % 10));
 }
 
 // A plot panel: maps frame index and value to pixels.
@@ -277,9 +289,43 @@ Camera side_camera(const std::vector<Pose>& poses) {
   return Camera{axis[0], axis[1]};
 }
 
+namespace {
+
+// A figure's bones as path data: one "l" (relative line) per bone, walking down the skeleton so
+// that a chain of bones is one run of "l"s and only a branch starts with "M". Coordinates are
+// rounded to 0.1 px first and the steps taken between rounded points, so nothing accumulates.
+template <class FX, class FY>
+std::string figure_path(const std::vector<int>& parents, const std::vector<std::vector<std::size_t>>& children,
+                        const FX& X, const FY& Y) {
+  std::string d;
+  const std::size_t joints = parents.size();
+  std::vector<long> tx(joints), ty(joints);
+  for (std::size_t j = 0; j < joints; ++j) tx[j] = std::lround(X(j) * 10), ty[j] = std::lround(Y(j) * 10);
+  auto move_to = [&](std::size_t j) {
+    d.push_back('M'), append_tenths(d, tx[j]), d.push_back(','), append_tenths(d, ty[j]);
+  };
+  // Depth first; `pen_at_j`: the last point drawn is j, so its first bone needs no "M".
+  auto draw = [&](auto&& self, std::size_t j, bool pen_at_j) -> void {
+    for (std::size_t c : children[j]) {
+      if (!pen_at_j) move_to(j);
+      d.push_back('l'), append_tenths(d, tx[c] - tx[j]), d.push_back(','), append_tenths(d, ty[c] - ty[j]);
+      self(self, c, true);
+      pen_at_j = false;
+    }
+  };
+  for (std::size_t j = 0; j < joints; ++j)
+    if (parents[j] < 0) draw(draw, j, false);
+  return d;
+}
+
+}  // namespace
+
 std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pose>& poses, const Camera& camera,
                           const PoseStripOptions& o) {
   const std::size_t joints = parents.size();
+  std::vector<std::vector<std::size_t>> children(joints);
+  for (std::size_t j = 0; j < joints; ++j)
+    if (parents[j] >= 0 && static_cast<std::size_t>(parents[j]) < joints) children[static_cast<std::size_t>(parents[j])].push_back(j);
   double floor = 0.0, top = 1.0;
   bool first = true;
   for (const Pose& p : poses)
@@ -312,13 +358,7 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
     svg << "<g class=\"pose\" data-frame=\"" << p.frame << "\">";
     svg << "<line x1=\"" << num(ox - cell / 2 + 6) << "\" y1=\"" << num(oy) << "\" x2=\"" << num(ox + cell / 2 - 6)
         << "\" y2=\"" << num(oy) << "\" stroke=\"#ccc\"/>";
-    svg << "<path d=\"";
-    for (std::size_t j = 0; j < joints; ++j) {
-      const int parent = parents[j];
-      if (parent < 0) continue;
-      svg << 'M' << num(X(static_cast<std::size_t>(parent))) << ',' << num(Y(static_cast<std::size_t>(parent))) << 'L'
-          << num(X(j)) << ',' << num(Y(j));
-    }
+    svg << "<path d=\"" << figure_path(parents, children, X, Y);
     svg << "\" stroke=\"" << o.colour << "\" stroke-width=\"" << num(stroke) << "\" stroke-linecap=\"round\" fill=\"none\"/>";
     if (o.labels)
       svg << "<text x=\"" << num(ox) << "\" y=\"" << num(oy + 17) << "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#444\">"

@@ -59,6 +59,7 @@ struct WriteOptions {
 
 struct WriteReport {
   int pages = 0;              // clip pages in the site
+  int rendered = 0;           // clip pages rendered this run (the others' inputs had not changed)
   int written = 0;            // clip pages (re)written this run
   int unchanged = 0;          // clip pages left as they were
   int removed = 0;            // pages of clips no longer in the index

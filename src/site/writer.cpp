@@ -1,4 +1,5 @@
 #include <atomic>
+#include <bit>
 #include <cstdio>
 #include <fstream>
 #include <mutex>
@@ -23,8 +24,69 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Bumped when the pages' layout changes, so a re-run rewrites every page.
-constexpr std::string_view kLayoutVersion = "1";
+// Bumped when what the pages or the playback data hold changes, so a re-run rewrites every
+// page (the build's version and the embedded CSS/JS are part of every page's key too).
+constexpr std::string_view kLayoutVersion = "2";
+
+// FNV-1a, 64 bit, over the bytes of what a page is made from: a re-run compares these keys
+// with the state file and renders nothing for a clip whose inputs are the same.
+class InputHash {
+ public:
+  InputHash& add(std::string_view s) {
+    add_bytes(s.data(), s.size());
+    return add_int(static_cast<std::int64_t>(s.size()));
+  }
+  InputHash& add_int(std::int64_t v) { return add_bytes(&v, sizeof v); }
+  InputHash& add_double(double v) { return add_int(std::bit_cast<std::int64_t>(v)); }
+  InputHash& add_opt(const std::optional<double>& v) { return v ? add_int(1).add_double(*v) : add_int(0); }
+  template <class T>
+  InputHash& add_vector(const std::vector<T>& v) {
+    add_bytes(v.data(), v.size() * sizeof(T));
+    return add_int(static_cast<std::int64_t>(v.size()));
+  }
+  std::string hex() const {
+    char out[20];
+    std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h_));
+    return out;
+  }
+
+ private:
+  InputHash& add_bytes(const void* data, std::size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) h_ = (h_ ^ p[i]) * 1099511628211ull;
+    return *this;
+  }
+  std::uint64_t h_ = 1469598103934665603ull;
+};
+
+// Everything a clip page and its thumbnail show, except the playback outcome (added by the
+// caller): the index rows of the clip, its assets, its source state and the site's method list.
+std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::string_view build) {
+  InputHash h;
+  h.add(build).add(model.db_path.string()).add_int(static_cast<std::int64_t>(model.methods.size()));
+  for (const std::string& m : model.methods) h.add(m);
+  const db::ClipDetail& d = page.detail;
+  const db::ClipRow& c = d.clip;
+  h.add(page.slug).add(c.path).add(c.format).add(c.trial).add(c.description).add(c.motion_type).add_int(c.frames);
+  h.add_double(c.fps).add_int(d.size).add_int(d.mtime_ns).add(d.asf_path).add(d.subject).add_int(d.joints);
+  h.add_int(d.channels).add_double(d.height).add(d.length_unit).add_int(d.first_frame).add_int(d.analysed_frames);
+  h.add_double(d.explained_variance).add(d.params_key).add(d.indexed_at).add_int(d.run_id.value_or(-1));
+  for (const std::string& r : d.approximated_roles) h.add(r);
+  h.add(page.run_params.dump()).add(to_string(page.source_state)).add_double(page.cm_per_unit);
+  for (const db::MethodStats& m : c.methods) {
+    h.add(m.method).add_int(m.k).add_double(m.ratio_pct).add_opt(m.paper_error).add_opt(m.paper_rmse);
+    h.add_opt(m.pos_mean).add_opt(m.pos_max).add_opt(m.pos_mean_pct).add_opt(m.pos_max_pct).add_opt(m.pos_mean_cm);
+    h.add_opt(m.pos_max_cm).add_opt(m.pos_p99).add_opt(m.pos_p99_pct).add_opt(m.pos_p99_cm);
+    h.add_int(m.frames_within_1cm.value_or(-1)).add(m.params.dump()).add_vector(m.frames);
+  }
+  if (const analysis::ClipAssets* a = page.assets) {
+    h.add_int(1).add_vector(a->parents).add_vector(a->pose_frames).add_vector(a->poses).add_vector(a->curve_frames);
+    h.add_vector(a->curve).add_vector(a->candidates);
+  } else {
+    h.add_int(0);
+  }
+  return h.hex();
+}
 
 std::string hash_hex(std::string_view a, std::string_view b = {}) {
   std::uint64_t h = 1469598103934665603ull;  // FNV-1a, 64 bit
@@ -79,8 +141,10 @@ std::uintmax_t folder_bytes(const fs::path& root) {
 }
 
 struct PageResult {
+  std::string inputs;     // page_inputs_key + the playback outcome
   std::string page_hash;  // of html + thumbnail
   std::string play_hash;  // playback_key when play/<slug>.js is current, else empty
+  bool rendered = false;
   bool written = false;
   std::string error;
 };
@@ -105,6 +169,9 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
     return it != old_pages.end() && it->is_object() ? it->value(field, "") : "";
   };
 
+  const std::string build = hash_hex(std::string(kLayoutVersion) + "|" + MOCAPKF_VERSION + "|" +
+                                         std::string(embedded::site_css()) + std::string(embedded::library_js()),
+                                     embedded::clip_js());
   std::vector<PageResult> results(model.clips.size());
   auto build_one = [&](std::size_t i) {
     const ClipPage& page = model.clips[i];
@@ -115,14 +182,15 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
     std::error_code ec;
     bool playable = false;
     std::string note;
-    const report::Camera camera = clip_camera(page);
+    std::optional<report::Camera> camera_cache;  // from every stored pose: only when something is drawn
+    auto camera = [&] { return camera_cache ? *camera_cache : *(camera_cache = clip_camera(page)); };
     if (page.source_state == SourceState::Available) {
       const std::string key = playback_key(page, options.playback_fps);
       if (old_entry(page.slug, "play") == key && fs::exists(play_path, ec)) {
         playable = true;
       } else {
         try {
-          write_file(play_path, playback_js(page, options.playback_fps, camera));
+          write_file(play_path, playback_js(page, options.playback_fps, camera()));
           playable = true;
         } catch (const std::exception& e) {
           r.error = page.detail.clip.path + ": " + e.what();
@@ -137,6 +205,14 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
       note = "the source file changed since it was indexed";
     }
     if (!playable) fs::remove(play_path, ec);
+    // Decided from the inputs: the same index rows, assets, source state and playback as last
+    // time, and the files still there, means the same page, so nothing is rendered.
+    r.inputs = hash_hex(page_inputs_key(page, model, build), playable ? r.play_hash : "no playback: " + note);
+    if (old_entry(page.slug, "inputs") == r.inputs && fs::exists(html_path, ec) && fs::exists(thumb_path, ec)) {
+      r.page_hash = old_entry(page.slug, "page");
+      return;
+    }
+    r.rendered = true;
     const std::string html = clip_page_html(page, model, playable, note);
     const std::string thumb = thumbnail_svg(page, model);
     r.page_hash = hash_hex(html, thumb);
@@ -166,8 +242,9 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   nlohmann::json state{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}};
   for (std::size_t i = 0; i < model.clips.size(); ++i) {
     const PageResult& r = results[i];
-    state["pages"][model.clips[i].slug] = {{"page", r.page_hash}, {"play", r.play_hash}};
+    state["pages"][model.clips[i].slug] = {{"inputs", r.inputs}, {"page", r.page_hash}, {"play", r.play_hash}};
     ++report.pages;
+    if (r.rendered) ++report.rendered;
     if (r.written) ++report.written;
     else ++report.unchanged;
     if (!r.play_hash.empty()) ++report.playable;

@@ -65,13 +65,21 @@ TEST(Svg, TheKeyPoseStripDrawsEachKeyWithItsFrameAndTime) {
   EXPECT_NE(svg.find(">60 · 0.50 s</text>"), std::string::npos);
   EXPECT_NE(svg.find(">120 · 1.00 s</text>"), std::string::npos);
   EXPECT_NE(svg.find(">three poses</text>"), std::string::npos);
-  // One path segment (M…L…) per bone: every joint but the root has a parent.
+  // One relative line ("l") per bone: every joint but the root has a parent; a chain of bones is
+  // one run of "l"s, so only the root and the branch points start a subpath ("M").
   const std::size_t bones = clip.skeleton.joints.size() - 1;
   const std::size_t first = svg.find("<g class=\"pose\"");
   const std::string figure = svg.substr(first, svg.find("</g>", first) - first);
   const std::size_t d = figure.find(" d=\"");
   ASSERT_NE(d, std::string::npos);
-  EXPECT_EQ(count(figure.substr(d, figure.find('"', d + 4) - d), "M"), bones);
+  const std::string path = figure.substr(d, figure.find('"', d + 4) - d);
+  EXPECT_EQ(count(path, "l"), bones);
+  std::size_t branches = 1;  // the root's subpath, plus one per child after a joint's first
+  std::vector<int> children(clip.skeleton.joints.size(), 0);
+  for (const auto& j : clip.skeleton.joints)
+    if (j.parent >= 0) ++children[static_cast<std::size_t>(j.parent)];
+  for (int c : children) branches += c > 1 ? static_cast<std::size_t>(c - 1) : 0;
+  EXPECT_EQ(count(path, "M"), branches);
 }
 
 TEST(Svg, EveryKeyOfALongListGetsItsOwnFigure) {
