@@ -80,14 +80,7 @@ std::vector<double> pose_in_heights(const ClipAssets& assets, std::size_t index)
   return out;
 }
 
-std::string encode_int16(const std::vector<std::int16_t>& values) {
-  std::string bytes;
-  bytes.reserve(values.size() * 2);
-  for (std::int16_t v : values) {
-    const auto u = static_cast<std::uint16_t>(v);
-    bytes.push_back(static_cast<char>(u & 0xff));
-    bytes.push_back(static_cast<char>(u >> 8));
-  }
+std::string encode_base64(std::string_view bytes) {
   std::string out;
   out.reserve((bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
@@ -101,8 +94,8 @@ std::string encode_int16(const std::vector<std::int16_t>& values) {
   return out;
 }
 
-std::vector<std::int16_t> decode_int16(std::string_view text) {
-  if (text.size() % 4 != 0) throw std::invalid_argument("int16 base64: length is not a multiple of 4");
+std::string decode_base64(std::string_view text) {
+  if (text.size() % 4 != 0) throw std::invalid_argument("base64: length is not a multiple of 4");
   std::string bytes;
   bytes.reserve(text.size() / 4 * 3);
   for (std::size_t i = 0; i < text.size(); i += 4) {
@@ -112,10 +105,31 @@ std::vector<std::int16_t> decode_int16(std::string_view text) {
       const char c = text[i + k];
       int v = 0;
       if (c == '=' && i + 4 == text.size() && k >= 2) ++pad;
-      else if ((v = base64_value(c)) < 0 || pad > 0) throw std::invalid_argument("int16 base64: bad character");
+      else if ((v = base64_value(c)) < 0 || pad > 0) throw std::invalid_argument("base64: bad character");
       chunk = (chunk << 6) | static_cast<std::uint32_t>(v);
     }
     for (int k = 0; k < 3 - pad; ++k) bytes.push_back(static_cast<char>((chunk >> (16 - 8 * k)) & 0xff));
+  }
+  return bytes;
+}
+
+std::string encode_int16(const std::vector<std::int16_t>& values) {
+  std::string bytes;
+  bytes.reserve(values.size() * 2);
+  for (std::int16_t v : values) {
+    const auto u = static_cast<std::uint16_t>(v);
+    bytes.push_back(static_cast<char>(u & 0xff));
+    bytes.push_back(static_cast<char>(u >> 8));
+  }
+  return encode_base64(bytes);
+}
+
+std::vector<std::int16_t> decode_int16(std::string_view text) {
+  std::string bytes;
+  try {
+    bytes = decode_base64(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("int16 ") + e.what());
   }
   if (bytes.size() % 2 != 0) throw std::invalid_argument("int16 base64: odd number of bytes");
   std::vector<std::int16_t> out(bytes.size() / 2);

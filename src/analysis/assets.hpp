@@ -39,6 +39,10 @@ ClipAssets make_assets(const motion::Skeleton& skeleton, const motion::ClipPosit
 // Positions of stored pose `index` in skeleton heights (x, y, z per joint; y up as in the file).
 std::vector<double> pose_in_heights(const ClipAssets& assets, std::size_t index);
 
+// Standard base64 (with '=' padding) of bytes, and back; decode throws std::invalid_argument.
+std::string encode_base64(std::string_view bytes);
+std::string decode_base64(std::string_view text);
+
 // int16 values as base64 of their little-endian bytes: the compact text the index stores.
 std::string encode_int16(const std::vector<std::int16_t>& values);
 // Throws std::invalid_argument for text that is not such an encoding.

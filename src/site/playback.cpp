@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include "analysis/analyse.hpp"
 #include "eval/reconstruct.hpp"
@@ -29,7 +30,91 @@ void sample_positions(const motion::Skeleton& skeleton, const motion::ChannelMat
   }
 }
 
+constexpr std::size_t kPackBlock = 16;
+
+// Value i's prediction from the two samples before it in the same column.
+std::int32_t predicted(const std::vector<std::int32_t>& x, std::size_t i, std::size_t width) {
+  if (i < width) return 0;
+  if (i < 2 * width) return x[i - width];
+  return 2 * x[i - width] - x[i - 2 * width];
+}
+
+// The values the packing predicts: the positions, or their difference from the reference.
+std::vector<std::int32_t> packed_signal(const std::vector<std::int16_t>& values, const std::vector<std::int16_t>* reference) {
+  std::vector<std::int32_t> x(values.begin(), values.end());
+  if (reference)
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] -= (*reference)[i];
+  return x;
+}
+
 }  // namespace
+
+std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t width,
+                           const std::vector<std::int16_t>* reference) {
+  if (width == 0 || values.size() % width != 0 || (reference && reference->size() != values.size()))
+    throw std::invalid_argument("pack_positions: values are not whole rows of the reference's size");
+  const std::vector<std::int32_t> x = packed_signal(values, reference);
+  std::string bytes;
+  std::uint64_t buffer = 0;
+  int filled = 0;
+  auto put = [&](std::uint32_t v, int bits) {
+    buffer |= static_cast<std::uint64_t>(v) << filled;
+    filled += bits;
+    while (filled >= 8) bytes.push_back(static_cast<char>(buffer & 0xff)), buffer >>= 8, filled -= 8;
+  };
+  std::uint32_t zig[kPackBlock];
+  for (std::size_t start = 0; start < x.size(); start += kPackBlock) {
+    const std::size_t n = std::min(kPackBlock, x.size() - start);
+    int bits = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::int32_t r = x[start + k] - predicted(x, start + k, width);
+      zig[k] = (static_cast<std::uint32_t>(r) << 1) ^ static_cast<std::uint32_t>(r >> 31);
+      while (bits < 31 && (zig[k] >> bits) != 0) ++bits;
+    }
+    put(static_cast<std::uint32_t>(bits), 5);
+    for (std::size_t k = 0; k < n; ++k) put(zig[k], bits);
+  }
+  if (filled > 0) bytes.push_back(static_cast<char>(buffer & 0xff));
+  return analysis::encode_base64(bytes);
+}
+
+std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t count, std::size_t width,
+                                           const std::vector<std::int16_t>* reference) {
+  if (width == 0 || count % width != 0 || (reference && reference->size() != count))
+    throw std::invalid_argument("unpack_positions: count is not whole rows of the reference's size");
+  const std::string bytes = analysis::decode_base64(text);
+  std::size_t at = 0;
+  std::uint64_t buffer = 0;
+  int filled = 0;
+  auto get = [&](int bits) {
+    while (filled < bits) {
+      if (at >= bytes.size()) throw std::invalid_argument("unpack_positions: the text ends early");
+      buffer |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at++])) << filled;
+      filled += 8;
+    }
+    const auto v = static_cast<std::uint32_t>(buffer & ((std::uint64_t{1} << bits) - 1));
+    buffer >>= bits;
+    filled -= bits;
+    return v;
+  };
+  std::vector<std::int32_t> x(count);
+  for (std::size_t start = 0; start < count; start += kPackBlock) {
+    const int bits = static_cast<int>(get(5));
+    if (bits > 20) throw std::invalid_argument("unpack_positions: a block wider than 20 bits");
+    for (std::size_t k = start; k < std::min(count, start + kPackBlock); ++k) {
+      const std::uint32_t z = get(bits);
+      const std::int32_t r = static_cast<std::int32_t>(z >> 1) ^ -static_cast<std::int32_t>(z & 1);
+      x[k] = r + predicted(x, k, width);
+    }
+  }
+  std::vector<std::int16_t> out(count);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::int32_t v = x[i] + (reference ? (*reference)[i] : 0);
+    if (v < -32768 || v > 32767) throw std::invalid_argument("unpack_positions: a value outside int16");
+    out[i] = static_cast<std::int16_t>(v);
+  }
+  return out;
+}
 
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera) {
   using nlohmann::json;
@@ -60,22 +145,31 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   play["cm_per_height"] = page.cm_per_unit > 0 ? page.cm_per_unit * height : 0.0;
   play["parents"] = report::parents_of(clip.skeleton);
   play["camera"] = {camera.ax, camera.az};
+  play["encoding"] = "pack16";  // pack_positions; the rebuilt motions against the original
+  const std::size_t width = 3 * clip.skeleton.joints.size();
+  std::vector<std::int16_t> original;
+  sample_positions(clip.skeleton, clip.values, step, unit, ox, oz, original);
+  json keys = json::object();
+  // The packed streams are base64 (nothing to escape), so they are written as they are rather
+  // than through the JSON serialiser, which escaped every character of them.
+  std::string text = "window.MKF_PLAY = " + play.dump();
+  text.pop_back();  // the closing brace: the streams follow
+  text.append(",\"original\":\"").append(pack_positions(original, width)).append("\",\"rebuilt\":{");
   std::vector<std::int16_t> positions;
-  sample_positions(clip.skeleton, clip.values, step, unit, ox, oz, positions);
-  play["original"] = analysis::encode_int16(positions);
-  json rebuilt = json::object(), keys = json::object();
+  bool first_method = true;
   for (const db::MethodStats& m : d.clip.methods) {
     eval::Interpolation interp = eval::Interpolation::Linear;
     if (m.params.is_object() && m.params.contains("interp") && m.params["interp"].is_string())
       eval::parse_interpolation(m.params["interp"].get<std::string>(), interp);
     positions.clear();
     sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, interp), step, unit, ox, oz, positions);
-    rebuilt[m.method] = analysis::encode_int16(positions);
+    if (!first_method) text += ',';
+    text.append(json(m.method).dump()).append(":\"").append(pack_positions(positions, width, &original)).append("\"");
+    first_method = false;
     keys[m.method] = m.frames;
   }
-  play["rebuilt"] = rebuilt;
-  play["keys"] = keys;  // analysed frames; sample i shows analysed frame i·step
-  return "window.MKF_PLAY = " + play.dump() + ";\n";
+  text.append("},\"keys\":").append(keys.dump()).append("};\n");  // analysed frames; sample i shows analysed frame i·step
+  return text;
 }
 
 }  // namespace mocapkf::site

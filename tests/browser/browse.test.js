@@ -131,6 +131,10 @@ test("clip page: K stick figures per method strip; player advances on play and s
   const errors = [];
   const page = await checkClipPage("file://" + site, errors, true);
   await page.waitForSelector("#player[data-ready=true]");
+  // The page's decoder reads the bits site_test encodes by hand (site::pack_positions).
+  assert.deepEqual(await page.evaluate(() => [Array.from(window.MKF_UNPACK("wyw=", 3, 1)),
+                                              Array.from(window.MKF_UNPACK("ww==", 1, 1, new Int16Array([7])))]),
+                   [[3, 5, 4], [10]]);
   const frameOf = () => page.$eval("#frame", (e) => [Number(e.dataset.frame), e.textContent]);
   const pixels = () => page.$eval("#stage", (c) => c.toDataURL());
   const [f0] = await frameOf();

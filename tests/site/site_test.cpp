@@ -13,6 +13,7 @@
 #include "io/load.hpp"
 #include "report/svg.hpp"
 #include "site/pages.hpp"
+#include "site/playback.hpp"
 #include "site/site.hpp"
 #include "support/test_support.hpp"
 
@@ -65,6 +66,39 @@ TEST(Assets, KeepsTheUnionOfKeyFramesQuantisedToThousandthsOfTheHeight) {
   EXPECT_FLOAT_EQ(a.curve[2], 0.2f);
   const std::vector<double> h = analysis::pose_in_heights(a, 1);
   EXPECT_DOUBLE_EQ(h[1], 0.5);  // 500 / 1000 heights
+}
+
+TEST(Playback, PackedPositionsMatchHandEncodedBits) {
+  // Width 1, values 3, 5, 4: predictions 0, 3, 2·5 − 3 = 7; residuals 3, 2, −3; zigzag 6, 4, 5;
+  // block width 3. Bits, LSB first: 11000 011 001 101 → bytes 0xC3 0x2C → base64 "wyw=".
+  const std::vector<std::int16_t> values{3, 5, 4};
+  EXPECT_EQ(site::pack_positions(values, 1), "wyw=");
+  EXPECT_EQ(site::unpack_positions("wyw=", 3, 1), values);
+  // Against a reference: 10 − 7 = 3, zigzag 6, width 3: 11000 011 → 0xC3 → "ww==".
+  const std::vector<std::int16_t> reference{7};
+  EXPECT_EQ(site::pack_positions({10}, 1, &reference), "ww==");
+  EXPECT_EQ(site::unpack_positions("ww==", 1, 1, &reference), std::vector<std::int16_t>{10});
+  EXPECT_THROW(site::unpack_positions("ww==", 3, 1), std::invalid_argument);  // ends early
+  EXPECT_THROW(site::pack_positions({1, 2, 3}, 2), std::invalid_argument);     // not whole rows
+}
+
+TEST(Playback, PackingIsLosslessOverTheWholeInt16Range) {
+  // Rows of 6 over 40 samples: smooth motion, jumps between the extremes, and a reference far away.
+  std::vector<std::int16_t> values, reference;
+  for (int t = 0; t < 40; ++t)
+    for (int c = 0; c < 6; ++c) {
+      const int smooth = static_cast<int>(1000 * std::sin(0.1 * t + c));
+      values.push_back(static_cast<std::int16_t>(t % 7 == 3 ? (c % 2 ? 32767 : -32768) : smooth));
+      reference.push_back(static_cast<std::int16_t>(t % 5 == 0 ? -32768 : 32767 - t * c));
+    }
+  const std::string packed = site::pack_positions(values, 6);
+  EXPECT_EQ(site::unpack_positions(packed, values.size(), 6), values);
+  EXPECT_EQ(site::unpack_positions(site::pack_positions(values, 6, &reference), values.size(), 6, &reference), values);
+  // Smooth motion packs far below int16's 16 bits a value.
+  std::vector<std::int16_t> walk;
+  for (int t = 0; t < 300; ++t)
+    for (int c = 0; c < 60; ++c) walk.push_back(static_cast<std::int16_t>(std::lround(800 * std::sin(0.05 * t + c) + 3 * t)));
+  EXPECT_LT(site::pack_positions(walk, 60).size(), analysis::encode_int16(walk).size() / 3);
 }
 
 TEST(Svg, SideCameraLooksAcrossTheDirectionOfTravel) {
@@ -156,9 +190,24 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   std::size_t poses = 0;  // one strip per method, one figure per key
   for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.k);
   EXPECT_EQ(count_of(html, "class=\"pose\""), poses);
+  EXPECT_EQ(first.rendered, 1);
   const site::WriteReport second = site::write_site(model, out, {});
+  EXPECT_EQ(second.rendered, 0);  // decided from the inputs: nothing drawn
   EXPECT_EQ(second.written, 0);
   EXPECT_EQ(second.unchanged, 1);
+  EXPECT_EQ(second.playable, 1);
+  // A page whose file went away is rendered again, and only that one.
+  std::filesystem::remove(out / "clips" / (model.clips[0].slug + ".html"));
+  const site::WriteReport again = site::write_site(model, out, {});
+  EXPECT_EQ(again.rendered, 1);
+  EXPECT_EQ(again.written, 1);
+  // A changed index row (here: the description) renders the page again.
+  site::SiteModel relabelled = site::build_model(reader, db_path, {});
+  relabelled.clips[0].detail.clip.description = "a new description";
+  const site::WriteReport fourth = site::write_site(relabelled, out, {});
+  EXPECT_EQ(fourth.rendered, 1);
+  EXPECT_EQ(fourth.written, 1);
+  EXPECT_NE(read_text(out / "clips" / (model.clips[0].slug + ".html")).find("a new description"), std::string::npos);
 
   std::ofstream(source, std::ios::app) << "\n";  // the file changes after indexing
   site::SiteModel changed = site::build_model(reader, db_path, {});

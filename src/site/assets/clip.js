@@ -2,6 +2,7 @@
 // file://) and draws the original motion and a method's reconstruction as stick figures.
 (function () {
   "use strict";
+  window.MKF_UNPACK = unpack;  // for the browser test
   var root = document.getElementById("player");
   if (!root || !root.getAttribute("data-play")) return;
   var script = document.createElement("script");
@@ -15,19 +16,38 @@
   };
   document.head.appendChild(script);
 
-  function decode(b64) {
-    var bin = atob(b64), n = bin.length >> 1, out = new Int16Array(n);
-    for (var i = 0; i < n; i++) {
-      var v = bin.charCodeAt(2 * i) | (bin.charCodeAt(2 * i + 1) << 8);
-      out[i] = v > 32767 ? v - 65536 : v;
+  // The inverse of site::pack_positions (src/site/playback.hpp): `count` values in rows of
+  // `width`, each predicted from the two rows before it (minus `reference`, when given), the
+  // zigzag residuals bit-packed in blocks of 16 behind a 5-bit width.
+  function unpack(b64, count, width, reference) {
+    var bin = atob(b64), at = 0, buffer = 0, filled = 0, x = new Int32Array(count);
+    function get(bits) {
+      while (filled < bits) {
+        if (at >= bin.length) throw new Error("playback data ends early");
+        buffer |= bin.charCodeAt(at++) << filled;
+        filled += 8;
+      }
+      var v = bits === 0 ? 0 : buffer & ((1 << bits) - 1);
+      buffer >>>= bits;
+      filled -= bits;
+      return v;
     }
+    for (var start = 0; start < count; start += 16) {
+      var bits = get(5), end = Math.min(count, start + 16);
+      for (var i = start; i < end; i++) {
+        var z = get(bits), r = (z >>> 1) ^ -(z & 1);
+        x[i] = r + (i < width ? 0 : i < 2 * width ? x[i - width] : 2 * x[i - width] - x[i - 2 * width]);
+      }
+    }
+    var out = new Int16Array(count);
+    for (var k = 0; k < count; k++) out[k] = x[k] + (reference ? reference[k] : 0);
     return out;
   }
 
   function start(P) {
     var J = P.parents.length, W = 3 * J, N = P.frames;
-    var original = decode(P.original), rebuilt = {};
-    for (var m in P.rebuilt) rebuilt[m] = decode(P.rebuilt[m]);
+    var original = unpack(P.original, N * W, W), rebuilt = {};
+    for (var m in P.rebuilt) rebuilt[m] = unpack(P.rebuilt[m], N * W, W, original);
     var ax = P.camera[0], az = P.camera[1];
     var canvas = document.getElementById("stage"), ctx = canvas.getContext("2d");
     var playButton = document.getElementById("play"), scrub = document.getElementById("scrub");
