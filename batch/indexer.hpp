@@ -1,11 +1,12 @@
 #pragma once
 // The batch: a oneTBB flow graph that loads, analyses and records many clips in parallel.
 //
-//   input_node<Job> ─▶ limiter_node ─▶ function_node<Job, ClipRecord> (unlimited) ─▶
-//   function_node<ClipRecord> (serial: the one sink writer) ─▶ limiter's decrementer
+//   input_node (JobFeed) ─▶ limiter_node ─▶ function_node, unlimited (ClipProcessor) ─▶
+//   function_node, serial (RecordWriter: the one sink writer) ─▶ limiter's decrementer
 //
 // The limiter bounds clips in flight, so memory depends on the thread count, not the number of
 // files. The sink sees records one at a time, in completion order, on one thread at a time.
+// The whole index run around the graph (skip unchanged, prune, report) is batch/index_run.hpp.
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -15,6 +16,7 @@
 #include "analysis/analyse.hpp"
 #include "analysis/record.hpp"
 #include "batch/scan.hpp"
+#include "batch/threads.hpp"
 #include "io/limits.hpp"
 
 namespace mocapkf::batch {
@@ -29,7 +31,7 @@ class RecordSink {
 };
 
 struct IndexOptions {
-  int threads = 0;                  // 0: all cores
+  int threads = 0;                  // 0: all cores (resolve_threads)
   int max_in_flight = 0;            // 0: 2 × threads
   analysis::AnalysisOptions analysis;
   io::ReadLimits limits;            // what one file may declare (io/limits.hpp)
@@ -52,6 +54,7 @@ struct Summary {
   double seconds = 0.0;
   bool cancelled = false;  // stopped early by the cancel flag; what was written is committed
   double sink_busy_s = 0.0;  // time spent inside the sink (writer busy share = this / seconds)
+  std::vector<std::string> failures;  // the error of every failed record, in write order
 };
 
 // Fills in the descriptive part of a clip's metadata (subject, trial, description, type).
@@ -64,11 +67,11 @@ using ProgressCallback = std::function<void(const Progress&)>;
 analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
                            const std::string& params_key, const Annotator& annotate, const io::ReadLimits& limits = {});
 
-// Runs the graph over `jobs`. `progress` (optional) is called from the writer thread after
+// Runs the graph over `jobs`: the records go to `sink`, committed as `options` says. `progress` (optional) is called from the writer thread after
 // each record, at most every ~100 ms, and once at the end. `cancel` (optional) stops feeding
 // new jobs when set; jobs in flight finish and are written.
-Summary run_index(const std::vector<Job>& jobs, const IndexOptions& options, const std::string& params_key,
-                  RecordSink& sink, const Annotator& annotate, const ProgressCallback& progress = {},
-                  const std::atomic<bool>* cancel = nullptr);
+Summary index_jobs(const std::vector<Job>& jobs, const IndexOptions& options, const std::string& params_key,
+                   RecordSink& sink, const Annotator& annotate, const ProgressCallback& progress = {},
+                   const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace mocapkf::batch

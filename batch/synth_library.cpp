@@ -1,4 +1,5 @@
 #include "batch/synth_library.hpp"
+#include "batch/threads.hpp"
 
 #include <algorithm>
 #include <charconv>
@@ -135,7 +136,7 @@ SynthSummary write_synthetic_library(const fs::path& out, const SynthSources& so
   }
 
   std::mutex mutex;  // guards the summary and serialises progress calls
-  const int threads = options.threads > 0 ? options.threads : oneapi::tbb::info::default_concurrency();
+  const int threads = resolve_threads(options.threads);
   oneapi::tbb::task_arena arena(threads);
   arena.execute([&] {
     oneapi::tbb::parallel_for(0, options.clips, [&](int i) {

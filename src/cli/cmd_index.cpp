@@ -7,11 +7,7 @@
 #include <sstream>
 #include <unordered_set>
 
-#include <oneapi/tbb/info.h>
-
-#include "batch/indexer.hpp"
-#include "batch/scan.hpp"
-#include "batch/shard.hpp"
+#include "batch/index_run.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/text_output.hpp"
@@ -56,42 +52,129 @@ struct IndexArgs {
   AnalysisCli analysis;
 };
 
-class WriterSink : public batch::RecordSink {
+// The app's wiring of the run's index: the SQLite writer, plus a shard file's bookkeeping.
+class WriterStore : public batch::IndexStore {
  public:
-  explicit WriterSink(db::IndexWriter& writer) : writer_(writer) {}
-  void write(const analysis::ClipRecord& record) override {
-    writer_.write(record);
-    if (record.error) failures.push_back(*record.error);
-  }
+  WriterStore(db::IndexWriter& writer, const std::optional<db::ShardInfo>& shard) : writer_(writer), shard_(shard) {}
+  void write(const analysis::ClipRecord& record) override { writer_.write(record); }
   void commit() override { writer_.commit(); }
-  std::vector<std::string> failures;
+  analysis::Fingerprints fingerprints() override { return writer_.fingerprints(); }
+  void begin_run(const nlohmann::json& params, int threads) override {
+    run_ = writer_.begin_run(params, threads);
+    if (shard_) db::begin_shard_run(writer_.path(), *shard_, run_, db::host_name());
+  }
+  void forget_folder_failures() override { writer_.forget_folder_failures(); }
+  std::size_t prune(const std::unordered_set<std::string>& existing,
+                    const std::function<bool(std::string_view)>& keep) override {
+    return writer_.prune(existing, keep);
+  }
+  void finish_run(const batch::IndexReport& report) override {
+    writer_.finish_run(db::RunCounts{report.seen, report.indexed, report.skipped, report.failed});
+    if (shard_ && !report.cancelled) db::complete_shard_run(writer_.path(), run_);
+  }
 
  private:
   db::IndexWriter& writer_;
+  const std::optional<db::ShardInfo>& shard_;
+  db::RunId run_ = 0;
 };
 
+// SIGINT and SIGTERM set the cancel flag while it lives; the previous handlers come back after.
+class InterruptScope {
+ public:
+  InterruptScope() {
+    g_cancel_requested = false;
+    previous_int_ = std::signal(SIGINT, on_interrupt);
+    previous_term_ = std::signal(SIGTERM, on_interrupt);
+  }
+  ~InterruptScope() {
+    std::signal(SIGINT, previous_int_);
+    std::signal(SIGTERM, previous_term_);
+  }
+  InterruptScope(const InterruptScope&) = delete;
+  InterruptScope& operator=(const InterruptScope&) = delete;
+  const std::atomic<bool>* flag() const { return &g_cancel_requested; }
+
+ private:
+  void (*previous_int_)(int) = SIG_DFL;
+  void (*previous_term_)(int) = SIG_DFL;
+};
+
+std::optional<batch::ShardSpec> parse_shard(const IndexArgs& a) {
+  if (!a.shard) return std::nullopt;
+  std::optional<batch::ShardSpec> shard;
+  try {
+    shard = batch::parse_shard_spec(*a.shard, [](std::string_view name) -> std::optional<std::string> {
+      const char* value = std::getenv(std::string(name).c_str());
+      return value ? std::optional<std::string>(value) : std::nullopt;
+    });
+  } catch (const batch::ShardSpecError& e) {
+    throw CLI::ValidationError("--shard", e.what());
+  }
+  if (!a.db_given) throw CLI::ValidationError("--shard", "needs --db FILE: every shard writes its own file");
+  return shard;
+}
+
+void print_report(const IndexArgs& a, const batch::IndexRequest& request, const batch::IndexReport& r) {
+  if (a.json) {
+    nlohmann::json j{{"seen", r.seen},     {"indexed", r.indexed}, {"skipped", r.skipped},
+                     {"failed", r.failed}, {"frames", r.frames},   {"seconds", r.seconds}};
+    if (a.stats) {
+      j["writer_busy_s"] = r.sink_busy_s;
+      j["threads"] = r.threads;
+      j["pruned"] = r.pruned;
+      if (request.shard) j["moved_to_other_shards"] = r.moved_to_other_shards;
+      j["cancelled"] = r.cancelled;
+      j["skipped_failed"] = r.skipped_failed;
+    }
+    std::cout << j.dump() << '\n';
+  } else {
+    std::cout << "indexed " << r.indexed << ", skipped " << r.skipped << " unchanged, failed " << r.failed << " of "
+              << r.seen << " files (" << r.frames << " frames) in " << human_duration(r.seconds);
+    if (r.seconds > 0) std::cout << ", " << human_count(static_cast<double>(r.frames) / r.seconds) << " frames/s";
+    std::cout << " on " << r.threads << " thread" << (r.threads == 1 ? "" : "s");
+    if (a.prune) std::cout << "; pruned " << r.pruned;
+    if (request.shard) std::cout << "; shard " << batch::to_string(*request.shard);
+    if (r.moved_to_other_shards > 0) std::cout << ", " << r.moved_to_other_shards << " moved to other shards";
+    std::cout << " → " << a.db << '\n';
+  }
+  if (r.skipped_failed > 0)
+    std::cerr << "  " << r.skipped_failed << " unchanged file" << (r.skipped_failed == 1 ? "" : "s")
+              << " failed before and " << (r.skipped_failed == 1 ? "was" : "were")
+              << " not retried (mocapkf query --failures --db " << a.db << "; --force retries)\n";
+  constexpr std::size_t kShown = 5;
+  constexpr std::size_t kWidth = 160;  // a glance; the index keeps the whole message
+  for (std::size_t i = 0; i < r.failures.size() && i < kShown; ++i) {
+    const std::string& f = r.failures[i];
+    std::cerr << "  failed: " << printable(f.size() > kWidth ? f.substr(0, kWidth - 3) + "..." : f) << '\n';
+  }
+  if (r.failures.size() > kShown)
+    std::cerr << "... and " << r.failures.size() - kShown << " more: mocapkf query --failures --db " << a.db << '\n';
+}
+
+// Parses and checks what batch::run_index cannot (the database file and its lock), wires the
+// store, labels, progress bar and Ctrl-C, runs, and prints.
 int run_index_command(IndexArgs& a) {
   finish_analysis_options(a.analysis, split_methods(a.methods));
 
-  const std::string key = analysis::params_key(a.analysis.options);
-  std::optional<batch::ShardSpec> shard;
-  if (a.shard) {
-    try {
-      shard = batch::parse_shard_spec(*a.shard, [](std::string_view name) -> std::optional<std::string> {
-        const char* value = std::getenv(std::string(name).c_str());
-        return value ? std::optional<std::string>(value) : std::nullopt;
-      });
-    } catch (const batch::ShardSpecError& e) {
-      throw CLI::ValidationError("--shard", e.what());
-    }
-    if (!a.db_given) throw CLI::ValidationError("--shard", "needs --db FILE: every shard writes its own file");
-  }
+  batch::IndexRequest request;
+  request.dir = a.dir;
+  request.shard = parse_shard(a);
+  request.force = a.force;
+  request.prune = a.prune;
+  request.options.threads = a.threads;
+  request.options.max_in_flight = a.max_in_flight;
+  request.options.analysis = a.analysis.options;
+  request.options.limits = a.analysis.limits;
+
   if (!fs::is_directory(a.dir)) {
     std::cerr << "mocapkf index: " << a.dir << ": no such folder\n";
     return kExitFatal;
   }
   std::optional<db::ShardInfo> shard_info;
-  if (shard) shard_info = db::ShardInfo{shard->index, shard->count, key, MOCAPKF_VERSION};
+  if (request.shard)
+    shard_info = db::ShardInfo{request.shard->index, request.shard->count, analysis::params_key(request.options.analysis),
+                               MOCAPKF_VERSION};
   // Checked before the writer opens (and so creates or migrates) the file: a wrong target is left untouched.
   if (const auto problem = db::index_target_problem(a.db, db::inspect_index_file(a.db), shard_info)) {
     std::cerr << "mocapkf index: " << *problem << '\n';
@@ -115,148 +198,38 @@ int run_index_command(IndexArgs& a) {
   }
 
   db::IndexWriter writer(a.db);
-  batch::ScanReport scan = batch::scan_library(a.dir);
-  for (const auto& folder : scan.unreadable) std::cerr << "mocapkf index: " << printable(folder.error) << '\n';
-  // Files of the library that are not in this shard: their rows, if the shard has any (the
-  // partition moved because files were added or removed), belong to another shard now. An
-  // unreadable folder is recorded by one shard only, so that the merge holds it once.
-  std::unordered_set<std::string> other_shards;
-  std::vector<batch::FolderError> folders_to_record = scan.unreadable;
-  if (shard) {
-    std::vector<batch::Job> mine = batch::jobs_of_shard(scan.jobs, *shard);
-    for (const auto& job : scan.jobs) other_shards.insert(job.relative);
-    for (const auto& job : mine) other_shards.erase(job.relative);
-    scan.jobs = std::move(mine);
-    std::erase_if(folders_to_record, [&](const batch::FolderError& f) {
-      return batch::shard_of_folder(f.relative, shard->count) != shard->index;
-    });
-  }
-
-  const db::Fingerprints known = writer.fingerprints();
-  std::vector<batch::Job> todo;
-  int skipped = 0;
-  int skipped_failed = 0;  // unchanged files whose recorded result is a failure: not retried
-  for (const batch::Job& job : scan.jobs) {
-    if (!a.force && known.unchanged(job.relative, job.size, job.mtime_ns, key)) {
-      ++skipped;
-      skipped_failed += known.find(job.relative)->failed;
-      continue;
-    }
-    todo.push_back(job);
-  }
-
-  const int threads = a.threads > 0 ? a.threads : oneapi::tbb::info::default_concurrency();
-  nlohmann::json run_params = nlohmann::json::parse(key);
-  run_params["dir"] = fs::absolute(a.dir).lexically_normal().string();
-  if (shard) run_params["shard"] = batch::to_string(*shard);
-  const db::RunId run = writer.begin_run(run_params, threads);
-  if (shard_info) db::begin_shard_run(a.db, *shard_info, run, db::host_name());
-  // Folders that could not be read are failures of this run, in the failures table like files.
-  writer.forget_folder_failures();
-  for (const batch::FolderError& folder : folders_to_record) {
-    analysis::ClipRecord record;
-    record.meta.path = folder.relative;
-    record.params_key = key;
-    record.error = folder.error;
-    writer.write(record);
-  }
-
-  batch::IndexOptions options;
-  options.threads = threads;
-  options.max_in_flight = a.max_in_flight;
-  options.analysis = a.analysis.options;
-  options.limits = a.analysis.limits;
-
-  WriterSink sink(writer);
+  WriterStore store(writer, shard_info);
   ProgressBar bar;
-  const batch::ProgressCallback progress = [&](const batch::Progress& p) {
-    bar.update(p.done, p.total, p.elapsed_s, human_count(p.frames / std::max(p.elapsed_s, 1e-9)) + " frames/s",
-               p.failed ? std::to_string(p.failed) + " failed" : "");
+  batch::IndexCallbacks callbacks;
+  callbacks.annotate = [&labeler](analysis::ClipMeta& meta) { labeler.annotate(meta); };
+  if (bar.enabled())
+    callbacks.progress = [&bar](const batch::Progress& p) {
+      bar.update(p.done, p.total, p.elapsed_s,
+                 human_count(static_cast<double>(p.frames) / std::max(p.elapsed_s, 1e-9)) + " frames/s",
+                 p.failed ? std::to_string(p.failed) + " failed" : "");
+    };
+  callbacks.unreadable_folder = [](const batch::FolderError& folder) {
+    std::cerr << "mocapkf index: " << printable(folder.error) << '\n';
   };
-  const batch::Annotator annotate = [&labeler](analysis::ClipMeta& meta) { labeler.annotate(meta); };
-
-  g_cancel_requested = false;
-  auto previous_int = std::signal(SIGINT, on_interrupt);
-  auto previous_term = std::signal(SIGTERM, on_interrupt);
-  batch::Summary summary;
-  try {
-    summary = batch::run_index(todo, options, key, sink, annotate, bar.enabled() ? progress : batch::ProgressCallback{},
-                               &g_cancel_requested);
-  } catch (...) {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
-    bar.finish();
-    throw;
-  }
-  std::signal(SIGINT, previous_int);
-  std::signal(SIGTERM, previous_term);
-  bar.finish();
-
-  std::size_t pruned = 0;
-  const std::vector<std::string> known_paths = known.paths();
-  const std::size_t moved_out = static_cast<std::size_t>(
-      std::count_if(known_paths.begin(), known_paths.end(), [&](const std::string& p) { return other_shards.contains(p); }));
-  if (a.prune && !summary.cancelled) {
-    std::unordered_set<std::string> existing;
-    for (const auto& job : scan.jobs) existing.insert(job.relative);
-    // Nothing under a folder that was not read completely is pruned: its files may well exist.
-    pruned = writer.prune(existing, [&scan](std::string_view path) { return scan.incomplete_under(path); });
-  } else if (moved_out > 0 && !summary.cancelled) {
-    // Without --prune, rows of files that are gone stay; rows of files now in other shards go.
-    std::unordered_set<std::string> keep;
-    for (const auto& job : scan.jobs) keep.insert(job.relative);
-    for (const auto& folder : folders_to_record) keep.insert(folder.relative);
-    for (const std::string& p : known_paths)
-      if (!other_shards.contains(p)) keep.insert(p);
-    writer.prune(keep);
-  }
-  db::RunCounts counts;
-  counts.seen = static_cast<std::int64_t>(scan.jobs.size());
-  counts.indexed = summary.indexed;
-  counts.skipped = skipped;
-  counts.failed = summary.failed + static_cast<std::int64_t>(folders_to_record.size());
-  writer.finish_run(counts);
-  if (shard_info && !summary.cancelled) db::complete_shard_run(a.db, run);
-
-  if (a.json) {
-    nlohmann::json j{{"seen", counts.seen},       {"indexed", counts.indexed}, {"skipped", counts.skipped},
-                     {"failed", counts.failed},   {"frames", summary.frames},  {"seconds", summary.seconds}};
-    if (a.stats) {
-      j["writer_busy_s"] = summary.sink_busy_s;
-      j["threads"] = threads;
-      j["pruned"] = pruned;
-      if (shard) j["moved_to_other_shards"] = moved_out;
-      j["cancelled"] = summary.cancelled;
-      j["skipped_failed"] = skipped_failed;
+  batch::IndexReport report;
+  {
+    const InterruptScope interrupts;
+    callbacks.cancel = interrupts.flag();
+    try {
+      report = batch::run_index(request, store, callbacks);
+    } catch (...) {
+      bar.finish();
+      throw;
     }
-    std::cout << j.dump() << '\n';
-  } else {
-    std::cout << "indexed " << counts.indexed << ", skipped " << counts.skipped << " unchanged, failed " << counts.failed
-              << " of " << counts.seen << " files (" << summary.frames << " frames) in " << human_duration(summary.seconds);
-    if (summary.seconds > 0) std::cout << ", " << human_count(summary.frames / summary.seconds) << " frames/s";
-    std::cout << " on " << threads << " thread" << (threads == 1 ? "" : "s");
-    if (a.prune) std::cout << "; pruned " << pruned;
-    if (shard) std::cout << "; shard " << batch::to_string(*shard);
-    if (moved_out > 0) std::cout << ", " << moved_out << " moved to other shards";
-    std::cout << " → " << a.db << '\n';
+    bar.finish();
   }
-  if (skipped_failed > 0)
-    std::cerr << "  " << skipped_failed << " unchanged file" << (skipped_failed == 1 ? "" : "s")
-              << " failed before and " << (skipped_failed == 1 ? "was" : "were")
-              << " not retried (mocapkf query --failures --db " << a.db << "; --force retries)\n";
-  constexpr std::size_t kShown = 5;
-  constexpr std::size_t kWidth = 160;  // a glance; the index keeps the whole message
-  for (std::size_t i = 0; i < sink.failures.size() && i < kShown; ++i) {
-    const std::string& f = sink.failures[i];
-    std::cerr << "  failed: " << printable(f.size() > kWidth ? f.substr(0, kWidth - 3) + "..." : f) << '\n';
-  }
-  if (sink.failures.size() > kShown)
-    std::cerr << "... and " << sink.failures.size() - kShown << " more: mocapkf query --failures --db " << a.db << '\n';
-  if (summary.cancelled) {
+
+  print_report(a, request, report);
+  if (report.cancelled) {
     std::cerr << "mocapkf index: interrupted; everything written so far is committed, re-run to continue\n";
     return kExitInterrupted;
   }
-  return counts.failed > 0 ? kExitPartial : kExitOk;
+  return report.failed > 0 ? kExitPartial : kExitOk;
 }
 
 }  // namespace

@@ -124,7 +124,7 @@ TEST_F(IndexGraph, EveryJobIsWrittenOnceAndFailuresAreRecords) {
   VectorSink sink;
   batch::IndexOptions options;
   options.threads = 2;
-  const batch::Summary summary = batch::run_index(jobs, options, "{}", sink, {});
+  const batch::Summary summary = batch::index_jobs(jobs, options, "{}", sink, {});
   EXPECT_EQ(summary.indexed, 12);
   EXPECT_EQ(summary.failed, 3);
   EXPECT_FALSE(summary.cancelled);
@@ -156,9 +156,9 @@ TEST_F(IndexGraph, ResultsDoNotDependOnTheThreadCount) {
   VectorSink one, two;
   batch::IndexOptions options;
   options.threads = 1;
-  batch::run_index(jobs, options, "{}", one, {});
+  batch::index_jobs(jobs, options, "{}", one, {});
   options.threads = 2;
-  batch::run_index(jobs, options, "{}", two, {});
+  batch::index_jobs(jobs, options, "{}", two, {});
   EXPECT_EQ(keyframes_by_path(one.records), keyframes_by_path(two.records));
 }
 
@@ -169,7 +169,7 @@ TEST_F(IndexGraph, JobsInFlightStayWithinTheLimit) {
   options.threads = 2;
   options.max_in_flight = 3;
   const batch::Annotator count_start = [&](analysis::ClipMeta&) { ++started; };
-  batch::run_index(jobs, options, "{}", sink, count_start);
+  batch::index_jobs(jobs, options, "{}", sink, count_start);
   EXPECT_EQ(sink.records.size(), 15u);
   EXPECT_LE(sink.max_in_flight, 3);
   EXPECT_GE(sink.max_in_flight, 1);
@@ -195,7 +195,7 @@ TEST_F(IndexGraph, CancellingStopsFeedingAndKeepsWhatWasDone) {
    private:
     std::atomic<bool>& cancel_;
   } cancelling(cancel);
-  const batch::Summary summary = batch::run_index(jobs, options, "{}", cancelling, {}, on_progress, &cancel);
+  const batch::Summary summary = batch::index_jobs(jobs, options, "{}", cancelling, {}, on_progress, &cancel);
   EXPECT_TRUE(summary.cancelled);
   EXPECT_LT(cancelling.records.size(), jobs.size());
   EXPECT_GE(cancelling.records.size(), 2u);
@@ -207,7 +207,7 @@ TEST_F(IndexGraph, AFileThatVanishesAfterTheScanIsAFailureNotACrash) {
   VectorSink sink;
   batch::IndexOptions options;
   options.threads = 2;
-  const batch::Summary summary = batch::run_index(jobs, options, "{}", sink, {});
+  const batch::Summary summary = batch::index_jobs(jobs, options, "{}", sink, {});
   EXPECT_EQ(summary.indexed, 11);
   EXPECT_EQ(summary.failed, 4);
   bool seen = false;
