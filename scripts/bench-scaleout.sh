@@ -52,24 +52,15 @@ fs_gbps=${FS_GBPS:-1}
 fs_stats=${FS_STATS_PER_S:-20000}
 
 bin=${MOCAPKF_BIN:-$(./scripts/build.sh)}
-lib=${keep:-$(mktemp -d /tmp/mocapkf-bench-lib.XXXXXX)}
-work=$(mktemp -d /tmp/mocapkf-scaleout.XXXXXX)
-cleanup() { rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"; }
-trap cleanup EXIT
-stamp="$lib/.synth-$clips-$frames_total"
-if [ ! -f "$stamp" ]; then
-  rm -rf "$lib"; mkdir -p "$lib"
-  echo "synthesising $clips clips (~$frames_total frames) into $lib ..." >&2
-  "$bin" synth --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 > /dev/null
-  touch "$stamp"
-fi
+. scripts/lib/synth-library.sh
+bench_folders "$keep" mocapkf-scaleout
+synth_library "$bin" "$lib" "$clips" "$frames_total"
 mkdir -p "$work/empty"
 started=$(date +%s)
 
 now() { date +%s.%N; }
 # Wall seconds of a command (its output discarded; exit 3, files failed, is not an error).
 wall() { local t0 rc=0; t0=$(now); "$@" > /dev/null 2>&1 || rc=$?; [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || { echo "failed ($rc): $*" >&2; exit 1; }; awk -v a="$(now)" -v b="$t0" 'BEGIN { print a - b }'; }
-median() { sort -g | awk '{ a[NR] = $1 } END { print (NR % 2) ? a[(NR + 1) / 2] : (a[NR / 2] + a[NR / 2 + 1]) / 2 }'; }
 # Column C of a whitespace-separated file, as a median.
 col_median() { awk -v c="$2" '{ print $c }' "$1" | median; }
 # Indexes all N shards of the library into DIR (fresh files); prints each shard's wall seconds.

@@ -39,22 +39,11 @@ if [ "$micro" -eq 1 ]; then
   exit 0
 fi
 
-lib=${keep:-$(mktemp -d /tmp/mocapkf-bench-lib.XXXXXX)}
-work=$(mktemp -d /tmp/mocapkf-bench-work.XXXXXX)
-cleanup() { rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"; }
-trap cleanup EXIT
-
-stamp="$lib/.synth-$clips-$frames_total"
-if [ ! -f "$stamp" ]; then
-  rm -rf "$lib"; mkdir -p "$lib"
-  echo "synthesising $clips clips (~$frames_total frames) into $lib ..." >&2
-  "$bin" synth --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 --json > "$work/synth.json"
-  touch "$stamp"
-fi
+. scripts/lib/synth-library.sh
+bench_folders "$keep" mocapkf-bench-work
+synth_library "$bin" "$lib" "$clips" "$frames_total"
 bytes=$(du -sb --apparent-size "$lib" | cut -f1)
 nfiles=$(find "$lib" -name '*.bvh' | wc -l)
-
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 
 # Warm the page cache once so every measured run reads from memory alike.
 "$build/bench/parse_floor" "$lib" 2 > /dev/null

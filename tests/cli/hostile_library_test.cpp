@@ -5,10 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -20,6 +18,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "support/cli.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -28,7 +27,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const fs::path kData = MOCAPKF_TEST_DATA;
-const std::string kBinary = MOCAPKF_BINARY;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -37,10 +35,7 @@ std::string slurp(const fs::path& p) {
   return s.str();
 }
 
-struct Result {
-  int code = -1;
-  std::string out, err;
-};
+using Result = mocapkf::testing::CliResult;
 
 class Hostile : public ::testing::Test {
  protected:
@@ -53,18 +48,8 @@ class Hostile : public ::testing::Test {
   // Runs the binary under `timeout` (a hang is a failure, not a stuck suite), optionally with a
   // shell prefix such as "ulimit -n 64;" and optionally as the unprivileged user nobody.
   Result run(const std::string& args, const std::string& prefix = "", bool unprivileged = false) const {
-    const fs::path err = dir_ / "stderr.txt";
-    std::string command = "timeout 120 '" + kBinary + "' " + args;
-    if (unprivileged) command = "setpriv --reuid=65534 --regid=65534 --clear-groups " + command;
-    command = prefix + command + " 2>'" + err.string() + "'";
-    Result r;
-    FILE* pipe = ::popen(("sh -c \"" + command + "\"").c_str(), "r");
-    char buffer[4096];
-    for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) r.out.append(buffer, n);
-    const int status = ::pclose(pipe);
-    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.err = slurp(err);
-    return r;
+    const std::string as_nobody = unprivileged ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+    return mocapkf::testing::run_cli_line(args, prefix + as_nobody + "timeout 120 ");
   }
   Result index(const std::string& extra = "", const std::string& prefix = "", bool unprivileged = false) const {
     return run("index '" + lib_.string() + "' --db '" + db_.string() + "' --json " + extra, prefix, unprivileged);
@@ -102,7 +87,7 @@ TEST_F(Hostile, SpecialFilesAndAbsurdFrameTimesAreFailuresOfTheirOwnNotAHangOrAC
   std::ofstream(lib_ / "tiny_frames.bvh") << std::regex_replace(good, std::regex("Frame Time:[^\\n]*"), "Frame Time: 1e-12");
 
   const Result r = index("--methods amplitude,saliency");
-  ASSERT_EQ(r.code, 3) << r.err;  // completed, with failures: no hang (timeout), no crash
+  ASSERT_EQ(r.exit_code, 3) << r.err;  // completed, with failures: no hang (timeout), no crash
   const json s = json::parse(r.out);
   EXPECT_EQ(s["seen"], 5);
   EXPECT_EQ(s["indexed"], 1);
@@ -117,11 +102,11 @@ TEST_F(Hostile, SpecialFilesAndAbsurdFrameTimesAreFailuresOfTheirOwnNotAHangOrAC
 
   // info and extract on the same files answer at once too.
   const Result info = run("info '" + (lib_ / "fifo.bvh").string() + "' '" + (lib_ / "zero.bvh").string() + "'");
-  EXPECT_EQ(info.code, 1);
+  EXPECT_EQ(info.exit_code, 1);
   EXPECT_NE(info.err.find("it is a FIFO"), std::string::npos) << info.err;
   EXPECT_NE(info.err.find("a character device"), std::string::npos) << info.err;
-  EXPECT_EQ(run("extract '" + (lib_ / "fifo.bvh").string() + "'").code, 1);
-  EXPECT_EQ(run("compare '" + (lib_ / "tiny_frames.bvh").string() + "'").code, 1);
+  EXPECT_EQ(run("extract '" + (lib_ / "fifo.bvh").string() + "'").exit_code, 1);
+  EXPECT_EQ(run("compare '" + (lib_ / "tiny_frames.bvh").string() + "'").exit_code, 1);
 }
 
 TEST_F(Hostile, DeepNestingUnderALowDescriptorLimitLosesNothingWithPrune) {
@@ -132,10 +117,10 @@ TEST_F(Hostile, DeepNestingUnderALowDescriptorLimitLosesNothingWithPrune) {
   for (int i = 0; i < 100; ++i) deep += std::to_string(i) + "_d/";
   copy("cmu_mb/05_06.bvh", deep + "deep.bvh");
 
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
   ASSERT_EQ(indexed_paths().size(), 21u);
   const Result again = index("--prune --force --threads 2", "ulimit -n 64; ");
-  EXPECT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(indexed_paths().size(), 21u);
 }
 
@@ -147,17 +132,17 @@ TEST_F(Hostile, AnUnreadableFolderIsReportedAndNothingUnderItIsPruned) {
   if (root) {
     // Root reads every folder whatever its mode: run the index as nobody instead, which needs
     // the scratch folder and the database to be theirs to write.
-    if (run("--version", "", true).code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+    if (run("--version", "", true).exit_code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
     fs::permissions(dir_.path(), fs::perms::all);
   }
-  ASSERT_EQ(index("", "", root).code, 0);
+  ASSERT_EQ(index("", "", root).exit_code, 0);
   ASSERT_EQ(indexed_paths().size(), 3u);
 
   fs::permissions(lib_ / "locked", fs::perms::none);
   const Result r = index("--prune", "", root);
   fs::permissions(lib_ / "locked", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
                                          fs::perms::others_read | fs::perms::others_exec);
-  EXPECT_EQ(r.code, 3) << r.err;  // a folder failed: not a clean run
+  EXPECT_EQ(r.exit_code, 3) << r.err;  // a folder failed: not a clean run
   EXPECT_NE(r.err.find("locked/: cannot list the folder: Permission denied"), std::string::npos) << r.err;
   EXPECT_EQ(json::parse(r.out)["failed"], 1);
   EXPECT_EQ(indexed_paths(), (std::set<std::string>{"a/one.bvh", "locked/sub/two.bvh", "z/three.bvh"}));
@@ -167,7 +152,7 @@ TEST_F(Hostile, AnUnreadableFolderIsReportedAndNothingUnderItIsPruned) {
 
   // Readable again: the folder's failure goes, and its clips are still there.
   const Result ok = index("--prune", "", root);
-  EXPECT_EQ(ok.code, 0) << ok.err;
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
   EXPECT_TRUE(failures().empty());
   EXPECT_EQ(indexed_paths().size(), 3u);
 }
@@ -177,7 +162,7 @@ TEST_F(Hostile, AHugeSparseFileIsRefusedForItsSize) {
   { std::ofstream(lib_ / "huge.bvh") << "HIERARCHY\n"; }
   fs::resize_file(lib_ / "huge.bvh", std::uint64_t{3} << 30);
   const Result r = index();
-  ASSERT_EQ(r.code, 3) << r.err;
+  ASSERT_EQ(r.exit_code, 3) << r.err;
   EXPECT_NE(failures().at("huge.bvh").find("more than the limit of 64 MiB for a motion file (raise it with --max-file-mb)"),
             std::string::npos);
 }
@@ -186,10 +171,10 @@ TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTermi
   copy("cmu_mb/05_06.bvh", "good.bvh");
   copy("cmu_mb/05_06.bvh", std::string("bad\xff\xfe.bvh"));
   copy("cmu_mb/05_06.bvh", std::string("esc\x1b[31mred.bvh"));
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
 
   const Result q = run("query --db '" + db_.string() + "' --json");
-  ASSERT_EQ(q.code, 0) << q.err;  // was exit 4, nlohmann type_error 316, for the whole index
+  ASSERT_EQ(q.exit_code, 0) << q.err;  // was exit 4, nlohmann type_error 316, for the whole index
   const json clips = json::parse(q.out);
   ASSERT_EQ(clips.size(), 3u);
   std::set<std::string> paths;
@@ -199,18 +184,18 @@ TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTermi
   EXPECT_EQ(q.out.find('\x1b'), std::string::npos);
 
   const Result show = run("show 'esc\x1b[31mred.bvh' --db '" + db_.string() + "' --json");
-  EXPECT_EQ(show.code, 0) << show.err;
+  EXPECT_EQ(show.exit_code, 0) << show.err;
   EXPECT_NO_THROW(json::parse(show.out));
   const Result show_bad = run("show 'bad\xff\xfe.bvh' --db '" + db_.string() + "' --json");
-  EXPECT_EQ(show_bad.code, 0) << show_bad.err;
+  EXPECT_EQ(show_bad.exit_code, 0) << show_bad.err;
   EXPECT_NO_THROW(json::parse(show_bad.out));
   const Result extract = run("extract '" + (lib_ / "bad\xff\xfe.bvh").string() + "' --json");
-  EXPECT_EQ(extract.code, 0) << extract.err;
+  EXPECT_EQ(extract.exit_code, 0) << extract.err;
   EXPECT_NO_THROW(json::parse(extract.out));
 
   // Tables print the escape and the invalid bytes as \xNN.
   const Result table = run("query --db '" + db_.string() + "'");
-  ASSERT_EQ(table.code, 0) << table.err;
+  ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_EQ(table.out.find('\x1b'), std::string::npos);
   EXPECT_NE(table.out.find("esc\\x1B[31mred.bvh"), std::string::npos) << table.out;
   EXPECT_NE(table.out.find("bad\\xFF\\xFE.bvh"), std::string::npos) << table.out;
@@ -220,25 +205,25 @@ TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTermi
 
 TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibrary) {
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
   const std::string source_before = slurp(lib_ / "05_06.bvh");
   const fs::path out = dir_ / "keys.bvh";
   std::ofstream(out) << "precious";
   const std::string base = "export 05_06 --db '" + db_.string() + "' --keyframes ";
 
   Result r = run(base + "'" + out.string() + "'");
-  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("exists; pass --force to overwrite it"), std::string::npos) << r.err;
   EXPECT_EQ(slurp(out), "precious");
   r = run(base + "'" + out.string() + "' --force");
-  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(slurp(out).rfind("HIERARCHY", 0), 0u);
 
   // The source clip itself, directly or through a link: refused even with --force.
   fs::create_symlink(lib_ / "05_06.bvh", dir_ / "link.bvh");
   for (const fs::path& target : {lib_ / "05_06.bvh", dir_ / "link.bvh"}) {
     r = run(base + "'" + target.string() + "' --force");
-    EXPECT_EQ(r.code, 1) << target;
+    EXPECT_EQ(r.exit_code, 1) << target;
     EXPECT_NE(r.err.find("is a file of the indexed library"), std::string::npos) << r.err;
   }
   EXPECT_EQ(slurp(lib_ / "05_06.bvh"), source_before);
@@ -257,13 +242,13 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
   for (int f = 0; f < 60; ++f)
     bvh << f << " 90 0 0 0 0 " << (f % 20) * 4 << " 0 0 " << 80 - (f % 30) * 2 << " 10 0\n";
   std::ofstream(lib_ / "names.bvh") << bvh.str();
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
 
   const fs::path keys = dir_ / "keys.bvh";
   const fs::path rebuilt = dir_ / "rebuilt.bvh";
   const Result r = run("export names --db '" + db_.string() + "' --json --keyframes '" + keys.string() +
                        "' --reconstructed '" + rebuilt.string() + "'");
-  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 0) << r.err;
   const json report = json::parse(r.out);
   ASSERT_EQ(report["renamed_joints"].size(), 1u) << r.out;
   EXPECT_EQ(report["renamed_joints"][0]["joint"], "Left Arm");
@@ -272,7 +257,7 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
 
   // Both files read back (info exits 0 only when every file parses) with the clip's channels.
   const Result info = run("info --json '" + keys.string() + "' '" + rebuilt.string() + "'");
-  ASSERT_EQ(info.code, 0) << info.err;
+  ASSERT_EQ(info.exit_code, 0) << info.err;
   std::istringstream lines(info.out);
   std::string line;
   std::vector<json> files;
@@ -287,9 +272,9 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
 
   // A clip with nothing to rename says so with an empty list.
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
   const Result plain = run("export 05_06 --db '" + db_.string() + "' --json --keyframes '" + (dir_ / "plain.bvh").string() + "'");
-  ASSERT_EQ(plain.code, 0) << plain.err;
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_TRUE(json::parse(plain.out)["renamed_joints"].empty());
 }
 
@@ -299,10 +284,10 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
 // modes, so as root the readers run as nobody (as the unreadable-folder test does).
 TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
-  ASSERT_EQ(index().code, 0);
+  ASSERT_EQ(index().exit_code, 0);
   ASSERT_FALSE(fs::exists(db_.string() + "-wal"));  // the writer checkpointed and removed its log
   const bool root = ::geteuid() == 0;
-  if (root && run("--version", "", true).code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
+  if (root && run("--version", "", true).exit_code != 0) GTEST_SKIP() << "setpriv cannot drop to nobody here";
   const fs::path out = dir_ / "out";
   fs::create_directories(out);
   fs::permissions(out, fs::perms::all);
@@ -322,17 +307,17 @@ TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
   const std::string db = " --db '" + db_.string() + "'";
 
   const Result q = run("query --json" + db, "", root);
-  ASSERT_EQ(q.code, 0) << q.err;
+  ASSERT_EQ(q.exit_code, 0) << q.err;
   ASSERT_EQ(json::parse(q.out).size(), 1u);
   EXPECT_EQ(json::parse(q.out)[0]["path"], "05_06.bvh");
   const Result show = run("show 05_06 --json" + db, "", root);
-  ASSERT_EQ(show.code, 0) << show.err;
+  ASSERT_EQ(show.exit_code, 0) << show.err;
   EXPECT_EQ(json::parse(show.out)["frames"], 885);
   const Result exported = run("export 05_06 --keyframes '" + (out / "k.bvh").string() + "'" + db, "", root);
-  EXPECT_EQ(exported.code, 0) << exported.err;
+  EXPECT_EQ(exported.exit_code, 0) << exported.err;
   EXPECT_TRUE(fs::exists(out / "k.bvh"));
   const Result site = run("browse --out '" + (out / "site").string() + "' --threads 1" + db, "", root);
-  EXPECT_EQ(site.code, 0) << site.err;
+  EXPECT_EQ(site.exit_code, 0) << site.err;
   EXPECT_TRUE(fs::exists(out / "site/index.html"));
   EXPECT_EQ(listing(), before);  // no -shm, no -wal: nothing written next to the index
 
@@ -341,7 +326,7 @@ TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
   std::ofstream(db_.string() + "-wal").put('x');
   if (!root) fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
   const Result stale = run("query" + db, "", root);
-  EXPECT_EQ(stale.code, 4);
+  EXPECT_EQ(stale.exit_code, 4);
   EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos) << stale.err;
   fs::permissions(dir_.path(), fs::perms::owner_all);
 }
@@ -354,14 +339,14 @@ TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
 TEST_F(Hostile, AWriteFailureBeforeTheSchemaExistsNamesTheCause) {
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
   const Result r = index("", "trap '' XFSZ; ulimit -f 64; ");
-  EXPECT_EQ(r.code, 4) << r.err;
+  EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_EQ(r.err.find("cannot rollback"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.rfind("mocapkf index: " + db_.string() + ": ", 0), 0u) << r.err;
   const bool cause = r.err.find("database or disk is full") != std::string::npos ||
                      r.err.find("disk I/O error") != std::string::npos;
   EXPECT_TRUE(cause) << r.err;
   // Room again: the same database is built from scratch.
-  EXPECT_EQ(index().code, 0);
+  EXPECT_EQ(index().exit_code, 0);
   EXPECT_EQ(indexed_paths(), std::set<std::string>{"05_06.bvh"});
 }
 
@@ -375,7 +360,7 @@ TEST_F(Hostile, ALinkLoopABrokenLinkAndAFifoAreReportedForWhatTheyAre) {
   fs::create_symlink("nowhere.bvh", lib_ / "dangling.bvh");
   ASSERT_EQ(::mkfifo((lib_ / "pipe.bvh").c_str(), 0600), 0);
   const Result r = index();
-  ASSERT_EQ(r.code, 3) << r.err;
+  ASSERT_EQ(r.exit_code, 3) << r.err;
   EXPECT_EQ(json::parse(r.out)["failed"], 5);
   const std::string loop = ": a symbolic link loop (too many levels of symbolic links)";
   const std::map<std::string, std::string> expected{
@@ -386,7 +371,7 @@ TEST_F(Hostile, ALinkLoopABrokenLinkAndAFifoAreReportedForWhatTheyAre) {
       {"pipe.bvh", "pipe.bvh: it is a FIFO (named pipe), not a regular file (only regular files are read)"}};
   EXPECT_EQ(failures(), expected);
   const Result info = run("info '" + (lib_ / "self.bvh").string() + "' '" + (lib_ / "pipe.bvh").string() + "'");
-  EXPECT_EQ(info.code, 1);
+  EXPECT_EQ(info.exit_code, 1);
   EXPECT_NE(info.err.find("self.bvh" + loop), std::string::npos) << info.err;
   EXPECT_NE(info.err.find("pipe.bvh: it is a FIFO (named pipe), not a regular file"), std::string::npos) << info.err;
 }

@@ -33,14 +33,16 @@ inline std::string shell_quoted(const std::string& s) {
   return q;
 }
 
-// Runs `MOCAPKF_BINARY ARGUMENTS` through the shell, `arguments` as written (quoted by the
-// caller, redirections allowed), stdout through a pipe and stderr through a temporary file.
-inline CliResult run_cli_line(const std::string& arguments) {
+// Runs `PREFIX MOCAPKF_BINARY ARGUMENTS` through the shell, `arguments` as written (quoted by
+// the caller, redirections allowed), stdout through a pipe and stderr through a temporary file.
+// `prefix`, as written too, is shell commands ("ulimit -n 64; ") or a wrapper ("timeout 120 ").
+inline CliResult run_cli_line(const std::string& arguments, const std::string& prefix = "") {
   static std::atomic<int> counter{0};
   std::string name = "mocapkf_cli_";
   name.append(std::to_string(::getpid())).append("_").append(std::to_string(counter++)).append(".err");
   const std::filesystem::path err_file = std::filesystem::temp_directory_path() / name;
-  std::string command = shell_quoted(MOCAPKF_BINARY);
+  std::string command = prefix;
+  command.append(shell_quoted(MOCAPKF_BINARY));
   command.append(" ").append(arguments).append(" 2>").append(shell_quoted(err_file.string()));
   CliResult r;
   FILE* pipe = ::popen(command.c_str(), "r");
