@@ -1,15 +1,19 @@
 #!/usr/bin/env bash
-# Times `mocapkf browse` on the CMU-sized synthetic library (as scripts/bench.sh makes it), and
-# the library page's load time in Chromium.
-#   scripts/bench_browse.sh [--small] [--keep DIR] [--threads N]
+# Times `mocapkf browse` on the CMU-sized synthetic library (as scripts/bench.sh makes it): the
+# first run and a re-run with nothing changed (each --runs times, fresh site for every first run),
+# the site's size by folder, the index's growth, and in Chromium the library and clip page load
+# times, the library page at 25,000 rows (load, filter, search, sort, scroll) and the player's fps.
+#   scripts/bench_browse.sh [--small] [--keep DIR] [--threads N] [--runs N]
+# --keep DIR keeps the library (and its index, DIR/.bench-index.sqlite) for the next run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-clips=2534; frames_total=4250000; keep=""; threads=2
+clips=2534; frames_total=4250000; keep=""; threads=2; runs=3
 while [ $# -gt 0 ]; do
   case "$1" in
     --small) clips=253; frames_total=425000 ;;
     --keep) keep=$2; shift ;;
     --threads) threads=$2; shift ;;
+    --runs) runs=$2; shift ;;
     *) echo "bench_browse.sh: unknown option $1" >&2; exit 2 ;;
   esac
   shift
@@ -20,11 +24,24 @@ work=$(mktemp -d /tmp/mocapkf-browse-work.XXXXXX)
 trap 'rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"' EXIT
 stamp="$lib/.synth-$clips-$frames_total"
 [ -f "$stamp" ] || { "$bin" synth --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 >/dev/null; touch "$stamp"; }
-"$bin" index "$lib" --db "$work/i.sqlite" --threads "$threads" >/dev/null 2>&1 || true
-echo "index: $(stat -c %s "$work/i.sqlite") bytes, clip_assets $(sqlite3 "$work/i.sqlite" "SELECT SUM(length(parents)+length(pose_frames)+length(poses)+length(curve_frames)+length(curve)+length(candidates)) FROM clip_assets") bytes over $(sqlite3 "$work/i.sqlite" "SELECT COUNT(*) FROM clip_assets") clips"
-echo "browse (first run): $("$bin" browse --db "$work/i.sqlite" --out "$work/site" --threads "$threads" --json)"
-echo "browse (re-run):    $("$bin" browse --db "$work/i.sqlite" --out "$work/site" --threads "$threads" --json)"
-echo "site: $(du -sm "$work/site" | cut -f1) MB; play/ $(du -sm "$work/site/play" | cut -f1) MB"
-node tests/browser/load_time.js "file://$work/site/index.html" 3
+db="$lib/.bench-index.sqlite"   # not a .bvh/.amc: the walk leaves it alone
+"$bin" index "$lib" --db "$db" --threads "$threads" >/dev/null 2>&1 || true
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
+echo "index: $(stat -c %s "$db") bytes; clip_assets $(sqlite3 "$db" "SELECT SUM(length(parents)+length(pose_frames)+length(poses)+length(curve_frames)+length(curve)+length(candidates)) FROM clip_assets") bytes over $(sqlite3 "$db" "SELECT COUNT(*) FROM clip_assets") clips (poses $(sqlite3 "$db" "SELECT SUM(length(poses)) FROM clip_assets"))"
+timed() {  # wall and CPU seconds of one browse run, then its JSON report
+  /usr/bin/time -f '%e s wall, %U s user, %S s sys' "$bin" browse --db "$db" --out "$work/site" --threads "$threads" --json 2>"$work/time"
+  echo "  $(tail -1 "$work/time")"
+}
+for i in $(seq "$runs"); do
+  rm -rf "$work/site"
+  echo "browse (first run $i): $(timed | tr '\n' ' ')"
+  echo "browse (re-run $i):    $(timed | tr '\n' ' ')"
+done
+echo "site: $(du -sm "$work/site" | cut -f1) MB; by folder (MB): $(cd "$work/site" && for d in clips play thumbs data assets; do printf '%s %s; ' "$d" "$(du -sm "$d" | cut -f1)"; done)"
+echo "playback per clip: $(( $(du -sb "$work/site/play" | cut -f1) / $(ls "$work/site/play" | wc -l) )) bytes; clip page: $(( $(du -sb "$work/site/clips" | cut -f1) / $(ls "$work/site/clips" | wc -l) )) bytes"
+echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
+node tests/browser/load_time.js "file://$work/site/index.html" "$runs"
 first=$(ls "$work/site/clips" | head -1)
-node tests/browser/load_time.js "file://$work/site/clips/$first" 3
+node tests/browser/load_time.js "file://$work/site/clips/$first" "$runs"
+node tests/browser/library_scale.js --bench "$work/site" 25000 "$runs"
+node tests/browser/play_fps.js "file://$work/site/clips/$first" 3 "$runs"

@@ -44,6 +44,11 @@ endforeach()
 add_test(NAME browser.browse
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/browse.test.js $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(browser.browse PROPERTIES TIMEOUT 300)
+# The library page at 25,000 clips (rows of a tests/data site, repeated): counts, filter, search,
+# sort and scrolling with a bounded DOM.
+add_test(NAME browser.library_25k
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/library_scale.js $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(browser.library_25k PROPERTIES TIMEOUT 120)
 
 # The Slurm array job on a real local Slurm (munged, slurmctld, slurmd started by the script);
 # root only, skipped (exit 77) elsewhere. `ctest -L slurm` runs it alone.

@@ -347,6 +347,11 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
     svg << "<text x=\"" << num(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(o.title)
         << "</text>\n";
   const double stroke = std::max(1.0, cell / 60);
+  // The figures' style once for the strip (hundreds of figures for a long clip's budget keys):
+  // the bones take the group's stroke, the labels turn it off.
+  svg << "<g stroke=\"" << o.colour << "\" stroke-width=\"" << num(stroke) << "\" stroke-linecap=\"round\" fill=\"none\"";
+  if (o.labels) svg << " font-size=\"11\" text-anchor=\"middle\"><style>.poses g text{fill:#444;stroke:none}</style";
+  svg << ">\n";
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Pose& p = poses[i];
     if (p.xyz.size() < 3 * joints) continue;
@@ -355,16 +360,15 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
     const double cx = camera.ax * p.xyz[0] + camera.az * p.xyz[2];
     auto X = [&](std::size_t j) { return ox + (camera.ax * p.xyz[3 * j] + camera.az * p.xyz[3 * j + 2] - cx) * scale; };
     auto Y = [&](std::size_t j) { return oy - (p.xyz[3 * j + 1] - floor) * scale; };
-    svg << "<g class=\"pose\" data-frame=\"" << p.frame << "\">";
-    svg << "<line x1=\"" << num(ox - cell / 2 + 6) << "\" y1=\"" << num(oy) << "\" x2=\"" << num(ox + cell / 2 - 6)
-        << "\" y2=\"" << num(oy) << "\" stroke=\"#ccc\"/>";
-    svg << "<path d=\"" << figure_path(parents, children, X, Y);
-    svg << "\" stroke=\"" << o.colour << "\" stroke-width=\"" << num(stroke) << "\" stroke-linecap=\"round\" fill=\"none\"/>";
+    svg << "<g class=\"pose\" data-frame=\"" << p.frame << "\"><line x1=\"" << num(ox - cell / 2 + 6, 0) << "\" y1=\""
+        << num(oy, 0) << "\" x2=\"" << num(ox + cell / 2 - 6, 0) << "\" y2=\"" << num(oy, 0)
+        << "\" stroke=\"#ccc\" stroke-width=\"1\"/><path d=\"" << figure_path(parents, children, X, Y) << "\"/>";
     if (o.labels)
-      svg << "<text x=\"" << num(ox) << "\" y=\"" << num(oy + 17) << "\" text-anchor=\"middle\" font-size=\"11\" fill=\"#444\">"
-          << p.frame << " · " << num(p.seconds, 2) << " s</text>";
+      svg << "<text x=\"" << num(ox, 0) << "\" y=\"" << num(oy + 17, 0) << "\">" << p.frame << " · " << num(p.seconds, 2)
+          << " s</text>";
     svg << "</g>\n";
   }
+  svg << "</g>\n";
   svg << "</svg>\n";
   return svg.str();
 }
