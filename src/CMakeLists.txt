@@ -6,9 +6,13 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/keyframes/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/eval/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/labels/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
 mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
+# The labelling tables (see src/labels/data/README.md).
+mocapkf_embed(mocapkf_core cmu_index ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/cmu-mocap-index.tsv)
+mocapkf_embed(mocapkf_core motion_types ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/motion_types.tsv)
 target_include_directories(mocapkf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mocapkf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE mocapkf_options)

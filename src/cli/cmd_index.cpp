@@ -12,7 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/text_output.hpp"
 #include "cli/progress.hpp"
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 #include "db/run_lock.hpp"
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
@@ -180,7 +180,7 @@ int run_index_command(IndexArgs& a) {
     std::cerr << "mocapkf index: " << *problem << '\n';
     return kExitFatal;
   }
-  db::Labeler labeler = db::Labeler::builtin();
+  labels::Labeler labeler = labels::Labeler::builtin();
   if (a.labels) labeler.load_labels_file(*a.labels);
 
   // One run per database: a second one would redo the same work and interleave its batches.

@@ -10,7 +10,7 @@
 #include "batch/synth_library.hpp"
 #include "cli/commands.hpp"
 #include "cli/progress.hpp"
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 
 namespace mocapkf::cli {
 
@@ -82,7 +82,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json, "Print the summary as JSON: clips, frames, bytes, seconds, ...");
   cmd->callback([args, &exit_code] {
     const batch::SynthSources sources = load_sources(*args);
-    const db::CmuTrialIndex index = db::CmuTrialIndex::builtin();
+    const labels::CmuTrialIndex index = labels::CmuTrialIndex::builtin();
     std::vector<std::string> cmu;
     for (const auto& [trial, _] : index.trials()) cmu.push_back(trial);
     const std::vector<std::string> names = batch::synthetic_trial_names(args->options.clips, batch::in_subject_order(cmu));

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 #include "db/queries.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
@@ -655,7 +655,7 @@ TEST(Queries, FindClipsByPathTrialOrSuffix) {
     db::IndexWriter w(file);
     for (const char* path : {"cmu_mb/01_01.bvh", "cmu_asfamc/01_01.amc", "cmu_daz/09_06.bvh"}) {
       ClipSpec s = walk_clip(path);
-      s.trial = db::cmu_trial_from_path(path);
+      s.trial = mocapkf::labels::cmu_trial_from_path(path);
       w.write(make_record(s));
     }
     w.commit();

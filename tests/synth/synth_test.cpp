@@ -14,7 +14,7 @@
 
 #include "analysis/analyse.hpp"
 #include "batch/synth_library.hpp"
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 #include "support/db_fixtures.hpp"
 #include "io/amc_writer.hpp"
 #include "io/asf_amc.hpp"
@@ -101,7 +101,7 @@ TEST(SynthNames, SubjectOrderIsNumeric) {
 }
 
 TEST(SynthNames, EveryCmuNamedClipHasACmuDescription) {
-  const db::Labeler labeler = db::Labeler::builtin();
+  const labels::Labeler labeler = labels::Labeler::builtin();
   std::vector<std::string> cmu;
   for (const auto& [trial, _] : labeler.cmu_index().trials()) cmu.push_back(trial);
   ASSERT_EQ(cmu.size(), 2435u);  // the bundled CMU index
@@ -111,7 +111,7 @@ TEST(SynthNames, EveryCmuNamedClipHasACmuDescription) {
   EXPECT_EQ(names[2435], "200_01");
   for (int i : {0, 100, 1000, 2434}) {
     const std::string& n = names[static_cast<std::size_t>(i)];
-    const db::Label label = labeler.label(n.substr(0, n.find('_')) + "/" + n + ".bvh");
+    const labels::Label label = labeler.label(n.substr(0, n.find('_')) + "/" + n + ".bvh");
     EXPECT_EQ(label.trial, n);
     EXPECT_FALSE(label.description.empty()) << n;
   }

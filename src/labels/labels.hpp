@@ -1,6 +1,8 @@
 #pragma once
 // Descriptions and motion types for clips: from a user's labels file, the bundled CMU trial
-// index, or ordered rules over descriptions and file names (db/data/motion_types.tsv).
+// index, or ordered rules over descriptions and file names (labels/data/motion_types.tsv).
+// Part of the core: it reads text and fills analysis::ClipMeta, no SQL (the batch calls it as
+// its annotator; db/ stores what it wrote).
 #include <cstddef>
 #include <filesystem>
 #include <map>
@@ -11,7 +13,7 @@
 
 #include "analysis/record.hpp"
 
-namespace mocapkf::db {
+namespace mocapkf::labels {
 
 // A malformed rules, index or labels text; the message starts with "source:line: ".
 class LabelsError : public std::runtime_error {
@@ -27,7 +29,7 @@ class MotionTypeRules {
   // Lines "pattern<TAB>type"; '#' comments and blank lines skipped. Patterns are ECMAScript
   // regular expressions matched case-insensitively anywhere in the text.
   static MotionTypeRules parse(std::string_view text, std::string_view source);
-  static MotionTypeRules builtin();  // db/data/motion_types.tsv, embedded
+  static MotionTypeRules builtin();  // labels/data/motion_types.tsv, embedded
 
   // The type of the first matching rule, or "unknown".
   const std::string& classify(std::string_view text) const;
@@ -57,7 +59,7 @@ class CmuTrialIndex {
  public:
   // TSV with a header: motion_id, subject, trial, description, subject_description.
   static CmuTrialIndex parse(std::string_view text, std::string_view source);
-  static CmuTrialIndex builtin();  // db/data/cmu-mocap-index.tsv, embedded
+  static CmuTrialIndex builtin();  // labels/data/cmu-mocap-index.tsv, embedded
 
   const CmuTrial* find(std::string_view trial) const;
   std::size_t size() const { return trials_.size(); }
@@ -115,4 +117,4 @@ class Labeler {
   std::map<std::string, UserLabel, std::less<>> user_;
 };
 
-}  // namespace mocapkf::db
+}  // namespace mocapkf::labels

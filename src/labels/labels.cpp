@@ -4,7 +4,7 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 
 #include <cctype>
 #include <fstream>
@@ -12,11 +12,11 @@
 #include <sstream>
 
 namespace mocapkf::embedded {
-std::string_view cmu_index();     // db/data/cmu-mocap-index.tsv, see db/CMakeLists.txt
-std::string_view motion_types();  // db/data/motion_types.tsv
+std::string_view cmu_index();     // labels/data/cmu-mocap-index.tsv, see src/CMakeLists.txt
+std::string_view motion_types();  // labels/data/motion_types.tsv
 }  // namespace mocapkf::embedded
 
-namespace mocapkf::db {
+namespace mocapkf::labels {
 
 namespace {
 
@@ -277,4 +277,4 @@ void Labeler::annotate(analysis::ClipMeta& meta) const {
   meta.motion_type = std::move(l.motion_type);
 }
 
-}  // namespace mocapkf::db
+}  // namespace mocapkf::labels

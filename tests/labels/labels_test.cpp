@@ -1,5 +1,5 @@
 // Labelling: CMU trial names from file names, the bundled CMU index, the motion-type rules and a
-// user's labels file. Expected descriptions are those of the CMU index (db/data/README.md).
+// user's labels file. Expected descriptions are those of the CMU index (src/labels/data/README.md).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,9 +13,9 @@
 
 #include <gtest/gtest.h>
 
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 
-namespace db = mocapkf::db;
+namespace labels = mocapkf::labels;
 namespace analysis = mocapkf::analysis;
 
 namespace {
@@ -23,7 +23,7 @@ namespace {
 std::string error_of(const std::function<void()>& fn) {
   try {
     fn();
-  } catch (const db::LabelsError& e) {
+  } catch (const labels::LabelsError& e) {
     return e.what();
   }
   return "(no error)";
@@ -32,22 +32,22 @@ std::string error_of(const std::function<void()>& fn) {
 }  // namespace
 
 TEST(CmuTrial, FromFileNames) {
-  EXPECT_EQ(db::cmu_trial_from_path("01_01.bvh"), "01_01");
-  EXPECT_EQ(db::cmu_trial_from_path("cmu_asfamc/09_06-run.amc"), "09_06");
-  EXPECT_EQ(db::cmu_trial_from_path("cmu/143_42.bvh"), "143_42");
-  EXPECT_EQ(db::cmu_trial_from_path("1_2.bvh"), "01_02");
-  EXPECT_EQ(db::cmu_trial_from_path("sub\\16_01.bvh"), "16_01");
-  EXPECT_EQ(db::cmu_trial_from_path("01.asf"), "");
-  EXPECT_EQ(db::cmu_trial_from_path("09-run.asf"), "");
-  EXPECT_EQ(db::cmu_trial_from_path("01_.bvh"), "");
-  EXPECT_EQ(db::cmu_trial_from_path("other/bandai1_kick_normal_001.bvh"), "");
-  EXPECT_EQ(db::cmu_trial_from_path("01_01/walk.bvh"), "");  // the file name decides, not a folder
+  EXPECT_EQ(labels::cmu_trial_from_path("01_01.bvh"), "01_01");
+  EXPECT_EQ(labels::cmu_trial_from_path("cmu_asfamc/09_06-run.amc"), "09_06");
+  EXPECT_EQ(labels::cmu_trial_from_path("cmu/143_42.bvh"), "143_42");
+  EXPECT_EQ(labels::cmu_trial_from_path("1_2.bvh"), "01_02");
+  EXPECT_EQ(labels::cmu_trial_from_path("sub\\16_01.bvh"), "16_01");
+  EXPECT_EQ(labels::cmu_trial_from_path("01.asf"), "");
+  EXPECT_EQ(labels::cmu_trial_from_path("09-run.asf"), "");
+  EXPECT_EQ(labels::cmu_trial_from_path("01_.bvh"), "");
+  EXPECT_EQ(labels::cmu_trial_from_path("other/bandai1_kick_normal_001.bvh"), "");
+  EXPECT_EQ(labels::cmu_trial_from_path("01_01/walk.bvh"), "");  // the file name decides, not a folder
 }
 
 TEST(CmuIndex, BundledIndexHoldsEveryTrial) {
-  const auto index = db::CmuTrialIndex::builtin();
+  const auto index = labels::CmuTrialIndex::builtin();
   EXPECT_EQ(index.size(), 2435u);  // MANIFEST: "2435 trials"
-  const db::CmuTrial* t = index.find("01_01");
+  const labels::CmuTrial* t = index.find("01_01");
   ASSERT_NE(t, nullptr);
   EXPECT_EQ(t->description, "playground - forward jumps, turn around");
   EXPECT_EQ(t->subject_description, "Subject #1 (climb, swing, hang on playground equipment)");
@@ -56,22 +56,22 @@ TEST(CmuIndex, BundledIndexHoldsEveryTrial) {
 }
 
 TEST(CmuIndex, MalformedLinesNameTheLine) {
-  EXPECT_EQ(error_of([] { db::CmuTrialIndex::parse("header\n01_01\t1\t1\twalk\n", "idx.tsv"); }),
+  EXPECT_EQ(error_of([] { labels::CmuTrialIndex::parse("header\n01_01\t1\t1\twalk\n", "idx.tsv"); }),
             "idx.tsv:2: expected 5 tab-separated columns (motion_id, subject, trial, description, "
             "subject_description), found 4");
-  EXPECT_EQ(error_of([] { db::CmuTrialIndex::parse("header\nx\t1\t1\twalk\tS\n", "idx.tsv"); }),
+  EXPECT_EQ(error_of([] { labels::CmuTrialIndex::parse("header\nx\t1\t1\twalk\tS\n", "idx.tsv"); }),
             "idx.tsv:2: motion id 'x' is not of the form NN_NN");
 }
 
 TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
-  const auto labeler = db::Labeler::builtin();
-  const db::Label a = labeler.label("cmu_mb/01_01.bvh");
+  const auto labeler = labels::Labeler::builtin();
+  const labels::Label a = labeler.label("cmu_mb/01_01.bvh");
   EXPECT_EQ(a.subject, "01");
   EXPECT_EQ(a.trial, "01_01");
   EXPECT_EQ(a.description, "playground - forward jumps, turn around");
   EXPECT_EQ(a.motion_type, "jump");
 
-  const db::Label b = labeler.label("cmu_asfamc/09_06-run.amc");
+  const labels::Label b = labeler.label("cmu_asfamc/09_06-run.amc");
   EXPECT_EQ(b.subject, "09");
   EXPECT_EQ(b.trial, "09_06");
   EXPECT_EQ(b.description, "run");
@@ -81,7 +81,7 @@ TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
   EXPECT_EQ(labeler.label("cmu_mb/05_06.bvh").motion_type, "dance");  // "dance - cartwheel-like start, ..."
   EXPECT_EQ(labeler.label("cmu_asfnames/16_01.bvh").motion_type, "jump");
   // 106_01 is described only as "clean"; its subject ("Female General Subject") names no type either.
-  const db::Label c = labeler.label("106_01.bvh");
+  const labels::Label c = labeler.label("106_01.bvh");
   EXPECT_EQ(c.description, "clean");
   EXPECT_EQ(c.motion_type, "unknown");
   // 122_01 "clean", but subject #122 is "Varying Height and Length Steps": the subject decides.
@@ -92,7 +92,7 @@ TEST(Labeler, AnnotatesClipMeta) {
   analysis::ClipMeta meta;
   meta.path = "cmu_asfamc/09_06-run.amc";
   meta.frames = 141;
-  db::Labeler::builtin().annotate(meta);
+  labels::Labeler::builtin().annotate(meta);
   EXPECT_EQ(meta.subject, "09");
   EXPECT_EQ(meta.trial, "09_06");
   EXPECT_EQ(meta.description, "run");
@@ -101,8 +101,8 @@ TEST(Labeler, AnnotatesClipMeta) {
 }
 
 TEST(Labeler, OtherFilesAreTypedByTheirName) {
-  const auto labeler = db::Labeler::builtin();
-  const db::Label a = labeler.label("other/bandai2_run_normal_001.bvh");
+  const auto labeler = labels::Labeler::builtin();
+  const labels::Label a = labeler.label("other/bandai2_run_normal_001.bvh");
   EXPECT_EQ(a.subject, "");
   EXPECT_EQ(a.trial, "bandai2_run_normal_001");
   EXPECT_EQ(a.description, "");
@@ -114,14 +114,14 @@ TEST(Labeler, OtherFilesAreTypedByTheirName) {
   EXPECT_EQ(labeler.label("other/test_simple.bvh").motion_type, "unknown");
   EXPECT_EQ(labeler.label("other/sinusoidal.bvh").motion_type, "unknown");
   // A CMU-style name that is not in the index falls through to its name: nothing to go on.
-  const db::Label d = labeler.label("999_01.bvh");
+  const labels::Label d = labeler.label("999_01.bvh");
   EXPECT_EQ(d.trial, "999_01");
   EXPECT_EQ(d.description, "");
   EXPECT_EQ(d.motion_type, "unknown");
 }
 
 TEST(Rules, MapDescriptionsInOrder) {
-  const auto rules = db::MotionTypeRules::builtin();
+  const auto rules = labels::MotionTypeRules::builtin();
   const std::map<std::string, std::string> expected{
       {"walk on uneven terrain", "walk"},
       {"Walk Backwards", "walk"},
@@ -155,13 +155,13 @@ TEST(Rules, MapDescriptionsInOrder) {
 }
 
 TEST(Rules, MalformedRulesNameTheLine) {
-  EXPECT_EQ(error_of([] { db::MotionTypeRules::parse("# c\nwalk\n", "r.tsv"); }),
+  EXPECT_EQ(error_of([] { labels::MotionTypeRules::parse("# c\nwalk\n", "r.tsv"); }),
             "r.tsv:2: expected 2 tab-separated columns (pattern, type), found 1");
-  EXPECT_EQ(error_of([] { db::MotionTypeRules::parse("walk\tslow walk\n", "r.tsv"); }),
+  EXPECT_EQ(error_of([] { labels::MotionTypeRules::parse("walk\tslow walk\n", "r.tsv"); }),
             "r.tsv:1: motion type 'slow walk' must be one word (letters, digits, '_', '-')");
-  EXPECT_EQ(error_of([] { db::MotionTypeRules::parse("\nwalk(\twalk\n", "r.tsv"); }).rfind("r.tsv:2: invalid pattern 'walk(': ", 0),
+  EXPECT_EQ(error_of([] { labels::MotionTypeRules::parse("\nwalk(\twalk\n", "r.tsv"); }).rfind("r.tsv:2: invalid pattern 'walk(': ", 0),
             0u);
-  const auto rules = db::MotionTypeRules::parse("run\trun\nwalk|run\twalk\n", "r.tsv");
+  const auto rules = labels::MotionTypeRules::parse("run\trun\nwalk|run\twalk\n", "r.tsv");
   EXPECT_EQ(rules.size(), 2u);
   EXPECT_EQ(rules.classify("walk and run"), "run");  // the first rule wins, wherever it matches
   EXPECT_EQ(rules.classify("WALK"), "walk");         // case-insensitive
@@ -169,13 +169,13 @@ TEST(Rules, MalformedRulesNameTheLine) {
 
 // The measured distribution of the rules over all CMU descriptions (docs/index.md quotes it).
 TEST(Rules, CoverTheCmuIndex) {
-  const auto labeler = db::Labeler::builtin();
+  const auto labeler = labels::Labeler::builtin();
   const std::set<std::string> known{"walk", "run", "jump", "kick", "dance", "box", "sports", "climb",
                                     "sit_stand", "gesture", "everyday", "martial_arts", "acrobatics",
                                     "swim", "animal", "exercise", "calibration", "unknown"};
   std::map<std::string, int> counts;
   for (const auto& [trial, info] : labeler.cmu_index().trials()) {
-    const db::Label label = labeler.label(trial + ".bvh");
+    const labels::Label label = labeler.label(trial + ".bvh");
     EXPECT_EQ(label.description, info.description);
     EXPECT_TRUE(known.contains(label.motion_type)) << label.motion_type;
     ++counts[label.motion_type];
@@ -190,7 +190,7 @@ TEST(Rules, CoverTheCmuIndex) {
 }
 
 TEST(UserLabels, OverrideByPathThenTrial) {
-  auto labeler = db::Labeler::builtin();
+  auto labeler = labels::Labeler::builtin();
   labeler.add_labels("path\tdescription\ttype\n"
                      "# a comment\n"
                      "\n"
@@ -200,30 +200,30 @@ TEST(UserLabels, OverrideByPathThenTrial) {
                      "./other/x.bvh\ta tango\t\n",
                      "labels.tsv");
   EXPECT_EQ(labeler.user_labels(), 4u);
-  const db::Label a = labeler.label("cmu_mb/01_01.bvh");
+  const labels::Label a = labeler.label("cmu_mb/01_01.bvh");
   EXPECT_EQ(a.description, "my own words");
   EXPECT_EQ(a.motion_type, "dance");
   EXPECT_EQ(a.trial, "01_01");
   // Another file of trial 01_01 is not this path: the CMU label stays.
   EXPECT_EQ(labeler.label("cmu_asfamc/01_01.amc").motion_type, "jump");
   // By trial: every file of trial 09_06; the description still comes from the CMU index.
-  const db::Label b = labeler.label("cmu_asfamc/09_06-run.amc");
+  const labels::Label b = labeler.label("cmu_asfamc/09_06-run.amc");
   EXPECT_EQ(b.description, "run");
   EXPECT_EQ(b.motion_type, "walk");
   EXPECT_EQ(labeler.label("cmu_daz/09_06.bvh").motion_type, "walk");
   // A description without a type: the rules read the user's description ("spinning" names
   // nothing, so the file name's "kick" decides).
-  const db::Label c = labeler.label("other/bandai1_kick_normal_001.bvh");
+  const labels::Label c = labeler.label("other/bandai1_kick_normal_001.bvh");
   EXPECT_EQ(c.description, "slow spinning");
   EXPECT_EQ(c.motion_type, "kick");
-  const db::Label d = labeler.label("other/x.bvh");
+  const labels::Label d = labeler.label("other/x.bvh");
   EXPECT_EQ(d.description, "a tango");
   EXPECT_EQ(d.motion_type, "dance");
 }
 
 TEST(UserLabels, ErrorsNameFileAndLine) {
   auto add = [](std::string text) {
-    return error_of([&] { db::Labeler::builtin().add_labels(text, "my.tsv"); });
+    return error_of([&] { labels::Labeler::builtin().add_labels(text, "my.tsv"); });
   };
   EXPECT_EQ(add("a.bvh\twalk\n"), "my.tsv:1: expected 3 tab-separated columns (path-or-trial, description, type), found 2");
   EXPECT_EQ(add("# x\na.bvh\t\t\n"), "my.tsv:2: 'a.bvh' has neither a description nor a type");
@@ -240,7 +240,7 @@ TEST(UserLabels, LoadsAFile) {
     std::ofstream out(file);
     out << "16_01\thigh jump\t\nfoo.bvh\twaltz\tx y\n";
   }
-  auto labeler = db::Labeler::builtin();
+  auto labeler = labels::Labeler::builtin();
   EXPECT_EQ(error_of([&] { labeler.load_labels_file(file); }),
             file.string() + ":2: motion type 'x y' must be one word (letters, digits, '_', '-')");
   EXPECT_EQ(error_of([&] { labeler.load_labels_file(dir / "missing.tsv"); }),
@@ -249,7 +249,7 @@ TEST(UserLabels, LoadsAFile) {
     std::ofstream out(file);
     out << "16_01\thigh jump\t\n";
   }
-  auto fresh = db::Labeler::builtin();
+  auto fresh = labels::Labeler::builtin();
   fresh.load_labels_file(file);
   EXPECT_EQ(fresh.label("cmu_asfnames/16_01.bvh").description, "high jump");
   std::filesystem::remove_all(dir);
