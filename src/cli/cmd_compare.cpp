@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/text_output.hpp"
 #include "io/load.hpp"
+#include "report/table3.hpp"
 
 namespace mocapkf::cli {
 
@@ -27,10 +28,6 @@ std::vector<std::string> compared_methods() {
     if (m.k != keyframes::KUse::None) out.emplace_back(m.id);
   return out;
 }
-
-// A bound (optimal: least eq. 2 error) is shown but is no contender: --markdown marks the best
-// of the others.
-bool is_bound(const std::string& method) { return keyframes::find_method(method).role == keyframes::Role::Bound; }
 
 std::string bound_names() {
   std::string out;
@@ -112,53 +109,26 @@ void print_mm_table(const std::vector<ClipRow>& rows, std::size_t methods) {
 }
 
 // The library-wide figures of ACL's regression reports, per method, over the clips whose unit is
-// known. As in the index's summary views (db/schema.cpp, migration 3): clips' p99s do not combine
-// exactly, so the worst clip's (an upper bound on the p99 over all frames) and their frame-weighted
-// mean are given; the share of frames within 1 cm is exact.
-void print_library_summary(const std::vector<ClipRow>& rows, const std::vector<std::string>& methods) {
-  struct Tally {
-    long long clips = 0, frames = 0, keys = 0, within = 0;
-    double max_cm = 0.0, max_p99_cm = 0.0, p99_frames_cm = 0.0;
-  };
-  std::vector<Tally> tally(methods.size());
-  int unknown = 0;
-  for (const ClipRow& r : rows) {
-    if (!r.result || r.result->methods.size() != methods.size()) continue;
-    if (!r.result->methods.front().metrics.frames_within_1cm) {  // the unit is the clip's: no method has it
-      ++unknown;
-      continue;
-    }
-    for (std::size_t i = 0; i < methods.size(); ++i) {
-      const eval::Metrics& e = r.result->methods[i].metrics;
-      Tally& t = tally[i];
-      ++t.clips;
-      t.frames += e.frames;
-      t.keys += e.k;
-      t.within += *e.frames_within_1cm;
-      t.max_cm = std::max(t.max_cm, e.pos_max_cm);
-      t.max_p99_cm = std::max(t.max_p99_cm, e.pos_p99_cm);
-      t.p99_frames_cm += e.pos_p99_cm * e.frames;
-    }
-  }
-  if (tally.empty() || tally.front().clips == 0) {
+// known (report::library_figures).
+void print_library_summary(const std::vector<const analysis::ClipAnalysis*>& clips, const std::vector<std::string>& methods) {
+  const report::LibraryFigures figures = report::library_figures(clips, methods);
+  if (figures.methods.empty() || figures.methods.front().clips == 0) {
     std::cout << "\nNo clip has a known length unit: no library figures in mm.\n";
     return;
   }
-  const auto clips = [](long long n) { return std::to_string(n) + (n == 1 ? " clip" : " clips"); };
-  std::cout << "\nLibrary-wide, over the " << clips(tally.front().clips) << " whose length unit is known"
-            << (unknown > 0 ? " (" + clips(unknown) + " without one left out)" : std::string()) << ". Ratio: "
+  const auto clip_count = [](long long n) { return std::to_string(n) + (n == 1 ? " clip" : " clips"); };
+  std::cout << "\nLibrary-wide, over the " << clip_count(figures.methods.front().clips) << " whose length unit is known"
+            << (figures.unknown_unit > 0 ? " (" + clip_count(figures.unknown_unit) + " without one left out)" : std::string())
+            << ". Ratio: "
             << "Σ K / Σ frames. p99: each clip's 99th percentile over frames of the worst joint's error (nearest rank); "
                "worst clip: the largest, an upper bound on the p99 over all frames; weighted: their mean weighted by "
                "frames. Within 1 cm: frames whose worst joint is within 1 cm, of all frames.\n\n"
             << "| method | clips | frames | ratio % | max mm | p99 mm (worst clip) | p99 mm (weighted) | within 1 cm % |\n"
             << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
-  for (std::size_t i = 0; i < methods.size(); ++i) {
-    const Tally& t = tally[i];
-    const double frames = static_cast<double>(t.frames);
-    std::cout << "| " << method_md(methods[i]) << " | " << t.clips << " | " << t.frames << " | "
-              << fixed(100.0 * static_cast<double>(t.keys) / frames, 2) << " | " << mm_cell(t.max_cm, 1) << " | "
-              << mm_cell(t.max_p99_cm, 1) << " | " << mm_cell(t.p99_frames_cm / frames, 1) << " | "
-              << fixed(100.0 * static_cast<double>(t.within) / frames, 1) << " |\n";
+  for (const report::LibraryTotals& t : figures.methods) {
+    std::cout << "| " << method_md(t.method) << " | " << t.clips << " | " << t.frames << " | " << fixed(t.ratio_pct(), 2)
+              << " | " << mm_cell(t.max_cm, 1) << " | " << mm_cell(t.worst_p99_cm, 1) << " | "
+              << mm_cell(t.weighted_p99_cm(), 1) << " | " << fixed(t.within_1cm_pct(), 1) << " |\n";
   }
 }
 
@@ -182,70 +152,46 @@ void print_markdown(const std::vector<ClipRow>& rows) {
   std::cout << '\n';
 
   const std::size_t n = methods.size();
-  std::vector<double> sum_paper(n, 0.0), sum_mean(n, 0.0), sum_max(n, 0.0);
-  std::vector<int> best_paper_count(n, 0), best_mean_count(n, 0), le_uniform_paper(n, 0), le_uniform_mean(n, 0),
-      le_uniform_max(n, 0);
-  int analysed = 0;
-  const auto uniform_at = std::find(methods.begin(), methods.end(), keyframes::Uniform::info.id);
-  const std::size_t uniform = static_cast<std::size_t>(uniform_at - methods.begin());
-
+  std::vector<const analysis::ClipAnalysis*> analysed;
   for (const ClipRow& r : rows) {
     if (!r.result || r.result->methods.size() != n) {
       std::cout << "| " << cell_text(short_name(r.file)) << " | error: " << cell_text(r.error) << " |\n";
       continue;
     }
-    ++analysed;
+    analysed.push_back(&*r.result);
     const auto& ms = r.result->methods;
-    double best_paper = std::numeric_limits<double>::infinity(), best_max = best_paper, best_mean = best_paper;
-    for (const auto& m : ms) {
-      if (is_bound(m.method)) continue;
-      best_paper = std::min(best_paper, m.metrics.paper_error);
-      best_max = std::min(best_max, m.metrics.pos_max_pct);
-      best_mean = std::min(best_mean, m.metrics.pos_mean_pct);
-    }
+    const report::ClipBest best = report::best_of_contenders(ms);
     const eval::Metrics& first = ms.front().metrics;
     std::cout << "| " << cell_text(short_name(r.file)) << " | " << r.result->frames << " | " << first.k << " | "
               << fixed(first.ratio_pct, 1) << " |";
     for (std::size_t i = 0; i < n; ++i) {
       const eval::Metrics& e = ms[i].metrics;
-      const bool contender = !is_bound(ms[i].method);
-      const bool bold_paper = contender && e.paper_error == best_paper;
-      const bool bold_max = contender && e.pos_max_pct == best_max;
+      const bool contender = !report::is_bound(ms[i].method);
+      const bool bold_paper = contender && e.paper_error == best.paper_error;
+      const bool bold_max = contender && e.pos_max_pct == best.pos_max_pct;
       std::cout << ' ' << (bold_paper ? "**" : "") << fixed(e.paper_error, 2) << (bold_paper ? "**" : "") << " · "
                 << (bold_max ? "**" : "") << fixed(e.pos_max_pct, 1) << (bold_max ? "**" : "");
       if (std::isfinite(e.pos_max_cm)) std::cout << " (" << fixed(e.pos_max_cm, 1) << " cm)";
       std::cout << " |";
-      sum_paper[i] += e.paper_error;
-      sum_mean[i] += e.pos_mean_pct;
-      sum_max[i] += e.pos_max_pct;
-      best_paper_count[i] += bold_paper;
-      best_mean_count[i] += contender && e.pos_mean_pct == best_mean;
-      if (uniform < n) {
-        const eval::Metrics& u = ms[uniform].metrics;
-        le_uniform_paper[i] += e.paper_error <= u.paper_error;
-        le_uniform_mean[i] += e.pos_mean_pct <= u.pos_mean_pct;
-        le_uniform_max[i] += e.pos_max_pct <= u.pos_max_pct;
-      }
     }
     std::cout << '\n';
   }
-  if (analysed == 0) return;
+  const report::CompareSummary summary = report::summarise_methods(analysed, methods);
+  if (summary.clips == 0) return;
 
-  const double count = analysed;
-  std::cout << "\nOver " << analysed << " clips (means of the per-clip values; position errors in % of height):\n\n"
+  std::cout << "\nOver " << summary.clips << " clips (means of the per-clip values; position errors in % of height):\n\n"
             << "| method | paper error | mean pos. error | max pos. error | best paper error | best mean pos. "
                "error | ≤ uniform: paper / mean pos. / max pos. |\n|---|---:|---:|---:|---:|---:|---|\n";
-  for (std::size_t i = 0; i < n; ++i) {
-    const bool contender = !is_bound(methods[i]);
-    std::cout << "| " << methods[i] << " | " << fixed(sum_paper[i] / count, 2) << " | " << fixed(sum_mean[i] / count, 2)
-              << " | " << fixed(sum_max[i] / count, 2) << " | " << (contender ? std::to_string(best_paper_count[i]) : "–")
-              << " | " << (contender ? std::to_string(best_mean_count[i]) : "–") << " | ";
-    if (uniform < n)
-      std::cout << le_uniform_paper[i] << " / " << le_uniform_mean[i] << " / " << le_uniform_max[i] << " of " << analysed;
+  for (const report::MethodTotals& t : summary.methods) {
+    std::cout << "| " << t.method << " | " << fixed(t.mean_paper_error, 2) << " | " << fixed(t.mean_pos_mean_pct, 2)
+              << " | " << fixed(t.mean_pos_max_pct, 2) << " | " << (t.bound ? "–" : std::to_string(t.best_paper_error))
+              << " | " << (t.bound ? "–" : std::to_string(t.best_pos_mean)) << " | ";
+    if (summary.has_uniform)
+      std::cout << t.le_uniform_paper << " / " << t.le_uniform_mean << " / " << t.le_uniform_max << " of " << summary.clips;
     std::cout << " |\n";
   }
   print_mm_table(rows, n);
-  print_library_summary(rows, methods);
+  print_library_summary(analysed, methods);
 }
 
 void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
