@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "site/site.hpp"
@@ -77,17 +78,7 @@ void add_browse_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->footer("Exit codes: 0 ok, 1 some source files could not be read for playback (named on stderr), "
               "2 usage, 4 no usable index or the site cannot be written.");
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = run_browse(*o);
-    } catch (const db::DbError& e) {
-      std::cerr << "mocapkf browse: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf browse: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [o] { return run_browse(*o); });
 }
 
 }  // namespace mocapkf::cli

@@ -12,6 +12,7 @@
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "io/load.hpp"
 #include "report/table3.hpp"
@@ -232,9 +233,10 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                 "max, p99, share of frames within 1 cm)")
       ->excludes(json);
   add_analysis_options(cmd, args->analysis);
-  cmd->callback([args, &exit_code] {
+  // A file that fails is a row of the answer (named on stderr, exit code 1), not the end of it.
+  set_command(cmd, exit_code, OnError::InputFailed, [args] {
     finish_analysis_options(args->analysis, compared_methods());
-    exit_code = kExitOk;
+    int code = kExitOk;
     std::vector<ClipRow> rows;
     for (const std::string& file : args->files) {
       try {
@@ -261,10 +263,11 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         if (args->json) std::cout << json_text(nlohmann::json{{"file", file}, {"error", e.what()}}) << '\n';
         if (args->markdown) rows.push_back({file, std::nullopt, e.what()});
         std::cerr << "mocapkf compare: " << e.what() << '\n';
-        exit_code = kExitInputFailed;
+        code = kExitInputFailed;
       }
     }
     if (args->markdown) print_markdown(rows);
+    return code;
   });
 }
 

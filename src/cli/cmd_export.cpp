@@ -11,6 +11,7 @@
 #include "analysis/analyse.hpp"
 #include "batch/scan.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
@@ -167,20 +168,10 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->add_flag("--force", o->force, "Overwrite existing output files (never a file of the indexed library)");
-  cmd->callback([o, &exit_code] {
+  set_command(cmd, exit_code, OnError::InputFailed, [o] {
     if (!o->keyframes_out && !o->reconstructed_out)
       throw CLI::ValidationError("export", "give --keyframes OUT.bvh and/or --reconstructed OUT.bvh");
-    try {
-      exit_code = run_export(*o);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const db::DbError& e) {
-      std::cerr << "mocapkf export: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf export: " << e.what() << '\n';
-      exit_code = kExitInputFailed;
-    }
+    return run_export(*o);
   });
 }
 

@@ -8,6 +8,7 @@
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "io/load.hpp"
 
@@ -85,15 +86,15 @@ void add_extract_command(CLI::App& app, int& exit_code) {
                 "One JSON object: file, frames, method, k, ratio_pct, keyframes, paper_error, pos_mean, pos_max "
                 "(pos_* in % of height), plus paper_rmse, pos_*_cm, first_frame, params, ...");
   add_analysis_options(cmd, args->analysis);
-  cmd->callback([args, &exit_code] {
+  set_command(cmd, exit_code, OnError::InputFailed, [args] {
     try {
-      exit_code = run_extract(*args);
+      return run_extract(*args);
     } catch (const CLI::Error&) {
       throw;
     } catch (const std::exception& e) {
+      // --json answers on stdout too; the exit code and the message are the policy's.
       if (args->json) std::cout << json_text(nlohmann::json{{"file", args->file}, {"error", e.what()}}) << '\n';
-      std::cerr << "mocapkf extract: " << e.what() << '\n';
-      exit_code = kExitInputFailed;
+      throw;
     }
   });
 }

@@ -10,6 +10,7 @@
 #include "batch/index_run.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "cli/progress.hpp"
 #include "labels/labels.hpp"
@@ -261,16 +262,7 @@ void add_index_command(CLI::App& app, int& exit_code) {
   cmd->footer("Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
               "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
               "130 interrupted (committed work is kept).");
-  cmd->callback([a, &exit_code] {
-    try {
-      exit_code = run_index_command(*a);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf index: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [a] { return run_index_command(*a); });
 }
 
 }  // namespace mocapkf::cli

@@ -13,6 +13,7 @@
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "io/load.hpp"
 #include "io/parse_error.hpp"
@@ -146,7 +147,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", options->json, "one JSON object per file, one per line");
   cmd->add_option("--asf", options->asf, "skeleton for every .amc given (instead of pairing by name)");
   add_read_limit_options(cmd, options->limits);
-  cmd->callback([options, &exit_code] { exit_code = run_info(*options); });
+  set_command(cmd, exit_code, OnError::InputFailed, [options] { return run_info(*options); });
 }
 
 }  // namespace mocapkf::cli

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/progress.hpp"
 #include "db/merge.hpp"
 
@@ -51,14 +52,7 @@ void add_merge_command(CLI::App& app, int& exit_code) {
   cmd->footer("Only shards that changed since the last merge are copied again. Exit codes: 0 merged (files that failed to index are "
               "listed by 'mocapkf query --failures'), 4 fatal (a shard missing, given twice, of another N or other parameters, "
               "incomplete or corrupt; the merged index is then left as it was).");
-  cmd->callback([a, &exit_code] {
-    try {
-      exit_code = run_merge_command(*a);
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf merge: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [a] { return run_merge_command(*a); });
 }
 
 }  // namespace mocapkf::cli

@@ -6,6 +6,7 @@
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "io/load.hpp"
 #include "report/svg.hpp"
 
@@ -42,32 +43,27 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--distances", args->distances, "Also draw the nine raw distances under the curve");
   cmd->add_option("--poses", args->poses_out, "Also write a strip of the key poses (stick figures) to this SVG");
   add_analysis_options(cmd, args->analysis);
-  cmd->callback([args, &exit_code] {
+  set_command(cmd, exit_code, OnError::InputFailed, [args] {
     finish_analysis_options(args->analysis, {args->method});
     args->analysis.options.keep_curve = true;
-    try {
-      const motion::Clip clip = io::load_clip(args->file, {.asf = {}, .limits = args->analysis.limits});
-      const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args->analysis.options);
-      report::CurvePlotOptions plot;
-      plot.title = std::filesystem::path(args->file).filename().string();
-      plot.with_distances = args->distances;
-      write_text(args->out, report::feature_curve_svg(result, 0, clip.frame_time, plot));
-      std::cerr << "wrote " << args->out << '\n';
-      if (args->poses_out) {
-        std::vector<int> frames;  // key frames are indices into the analysed frames
-        for (int f : result.methods.front().keyframes) frames.push_back(f + result.first_frame);
-        const std::vector<report::Pose> poses = report::clip_poses(clip, frames);
-        report::PoseStripOptions strip;
-        strip.title = plot.title + " — key poses";
-        write_text(*args->poses_out,
-                   report::key_poses_svg(report::parents_of(clip.skeleton), poses, report::side_camera(poses), strip));
-        std::cerr << "wrote " << *args->poses_out << '\n';
-      }
-      exit_code = kExitOk;
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf plot: " << e.what() << '\n';
-      exit_code = kExitInputFailed;
+    const motion::Clip clip = io::load_clip(args->file, {.asf = {}, .limits = args->analysis.limits});
+    const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args->analysis.options);
+    report::CurvePlotOptions plot;
+    plot.title = std::filesystem::path(args->file).filename().string();
+    plot.with_distances = args->distances;
+    write_text(args->out, report::feature_curve_svg(result, 0, clip.frame_time, plot));
+    std::cerr << "wrote " << args->out << '\n';
+    if (args->poses_out) {
+      std::vector<int> frames;  // key frames are indices into the analysed frames
+      for (int f : result.methods.front().keyframes) frames.push_back(f + result.first_frame);
+      const std::vector<report::Pose> poses = report::clip_poses(clip, frames);
+      report::PoseStripOptions strip;
+      strip.title = plot.title + " — key poses";
+      write_text(*args->poses_out,
+                 report::key_poses_svg(report::parents_of(clip.skeleton), poses, report::side_camera(poses), strip));
+      std::cerr << "wrote " << *args->poses_out << '\n';
     }
+    return static_cast<int>(kExitOk);
   });
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "cli/index_tables.hpp"
 #include "db/queries.hpp"
@@ -162,14 +163,7 @@ void add_query_command(CLI::App& app, int& exit_code) {
     failures->excludes(clip_only);
   }
   failures->excludes(o->type_option);
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = run_query(*o);
-    } catch (const db::DbError& e) {
-      std::cerr << "mocapkf query: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [o] { return run_query(*o); });
 }
 
 }  // namespace mocapkf::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "cli/index_tables.hpp"
 #include "db/queries.hpp"
@@ -115,14 +116,7 @@ void add_show_command(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
   cmd->add_flag("--json", o->json, "JSON instead of text");
-  cmd->callback([o, &exit_code] {
-    try {
-      exit_code = run_show(*o);
-    } catch (const db::DbError& e) {
-      std::cerr << "mocapkf show: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [o] { return run_show(*o); });
 }
 
 }  // namespace mocapkf::cli

@@ -9,6 +9,7 @@
 
 #include "batch/synth_library.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/progress.hpp"
 #include "labels/labels.hpp"
 
@@ -80,7 +81,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("!--no-tpose", args->options.insert_tpose, "Do not start BVH clips with the sources' cgspeed T-pose frame");
   cmd->add_flag("--json", args->json, "Print the summary as JSON: clips, frames, bytes, seconds, ...");
-  cmd->callback([args, &exit_code] {
+  set_command(cmd, exit_code, OnError::Fatal, [args] {
     const batch::SynthSources sources = load_sources(*args);
     const labels::CmuTrialIndex index = labels::CmuTrialIndex::builtin();
     std::vector<std::string> cmu;
@@ -108,7 +109,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
                 << human_count(s.bytes / std::max(s.seconds, 1e-9)) << "B/s)\n";
       for (const auto& [source, n] : s.clips_by_source) std::cout << "  " << source << ": " << n << " clips\n";
     }
-    exit_code = kExitOk;
+    return static_cast<int>(kExitOk);
   });
 }
 
