@@ -10,9 +10,10 @@
 #include "batch/index_run.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
+#include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
 #include "cli/progress.hpp"
-#include "db/labels.hpp"
+#include "labels/labels.hpp"
 #include "db/run_lock.hpp"
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
@@ -180,7 +181,7 @@ int run_index_command(IndexArgs& a) {
     std::cerr << "mocapkf index: " << *problem << '\n';
     return kExitFatal;
   }
-  db::Labeler labeler = db::Labeler::builtin();
+  labels::Labeler labeler = labels::Labeler::builtin();
   if (a.labels) labeler.load_labels_file(*a.labels);
 
   // One run per database: a second one would redo the same work and interleave its batches.
@@ -261,16 +262,7 @@ void add_index_command(CLI::App& app, int& exit_code) {
   cmd->footer("Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
               "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
               "130 interrupted (committed work is kept).");
-  cmd->callback([a, &exit_code] {
-    try {
-      exit_code = run_index_command(*a);
-    } catch (const CLI::Error&) {
-      throw;
-    } catch (const std::exception& e) {
-      std::cerr << "mocapkf index: " << e.what() << '\n';
-      exit_code = kExitFatal;
-    }
-  });
+  set_command(cmd, exit_code, OnError::Fatal, [a] { return run_index_command(*a); });
 }
 
 }  // namespace mocapkf::cli
