@@ -84,13 +84,29 @@ batch::IndexRequest request_for(const fs::path& dir) {
   return request;
 }
 
-// A small library: three copies of one real clip, one in a subfolder.
-void make_library(const TempDir& dir) {
-  dir.copy(kData / "other/sinusoidal.bvh", "a.bvh");
-  dir.copy(kData / "other/sinusoidal.bvh", "b.bvh");
-  fs::create_directories(dir / "sub");
-  dir.copy(kData / "other/sinusoidal.bvh", "sub/c.bvh");
-}
+// A small library (three copies of one real clip, one in a subfolder), an empty index, and the
+// request that indexes the one into the other.
+class SmallLibrary : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir.copy(kData / "other/sinusoidal.bvh", "a.bvh");
+    dir.copy(kData / "other/sinusoidal.bvh", "b.bvh");
+    fs::create_directories(dir / "sub");
+    dir.copy(kData / "other/sinusoidal.bvh", "sub/c.bvh");
+  }
+  TempDir dir;
+  MemoryStore store;
+  batch::IndexRequest request = request_for(dir.path());
+};
+
+// Eight copies of one real clip, to be split into shards.
+class EightClips : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    for (int i = 0; i < 8; ++i) dir.copy(kData / "other/sinusoidal.bvh", "clip_" + std::to_string(i) + ".bvh");
+  }
+  TempDir dir;
+};
 
 }  // namespace
 
@@ -149,11 +165,7 @@ TEST(IndexRun, ASecondRunSkipsEveryUnchangedFileAndForceRedoesThem) {
   EXPECT_EQ(redone.failed, 6);
 }
 
-TEST(IndexRun, AChangedParameterReindexesEveryFile) {
-  TempDir dir;
-  make_library(dir);
-  MemoryStore store;
-  batch::IndexRequest request = request_for(dir.path());
+TEST_F(SmallLibrary, AChangedParameterReindexesEveryFile) {
   EXPECT_EQ(batch::run_index(request, store).indexed, 3);
   request.options.analysis.params.k = 3;
   const batch::IndexReport report = batch::run_index(request, store);
@@ -161,11 +173,7 @@ TEST(IndexRun, AChangedParameterReindexesEveryFile) {
   EXPECT_EQ(report.indexed, 3);
 }
 
-TEST(IndexRun, PruneRemovesOnlyRowsOfFilesThatAreGone) {
-  TempDir dir;
-  make_library(dir);
-  MemoryStore store;
-  batch::IndexRequest request = request_for(dir.path());
+TEST_F(SmallLibrary, PruneRemovesOnlyRowsOfFilesThatAreGone) {
   batch::run_index(request, store);
   ASSERT_EQ(store.paths(), (std::set<std::string>{"a.bvh", "b.bvh", "sub/c.bvh"}));
 
@@ -182,11 +190,7 @@ TEST(IndexRun, PruneRemovesOnlyRowsOfFilesThatAreGone) {
   EXPECT_EQ(store.paths(), (std::set<std::string>{"a.bvh", "sub/c.bvh"}));
 }
 
-TEST(IndexRun, PruneNeverRemovesRowsUnderAFolderThatCouldNotBeRead) {
-  TempDir dir;
-  make_library(dir);
-  MemoryStore store;
-  batch::IndexRequest request = request_for(dir.path());
+TEST_F(SmallLibrary, PruneNeverRemovesRowsUnderAFolderThatCouldNotBeRead) {
   batch::run_index(request, store);
 
   // The walk could not list sub/ (as when it is unreadable; injected: the tests may run as root).
@@ -213,9 +217,7 @@ TEST(IndexRun, PruneNeverRemovesRowsUnderAFolderThatCouldNotBeRead) {
   EXPECT_EQ(store.paths(), (std::set<std::string>{"b.bvh"}));
 }
 
-TEST(IndexRun, EachShardIndexesItsShareAndTogetherTheyCoverTheLibrary) {
-  TempDir dir;
-  for (int i = 0; i < 8; ++i) dir.copy(kData / "other/sinusoidal.bvh", "clip_" + std::to_string(i) + ".bvh");
+TEST_F(EightClips, EachShardIndexesItsShareAndTogetherTheyCoverTheLibrary) {
   const std::vector<batch::Job> all = batch::scan_library(dir.path()).jobs;
   std::set<std::string> covered;
   std::int64_t seen = 0;
@@ -236,9 +238,7 @@ TEST(IndexRun, EachShardIndexesItsShareAndTogetherTheyCoverTheLibrary) {
   EXPECT_EQ(covered.size(), 8u);
 }
 
-TEST(IndexRun, AShardDropsRowsOfFilesThatMovedToAnotherShard) {
-  TempDir dir;
-  for (int i = 0; i < 8; ++i) dir.copy(kData / "other/sinusoidal.bvh", "clip_" + std::to_string(i) + ".bvh");
+TEST_F(EightClips, AShardDropsRowsOfFilesThatMovedToAnotherShard) {
   MemoryStore store;
   batch::IndexRequest request = request_for(dir.path());
   batch::run_index(request, store);  // the whole library, as if the partition had moved everything here
@@ -250,11 +250,7 @@ TEST(IndexRun, AShardDropsRowsOfFilesThatMovedToAnotherShard) {
   EXPECT_EQ(report.skipped, static_cast<std::int64_t>(mine));
 }
 
-TEST(IndexRun, ACancelledRunWritesNothingNewAndPrunesNothing) {
-  TempDir dir;
-  make_library(dir);
-  MemoryStore store;
-  batch::IndexRequest request = request_for(dir.path());
+TEST_F(SmallLibrary, ACancelledRunWritesNothingNewAndPrunesNothing) {
   store.rows["gone.bvh"].meta.path = "gone.bvh";
   std::atomic<bool> cancel{true};
   batch::IndexCallbacks callbacks;
