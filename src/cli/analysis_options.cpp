@@ -6,6 +6,8 @@
 #include <memory>
 #include <sstream>
 
+#include "eval/metrics_json.hpp"
+
 namespace mocapkf::cli {
 
 namespace {
@@ -143,18 +145,6 @@ nlohmann::json json_number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
 
-nlohmann::json metrics_json(const eval::Metrics& m) {
-  return {{"k", m.k},
-          {"ratio_pct", json_number(m.ratio_pct)},
-          {"paper_error", json_number(m.paper_error)},
-          {"paper_rmse", json_number(m.paper_rmse)},
-          {"pos_mean", json_number(m.pos_mean_pct)},
-          {"pos_max", json_number(m.pos_max_pct)},
-          {"pos_mean_cm", json_number(m.pos_mean_cm)},
-          {"pos_max_cm", json_number(m.pos_max_cm)},
-          {"pos_p99", json_number(m.pos_p99_pct)},
-          {"pos_p99_cm", json_number(m.pos_p99_cm)},
-          {"frames_within_1cm", m.frames_within_1cm ? nlohmann::json(*m.frames_within_1cm) : nlohmann::json(nullptr)}};
-}
+nlohmann::json metrics_json(const eval::Metrics& m) { return eval::metrics_json(eval::metric_values(m)); }
 
 }  // namespace mocapkf::cli

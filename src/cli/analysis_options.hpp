@@ -43,9 +43,7 @@ std::vector<std::string> split_methods(const std::string& text);
 // NaN and inf become null: JSON has no such numbers.
 nlohmann::json json_number(double value);
 
-// The keys `ratio_pct, paper_error, paper_rmse, pos_mean, pos_max, pos_mean_cm, pos_max_cm,
-// pos_p99, pos_p99_cm, frames_within_1cm` (pos_mean/pos_max/pos_p99 in % of skeleton height;
-// *_cm and frames_within_1cm null when the unit is unknown), plus `k`.
+// eval::metrics_json of `metrics` (eval/metrics_json.hpp: the keys and their units).
 nlohmann::json metrics_json(const eval::Metrics& metrics);
 
 }  // namespace mocapkf::cli

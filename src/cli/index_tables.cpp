@@ -1,6 +1,7 @@
 #include "cli/index_tables.hpp"
 
 #include "cli/text_output.hpp"
+#include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
 
 #include <algorithm>
@@ -144,23 +145,34 @@ nlohmann::json to_json(const db::Summary& summary) {
   return {{"by_type", by_type}, {"all_types", all}};
 }
 
+namespace {
+
+// An index row's metrics, for the one metrics → JSON mapping (eval/metrics_json.hpp).
+eval::MetricValues metric_values(const db::MethodStats& m) {
+  eval::MetricValues v;
+  v.k = m.k;
+  v.ratio_pct = m.ratio_pct;
+  v.paper_error = m.paper_error;
+  v.paper_rmse = m.paper_rmse;
+  v.pos_mean_pct = m.pos_mean_pct;
+  v.pos_max_pct = m.pos_max_pct;
+  v.pos_p99_pct = m.pos_p99_pct;
+  v.pos_mean_cm = m.pos_mean_cm;
+  v.pos_max_cm = m.pos_max_cm;
+  v.pos_p99_cm = m.pos_p99_cm;
+  v.pos_mean = m.pos_mean;
+  v.pos_max = m.pos_max;
+  v.pos_p99 = m.pos_p99;
+  v.frames_within_1cm = m.frames_within_1cm;
+  return v;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
-  nlohmann::json j{{"method", m.method},
-                   {"role", std::string(keyframes::role_label(m.method))},
-                   {"k", m.k},
-                   {"ratio_pct", m.ratio_pct},
-                   {"paper_error", optional_json(m.paper_error)},
-                   {"paper_rmse", optional_json(m.paper_rmse)},
-                   {"pos_mean", optional_json(m.pos_mean)},
-                   {"pos_max", optional_json(m.pos_max)},
-                   {"pos_mean_pct", optional_json(m.pos_mean_pct)},
-                   {"pos_max_pct", optional_json(m.pos_max_pct)},
-                   {"pos_mean_cm", optional_json(m.pos_mean_cm)},
-                   {"pos_max_cm", optional_json(m.pos_max_cm)},
-                   {"pos_p99", optional_json(m.pos_p99)},
-                   {"pos_p99_pct", optional_json(m.pos_p99_pct)},
-                   {"pos_p99_cm", optional_json(m.pos_p99_cm)},
-                   {"frames_within_1cm", optional_json(m.frames_within_1cm)}};
+  nlohmann::json j = eval::metrics_json(metric_values(m));
+  j["method"] = m.method;
+  j["role"] = std::string(keyframes::role_label(m.method));
   if (with_frames) {
     j["params"] = m.params;
     j["keyframes"] = m.frames;

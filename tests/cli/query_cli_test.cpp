@@ -183,8 +183,12 @@ TEST_F(QueryCli, ListFiltersAndJson) {
   EXPECT_EQ(j[2]["methods"][0]["k"], 110);  // round(4 % of 2752)
   EXPECT_NEAR(j[2]["methods"][0]["pos_max_cm"].get<double>(), 3.5, 1e-12);
   EXPECT_TRUE(j[2]["methods"][1]["pos_max_cm"].is_null());
-  EXPECT_NEAR(j[2]["methods"][0]["pos_p99"].get<double>(), 1.5 * 0.7, 1e-12);
-  EXPECT_NEAR(j[2]["methods"][0]["pos_p99_pct"].get<double>(), 1.5, 1e-12);
+  // One unit per key, as in extract and compare (eval/metrics_json.hpp): % of height, cm, file units.
+  EXPECT_NEAR(j[2]["methods"][0]["pos_p99"].get<double>(), 1.5, 1e-12);
+  EXPECT_NEAR(j[2]["methods"][0]["pos_p99_units"].get<double>(), 1.5 * 0.7, 1e-12);
+  EXPECT_NEAR(j[2]["methods"][0]["pos_mean"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j[2]["methods"][0]["pos_max_units"].get<double>(), 2 * 0.7, 1e-12);
+  EXPECT_FALSE(j[2]["methods"][0].contains("pos_p99_pct"));
   EXPECT_NEAR(j[2]["methods"][0]["pos_p99_cm"].get<double>(), 2.5, 1e-12);
   EXPECT_EQ(j[2]["methods"][0]["frames_within_1cm"], 2000);
   EXPECT_TRUE(j[2]["methods"][1]["frames_within_1cm"].is_null());

@@ -1,0 +1,86 @@
+// The one metrics → JSON mapping (eval/metrics_json.hpp): its keys, one unit each, and null for
+// what is not known.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+
+#include "eval/metrics_json.hpp"
+
+using namespace mocapkf;
+
+namespace {
+
+eval::Metrics known_unit() {
+  eval::Metrics m;
+  m.frames = 200;
+  m.k = 10;
+  m.ratio_pct = 5;
+  m.paper_error = 4;
+  m.paper_rmse = 2;
+  m.pos_mean = 1.4;  // file units of a 70-unit skeleton: 2 % of its height
+  m.pos_max = 3.5;
+  m.pos_p99 = 2.8;
+  m.pos_mean_pct = 2;
+  m.pos_max_pct = 5;
+  m.pos_p99_pct = 4;
+  m.pos_mean_cm = 0.5;
+  m.pos_max_cm = 1.25;
+  m.pos_p99_cm = 1;
+  m.frames_within_1cm = 190;
+  return m;
+}
+
+}  // namespace
+
+TEST(MetricsJson, EveryKeyOnceWithItsUnit) {
+  const nlohmann::json j = eval::metrics_json(eval::metric_values(known_unit()));
+  std::set<std::string> keys;
+  for (const auto& [key, value] : j.items()) keys.insert(key);
+  EXPECT_EQ(keys, (std::set<std::string>{"k", "ratio_pct", "paper_error", "paper_rmse", "pos_mean", "pos_max", "pos_p99",
+                                         "pos_mean_cm", "pos_max_cm", "pos_p99_cm", "pos_mean_units", "pos_max_units",
+                                         "pos_p99_units", "frames_within_1cm"}));
+  EXPECT_EQ(j["k"], 10);
+  EXPECT_EQ(j["ratio_pct"], 5.0);
+  EXPECT_EQ(j["paper_error"], 4.0);
+  EXPECT_EQ(j["paper_rmse"], 2.0);
+  EXPECT_EQ(j["pos_mean"], 2.0);  // % of height, not file units
+  EXPECT_EQ(j["pos_max"], 5.0);
+  EXPECT_EQ(j["pos_p99"], 4.0);
+  EXPECT_EQ(j["pos_mean_cm"], 0.5);
+  EXPECT_EQ(j["pos_max_cm"], 1.25);
+  EXPECT_EQ(j["pos_p99_cm"], 1.0);
+  EXPECT_EQ(j["pos_mean_units"], 1.4);
+  EXPECT_EQ(j["pos_max_units"], 3.5);
+  EXPECT_EQ(j["pos_p99_units"], 2.8);
+  EXPECT_EQ(j["frames_within_1cm"], 190);
+}
+
+TEST(MetricsJson, AnUnknownUnitAndNonFiniteValuesAreNull) {
+  eval::Metrics m = known_unit();
+  m.pos_mean_cm = m.pos_max_cm = m.pos_p99_cm = std::nan("");  // what eval::measure leaves unknown
+  m.frames_within_1cm.reset();
+  m.paper_error = std::numeric_limits<double>::infinity();
+  const nlohmann::json j = eval::metrics_json(eval::metric_values(m));
+  EXPECT_TRUE(j["pos_mean_cm"].is_null());
+  EXPECT_TRUE(j["pos_max_cm"].is_null());
+  EXPECT_TRUE(j["pos_p99_cm"].is_null());
+  EXPECT_TRUE(j["frames_within_1cm"].is_null());
+  EXPECT_TRUE(j["paper_error"].is_null());
+  EXPECT_EQ(j["pos_mean"], 2.0);
+}
+
+TEST(MetricsJson, AnIndexRowWithoutAColumnIsNullThere) {
+  eval::MetricValues v;  // as db::MethodStats of a row written before pos_p99 existed
+  v.k = 3;
+  v.ratio_pct = 1.5;
+  v.pos_mean_pct = 0.25;
+  const nlohmann::json j = eval::metrics_json(v);
+  EXPECT_EQ(j["k"], 3);
+  EXPECT_EQ(j["pos_mean"], 0.25);
+  EXPECT_TRUE(j["pos_p99"].is_null());
+  EXPECT_TRUE(j["pos_p99_units"].is_null());
+  EXPECT_TRUE(j["paper_rmse"].is_null());
+}
