@@ -38,10 +38,11 @@ for i in $(seq "$runs"); do
   echo "browse (re-run $i):    $(timed | tr '\n' ' ')"
 done
 echo "site: $(du -sm "$work/site" | cut -f1) MB; by folder (MB): $(cd "$work/site" && for d in clips play thumbs data assets; do printf '%s %s; ' "$d" "$(du -sm "$d" | cut -f1)"; done)"
-echo "playback per clip: $(( $(du -sb "$work/site/play" | cut -f1) / $(ls "$work/site/play" | wc -l) )) bytes; clip page: $(( $(du -sb "$work/site/clips" | cut -f1) / $(ls "$work/site/clips" | wc -l) )) bytes"
+pages=$(find "$work/site/clips" -name '*.html' | wc -l); plays=$(find "$work/site/play" -name '*.js' | wc -l)
+echo "playback per clip: $(( $(du -sb "$work/site/play" | cut -f1) / (plays > 0 ? plays : 1) )) bytes; clip page: $(( $(du -sb "$work/site/clips" | cut -f1) / (pages > 0 ? pages : 1) )) bytes"
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg)"
 node tests/browser/load_time.js "file://$work/site/index.html" "$runs"
-first=$(ls "$work/site/clips" | head -1)
+first=$(cd "$work/site/clips" && set -- *.html && echo "$1")  # not `ls | head`: SIGPIPE under pipefail
 node tests/browser/load_time.js "file://$work/site/clips/$first" "$runs"
 node tests/browser/library_scale.js --bench "$work/site" 25000 "$runs"
 node tests/browser/play_fps.js "file://$work/site/clips/$first" 3 "$runs"

@@ -8,7 +8,7 @@ const fs = require("node:fs");
 const net = require("node:net");
 const os = require("node:os");
 const path = require("node:path");
-const puppeteer = require("puppeteer-core");
+const { launch } = require("./chromium");
 
 const [binary, dataDir] = process.argv.slice(2);
 if (!binary || !dataDir) {
@@ -227,12 +227,7 @@ test("a source file changed since indexing is flagged, and not played", async ()
     siteMoved = path.join(work, "site-moved");
     const moved = JSON.parse(mocapkf(["browse", "--db", db, "--out", siteMoved, "--json"]));
     assert.equal(moved.playable, 0);
-    browser = await puppeteer.launch({
-      executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-      headless: true,
-      args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", "--no-first-run", `--user-data-dir=${path.join(work, "chromium-profile")}`],
-    });
+    browser = await launch(path.join(work, "chromium-profile"));
     for (const t of tests) {
       try {
         await t.fn();

@@ -9,7 +9,7 @@ const { spawnSync } = require("node:child_process");
 const fs = require("node:fs");
 const os = require("node:os");
 const path = require("node:path");
-const puppeteer = require("puppeteer-core");
+const { launch } = require("./chromium");
 
 const PREFIX = "window.MKF_LIBRARY = ";
 
@@ -42,14 +42,6 @@ function scaledSite(site, dir, n) {
   const needle = (r) => /(^| )needle$/.test(r[2]);
   return { n, byType, type, needles: rows.filter(needle).length, needlesOfType: rows.filter((r) => r[3] === type && needle(r)).length,
            firstTrial: "g00000", lastTrial: rows[rows.length - 1][1] };
-}
-
-async function launch(profile) {
-  return puppeteer.launch({
-    executablePath: process.env.CHROMIUM || "/usr/bin/chromium", headless: true,
-    args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-           "--disable-sync", "--no-first-run", `--user-data-dir=${profile}`],
-  });
 }
 
 const countText = (page) => page.$eval("#count", (e) => e.textContent);

@@ -5,17 +5,13 @@
 const os = require("node:os");
 const fs = require("node:fs");
 const path = require("node:path");
-const puppeteer = require("puppeteer-core");
+const { launch } = require("./chromium");
 
 (async () => {
   const [url, runsArg] = process.argv.slice(2);
   const runs = Number(runsArg || 3);
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), "mocapkf-load-"));
-  const browser = await puppeteer.launch({
-    executablePath: process.env.CHROMIUM || "/usr/bin/chromium", headless: true,
-    args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-           "--disable-sync", "--no-first-run", `--user-data-dir=${profile}`],
-  });
+  const browser = await launch(profile);
   const times = [];
   for (let i = 0; i < runs; i++) {
     const page = await browser.newPage();
