@@ -33,7 +33,8 @@ void sample_positions(const motion::Skeleton& skeleton, const motion::ChannelMat
 constexpr std::size_t kPackBlock = 16;
 
 // Value i's prediction from the two samples before it in the same column.
-std::int32_t predicted(const std::vector<std::int32_t>& x, std::size_t i, std::size_t width) {
+template <class T>
+T predicted(const std::vector<T>& x, std::size_t i, std::size_t width) {
   if (i < width) return 0;
   if (i < 2 * width) return x[i - width];
   return 2 * x[i - width] - x[i - 2 * width];
@@ -97,19 +98,21 @@ std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t co
     filled -= bits;
     return v;
   };
-  std::vector<std::int32_t> x(count);
+  // 64 bit, and every value checked: crafted text cannot overflow the predictions.
+  std::vector<std::int64_t> x(count);
   for (std::size_t start = 0; start < count; start += kPackBlock) {
     const int bits = static_cast<int>(get(5));
     if (bits > 20) throw std::invalid_argument("unpack_positions: a block wider than 20 bits");
     for (std::size_t k = start; k < std::min(count, start + kPackBlock); ++k) {
       const std::uint32_t z = get(bits);
-      const std::int32_t r = static_cast<std::int32_t>(z >> 1) ^ -static_cast<std::int32_t>(z & 1);
+      const std::int64_t r = static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
       x[k] = r + predicted(x, k, width);
+      if (x[k] < -65535 || x[k] > 65535) throw std::invalid_argument("unpack_positions: a value outside int16");
     }
   }
   std::vector<std::int16_t> out(count);
   for (std::size_t i = 0; i < count; ++i) {
-    const std::int32_t v = x[i] + (reference ? (*reference)[i] : 0);
+    const std::int64_t v = x[i] + (reference ? (*reference)[i] : 0);
     if (v < -32768 || v > 32767) throw std::invalid_argument("unpack_positions: a value outside int16");
     out[i] = static_cast<std::int16_t>(v);
   }

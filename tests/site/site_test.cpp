@@ -80,6 +80,10 @@ TEST(Playback, PackedPositionsMatchHandEncodedBits) {
   EXPECT_EQ(site::unpack_positions("ww==", 1, 1, &reference), std::vector<std::int16_t>{10});
   EXPECT_THROW(site::unpack_positions("ww==", 3, 1), std::invalid_argument);  // ends early
   EXPECT_THROW(site::pack_positions({1, 2, 3}, 2), std::invalid_argument);     // not whole rows
+  // Width 20 and residual 2^19 − 1 for each of 16 values: they run past int16, and are refused.
+  std::string bytes(1 + 16 * 20 / 8, '\xff');
+  bytes[0] = static_cast<char>(0xf4);  // 5-bit width 20 (10100), then ones
+  EXPECT_THROW(site::unpack_positions(analysis::encode_base64(bytes), 16, 1), std::invalid_argument);
 }
 
 TEST(Playback, PackingIsLosslessOverTheWholeInt16Range) {
