@@ -6,9 +6,27 @@ namespace mocapkf::eval {
 
 namespace {
 
-std::optional<double> finite(double value) {
-  return std::isfinite(value) ? std::optional<double>(value) : std::nullopt;
-}
+// Each real-valued key once: where its value is in Metrics and in MetricValues.
+struct RealKey {
+  const char* key;
+  double Metrics::*metric;
+  std::optional<double> MetricValues::*value;
+};
+
+constexpr RealKey kRealKeys[] = {
+    {"ratio_pct", &Metrics::ratio_pct, &MetricValues::ratio_pct},
+    {"paper_error", &Metrics::paper_error, &MetricValues::paper_error},
+    {"paper_rmse", &Metrics::paper_rmse, &MetricValues::paper_rmse},
+    {"pos_mean", &Metrics::pos_mean_pct, &MetricValues::pos_mean_pct},
+    {"pos_max", &Metrics::pos_max_pct, &MetricValues::pos_max_pct},
+    {"pos_p99", &Metrics::pos_p99_pct, &MetricValues::pos_p99_pct},
+    {"pos_mean_cm", &Metrics::pos_mean_cm, &MetricValues::pos_mean_cm},
+    {"pos_max_cm", &Metrics::pos_max_cm, &MetricValues::pos_max_cm},
+    {"pos_p99_cm", &Metrics::pos_p99_cm, &MetricValues::pos_p99_cm},
+    {"pos_mean_units", &Metrics::pos_mean, &MetricValues::pos_mean},
+    {"pos_max_units", &Metrics::pos_max, &MetricValues::pos_max},
+    {"pos_p99_units", &Metrics::pos_p99, &MetricValues::pos_p99},
+};
 
 template <typename T>
 nlohmann::json or_null(const std::optional<T>& value) {
@@ -20,37 +38,16 @@ nlohmann::json or_null(const std::optional<T>& value) {
 MetricValues metric_values(const Metrics& m) {
   MetricValues v;
   v.k = m.k;
-  v.ratio_pct = finite(m.ratio_pct);
-  v.paper_error = finite(m.paper_error);
-  v.paper_rmse = finite(m.paper_rmse);
-  v.pos_mean_pct = finite(m.pos_mean_pct);
-  v.pos_max_pct = finite(m.pos_max_pct);
-  v.pos_p99_pct = finite(m.pos_p99_pct);
-  v.pos_mean_cm = finite(m.pos_mean_cm);
-  v.pos_max_cm = finite(m.pos_max_cm);
-  v.pos_p99_cm = finite(m.pos_p99_cm);
-  v.pos_mean = finite(m.pos_mean);
-  v.pos_max = finite(m.pos_max);
-  v.pos_p99 = finite(m.pos_p99);
+  for (const RealKey& f : kRealKeys)
+    if (std::isfinite(m.*f.metric)) v.*f.value = m.*f.metric;
   if (m.frames_within_1cm) v.frames_within_1cm = *m.frames_within_1cm;
   return v;
 }
 
 nlohmann::json metrics_json(const MetricValues& v) {
-  return {{"k", v.k},
-          {"ratio_pct", or_null(v.ratio_pct)},
-          {"paper_error", or_null(v.paper_error)},
-          {"paper_rmse", or_null(v.paper_rmse)},
-          {"pos_mean", or_null(v.pos_mean_pct)},
-          {"pos_max", or_null(v.pos_max_pct)},
-          {"pos_p99", or_null(v.pos_p99_pct)},
-          {"pos_mean_cm", or_null(v.pos_mean_cm)},
-          {"pos_max_cm", or_null(v.pos_max_cm)},
-          {"pos_p99_cm", or_null(v.pos_p99_cm)},
-          {"pos_mean_units", or_null(v.pos_mean)},
-          {"pos_max_units", or_null(v.pos_max)},
-          {"pos_p99_units", or_null(v.pos_p99)},
-          {"frames_within_1cm", or_null(v.frames_within_1cm)}};
+  nlohmann::json j{{"k", v.k}, {"frames_within_1cm", or_null(v.frames_within_1cm)}};
+  for (const RealKey& f : kRealKeys) j[f.key] = or_null(v.*f.value);
+  return j;
 }
 
 }  // namespace mocapkf::eval
