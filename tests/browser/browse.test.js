@@ -8,7 +8,7 @@ const fs = require("node:fs");
 const net = require("node:net");
 const os = require("node:os");
 const path = require("node:path");
-const puppeteer = require("puppeteer-core");
+const { launch } = require("./chromium");
 
 const [binary, dataDir] = process.argv.slice(2);
 if (!binary || !dataDir) {
@@ -131,6 +131,10 @@ test("clip page: K stick figures per method strip; player advances on play and s
   const errors = [];
   const page = await checkClipPage("file://" + site, errors, true);
   await page.waitForSelector("#player[data-ready=true]");
+  // The page's decoder reads the bits site_test encodes by hand (site::pack_positions).
+  assert.deepEqual(await page.evaluate(() => [Array.from(window.MKF_UNPACK("wyw=", 3, 1)),
+                                              Array.from(window.MKF_UNPACK("ww==", 1, 1, new Int16Array([7])))]),
+                   [[3, 5, 4], [10]]);
   const frameOf = () => page.$eval("#frame", (e) => [Number(e.dataset.frame), e.textContent]);
   const pixels = () => page.$eval("#stage", (c) => c.toDataURL());
   const [f0] = await frameOf();
@@ -223,12 +227,7 @@ test("a source file changed since indexing is flagged, and not played", async ()
     siteMoved = path.join(work, "site-moved");
     const moved = JSON.parse(mocapkf(["browse", "--db", db, "--out", siteMoved, "--json"]));
     assert.equal(moved.playable, 0);
-    browser = await puppeteer.launch({
-      executablePath: process.env.CHROMIUM || "/usr/bin/chromium",
-      headless: true,
-      args: ["--no-sandbox", "--headless", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
-             "--disable-sync", "--no-first-run", `--user-data-dir=${path.join(work, "chromium-profile")}`],
-    });
+    browser = await launch(path.join(work, "chromium-profile"));
     for (const t of tests) {
       try {
         await t.fn();
