@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The first run: build, index the bundled sample library (tests/data: 16 real clips and 3 broken
-# files, see tests/data/README.md) into sample.sqlite, print the per-motion-type summary and the
+# The first run: build, index the bundled sample library (tests/data: 16 real files, 13 of them
+# clips to analyse, and 3 broken files, see tests/data/README.md) into sample.sqlite, print the per-motion-type summary and the
 # next commands to try. Extra arguments go to 'mocapkf index'.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,7 @@ set +e
 "$bin" index tests/data --db "$db" "$@"
 rc=$?
 set -e
-# 3 = completed, some files failed: the sample's three broken files are recorded as failures.
+# 3 = completed, some files failed: the sample's broken files and 1-frame fixtures are recorded as failures.
 [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
 "$bin" query --summary --db "$db"
 
