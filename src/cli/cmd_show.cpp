@@ -68,12 +68,15 @@ void print_detail(const db::ClipDetail& d) {
   }
   TextTable table({{"method"}, {"K", Align::Right}, {"ratio %", Align::Right}, {"paper err", Align::Right},
                    {"rmse", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
-                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}});
+                   {"p99 %", Align::Right}, {"pos mean cm", Align::Right}, {"pos max cm", Align::Right},
+                   {"p99 cm", Align::Right}});
   for (const auto& m : c.methods)
     table.add_row({method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2), format_number(m.paper_error, 3),
                    format_number(m.paper_rmse, 3), format_number(m.pos_mean_pct, 2), format_number(m.pos_max_pct, 2),
-                   format_number(m.pos_mean_cm, 2), format_number(m.pos_max_cm, 2)});
+                   format_number(m.pos_p99_pct, 2), format_number(m.pos_mean_cm, 2), format_number(m.pos_max_cm, 2),
+                   format_number(m.pos_p99_cm, 2)});
   table.print(std::cout);
+  std::cout << "p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n";
   std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.first_frame << "):\n";
   for (const auto& m : c.methods) {
     std::cout << "  " << m.method << " (" << m.frames.size() << ")  " << json_text(m.params) << '\n';

@@ -251,6 +251,20 @@ TEST_F(Library, QueryShowAndExportTheResult) {
   const Eigen::RowVectorXd d = rebuilt.values.row(keys[1]) - original.values.row(keys[1] + offset);
   for (Eigen::Index c = 0; c < d.size(); ++c) EXPECT_NEAR(std::remainder(d[c], 360.0), 0.0, 1e-6) << c;
 
+  // The text table carries each method's p99 next to its max, as the JSON has them.
+  const CommandResult text = run("show 05_06 --db '" + db_.string() + "'");
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_NE(text.out.find("p99 %"), std::string::npos) << text.out;
+  for (const auto& m : detail["methods"]) {
+    if (!m["pos_p99"].is_number()) continue;
+    char p99[32];
+    std::snprintf(p99, sizeof p99, "%.2f", m["pos_p99"].get<double>());
+    const std::size_t row = text.out.find("\n" + m["method"].get<std::string>());
+    ASSERT_NE(row, std::string::npos) << m["method"];
+    const std::string line = text.out.substr(row + 1, text.out.find('\n', row + 1) - row - 1);
+    EXPECT_NE(line.find(std::string(" ") + p99 + " "), std::string::npos) << line << " lacks p99 " << p99;
+  }
+
   EXPECT_EQ(run("show nothing_like_this --db '" + db_.string() + "'").code, 1);
   EXPECT_EQ(run("export 05_06 --db '" + db_.string() + "' --method optimal --keyframes '" + kf.string() + "'").code, 1);
 }
