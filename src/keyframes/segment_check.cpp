@@ -39,8 +39,7 @@ bool SegmentChecker::feasible(int a, int b) {
     interpolator_.frame(last_failure_, row_.data());
     const Eigen::Vector3d x = fk_.joint_position(row_.data(), last_failure_joint_);
     const double* original = input_.positions.row(last_failure_).data() + 3 * last_failure_joint_;
-    const double d = std::sqrt((x[0] - original[0]) * (x[0] - original[0]) + (x[1] - original[1]) * (x[1] - original[1]) +
-                               (x[2] - original[2]) * (x[2] - original[2]));
+    const double d = eval::frame_position_error(x.data(), original, 1).max;
     if (in_unit(d) > tolerance_ + 1e-9 * (1.0 + tolerance_)) return false;
   }
   // Checking order: the frame that broke the last check, frames spread evenly over the segment

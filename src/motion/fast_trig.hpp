@@ -4,8 +4,6 @@
 //
 // Reduction is exact in degrees (the quadrant is a multiple of 90), then Taylor polynomials on
 // [−π/4, π/4] (truncation < 5e-17); absolute error ≲ 3e-16 for |angle| < 1e6 degrees.
-#include <cstddef>
-
 namespace mocapkf::motion {
 
 inline void sincos_degrees(double degrees, double& s, double& c) {
@@ -28,8 +26,5 @@ inline void sincos_degrees(double degrees, double& s, double& c) {
   s = quadrant >= 2.0 ? -sin_abs : sin_abs;
   c = (quadrant == 1.0 || quadrant == 2.0) ? -cos_abs : cos_abs;
 }
-
-// out_sin[i], out_cos[i] = sin, cos of degrees[i] for i < n.
-void sincos_degrees(const double* degrees, std::size_t n, double* out_sin, double* out_cos);
 
 }  // namespace mocapkf::motion

@@ -233,7 +233,7 @@ TEST(FastTrig, MatchesLibmToRoundingOverAWideRange) {
   for (int i = -40; i <= 40; ++i) angles.push_back(i * 45.0);             // octant boundaries
   for (int i = 0; i < 2000; ++i) angles.push_back(-1e5 + i * 100.0123);   // large angles
   std::vector<double> s(angles.size()), c(angles.size());
-  sincos_degrees(angles.data(), angles.size(), s.data(), c.data());
+  for (std::size_t i = 0; i < angles.size(); ++i) sincos_degrees(angles[i], s[i], c[i]);
   for (std::size_t i = 0; i < angles.size(); ++i) {
     const long double rad = static_cast<long double>(angles[i]) * 3.14159265358979323846264338327950288L / 180.0L;
     EXPECT_NEAR(s[i], static_cast<double>(std::sin(rad)), 1e-15) << angles[i];
