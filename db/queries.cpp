@@ -3,6 +3,7 @@
 #include <cctype>
 #include <filesystem>
 
+#include "db/columns.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 
@@ -15,63 +16,39 @@ std::optional<std::int64_t> optional_int(const Statement& s, int column) {
   return s.int64(column);
 }
 
-// The columns of a keyframes row that MethodStats holds, starting at `first`.
-constexpr std::string_view kMethodColumns =
-    "k.method, k.k, k.ratio_pct, k.paper_error, k.paper_rmse, k.pos_mean, k.pos_max,"
-    " k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm,"
-    " k.pos_p99, k.pos_p99_pct, k.pos_p99_cm, k.frames_within_1cm";
-constexpr int kMethodColumnCount = 15;
+// A keyframes row read with select_list(kKeyframes), from column `first` on. The key frames
+// and parameters (JSON to parse) only `with_frames`: query does not show them.
+MethodStats read_method(const Statement& s, int first, bool with_frames, const std::filesystem::path& db);
 
-MethodStats read_method(const Statement& s, int first) {
-  MethodStats m;
-  m.method = s.text(first);
-  m.k = s.integer(first + 1);
-  m.ratio_pct = s.real(first + 2);
-  m.paper_error = s.optional_real(first + 3);
-  m.paper_rmse = s.optional_real(first + 4);
-  m.pos_mean = s.optional_real(first + 5);
-  m.pos_max = s.optional_real(first + 6);
-  m.pos_mean_pct = s.optional_real(first + 7);
-  m.pos_max_pct = s.optional_real(first + 8);
-  m.pos_mean_cm = s.optional_real(first + 9);
-  m.pos_max_cm = s.optional_real(first + 10);
-  m.pos_p99 = s.optional_real(first + 11);
-  m.pos_p99_pct = s.optional_real(first + 12);
-  m.pos_p99_cm = s.optional_real(first + 13);
-  m.frames_within_1cm = optional_int(s, first + 14);
-  return m;
-}
-
-// Columns of the summary views after their grouping columns.
-constexpr std::string_view kSummaryColumns =
-    "clips, frames, hours, mean_ratio_pct, median_ratio_pct, mean_paper_error, mean_pos_mean_pct,"
-    " max_pos_max_pct, mean_pos_mean_cm, max_pos_max_cm, clips_with_cm, max_pos_p99_pct,"
-    " frame_mean_pos_p99_pct, max_pos_p99_cm, frame_mean_pos_p99_cm, frames_within_1cm, frames_with_cm,"
-    " within_1cm_pct";
-
+// The summary views' aggregates (kSummaryAggregates), from column `first` on.
 void read_summary(const Statement& s, int first, SummaryRow& row) {
-  row.clips = s.int64(first);
-  row.frames = s.int64(first + 1);
-  row.hours = s.is_null(first + 2) ? 0.0 : s.real(first + 2);
-  row.mean_ratio_pct = s.real(first + 3);
-  row.median_ratio_pct = s.real(first + 4);
-  row.mean_paper_error = s.optional_real(first + 5);
-  row.mean_pos_mean_pct = s.optional_real(first + 6);
-  row.max_pos_max_pct = s.optional_real(first + 7);
-  row.mean_pos_mean_cm = s.optional_real(first + 8);
-  row.max_pos_max_cm = s.optional_real(first + 9);
-  row.clips_with_cm = s.int64(first + 10);
-  row.max_pos_p99_pct = s.optional_real(first + 11);
-  row.frame_mean_pos_p99_pct = s.optional_real(first + 12);
-  row.max_pos_p99_cm = s.optional_real(first + 13);
-  row.frame_mean_pos_p99_cm = s.optional_real(first + 14);
-  row.frames_within_1cm = s.int64(first + 15);  // SUM of none is NULL: read as 0
-  row.frames_with_cm = s.int64(first + 16);
-  row.within_1cm_pct = s.optional_real(first + 17);
+  const auto at = [first](int column) { return first + column; };
+  constexpr const auto& c = kSummaryAggregates;
+  row.clips = s.int64(at(c["clips"]));
+  row.frames = s.int64(at(c["frames"]));
+  row.hours = s.is_null(at(c["hours"])) ? 0.0 : s.real(at(c["hours"]));
+  row.mean_ratio_pct = s.real(at(c["mean_ratio_pct"]));
+  row.median_ratio_pct = s.real(at(c["median_ratio_pct"]));
+  row.mean_paper_error = s.optional_real(at(c["mean_paper_error"]));
+  row.mean_pos_mean_pct = s.optional_real(at(c["mean_pos_mean_pct"]));
+  row.max_pos_max_pct = s.optional_real(at(c["max_pos_max_pct"]));
+  row.mean_pos_mean_cm = s.optional_real(at(c["mean_pos_mean_cm"]));
+  row.max_pos_max_cm = s.optional_real(at(c["max_pos_max_cm"]));
+  row.clips_with_cm = s.int64(at(c["clips_with_cm"]));
+  row.max_pos_p99_pct = s.optional_real(at(c["max_pos_p99_pct"]));
+  row.frame_mean_pos_p99_pct = s.optional_real(at(c["frame_mean_pos_p99_pct"]));
+  row.max_pos_p99_cm = s.optional_real(at(c["max_pos_p99_cm"]));
+  row.frame_mean_pos_p99_cm = s.optional_real(at(c["frame_mean_pos_p99_cm"]));
+  row.frames_within_1cm = s.int64(at(c["frames_within_1cm"]));  // SUM of none is NULL: read as 0
+  row.frames_with_cm = s.int64(at(c["frames_with_cm"]));
+  row.within_1cm_pct = s.optional_real(at(c["within_1cm_pct"]));
 }
 
+// A failures row read with select_list(kFailures).
 FailureRow read_failure(const Statement& s) {
-  return FailureRow{s.text(0), s.text(1), s.int64(2), s.int64(3), optional_int(s, 4), s.text(5)};
+  constexpr const auto& c = kFailures;
+  return FailureRow{s.text(c["path"]),     s.text(c["error"]),           s.int64(c["size"]),
+                    s.int64(c["mtime_ns"]), optional_int(s, c["run_id"]), s.text(c["at"])};
 }
 
 std::vector<int> parse_frames(const std::string& json_text, const std::filesystem::path& db) {
@@ -138,8 +115,9 @@ IndexReader::~IndexReader() = default;
 
 Summary IndexReader::summary(const std::optional<std::string>& motion_type) {
   Summary out;
+  const std::string aggregates = select_list(kSummaryAggregates);
   Statement by_type(impl_->connection,
-                    "SELECT motion_type, method, " + std::string(kSummaryColumns) +
+                    "SELECT motion_type, method, " + aggregates +
                         " FROM type_summary WHERE ?1 IS NULL OR motion_type = ?1 ORDER BY motion_type, method");
   by_type.bind(1, motion_type);
   while (by_type.step()) {
@@ -150,8 +128,7 @@ Summary IndexReader::summary(const std::optional<std::string>& motion_type) {
     out.by_type.push_back(std::move(row));
   }
   if (!motion_type) {
-    Statement all(impl_->connection,
-                  "SELECT method, " + std::string(kSummaryColumns) + " FROM method_summary ORDER BY method");
+    Statement all(impl_->connection, "SELECT method, " + aggregates + " FROM method_summary ORDER BY method");
     while (all.step()) {
       SummaryRow row;
       row.method = all.text(0);
@@ -162,17 +139,65 @@ Summary IndexReader::summary(const std::optional<std::string>& motion_type) {
   return out;
 }
 
+namespace {
+
+// The ClipRow part of a clips row read with select_list(kClips), from column `first` on.
+ClipRow read_clip_row(const Statement& s, int first) {
+  const auto at = [first](int column) { return first + column; };
+  constexpr const auto& c = kClips;
+  ClipRow row;
+  row.id = s.int64(at(c["id"]));
+  row.path = s.text(at(c["path"]));
+  row.format = s.text(at(c["format"]));
+  row.trial = s.text(at(c["trial"]));
+  row.description = s.text(at(c["description"]));
+  row.motion_type = s.text(at(c["motion_type"]));
+  row.frames = s.integer(at(c["frames"]));
+  row.fps = s.is_null(at(c["fps"])) ? 0.0 : s.real(at(c["fps"]));
+  return row;
+}
+
+// A whole clips row read with select_list(kClips).
+ClipDetail read_detail(const Statement& s) {
+  constexpr const auto& c = kClips;
+  ClipDetail d;
+  d.clip = read_clip_row(s, 0);
+  d.size = s.int64(c["size"]);
+  d.mtime_ns = s.int64(c["mtime_ns"]);
+  d.asf_path = s.text(c["asf_path"]);
+  d.subject = s.text(c["subject"]);
+  d.joints = s.integer(c["joints"]);
+  d.channels = s.integer(c["channels"]);
+  d.height = s.is_null(c["height"]) ? 0.0 : s.real(c["height"]);
+  d.length_unit = s.text(c["length_unit"]);
+  d.first_frame = s.integer(c["first_frame"]);
+  d.analysed_frames = s.integer(c["analysed_frames"]);
+  d.explained_variance = s.is_null(c["explained_variance"]) ? 0.0 : s.real(c["explained_variance"]);
+  d.approximated_roles = nlohmann::json::parse(s.text(c["approximated_roles"])).get<std::vector<std::string>>();
+  d.params_key = s.text(c["params_key"]);
+  d.indexed_at = s.text(c["indexed_at"]);
+  d.run_id = optional_int(s, c["run_id"]);
+  return d;
+}
+
+void read_details(Statement& s, std::vector<ClipDetail>& out) {
+  while (s.step()) out.push_back(read_detail(s));
+}
+
+}  // namespace
+
 std::vector<ClipRow> IndexReader::list_clips(const ClipFilter& filter) {
-  // The clips first (filtered, ordered, limited), then their key-frame rows joined on.
+  // The clips first (filtered, ordered, limited), then their key-frame rows joined on: each
+  // result row is a clips row (kClips), then a keyframes row (kKeyframes; NULL for a clip
+  // without one).
   Statement select(impl_->connection,
-                   "WITH sel AS (SELECT c.id, c.path, c.format, c.trial, c.description, c.motion_type,"
-                   " c.frames, c.fps FROM clips c"
+                   "WITH sel AS (SELECT " + select_list(kClips, "c") + " FROM clips c"
                    " WHERE (?1 IS NULL OR c.motion_type = ?1)"
                    " AND (?2 IS NULL OR c.id IN (SELECT rowid FROM clips_fts WHERE clips_fts MATCH ?2))"
                    " AND (?3 IS NULL OR c.frames >= ?3)"
                    " AND (?4 IS NULL OR EXISTS (SELECT 1 FROM keyframes x WHERE x.clip_id = c.id AND x.method = ?4))"
                    " ORDER BY c.path LIMIT ?5)"
-                   " SELECT sel.*, " + std::string(kMethodColumns) + " FROM sel"
+                   " SELECT " + select_list(kClips, "sel") + ", " + select_list(kKeyframes, "k") + " FROM sel"
                    " LEFT JOIN keyframes k ON k.clip_id = sel.id AND (?4 IS NULL OR k.method = ?4)"
                    " ORDER BY sel.path, k.method");
   std::optional<std::string> match;
@@ -182,68 +207,42 @@ std::vector<ClipRow> IndexReader::list_clips(const ClipFilter& filter) {
   }
   select.bind(1, filter.motion_type).bind(2, match).bind(3, filter.min_frames).bind(4, filter.method);
   select.bind(5, filter.limit ? std::int64_t{*filter.limit} : std::int64_t{-1});
+  constexpr int kMethodAt = kClips.size();
   std::vector<ClipRow> out;
   while (select.step()) {
-    const std::int64_t id = select.int64(0);
-    if (out.empty() || out.back().id != id) {
-      ClipRow row;
-      row.id = id;
-      row.path = select.text(1);
-      row.format = select.text(2);
-      row.trial = select.text(3);
-      row.description = select.text(4);
-      row.motion_type = select.text(5);
-      row.frames = select.integer(6);
-      row.fps = select.is_null(7) ? 0.0 : select.real(7);
-      out.push_back(std::move(row));
-    }
-    if (!select.is_null(8)) out.back().methods.push_back(read_method(select, 8));
+    const std::int64_t id = select.int64(kClips["id"]);
+    if (out.empty() || out.back().id != id) out.push_back(read_clip_row(select, 0));
+    if (!select.is_null(kMethodAt + kKeyframes["method"]))
+      out.back().methods.push_back(read_method(select, kMethodAt, false, impl_->connection.path()));
   }
   return out;
 }
 
 namespace {
 
-constexpr std::string_view kDetailColumns =
-    "id, path, format, trial, description, motion_type, frames, fps, size, mtime_ns, asf_path, subject,"
-    " joints, channels, height, length_unit, first_frame, analysed_frames, explained_variance,"
-    " approximated_roles, params_key, indexed_at, run_id";
-
-void read_details(Statement& s, std::vector<ClipDetail>& out) {
-  while (s.step()) {
-    ClipDetail d;
-    d.clip.id = s.int64(0);
-    d.clip.path = s.text(1);
-    d.clip.format = s.text(2);
-    d.clip.trial = s.text(3);
-    d.clip.description = s.text(4);
-    d.clip.motion_type = s.text(5);
-    d.clip.frames = s.integer(6);
-    d.clip.fps = s.is_null(7) ? 0.0 : s.real(7);
-    d.size = s.int64(8);
-    d.mtime_ns = s.int64(9);
-    d.asf_path = s.text(10);
-    d.subject = s.text(11);
-    d.joints = s.integer(12);
-    d.channels = s.integer(13);
-    d.height = s.is_null(14) ? 0.0 : s.real(14);
-    d.length_unit = s.text(15);
-    d.first_frame = s.integer(16);
-    d.analysed_frames = s.integer(17);
-    d.explained_variance = s.is_null(18) ? 0.0 : s.real(18);
-    d.approximated_roles = nlohmann::json::parse(s.text(19)).get<std::vector<std::string>>();
-    d.params_key = s.text(20);
-    d.indexed_at = s.text(21);
-    d.run_id = optional_int(s, 22);
-    out.push_back(std::move(d));
+MethodStats read_method(const Statement& s, int first, bool with_frames, const std::filesystem::path& db) {
+  const auto at = [first](int column) { return first + column; };
+  constexpr const auto& c = kKeyframes;
+  MethodStats m;
+  m.method = s.text(at(c["method"]));
+  m.k = s.integer(at(c["k"]));
+  m.ratio_pct = s.real(at(c["ratio_pct"]));
+  m.paper_error = s.optional_real(at(c["paper_error"]));
+  m.paper_rmse = s.optional_real(at(c["paper_rmse"]));
+  m.pos_mean = s.optional_real(at(c["pos_mean"]));
+  m.pos_max = s.optional_real(at(c["pos_max"]));
+  m.pos_mean_pct = s.optional_real(at(c["pos_mean_pct"]));
+  m.pos_max_pct = s.optional_real(at(c["pos_max_pct"]));
+  m.pos_mean_cm = s.optional_real(at(c["pos_mean_cm"]));
+  m.pos_max_cm = s.optional_real(at(c["pos_max_cm"]));
+  m.pos_p99 = s.optional_real(at(c["pos_p99"]));
+  m.pos_p99_pct = s.optional_real(at(c["pos_p99_pct"]));
+  m.pos_p99_cm = s.optional_real(at(c["pos_p99_cm"]));
+  m.frames_within_1cm = optional_int(s, at(c["frames_within_1cm"]));
+  if (with_frames) {
+    m.params = nlohmann::json::parse(s.text(at(c["params"])), nullptr, false);
+    m.frames = parse_frames(s.text(at(c["frames"])), db);
   }
-}
-
-// A keyframes row read with kMethodColumns, then params and frames.
-MethodStats read_full_method(const Statement& s, int first, const std::filesystem::path& db) {
-  MethodStats m = read_method(s, first);
-  m.params = nlohmann::json::parse(s.text(first + kMethodColumnCount), nullptr, false);
-  m.frames = parse_frames(s.text(first + kMethodColumnCount + 1), db);
   return m;
 }
 
@@ -259,9 +258,10 @@ std::vector<T> parse_array(const std::string& text, const char* column, const st
 }  // namespace
 
 std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
-  Statement exact(impl_->connection, "SELECT " + std::string(kDetailColumns) + " FROM clips WHERE path = ?1");
+  const std::string clip_columns = select_list(kClips);
+  Statement exact(impl_->connection, "SELECT " + clip_columns + " FROM clips WHERE path = ?1");
   Statement loose(impl_->connection,
-                  "SELECT " + std::string(kDetailColumns) + " FROM clips WHERE trial = ?1"
+                  "SELECT " + clip_columns + " FROM clips WHERE trial = ?1"
                   " OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
   std::vector<ClipDetail> out;
   exact.bind(1, clip);
@@ -271,60 +271,58 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
     read_details(loose, out);
   }
   Statement methods(impl_->connection,
-                    "SELECT " + std::string(kMethodColumns) + ", k.params, k.frames FROM keyframes k"
-                    " WHERE k.clip_id = ?1 ORDER BY k.method");
+                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
   for (ClipDetail& d : out) {
     methods.bind(1, d.clip.id);
-    while (methods.step()) d.clip.methods.push_back(read_full_method(methods, 0, impl_->connection.path()));
+    while (methods.step()) d.clip.methods.push_back(read_method(methods, 0, true, impl_->connection.path()));
     methods.reset();
   }
   return out;
 }
 
 std::vector<ClipDetail> IndexReader::all_clips() {
-  Statement clips(impl_->connection, "SELECT " + std::string(kDetailColumns) + " FROM clips ORDER BY path");
+  Statement clips(impl_->connection, "SELECT " + select_list(kClips) + " FROM clips ORDER BY path");
   std::vector<ClipDetail> out;
   read_details(clips, out);
   std::map<std::int64_t, std::size_t> at;
   for (std::size_t i = 0; i < out.size(); ++i) at[out[i].clip.id] = i;
   Statement methods(impl_->connection,
-                    "SELECT k.clip_id, " + std::string(kMethodColumns) + ", k.params, k.frames FROM keyframes k"
-                    " ORDER BY k.clip_id, k.method");
+                    "SELECT " + select_list(kKeyframes) + " FROM keyframes ORDER BY clip_id, method");
   while (methods.step()) {
-    const auto it = at.find(methods.int64(0));
-    if (it != at.end()) out[it->second].clip.methods.push_back(read_full_method(methods, 1, impl_->connection.path()));
+    const auto it = at.find(methods.int64(kKeyframes["clip_id"]));
+    if (it != at.end()) out[it->second].clip.methods.push_back(read_method(methods, 0, true, impl_->connection.path()));
   }
   return out;
 }
 
 std::map<std::int64_t, analysis::ClipAssets> IndexReader::all_assets() {
   const std::filesystem::path& db = impl_->connection.path();
-  Statement select(impl_->connection,
-                   "SELECT clip_id, parents, pose_frames, poses, curve_frames, curve, candidates FROM clip_assets");
+  constexpr const auto& c = kClipAssets;
+  Statement select(impl_->connection, "SELECT " + select_list(c) + " FROM clip_assets");
   std::map<std::int64_t, analysis::ClipAssets> out;
   while (select.step()) {
     analysis::ClipAssets a;
-    a.parents = parse_array<int>(select.text(1), "parents", db);
-    a.pose_frames = parse_array<int>(select.text(2), "pose_frames", db);
+    a.parents = parse_array<int>(select.text(c["parents"]), "parents", db);
+    a.pose_frames = parse_array<int>(select.text(c["pose_frames"]), "pose_frames", db);
     try {
-      a.poses = analysis::decode_int16(select.text(3));
+      a.poses = analysis::decode_int16(select.text(c["poses"]));
     } catch (const std::invalid_argument& e) {
       throw DbError(db.string() + ": malformed clip_assets.poses: " + e.what());
     }
-    a.curve_frames = parse_array<int>(select.text(4), "curve_frames", db);
-    a.curve = parse_array<float>(select.text(5), "curve", db);
-    a.candidates = parse_array<int>(select.text(6), "candidates", db);
+    a.curve_frames = parse_array<int>(select.text(c["curve_frames"]), "curve_frames", db);
+    a.curve = parse_array<float>(select.text(c["curve"]), "curve", db);
+    a.candidates = parse_array<int>(select.text(c["candidates"]), "candidates", db);
+    const std::int64_t clip_id = select.int64(c["clip_id"]);
     if (a.poses.size() != a.pose_frames.size() * 3 * a.parents.size() || a.curve.size() != a.curve_frames.size())
-      throw DbError(db.string() + ": clip_assets row of clip " + std::to_string(select.int64(0)) +
-                    " has inconsistent sizes");
-    out.emplace(select.int64(0), std::move(a));
+      throw DbError(db.string() + ": clip_assets row of clip " + std::to_string(clip_id) + " has inconsistent sizes");
+    out.emplace(clip_id, std::move(a));
   }
   return out;
 }
 
 std::vector<FailureRow> IndexReader::failures() {
   Statement select(impl_->connection,
-                   "SELECT path, error, size, mtime_ns, run_id, at FROM failures ORDER BY path");
+                   "SELECT " + select_list(kFailures) + " FROM failures ORDER BY path");
   std::vector<FailureRow> out;
   while (select.step()) out.push_back(read_failure(select));
   return out;
@@ -332,7 +330,7 @@ std::vector<FailureRow> IndexReader::failures() {
 
 std::vector<FailureRow> IndexReader::find_failures(std::string_view clip) {
   Statement select(impl_->connection,
-                   "SELECT path, error, size, mtime_ns, run_id, at FROM failures"
+                   "SELECT " + select_list(kFailures) + " FROM failures"
                    " WHERE path = ?1 OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
   select.bind(1, clip);
   std::vector<FailureRow> out;

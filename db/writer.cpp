@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "db/columns.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 #include "db/transaction.hpp"
@@ -52,23 +53,10 @@ struct IndexWriter::Impl {
         rollback_to(connection, "ROLLBACK TO clip"),
         delete_clip(connection, "DELETE FROM clips WHERE path = ?1"),
         delete_failure(connection, "DELETE FROM failures WHERE path = ?1"),
-        insert_clip(connection, with_now(
-            "INSERT INTO clips (path, size, mtime_ns, format, asf_path, subject, trial, description,"
-            " motion_type, frames, fps, joints, channels, height, length_unit, first_frame,"
-            " analysed_frames, explained_variance, approximated_roles, params_key, run_id, indexed_at)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18,"
-            " ?19, ?20, ?21, ", ")")),
-        insert_keyframes(connection,
-            "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse,"
-            " pos_mean, pos_max, pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames,"
-            " pos_p99, pos_p99_pct, pos_p99_cm, frames_within_1cm)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9, ?10, ?11, ?12, ?13, ?14, ?15, ?16, ?17, ?18)"),
-        insert_assets(connection,
-            "INSERT INTO clip_assets (clip_id, parents, pose_frames, poses, curve_frames, curve, candidates)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7)"),
-        insert_failure(connection, with_now(
-            "INSERT OR REPLACE INTO failures (path, error, size, mtime_ns, params_key, run_id, at)"
-            " VALUES (?1, ?2, ?3, ?4, ?5, ?6, ", ")")) {}
+        insert_clip(connection, insert_sql(kClips, {{"indexed_at", kNow}})),
+        insert_keyframes(connection, insert_sql(kKeyframes)),
+        insert_assets(connection, insert_sql(kClipAssets)),
+        insert_failure(connection, insert_sql(kFailures, {{"at", kNow}}, "INSERT OR REPLACE")) {}
 
   void ensure_transaction() {
     if (!connection.in_transaction()) {
@@ -100,51 +88,51 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
   delete_failure.bind(1, m.path).run();
 
   const nlohmann::json roles = a.approximated_roles;
-  insert_clip.bind(1, m.path)
-      .bind(2, m.size)
-      .bind(3, m.mtime_ns)
-      .bind(4, m.format)
-      .bind(5, non_empty(m.asf_path))
-      .bind(6, non_empty(m.subject))
-      .bind(7, non_empty(m.trial))
-      .bind(8, non_empty(m.description))
-      .bind(9, m.motion_type.empty() ? std::string("unknown") : m.motion_type)
-      .bind(10, m.frames)
-      .bind(11, m.fps)
-      .bind(12, m.joints)
-      .bind(13, m.channels)
-      .bind(14, a.height > 0.0 ? a.height : m.height)
-      .bind(15, non_empty(m.length_unit))
-      .bind(16, a.first_frame)
-      .bind(17, a.frames)
-      .bind(18, a.explained_variance)
-      .bind(19, roles.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
-      .bind(20, record.params_key)
-      .bind(21, run)
+  insert_clip.bind(kClips.param("path"), m.path)
+      .bind(kClips.param("size"), m.size)
+      .bind(kClips.param("mtime_ns"), m.mtime_ns)
+      .bind(kClips.param("format"), m.format)
+      .bind(kClips.param("asf_path"), non_empty(m.asf_path))
+      .bind(kClips.param("subject"), non_empty(m.subject))
+      .bind(kClips.param("trial"), non_empty(m.trial))
+      .bind(kClips.param("description"), non_empty(m.description))
+      .bind(kClips.param("motion_type"), m.motion_type.empty() ? std::string("unknown") : m.motion_type)
+      .bind(kClips.param("frames"), m.frames)
+      .bind(kClips.param("fps"), m.fps)
+      .bind(kClips.param("joints"), m.joints)
+      .bind(kClips.param("channels"), m.channels)
+      .bind(kClips.param("height"), a.height > 0.0 ? a.height : m.height)
+      .bind(kClips.param("length_unit"), non_empty(m.length_unit))
+      .bind(kClips.param("first_frame"), a.first_frame)
+      .bind(kClips.param("analysed_frames"), a.frames)
+      .bind(kClips.param("explained_variance"), a.explained_variance)
+      .bind(kClips.param("approximated_roles"), roles.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+      .bind(kClips.param("params_key"), record.params_key)
+      .bind(kClips.param("run_id"), run)
       .run();
   const std::int64_t clip_id = connection.last_insert_rowid();
 
   for (const analysis::MethodResult& method : a.methods) {
     const eval::Metrics& x = method.metrics;
     append_int_array(frames_json, method.keyframes);
-    insert_keyframes.bind(1, clip_id)
-        .bind(2, method.method)
-        .bind(3, method.params.dump())
-        .bind(4, x.k)
-        .bind(5, x.ratio_pct)
-        .bind(6, x.paper_error)
-        .bind(7, x.paper_rmse)
-        .bind(8, x.pos_mean)
-        .bind(9, x.pos_max)
-        .bind(10, x.pos_mean_pct)
-        .bind(11, x.pos_max_pct)
-        .bind(12, x.pos_mean_cm)
-        .bind(13, x.pos_max_cm)
-        .bind(14, frames_json)
-        .bind(15, x.pos_p99)
-        .bind(16, x.pos_p99_pct)
-        .bind(17, x.pos_p99_cm)
-        .bind(18, x.frames_within_1cm)
+    insert_keyframes.bind(kKeyframes.param("clip_id"), clip_id)
+        .bind(kKeyframes.param("method"), method.method)
+        .bind(kKeyframes.param("params"), method.params.dump())
+        .bind(kKeyframes.param("k"), x.k)
+        .bind(kKeyframes.param("ratio_pct"), x.ratio_pct)
+        .bind(kKeyframes.param("paper_error"), x.paper_error)
+        .bind(kKeyframes.param("paper_rmse"), x.paper_rmse)
+        .bind(kKeyframes.param("pos_mean"), x.pos_mean)
+        .bind(kKeyframes.param("pos_max"), x.pos_max)
+        .bind(kKeyframes.param("pos_mean_pct"), x.pos_mean_pct)
+        .bind(kKeyframes.param("pos_max_pct"), x.pos_max_pct)
+        .bind(kKeyframes.param("pos_mean_cm"), x.pos_mean_cm)
+        .bind(kKeyframes.param("pos_max_cm"), x.pos_max_cm)
+        .bind(kKeyframes.param("frames"), frames_json)
+        .bind(kKeyframes.param("pos_p99"), x.pos_p99)
+        .bind(kKeyframes.param("pos_p99_pct"), x.pos_p99_pct)
+        .bind(kKeyframes.param("pos_p99_cm"), x.pos_p99_cm)
+        .bind(kKeyframes.param("frames_within_1cm"), x.frames_within_1cm)
         .run();
   }
   write_assets(clip_id, a.assets);  // always a row: a missing one means "indexed before schema 2"
@@ -165,13 +153,13 @@ void IndexWriter::Impl::write_assets(std::int64_t clip_id, const analysis::ClipA
   append_int_array(pose_frames, assets.pose_frames);
   append_int_array(curve_frames, assets.curve_frames);
   append_int_array(candidates, assets.candidates);
-  insert_assets.bind(1, clip_id)
-      .bind(2, parents)
-      .bind(3, pose_frames)
-      .bind(4, analysis::encode_int16(assets.poses))
-      .bind(5, curve_frames)
-      .bind(6, curve)
-      .bind(7, candidates)
+  insert_assets.bind(kClipAssets.param("clip_id"), clip_id)
+      .bind(kClipAssets.param("parents"), parents)
+      .bind(kClipAssets.param("pose_frames"), pose_frames)
+      .bind(kClipAssets.param("poses"), analysis::encode_int16(assets.poses))
+      .bind(kClipAssets.param("curve_frames"), curve_frames)
+      .bind(kClipAssets.param("curve"), curve)
+      .bind(kClipAssets.param("candidates"), candidates)
       .run();
 }
 
@@ -179,12 +167,12 @@ void IndexWriter::Impl::write_failure(const analysis::ClipRecord& record) {
   const analysis::ClipMeta& m = record.meta;
   // A file that now fails is not indexed any more: its old rows go.
   delete_clip.bind(1, m.path).run();
-  insert_failure.bind(1, m.path)
-      .bind(2, *record.error)
-      .bind(3, m.size)
-      .bind(4, m.mtime_ns)
-      .bind(5, record.params_key)
-      .bind(6, run)
+  insert_failure.bind(kFailures.param("path"), m.path)
+      .bind(kFailures.param("error"), *record.error)
+      .bind(kFailures.param("size"), m.size)
+      .bind(kFailures.param("mtime_ns"), m.mtime_ns)
+      .bind(kFailures.param("params_key"), record.params_key)
+      .bind(kFailures.param("run_id"), run)
       .run();
 }
 
@@ -203,9 +191,11 @@ const std::filesystem::path& IndexWriter::path() const { return impl_->connectio
 
 RunId IndexWriter::begin_run(const nlohmann::json& params, int threads) {
   impl_->commit_open();
-  Statement insert(impl_->connection, with_now(
-      "INSERT INTO runs (tool_version, params, threads, started_at) VALUES (?1, ?2, ?3, ", ")"));
-  insert.bind(1, MOCAPKF_VERSION).bind(2, params.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)).bind(3, threads).run();
+  Statement insert(impl_->connection, insert_sql(kRuns, {{"started_at", kNow}}));
+  insert.bind(kRuns.param("tool_version"), MOCAPKF_VERSION)
+      .bind(kRuns.param("params"), params.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+      .bind(kRuns.param("threads"), threads)
+      .run();
   impl_->run = impl_->connection.last_insert_rowid();
   return *impl_->run;
 }
