@@ -16,9 +16,11 @@ std::optional<std::int64_t> optional_int(const Statement& s, int column) {
   return s.int64(column);
 }
 
-// A keyframes row read with select_list(kKeyframes), from column `first` on. The key frames
-// and parameters (JSON to parse) only `with_frames`: query does not show them.
-MethodStats read_method(const Statement& s, int first, bool with_frames, const std::filesystem::path& db);
+// A keyframes row read with select_list(kKeyframes), from column `first` on, of a clip of
+// `analysed_frames` frames. The key frames and parameters (JSON to parse) only `with_frames`:
+// query does not show them.
+MethodStats read_method(const Statement& s, int first, int analysed_frames, bool with_frames,
+                        const std::filesystem::path& db);
 
 // The summary views' aggregates (kSummaryAggregates), from column `first` on.
 void read_summary(const Statement& s, int first, SummaryRow& row) {
@@ -213,32 +215,35 @@ std::vector<ClipRow> IndexReader::list_clips(const ClipFilter& filter) {
     const std::int64_t id = select.int64(kClips["id"]);
     if (out.empty() || out.back().id != id) out.push_back(read_clip_row(select, 0));
     if (!select.is_null(kMethodAt + kKeyframes["method"]))
-      out.back().methods.push_back(read_method(select, kMethodAt, false, impl_->connection.path()));
+      out.back().methods.push_back(read_method(select, kMethodAt, select.integer(kClips["analysed_frames"]), false, impl_->connection.path()));
   }
   return out;
 }
 
 namespace {
 
-MethodStats read_method(const Statement& s, int first, bool with_frames, const std::filesystem::path& db) {
+MethodStats read_method(const Statement& s, int first, int analysed_frames, bool with_frames,
+                        const std::filesystem::path& db) {
   const auto at = [first](int column) { return first + column; };
   constexpr const auto& c = kKeyframes;
   MethodStats m;
   m.method = s.text(at(c["method"]));
-  m.k = s.integer(at(c["k"]));
-  m.ratio_pct = s.real(at(c["ratio_pct"]));
-  m.paper_error = s.optional_real(at(c["paper_error"]));
-  m.paper_rmse = s.optional_real(at(c["paper_rmse"]));
-  m.pos_mean = s.optional_real(at(c["pos_mean"]));
-  m.pos_max = s.optional_real(at(c["pos_max"]));
-  m.pos_mean_pct = s.optional_real(at(c["pos_mean_pct"]));
-  m.pos_max_pct = s.optional_real(at(c["pos_max_pct"]));
-  m.pos_mean_cm = s.optional_real(at(c["pos_mean_cm"]));
-  m.pos_max_cm = s.optional_real(at(c["pos_max_cm"]));
-  m.pos_p99 = s.optional_real(at(c["pos_p99"]));
-  m.pos_p99_pct = s.optional_real(at(c["pos_p99_pct"]));
-  m.pos_p99_cm = s.optional_real(at(c["pos_p99_cm"]));
-  m.frames_within_1cm = optional_int(s, at(c["frames_within_1cm"]));
+  eval::Metrics& x = m.metrics;  // Statement::real reads NULL as NaN
+  x.frames = analysed_frames;
+  x.k = s.integer(at(c["k"]));
+  x.ratio_pct = s.real(at(c["ratio_pct"]));
+  x.paper_error = s.real(at(c["paper_error"]));
+  x.paper_rmse = s.real(at(c["paper_rmse"]));
+  x.pos_mean = s.real(at(c["pos_mean"]));
+  x.pos_max = s.real(at(c["pos_max"]));
+  x.pos_mean_pct = s.real(at(c["pos_mean_pct"]));
+  x.pos_max_pct = s.real(at(c["pos_max_pct"]));
+  x.pos_mean_cm = s.real(at(c["pos_mean_cm"]));
+  x.pos_max_cm = s.real(at(c["pos_max_cm"]));
+  x.pos_p99 = s.real(at(c["pos_p99"]));
+  x.pos_p99_pct = s.real(at(c["pos_p99_pct"]));
+  x.pos_p99_cm = s.real(at(c["pos_p99_cm"]));
+  if (!s.is_null(at(c["frames_within_1cm"]))) x.frames_within_1cm = s.integer(at(c["frames_within_1cm"]));
   if (with_frames) {
     m.params = nlohmann::json::parse(s.text(at(c["params"])), nullptr, false);
     m.frames = parse_frames(s.text(at(c["frames"])), db);
@@ -274,7 +279,7 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
                     "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
   for (ClipDetail& d : out) {
     methods.bind(1, d.clip.id);
-    while (methods.step()) d.clip.methods.push_back(read_method(methods, 0, true, impl_->connection.path()));
+    while (methods.step()) d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
     methods.reset();
   }
   return out;
@@ -290,7 +295,9 @@ std::vector<ClipDetail> IndexReader::all_clips() {
                     "SELECT " + select_list(kKeyframes) + " FROM keyframes ORDER BY clip_id, method");
   while (methods.step()) {
     const auto it = at.find(methods.int64(kKeyframes["clip_id"]));
-    if (it != at.end()) out[it->second].clip.methods.push_back(read_method(methods, 0, true, impl_->connection.path()));
+    if (it == at.end()) continue;
+    ClipDetail& d = out[it->second];
+    d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
   }
   return out;
 }

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "analysis/assets.hpp"
+#include "eval/metrics.hpp"
 
 namespace mocapkf::db {
 
@@ -48,25 +49,15 @@ struct Summary {
   std::vector<SummaryRow> all_types;  // per method over every type; empty when filtered by type
 };
 
-// One method's result for one clip.
+// One method's result for one clip: its metrics as eval::measure gave them (metrics.frames is
+// the clip's analysed frames), plus what only the stored row has.
 struct MethodStats {
   std::string method;
-  int k = 0;
-  double ratio_pct = 0.0;
-  std::optional<double> paper_error;
-  std::optional<double> paper_rmse;
-  std::optional<double> pos_mean;  // file length units
-  std::optional<double> pos_max;
-  std::optional<double> pos_mean_pct;
-  std::optional<double> pos_max_pct;
-  std::optional<double> pos_mean_cm;
-  std::optional<double> pos_max_cm;
-  std::optional<double> pos_p99;  // eval::Metrics: p99 over frames of the worst joint
-  std::optional<double> pos_p99_pct;
-  std::optional<double> pos_p99_cm;
-  std::optional<std::int64_t> frames_within_1cm;  // unset when the unit is unknown
-  nlohmann::json params;   // filled by find_clips only
-  std::vector<int> frames; // key frames, indices into the analysed frames; find_clips only
+  // A value the row does not hold (NULL: a column added after the row was written) is NaN, and
+  // frames_within_1cm unset, as eval::Metrics marks an unknown cm figure; eval::known() reads it.
+  eval::Metrics metrics;
+  nlohmann::json params;   // filled by find_clips and all_clips only
+  std::vector<int> frames; // key frames, indices into the analysed frames; find_clips and all_clips only
 };
 
 struct ClipRow {

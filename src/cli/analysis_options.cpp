@@ -6,8 +6,6 @@
 #include <memory>
 #include <sstream>
 
-#include "eval/metrics_json.hpp"
-
 namespace mocapkf::cli {
 
 namespace {
@@ -144,7 +142,5 @@ std::vector<std::string> split_methods(const std::string& text) {
 nlohmann::json json_number(double value) {
   return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
 }
-
-nlohmann::json metrics_json(const eval::Metrics& m) { return eval::metrics_json(eval::metric_values(m)); }
 
 }  // namespace mocapkf::cli

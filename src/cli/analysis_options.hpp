@@ -43,7 +43,4 @@ std::vector<std::string> split_methods(const std::string& text);
 // NaN and inf become null: JSON has no such numbers.
 nlohmann::json json_number(double value);
 
-// eval::metrics_json of `metrics` (eval/metrics_json.hpp: the keys and their units).
-nlohmann::json metrics_json(const eval::Metrics& metrics);
-
 }  // namespace mocapkf::cli

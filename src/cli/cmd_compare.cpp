@@ -14,6 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
+#include "eval/metrics_json.hpp"
 #include "io/load.hpp"
 #include "report/table3.hpp"
 
@@ -247,7 +248,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
         } else if (args->json) {
           nlohmann::json methods = nlohmann::json::array();
           for (const auto& m : r.methods) {
-            nlohmann::json j = metrics_json(m.metrics);
+            nlohmann::json j = eval::metrics_json(m.metrics);
             j["method"] = m.method;
             methods.push_back(std::move(j));
           }

@@ -10,6 +10,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
+#include "eval/metrics_json.hpp"
 #include "io/load.hpp"
 
 namespace mocapkf::cli {
@@ -40,7 +41,7 @@ int run_extract(ExtractArgs& args) {
   const analysis::MethodResult& m = result.methods.front();
 
   if (args.json) {
-    nlohmann::json j = metrics_json(m.metrics);
+    nlohmann::json j = eval::metrics_json(m.metrics);
     j["file"] = args.file;
     j["frames"] = result.frames;
     j["method"] = m.method;

@@ -10,6 +10,7 @@
 #include "cli/index_tables.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
+#include "eval/metrics_json.hpp"
 
 namespace mocapkf::cli {
 
@@ -81,10 +82,11 @@ void print_clips(const std::vector<db::ClipRow>& clips) {
     if (c.methods.empty()) table.add_row(head);
     for (std::size_t i = 0; i < c.methods.size(); ++i) {
       const db::MethodStats& m = c.methods[i];
+      const eval::Metrics& x = m.metrics;
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
-      row.insert(row.end(), {method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2),
-                             format_number(m.paper_error, 3), format_number(m.pos_mean_pct, 2),
-                             format_number(m.pos_max_pct, 2), format_number(m.pos_mean_cm, 2)});
+      row.insert(row.end(), {method_cell(m.method), format_int(x.k), format_number(x.ratio_pct, 2),
+                             format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.pos_mean_pct), 2),
+                             format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_mean_cm), 2)});
       table.add_row(std::move(row));
     }
   }

@@ -11,6 +11,7 @@
 #include "cli/index_tables.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
+#include "eval/metrics_json.hpp"
 
 namespace mocapkf::cli {
 
@@ -70,11 +71,14 @@ void print_detail(const db::ClipDetail& d) {
                    {"rmse", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
                    {"p99 %", Align::Right}, {"pos mean cm", Align::Right}, {"pos max cm", Align::Right},
                    {"p99 cm", Align::Right}});
-  for (const auto& m : c.methods)
-    table.add_row({method_cell(m.method), format_int(m.k), format_number(m.ratio_pct, 2), format_number(m.paper_error, 3),
-                   format_number(m.paper_rmse, 3), format_number(m.pos_mean_pct, 2), format_number(m.pos_max_pct, 2),
-                   format_number(m.pos_p99_pct, 2), format_number(m.pos_mean_cm, 2), format_number(m.pos_max_cm, 2),
-                   format_number(m.pos_p99_cm, 2)});
+  for (const auto& m : c.methods) {
+    const eval::Metrics& x = m.metrics;
+    table.add_row({method_cell(m.method), format_int(x.k), format_number(x.ratio_pct, 2),
+                   format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.paper_rmse), 3),
+                   format_number(eval::known(x.pos_mean_pct), 2), format_number(eval::known(x.pos_max_pct), 2),
+                   format_number(eval::known(x.pos_p99_pct), 2), format_number(eval::known(x.pos_mean_cm), 2),
+                   format_number(eval::known(x.pos_max_cm), 2), format_number(eval::known(x.pos_p99_cm), 2)});
+  }
   table.print(std::cout);
   std::cout << "p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n";
   std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.first_frame << "):\n";

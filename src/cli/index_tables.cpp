@@ -145,32 +145,8 @@ nlohmann::json to_json(const db::Summary& summary) {
   return {{"by_type", by_type}, {"all_types", all}};
 }
 
-namespace {
-
-// An index row's metrics, for the one metrics → JSON mapping (eval/metrics_json.hpp).
-eval::MetricValues metric_values(const db::MethodStats& m) {
-  eval::MetricValues v;
-  v.k = m.k;
-  v.ratio_pct = m.ratio_pct;
-  v.paper_error = m.paper_error;
-  v.paper_rmse = m.paper_rmse;
-  v.pos_mean_pct = m.pos_mean_pct;
-  v.pos_max_pct = m.pos_max_pct;
-  v.pos_p99_pct = m.pos_p99_pct;
-  v.pos_mean_cm = m.pos_mean_cm;
-  v.pos_max_cm = m.pos_max_cm;
-  v.pos_p99_cm = m.pos_p99_cm;
-  v.pos_mean = m.pos_mean;
-  v.pos_max = m.pos_max;
-  v.pos_p99 = m.pos_p99;
-  v.frames_within_1cm = m.frames_within_1cm;
-  return v;
-}
-
-}  // namespace
-
 nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
-  nlohmann::json j = eval::metrics_json(metric_values(m));
+  nlohmann::json j = eval::metrics_json(m.metrics);
   j["method"] = m.method;
   j["role"] = std::string(keyframes::role_label(m.method));
   if (with_frames) {

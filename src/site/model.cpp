@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -73,7 +74,8 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
     }
     for (const db::MethodStats& m : d.clip.methods) {
       methods.insert(m.method);
-      if (page.cm_per_unit == 0.0 && m.pos_mean_cm && m.pos_mean && *m.pos_mean > 0) page.cm_per_unit = *m.pos_mean_cm / *m.pos_mean;
+      const eval::Metrics& x = m.metrics;
+      if (page.cm_per_unit == 0.0 && std::isfinite(x.pos_mean_cm) && x.pos_mean > 0) page.cm_per_unit = x.pos_mean_cm / x.pos_mean;
     }
     const auto a = model.assets.find(d.clip.id);
     page.assets = a == model.assets.end() ? nullptr : &a->second;

@@ -1,5 +1,6 @@
 #include "site/pages.hpp"
 
+#include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
 
 #include <algorithm>
@@ -39,8 +40,12 @@ const db::MethodStats* primary_method(const ClipPage& page, const SiteModel& mod
 // Joint-position errors in cm when the unit is known, else % of the skeleton height.
 struct ErrorUnit {
   bool cm = false;
-  std::optional<double> mean(const db::MethodStats& m) const { return cm ? m.pos_mean_cm : m.pos_mean_pct; }
-  std::optional<double> max(const db::MethodStats& m) const { return cm ? m.pos_max_cm : m.pos_max_pct; }
+  std::optional<double> mean(const db::MethodStats& m) const {
+    return eval::known(cm ? m.metrics.pos_mean_cm : m.metrics.pos_mean_pct);
+  }
+  std::optional<double> max(const db::MethodStats& m) const {
+    return eval::known(cm ? m.metrics.pos_max_cm : m.metrics.pos_max_pct);
+  }
   const char* label() const { return cm ? "cm" : "% of height"; }
 };
 
@@ -48,7 +53,7 @@ ErrorUnit error_unit(const ClipPage& page) {
   ErrorUnit unit;
   unit.cm = !page.detail.clip.methods.empty() &&
             std::all_of(page.detail.clip.methods.begin(), page.detail.clip.methods.end(),
-                        [](const db::MethodStats& m) { return m.pos_mean_cm.has_value(); });
+                        [](const db::MethodStats& m) { return eval::known(m.metrics.pos_mean_cm).has_value(); });
   return unit;
 }
 
@@ -161,8 +166,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
       if (const std::optional<double> v = get(m)) best = std::min(best, *v);
     return best;
   };
-  auto get_ratio = [](const db::MethodStats& m) { return std::optional<double>(m.ratio_pct); };
-  auto get_paper = [](const db::MethodStats& m) { return m.paper_error; };
+  auto get_ratio = [](const db::MethodStats& m) { return std::optional<double>(m.metrics.ratio_pct); };
+  auto get_paper = [](const db::MethodStats& m) { return eval::known(m.metrics.paper_error); };
   auto get_mean = [&](const db::MethodStats& m) { return unit.mean(m); };
   auto get_max = [&](const db::MethodStats& m) { return unit.max(m); };
   const double best_ratio = best_of(get_ratio), best_paper = best_of(get_paper), best_mean = best_of(get_mean),
@@ -174,10 +179,10 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   for (const std::string& name_m : model.methods) {
     const db::MethodStats* m = find_method(page, name_m);
     if (!m) continue;
-    h << "<tr><td>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << "</td><td>" << m->k
+    h << "<tr><td>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << "</td><td>" << m->metrics.k
       << "</td>";
-    cell(m->ratio_pct, best_ratio, 2);
-    cell(m->paper_error, best_paper, 4);
+    cell(get_ratio(*m), best_ratio, 2);
+    cell(get_paper(*m), best_paper, 4);
     cell(get_mean(*m), best_mean, 2);
     cell(get_max(*m), best_max, 2);
     h << "</tr>\n";
@@ -198,8 +203,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
       o.columns = static_cast<int>(poses.size());
       o.colour = report::method_colour(m->method);
       o.standalone = false;
-      h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->k << "\"><h3>"
-        << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << " <span class=\"muted\">K = " << m->k
+      h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->metrics.k << "\"><h3>"
+        << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << " <span class=\"muted\">K = " << m->metrics.k
         << "</span></h3><div class=\"scroll\">" << report::key_poses_svg(page.assets->parents, poses, camera, o)
         << "</div></div>\n";
     }
@@ -297,7 +302,8 @@ std::string library_data_js(const SiteModel& model) {
     json row = {p.slug, c.trial, c.description, c.motion_type, c.frames, c.fps, c.path, std::string(to_string(p.source_state))};
     for (const std::string& name : model.methods) {
       const db::MethodStats* m = find_method(p, name);
-      row.push_back(m ? json{m->k, std::round(m->ratio_pct * 100) / 100, rounded(m->pos_mean_pct, 1000), rounded(m->pos_max_pct, 1000)}
+      row.push_back(m ? json{m->metrics.k, std::round(m->metrics.ratio_pct * 100) / 100,
+                             rounded(eval::known(m->metrics.pos_mean_pct), 1000), rounded(eval::known(m->metrics.pos_max_pct), 1000)}
                       : json());
     }
     clips.push_back(std::move(row));

@@ -8,6 +8,7 @@
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include "eval/metrics_json.hpp"
 #include "site/pages.hpp"
 #include "site/playback.hpp"
 #include "site/site.hpp"
@@ -74,10 +75,12 @@ std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::s
   for (const std::string& r : d.approximated_roles) h.add(r);
   h.add(page.run_params.dump()).add(to_string(page.source_state)).add_double(page.cm_per_unit);
   for (const db::MethodStats& m : c.methods) {
-    h.add(m.method).add_int(m.k).add_double(m.ratio_pct).add_opt(m.paper_error).add_opt(m.paper_rmse);
-    h.add_opt(m.pos_mean).add_opt(m.pos_max).add_opt(m.pos_mean_pct).add_opt(m.pos_max_pct).add_opt(m.pos_mean_cm);
-    h.add_opt(m.pos_max_cm).add_opt(m.pos_p99).add_opt(m.pos_p99_pct).add_opt(m.pos_p99_cm);
-    h.add_int(m.frames_within_1cm.value_or(-1)).add(m.params.dump()).add_vector(m.frames);
+    const eval::Metrics& x = m.metrics;
+    h.add(m.method).add_int(x.k).add_double(x.ratio_pct).add_opt(eval::known(x.paper_error)).add_opt(eval::known(x.paper_rmse));
+    for (const double v : {x.pos_mean, x.pos_max, x.pos_mean_pct, x.pos_max_pct, x.pos_mean_cm, x.pos_max_cm, x.pos_p99,
+                           x.pos_p99_pct, x.pos_p99_cm})
+      h.add_opt(eval::known(v));
+    h.add_int(x.frames_within_1cm.value_or(-1)).add(m.params.dump()).add_vector(m.frames);
   }
   if (const analysis::ClipAssets* a = page.assets) {
     h.add_int(1).add_vector(a->parents).add_vector(a->pose_frames).add_vector(a->poses).add_vector(a->curve_frames);

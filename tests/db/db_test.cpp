@@ -1,6 +1,7 @@
 // The SQLite index: migrations, the batched writer (replace, failures, prune, fingerprints),
 // crash safety, and the summary and list queries on hand-made records whose aggregates are
 // worked out by hand in the comments.
+#include <cmath>
 #include <csignal>
 #include <cstdlib>
 #include <unordered_set>
@@ -128,9 +129,9 @@ TEST(Schema, Migration3UpgradesASchema2Index) {
     const auto found = r.find_clips("old.bvh");
     ASSERT_EQ(found.size(), 1u);
     const db::MethodStats& m = found[0].clip.methods.at(0);
-    EXPECT_DOUBLE_EQ(*m.pos_max_cm, 1.0);  // kept
-    EXPECT_FALSE(m.pos_p99.has_value());
-    EXPECT_FALSE(m.frames_within_1cm.has_value());
+    EXPECT_DOUBLE_EQ(m.metrics.pos_max_cm, 1.0);  // kept
+    EXPECT_TRUE(std::isnan(m.metrics.pos_p99));  // no value, not 0
+    EXPECT_FALSE(m.metrics.frames_within_1cm.has_value());
     const db::Summary s = r.summary();
     ASSERT_EQ(s.all_types.size(), 1u);
     EXPECT_EQ(s.all_types[0].clips, 1);
@@ -273,21 +274,22 @@ TEST(Writer, WritesAndReadsBackAClip) {
   ASSERT_EQ(d.clip.methods.size(), 2u);
   const db::MethodStats& a = d.clip.methods[0];
   EXPECT_EQ(a.method, "amplitude");
-  EXPECT_EQ(a.k, 138);  // round(5 % of 2752)
-  EXPECT_DOUBLE_EQ(a.ratio_pct, 5.0);
-  EXPECT_DOUBLE_EQ(*a.paper_error, 2.5);
-  EXPECT_DOUBLE_EQ(*a.pos_max_cm, 4.5);
-  EXPECT_DOUBLE_EQ(*a.pos_p99, 2.5 * 0.7);
-  EXPECT_DOUBLE_EQ(*a.pos_p99_pct, 2.5);
-  EXPECT_DOUBLE_EQ(*a.pos_p99_cm, 3.75);
-  EXPECT_EQ(a.frames_within_1cm, 2000);
+  EXPECT_EQ(a.metrics.k, 138);  // round(5 % of 2752)
+  EXPECT_EQ(a.metrics.frames, d.analysed_frames);
+  EXPECT_DOUBLE_EQ(a.metrics.ratio_pct, 5.0);
+  EXPECT_DOUBLE_EQ(a.metrics.paper_error, 2.5);
+  EXPECT_DOUBLE_EQ(a.metrics.pos_max_cm, 4.5);
+  EXPECT_DOUBLE_EQ(a.metrics.pos_p99, 2.5 * 0.7);
+  EXPECT_DOUBLE_EQ(a.metrics.pos_p99_pct, 2.5);
+  EXPECT_DOUBLE_EQ(a.metrics.pos_p99_cm, 3.75);
+  EXPECT_EQ(a.metrics.frames_within_1cm, 2000);
   EXPECT_EQ(a.frames, (std::vector<int>{0, 17, 42, 2751}));
   EXPECT_EQ(a.params, (nlohmann::json{{"interp", "linear"}}));
   const db::MethodStats& u = d.clip.methods[1];
   EXPECT_EQ(u.method, "uniform");
-  EXPECT_FALSE(u.pos_mean_cm.has_value());  // NaN (unit unknown) is stored as NULL
-  EXPECT_FALSE(u.pos_p99_cm.has_value());
-  EXPECT_FALSE(u.frames_within_1cm.has_value());
+  EXPECT_TRUE(std::isnan(u.metrics.pos_mean_cm));  // NaN (unit unknown) is stored as NULL, read as NaN
+  EXPECT_TRUE(std::isnan(u.metrics.pos_p99_cm));
+  EXPECT_FALSE(u.metrics.frames_within_1cm.has_value());
   EXPECT_EQ(u.frames, (std::vector<int>{0, 2751}));
   // The key frames are a JSON array the sqlite3 shell can read.
   EXPECT_EQ(text_scalar(file, "SELECT frames FROM keyframes WHERE method = 'amplitude'"), "[0,17,42,2751]");
@@ -314,7 +316,7 @@ TEST(Writer, RewritingAClipReplacesItsRows) {
   const auto a = r.find_clips("a.bvh");
   ASSERT_EQ(a.size(), 1u);
   ASSERT_EQ(a[0].clip.methods.size(), 1u);
-  EXPECT_DOUBLE_EQ(a[0].clip.methods[0].ratio_pct, 33.0);
+  EXPECT_DOUBLE_EQ(a[0].clip.methods[0].metrics.ratio_pct, 33.0);
   // The full-text index follows the replacement: the new words are found, the old are gone.
   EXPECT_EQ(r.list_clips({.search = "different"}).size(), 1u);
   const auto walking = r.list_clips({.search = "forward"});
@@ -386,7 +388,7 @@ TEST(Writer, AFailingRecordLeavesTheBatchIntact) {
   const auto a = r.find_clips("a.bvh");
   ASSERT_EQ(a.size(), 1u);  // the old version, not deleted by the failed replacement
   ASSERT_EQ(a[0].clip.methods.size(), 2u);
-  EXPECT_DOUBLE_EQ(a[0].clip.methods[0].ratio_pct, 10.0);
+  EXPECT_DOUBLE_EQ(a[0].clip.methods[0].metrics.ratio_pct, 10.0);
   EXPECT_EQ(r.find_clips("b.bvh").size(), 1u);
 }
 
@@ -621,7 +623,7 @@ TEST(Queries, ListClipsFilters) {
   EXPECT_EQ(all[4].path, "x/solo.bvh");
   ASSERT_EQ(all[0].methods.size(), 2u);
   EXPECT_EQ(all[0].methods[0].method, "amplitude");
-  EXPECT_EQ(all[0].methods[0].k, 110);  // round(4 % of 2752)
+  EXPECT_EQ(all[0].methods[0].metrics.k, 110);  // round(4 % of 2752)
 
   EXPECT_EQ(r.list_clips({.motion_type = "walk"}).size(), 3u);
   EXPECT_EQ(r.list_clips({.min_frames = 300}).size(), 3u);

@@ -36,7 +36,7 @@ eval::Metrics known_unit() {
 }  // namespace
 
 TEST(MetricsJson, EveryKeyOnceWithItsUnit) {
-  const nlohmann::json j = eval::metrics_json(eval::metric_values(known_unit()));
+  const nlohmann::json j = eval::metrics_json(known_unit());
   std::set<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.insert(key);
   EXPECT_EQ(keys, (std::set<std::string>{"k", "ratio_pct", "paper_error", "paper_rmse", "pos_mean", "pos_max", "pos_p99",
@@ -63,7 +63,7 @@ TEST(MetricsJson, AnUnknownUnitAndNonFiniteValuesAreNull) {
   m.pos_mean_cm = m.pos_max_cm = m.pos_p99_cm = std::nan("");  // what eval::measure leaves unknown
   m.frames_within_1cm.reset();
   m.paper_error = std::numeric_limits<double>::infinity();
-  const nlohmann::json j = eval::metrics_json(eval::metric_values(m));
+  const nlohmann::json j = eval::metrics_json(m);
   EXPECT_TRUE(j["pos_mean_cm"].is_null());
   EXPECT_TRUE(j["pos_max_cm"].is_null());
   EXPECT_TRUE(j["pos_p99_cm"].is_null());
@@ -73,14 +73,22 @@ TEST(MetricsJson, AnUnknownUnitAndNonFiniteValuesAreNull) {
 }
 
 TEST(MetricsJson, AnIndexRowWithoutAColumnIsNullThere) {
-  eval::MetricValues v;  // as db::MethodStats of a row written before pos_p99 existed
-  v.k = 3;
-  v.ratio_pct = 1.5;
-  v.pos_mean_pct = 0.25;
-  const nlohmann::json j = eval::metrics_json(v);
+  eval::Metrics m;  // as db::MethodStats reads a row written before pos_p99 existed: NULL is NaN
+  m.k = 3;
+  m.ratio_pct = 1.5;
+  m.pos_mean_pct = 0.25;
+  m.pos_p99 = m.pos_p99_pct = m.paper_rmse = std::nan("");
+  const nlohmann::json j = eval::metrics_json(m);
   EXPECT_EQ(j["k"], 3);
   EXPECT_EQ(j["pos_mean"], 0.25);
   EXPECT_TRUE(j["pos_p99"].is_null());
   EXPECT_TRUE(j["pos_p99_units"].is_null());
   EXPECT_TRUE(j["paper_rmse"].is_null());
+}
+
+TEST(MetricsJson, KnownIsSetForFiniteValuesOnly) {
+  EXPECT_EQ(eval::known(2.5), 2.5);
+  EXPECT_EQ(eval::known(0.0), 0.0);
+  EXPECT_FALSE(eval::known(std::nan("")).has_value());
+  EXPECT_FALSE(eval::known(-std::numeric_limits<double>::infinity()).has_value());
 }

@@ -190,9 +190,9 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_EQ(first.playable, 1);
   const std::string html = read_text(out / "clips" / (model.clips[0].slug + ".html"));
   for (const auto& m : model.clips[0].detail.clip.methods)
-    EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.k) + "\""), std::string::npos);
+    EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) + "\""), std::string::npos);
   std::size_t poses = 0;  // one strip per method, one figure per key
-  for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.k);
+  for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.metrics.k);
   EXPECT_EQ(count_of(html, "class=\"pose\""), poses);
   EXPECT_EQ(first.rendered, 1);
   const site::WriteReport second = site::write_site(model, out, {});
