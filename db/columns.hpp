@@ -44,7 +44,7 @@ inline constexpr Columns kRuns{"runs", std::to_array<std::string_view>({
 inline constexpr Columns kClips{"clips", std::to_array<std::string_view>({
     "id", "path", "size", "mtime_ns", "format", "asf_path", "subject", "trial", "description", "motion_type",
     "frames", "fps", "joints", "channels", "height", "length_unit", "first_frame", "analysed_frames",
-    "explained_variance", "approximated_roles", "params_key", "indexed_at", "run_id"})};
+    "explained_variance", "approximated_roles", "params_key", "indexed_at", "run_id", "blend_frames"})};
 
 // One row per (clip, method): the method's key frames and eval::Metrics.
 inline constexpr Columns kKeyframes{"keyframes", std::to_array<std::string_view>({

@@ -156,6 +156,8 @@ ClipRow read_clip_row(const Statement& s, int first) {
   row.motion_type = s.text(at(c["motion_type"]));
   row.frames = s.integer(at(c["frames"]));
   row.fps = s.is_null(at(c["fps"])) ? 0.0 : s.real(at(c["fps"]));
+  row.first_frame = s.integer(at(c["first_frame"]));
+  if (!s.is_null(at(c["blend_frames"]))) row.blend_frames = s.integer(at(c["blend_frames"]));
   return row;
 }
 
@@ -172,7 +174,6 @@ ClipDetail read_detail(const Statement& s) {
   d.channels = s.integer(c["channels"]);
   d.height = s.is_null(c["height"]) ? 0.0 : s.real(c["height"]);
   d.length_unit = s.text(c["length_unit"]);
-  d.first_frame = s.integer(c["first_frame"]);
   d.analysed_frames = s.integer(c["analysed_frames"]);
   d.explained_variance = s.is_null(c["explained_variance"]) ? 0.0 : s.real(c["explained_variance"]);
   d.approximated_roles = nlohmann::json::parse(s.text(c["approximated_roles"])).get<std::vector<std::string>>();

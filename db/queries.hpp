@@ -69,6 +69,10 @@ struct ClipRow {
   std::string motion_type;
   int frames = 0;  // in the file
   double fps = 0.0;
+  int first_frame = 0;  // frames left out at the start: key frame i is frame first_frame + i of the file
+  // Of those, the frames that blend out of the inserted T-pose (first_frame − 1 of them when
+  // there is one); unset for a row written before schema 4.
+  std::optional<int> blend_frames;
   std::vector<MethodStats> methods;  // ordered by method name
 };
 
@@ -83,7 +87,6 @@ struct ClipDetail {
   int channels = 0;
   double height = 0.0;
   std::string length_unit;
-  int first_frame = 0;      // key frame i is frame first_frame + i of the file
   int analysed_frames = 0;
   double explained_variance = 0.0;
   std::vector<std::string> approximated_roles;

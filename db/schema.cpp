@@ -189,9 +189,19 @@ DROP VIEW method_summary;
   return sql;
 }
 
+// The blend-in on its own: first_frame counts the inserted T-pose and the frames that blend out
+// of it (motion/clip.hpp, detect_inserted_pose); blend_frames is the second part. Rows written
+// before this migration hold NULL; the writer's fingerprints treat their clips as changed, so the
+// next index run fills it in.
+std::string migration_4() {
+  return R"sql(
+ALTER TABLE clips ADD COLUMN blend_frames INTEGER;
+)sql";
+}
+
 // Append migration N+1 here; never edit a migration that has shipped.
 const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3()};
+  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3(), migration_4()};
   return all;
 }
 

@@ -109,6 +109,7 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
       .bind(kClips.param("approximated_roles"), roles.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
       .bind(kClips.param("params_key"), record.params_key)
       .bind(kClips.param("run_id"), run)
+      .bind(kClips.param("blend_frames"), a.blend_frames)
       .run();
   const std::int64_t clip_id = connection.last_insert_rowid();
 
@@ -251,11 +252,13 @@ void IndexWriter::finish_run(const RunCounts& counts) {
 Fingerprints IndexWriter::fingerprints() {
   Fingerprints out;
   Statement select(impl_->connection,
-                   // A clip without browse assets (indexed before schema 2), or with a method
-                   // row without its p99 (before schema 3; written for every row since), gets an
-                   // empty params key, so the next run re-indexes it.
+                   // A clip without browse assets (indexed before schema 2), with a method row
+                   // without its p99 (before schema 3; written for every row since), or without
+                   // its blend-in count (before schema 4) gets an empty params key, so the next
+                   // run re-indexes it.
                    "SELECT path, size, mtime_ns,"
-                   " CASE WHEN EXISTS (SELECT 1 FROM clip_assets a WHERE a.clip_id = clips.id)"
+                   " CASE WHEN blend_frames IS NOT NULL"
+                   " AND EXISTS (SELECT 1 FROM clip_assets a WHERE a.clip_id = clips.id)"
                    " AND NOT EXISTS (SELECT 1 FROM keyframes k WHERE k.clip_id = clips.id AND k.pos_p99 IS NULL)"
                    " THEN params_key ELSE '' END, 0 FROM clips"
                    " UNION ALL SELECT path, size, mtime_ns, params_key, 1 FROM failures");

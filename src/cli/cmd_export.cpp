@@ -103,12 +103,12 @@ int run_export(const ExportOptions& o) {
 
   // Stored key frames index the analysed frames; the file's frame is index + first_frame.
   int first_frame = 0;
-  const motion::Clip analysed = analysis::analysed_frames(clip, /*keep_tpose=*/d.first_frame == 0, first_frame);
-  if (first_frame != d.first_frame) {
+  const motion::Clip analysed = analysis::analysed_frames(clip, /*keep_tpose=*/d.clip.first_frame == 0, first_frame);
+  if (first_frame != d.clip.first_frame) {
     std::cerr << "mocapkf export: " << file.string() << " no longer starts the way it did when indexed; re-index it\n";
     return kExitInputFailed;
   }
-  const int offset = d.first_frame;
+  const int offset = d.clip.first_frame;
   std::vector<int> file_frames;
   for (int f : method->frames) {
     if (f < 0 || f + offset >= clip.frames()) {

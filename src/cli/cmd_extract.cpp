@@ -12,6 +12,7 @@
 #include "cli/text_output.hpp"
 #include "eval/metrics_json.hpp"
 #include "io/load.hpp"
+#include "report/left_out.hpp"
 
 namespace mocapkf::cli {
 
@@ -58,7 +59,7 @@ int run_extract(ExtractArgs& args) {
   const eval::Metrics& e = m.metrics;
   std::cout << args.file << ": " << result.frames << " frames";
   if (result.first_frame)
-    std::cout << " (inserted T-pose frame 0" << (result.blend_frames ? " and its " + std::to_string(result.blend_frames) + "-frame blend-in" : "")
+    std::cout << " (" << report::left_out_frames(result.first_frame, result.blend_frames)
               << " left out; indices below start at file frame " << result.first_frame << ")";
   std::cout << '\n'
             << std::fixed << std::setprecision(2) << "method " << m.method << ": K = " << e.k << " key frames, ratio "

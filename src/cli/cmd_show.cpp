@@ -12,6 +12,7 @@
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
+#include "report/left_out.hpp"
 
 namespace mocapkf::cli {
 
@@ -51,8 +52,10 @@ void print_detail(const db::ClipDetail& d) {
   field("motion type", c.motion_type);
   field("format", c.format + (d.asf_path.empty() ? "" : " (skeleton " + d.asf_path + ")"));
   const double seconds = c.fps > 0 ? c.frames / c.fps : 0.0;
+  const std::string left_out = report::left_out_frames(c.first_frame, c.blend_frames);
   field("frames", format_int(c.frames) + " at " + format_number(c.fps, 2) + " fps (" + format_number(seconds, 2) +
-                      " s); analysed " + format_int(d.analysed_frames) + " from frame " + format_int(d.first_frame));
+                      " s); analysed " + format_int(d.analysed_frames) + " from frame " + format_int(c.first_frame) +
+                      (left_out.empty() ? "" : " (" + left_out + " left out)"));
   field("skeleton", format_int(d.joints) + " joints, " + format_int(d.channels) + " channels, height " +
                         format_number(d.height, 2) + " (" + (d.length_unit.empty() ? "unit unknown" : d.length_unit) + ")");
   std::string roles;
@@ -81,7 +84,7 @@ void print_detail(const db::ClipDetail& d) {
   }
   table.print(std::cout);
   std::cout << "p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n";
-  std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.first_frame << "):\n";
+  std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.clip.first_frame << "):\n";
   for (const auto& m : c.methods) {
     std::cout << "  " << m.method << " (" << m.frames.size() << ")  " << json_text(m.params) << '\n';
     print_frames(m.frames, "    ", 96);

@@ -166,6 +166,8 @@ nlohmann::json to_json(const db::ClipRow& clip) {
           {"motion_type", clip.motion_type},
           {"frames", clip.frames},
           {"fps", clip.fps},
+          {"first_frame", clip.first_frame},
+          {"blend_frames", clip.blend_frames ? nlohmann::json(*clip.blend_frames) : nlohmann::json(nullptr)},
           {"methods", methods}};
 }
 
@@ -182,7 +184,6 @@ nlohmann::json to_json(const db::ClipDetail& d) {
   j["channels"] = d.channels;
   j["height"] = d.height;
   j["length_unit"] = empty_as_null(d.length_unit);
-  j["first_frame"] = d.first_frame;
   j["analysed_frames"] = d.analysed_frames;
   j["explained_variance"] = d.explained_variance;
   j["approximated_roles"] = d.approximated_roles;

@@ -2,6 +2,7 @@
 
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
+#include "report/left_out.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -86,7 +87,7 @@ std::vector<report::Pose> method_poses(const ClipPage& page, const std::vector<i
   for (int f : keyframes) {
     const auto it = std::lower_bound(a.pose_frames.begin(), a.pose_frames.end(), f);
     if (it == a.pose_frames.end() || *it != f) continue;
-    const int file_frame = f + page.detail.first_frame;
+    const int file_frame = f + page.detail.clip.first_frame;
     out.push_back(report::Pose{file_frame, file_frame / fps,
                                analysis::pose_in_heights(a, static_cast<std::size_t>(it - a.pose_frames.begin()))});
   }
@@ -145,7 +146,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   row("subject", d.subject.empty() ? "–" : d.subject);
   row("trial", c.trial.empty() ? "–" : c.trial);
   row("format", c.format);
-  row("frames", std::to_string(c.frames) + (d.first_frame ? " (T-pose frame 0 left out)" : ""));
+  const std::string left_out = report::left_out_frames(c.first_frame, c.blend_frames);
+  row("frames", std::to_string(c.frames) + (left_out.empty() ? "" : " (" + left_out + " left out)"));
   row("fps", fixed(c.fps, 1));
   row("duration", fixed(c.frames / fps, 2) + " s");
   row("skeleton", std::to_string(d.joints) + " joints, " + std::to_string(d.channels) + " channels, height " +

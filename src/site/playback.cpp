@@ -126,8 +126,8 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   if (!page.asf.empty()) load.asf = page.asf;
   const motion::Clip file = io::load_clip(page.source, load);
   int first_frame = 0;
-  const motion::Clip clip = analysis::analysed_frames(file, d.first_frame == 0, first_frame);
-  if (first_frame != d.first_frame || clip.frames() != d.analysed_frames)
+  const motion::Clip clip = analysis::analysed_frames(file, d.clip.first_frame == 0, first_frame);
+  if (first_frame != d.clip.first_frame || clip.frames() != d.analysed_frames)
     throw std::runtime_error(page.source.string() + ": has " + std::to_string(clip.frames()) +
                              " frames to analyse, the index has " + std::to_string(d.analysed_frames));
   const double fps = clip.fps() > 0 ? clip.fps() : 1.0;

@@ -70,7 +70,8 @@ std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::s
   const db::ClipRow& c = d.clip;
   h.add(page.slug).add(c.path).add(c.format).add(c.trial).add(c.description).add(c.motion_type).add_int(c.frames);
   h.add_double(c.fps).add_int(d.size).add_int(d.mtime_ns).add(d.asf_path).add(d.subject).add_int(d.joints);
-  h.add_int(d.channels).add_double(d.height).add(d.length_unit).add_int(d.first_frame).add_int(d.analysed_frames);
+  h.add_int(d.channels).add_double(d.height).add(d.length_unit).add_int(d.clip.first_frame).add_int(d.analysed_frames);
+  h.add_int(d.clip.blend_frames.value_or(-1));
   h.add_double(d.explained_variance).add(d.params_key).add(d.indexed_at).add_int(d.run_id.value_or(-1));
   for (const std::string& r : d.approximated_roles) h.add(r);
   h.add(page.run_params.dump()).add(to_string(page.source_state)).add_double(page.cm_per_unit);

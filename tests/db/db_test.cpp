@@ -62,6 +62,15 @@ std::string numbered_clip(int i) {
   return name;
 }
 
+// An index as the build of schema `version` wrote it: migrated that far only, holding `rows` (SQL).
+void old_index(const std::filesystem::path& file, int version, const std::string& rows) {
+  db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+  db::configure(c, true);
+  db::migrate(c, version);
+  ASSERT_EQ(db::schema_version(c), version);
+  c.exec(rows);
+}
+
 template <typename Fn>
 std::string db_error(Fn&& fn) {
   try {
@@ -79,7 +88,8 @@ TEST(Schema, MigrationsAreIdempotent) {
   const auto file = dir / "index.sqlite";
   { db::IndexWriter w(file); }
   EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
-  EXPECT_EQ(db::latest_schema_version(), 3);  // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm
+  // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm; 4: the blend-in count
+  EXPECT_EQ(db::latest_schema_version(), 4);
   const std::int64_t objects = scalar(file, "SELECT COUNT(*) FROM sqlite_master");
   EXPECT_GE(objects, 10);  // 4 tables, the FTS table and its shadows, 3 triggers, 2 views, indexes
   {
@@ -93,7 +103,7 @@ TEST(Schema, MigrationsAreIdempotent) {
     db::migrate(c);
   }
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM sqlite_master"), objects);
-  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 3);
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM clips"), 1);
   EXPECT_EQ(text_scalar(file, "PRAGMA journal_mode"), "wal");
 }
@@ -104,22 +114,17 @@ TEST(Schema, MigrationsAreIdempotent) {
 TEST(Schema, Migration3UpgradesASchema2Index) {
   TempDir dir("db_test_migrate3");
   const auto file = dir / "index.sqlite";
-  {
-    db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
-    db::configure(c, true);
-    db::migrate(c, 2);
-    ASSERT_EQ(db::schema_version(c), 2);
-    c.exec("INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+  old_index(file, 2,
+           "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
            " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
            " VALUES (1, 'old.bvh', 10, 20, 'bvh', 'walk', 100, 100.0, 70.0, 'cm', 0, 100, '[]', 'key', 'then');"
            "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
            "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
            " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
            " VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0, '[0,99]')");
-  }
   {
     db::IndexWriter w(file);
-    EXPECT_EQ(scalar(file, "PRAGMA user_version"), 3);
+    EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
     const db::Fingerprints fingerprints = w.fingerprints();
     ASSERT_NE(fingerprints.find("old.bvh"), nullptr);
     EXPECT_EQ(fingerprints.find("old.bvh")->params_key, "");  // never matches: the next run re-analyses it
@@ -153,6 +158,54 @@ TEST(Schema, Migration3UpgradesASchema2Index) {
   EXPECT_NEAR(*s.all_types.at(0).max_pos_p99_cm, 0.7, 1e-12);
 }
 
+// An index as the schema-3 build wrote it (no blend_frames): a reader refuses it with the
+// upgrade message; opening it for writing migrates it in place and keeps its rows, which read
+// "not known" (not 0) and are due for re-indexing; what the writer writes next has the count.
+TEST(Schema, Migration4KeepsASchema3IndexsRowsAndAddsTheBlendInCount) {
+  TempDir dir("db_test_migrate4");
+  const auto file = dir / "index.sqlite";
+  old_index(file, 3,
+           "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+           " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
+           " VALUES (1, 'daz.bvh', 10, 20, 'bvh', 'run', 142, 120.0, 70.0, 'in/0.45', 5, 137, '[]', 'key', 'then');"
+           "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
+           "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
+           " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames, pos_p99, pos_p99_pct, pos_p99_cm,"
+           " frames_within_1cm) VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0,"
+           " '[0,136]', 0.9, 1.3, 0.9, 130)");
+  EXPECT_NE(db_error([&] { db::IndexReader r(file); }).find("run 'mocapkf index' on it once to upgrade"), std::string::npos);
+  {
+    db::IndexWriter w(file);
+    EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
+    EXPECT_EQ(w.fingerprints().find("daz.bvh")->params_key, "");  // never matches: the next run re-analyses it
+  }
+  {
+    db::IndexReader r(file);
+    const auto found = r.find_clips("daz.bvh");
+    ASSERT_EQ(found.size(), 1u);
+    EXPECT_EQ(found[0].clip.first_frame, 5);  // kept
+    EXPECT_EQ(found[0].analysed_frames, 137);
+    EXPECT_FALSE(found[0].clip.blend_frames.has_value());
+    ASSERT_EQ(found[0].clip.methods.size(), 1u);
+    EXPECT_EQ(found[0].clip.methods[0].metrics.frames_within_1cm, 130);
+  }
+  {
+    db::IndexWriter w(file);
+    analysis::ClipRecord record = make_record(ClipSpec{.path = "daz.bvh", .motion_type = "run", .frames = 137,
+                                                       .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 2}}});
+    record.analysis->first_frame = 5;
+    record.analysis->blend_frames = 4;
+    w.write(record);
+    w.commit();
+    EXPECT_NE(w.fingerprints().find("daz.bvh")->params_key, "");
+  }
+  db::IndexReader r(file);
+  const auto found = r.find_clips("daz.bvh");
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].clip.blend_frames, 4);
+  EXPECT_EQ(r.list_clips({}).at(0).blend_frames, 4);
+}
+
 TEST(Schema, RefusesNewerAndForeignDatabases) {
   TempDir dir("db_test_versions");
   const auto newer = dir / "newer.sqlite";
@@ -161,9 +214,9 @@ TEST(Schema, RefusesNewerAndForeignDatabases) {
     c.exec("CREATE TABLE t(x); PRAGMA user_version = 7");
   }
   EXPECT_EQ(db_error([&] { db::IndexWriter w(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (3)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (4)");
   EXPECT_EQ(db_error([&] { db::IndexReader r(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (3)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (4)");
   const auto foreign = dir / "foreign.sqlite";
   {
     db::Connection c(foreign, db::Connection::Mode::ReadWriteCreate);
