@@ -6,6 +6,8 @@
 #   ./scripts/fuzz.sh --runs 10000000 --minutes 25 bvh   stop at 10 M executions or 25 minutes
 #   ./scripts/fuzz.sh --no-build --seconds 60 bvh        run an existing build-fuzz/ (ctest uses it)
 #   --max-len N: the largest input in bytes (default 65536; 4096 runs several times faster)
+#   --timeout S: seconds of wall time one input may take before it counts as a hang (default 10;
+#                a long campaign at low priority on a loaded machine needs more, e.g. 120)
 # Targets: bvh asf amc analysis. Seeds come from tests/data, dictionaries from tests/fuzz/.
 # The working corpus grows in build-fuzz/corpus/<target>/; a crasher is written to
 # build-fuzz/crashers/ and the script fails. Copy a crasher to tests/data/fuzz-crashers/<target>/
@@ -16,6 +18,7 @@ cd "$(dirname "$0")/.."
 seconds=60
 runs=-1  # libFuzzer's -runs: -1 is no limit
 max_len=65536
+timeout=10
 build=1
 targets=()
 while [ $# -gt 0 ]; do
@@ -24,9 +27,10 @@ while [ $# -gt 0 ]; do
     --seconds) seconds=$2; shift 2 ;;
     --runs) runs=$2; shift 2 ;;
     --max-len) max_len=$2; shift 2 ;;  # bytes per input; smaller inputs run faster
+    --timeout) timeout=$2; shift 2 ;;
     --no-build) build=0; shift ;;
     bvh|asf|amc|analysis) targets+=("$1"); shift ;;
-    -h|--help) sed -n '2,14p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0"; exit 0 ;;
     *) echo "fuzz.sh: unknown argument $1" >&2; exit 2 ;;
   esac
 done
@@ -74,7 +78,7 @@ for t in "${targets[@]}"; do
   # -rss_limit_mb: a clip that needs more than the limits allow is itself a finding.
   start=$(date +%s)
   if ! "$bin/fuzz_$t" "$corpus" -dict="$(dict "$t")" -max_total_time="$seconds" -runs="$runs" -max_len="$max_len" \
-        -rss_limit_mb=1024 -timeout=10 -print_final_stats=1 -artifact_prefix="build-fuzz/crashers/$t-" >"$log" 2>&1; then
+        -rss_limit_mb=1024 -timeout="$timeout" -print_final_stats=1 -artifact_prefix="build-fuzz/crashers/$t-" >"$log" 2>&1; then
     status=1
     echo "fuzz $t: FAILED, see $log and build-fuzz/crashers/" >&2
   fi
