@@ -10,7 +10,7 @@
 #                a long campaign at low priority on a loaded machine needs more, e.g. 120)
 # Targets: bvh asf amc analysis. Seeds come from tests/data, dictionaries from tests/fuzz/.
 # The working corpus grows in build-fuzz/corpus/<target>/; a crasher is written to
-# build-fuzz/crashers/ and the script fails. Copy a crasher to tests/data/fuzz-crashers/<target>/
+# build-fuzz/crashers/ and the script fails. Copy a crasher to tests/fuzz/crashers/<target>/
 # so the normal suite replays it (tests/io/fuzz_crashers_test.cpp) once it is fixed.
 # Prints one line per target: executions, seconds, executions/s.
 set -euo pipefail
@@ -61,7 +61,7 @@ seed() {  # seed() target: the fixtures of its format (the analysis target: BVHs
     amc) find tests/data -name '*.amc' ;;
     analysis) find tests/data -name '*.bvh' -size -64k ;;
   esac
-  [ -d "tests/data/fuzz-crashers/$1" ] && find "tests/data/fuzz-crashers/$1" -type f
+  [ -d "tests/fuzz/crashers/$1" ] && find "tests/fuzz/crashers/$1" -type f
   return 0
 }
 dict() { case "$1" in analysis) echo tests/fuzz/bvh.dict ;; *) echo "tests/fuzz/$1.dict" ;; esac; }

@@ -18,6 +18,7 @@ foreach(src ${MOCAPKF_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     MOCAPKF_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
     MOCAPKF_ERROR_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/error_corpus"
+    MOCAPKF_FUZZ_CRASHERS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz/crashers"
     MOCAPKF_BINARY="$<TARGET_FILE:mocapkf>")
   add_dependencies(${name} mocapkf)
   if(MOCAPKF_SANITIZE)

@@ -45,7 +45,12 @@ std::string params_key(const AnalysisOptions& options) {
   key["lowess_min_span"] = options.curve.lowess_min_span;
   key["keep_tpose"] = options.keep_tpose;
   nlohmann::json& settings = key["settings"] = nlohmann::json::object();
-  for (const std::string& m : methods_selected(options)) settings[m] = keyframes::parameters_json(m, p);
+  for (const std::string& m : methods_selected(options)) {
+    settings[m] = keyframes::parameters_json(m, p);
+    // Only from revision 2 on, so a key written before revisions existed stays valid for the
+    // methods that have not changed since.
+    if (const int revision = keyframes::find_method(m).revision; revision > 1) key["revisions"][m] = revision;
+  }
   return key.dump();  // nlohmann::json objects keep keys sorted: the dump is canonical
 }
 

@@ -56,7 +56,8 @@ std::vector<std::string> methods_selected(const AnalysisOptions& options);
 
 // The canonical JSON of what determines a clip's analysis: equal keys mean a re-run would
 // produce the same rows, so an unchanged file can be skipped. Holds every setting of every
-// method in methods_selected, so a new setting changes the key without being named here.
+// method in methods_selected, so a new setting changes the key without being named here, and
+// each one's revision (MethodInfo::revision), so a changed algorithm re-analyses its clips.
 std::string params_key(const AnalysisOptions& options);
 
 // The clip actually analysed: `clip` without its inserted T-pose frame and blend-in unless

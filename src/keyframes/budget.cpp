@@ -2,8 +2,8 @@
 //
 // A segment [a, b] is feasible when, rebuilt from a and b alone (the chosen interpolation), no
 // frame between them has a joint further than the tolerance from its original position (after
-// FK). reach(a), the farthest feasible end from a, is found by galloping (lengths g, 2g, 4g, …)
-// and bisecting. From the last key k, the next key is the frame a in (k, reach(k)] with the
+// FK). reach(a), the farthest feasible end from a, is found by galloping (lengths g, 2g, 4g, …),
+// bisecting, and then probing up to two lengths past the first infeasible one. From the last key k, the next key is the frame a in (k, reach(k)] with the
 // largest reach(a) (one step of look-ahead; reach(k) itself first, which is plain greedy).
 // When every feasible segment's prefixes are feasible too, this is the breadth-first layering
 // of the segment graph and so the exact minimum; real motion is close to that, and
@@ -29,8 +29,9 @@ std::vector<int> Budget::select(const SelectionInput& input, const Request& requ
   const int frames = clip.frames();
   SegmentChecker checker(input, request.interpolation, *settings.budget);
   const int last = frames - 1;
-  // The farthest end a + len feasible from a, galloping from `guess` once `known` is feasible.
-  auto farthest = [&](int a, int known, int guess) {
+  // The farthest length feasible from a by galloping from `guess` once `known` is feasible, then
+  // bisecting: the longest if feasibility were monotone in the length.
+  auto gallop = [&](int a, int known, int guess) {
     const int remaining = last - a;
     int good = known;
     int bad = 0;  // 0: no infeasible length seen
@@ -48,6 +49,21 @@ std::vector<int> Budget::select(const SelectionInput& input, const Request& requ
       const int mid = good + (bad - good) / 2;
       (checker.feasible(a, a + mid) ? good : bad) = mid;
     }
+    return good;
+  };
+  // It is not quite: the interpolation error of a frame changes with both ends, so a segment
+  // one or two frames longer than an infeasible one is often feasible again. So the end also
+  // steps over up to kSlack − 1 infeasible lengths, and gallops on from any feasible one. Measured on 14 CMU clips at 1 and 0.5 (docs/evaluation.md): K over the exact minimum
+  // went from at most 1.125 to at most 1.036, at no measurable cost (most probes fail at the
+  // chain test).
+  constexpr int kSlack = 3;
+  auto farthest = [&](int a, int known, int guess) {
+    int good = gallop(a, known, guess);
+    for (int step = 2; step <= kSlack && good + step <= last - a; ++step)
+      if (checker.feasible(a, a + good + step)) {
+        good = gallop(a, good + step, good + step + 1);
+        step = 1;
+      }
     return a + good;
   };
 

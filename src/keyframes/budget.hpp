@@ -12,8 +12,9 @@ namespace mocapkf::keyframes {
 inline constexpr double kDefaultBudget = 1.0;
 
 struct Budget {
+  // Revision 2: the reach steps over up to two infeasible lengths (budget.cpp).
   static constexpr MethodInfo info{"budget", "the fewest key frames keeping every joint within --budget (greedy reach)",
-                                   KUse::None, Role::Ours};
+                                   KUse::None, Role::Ours, 2};
   struct Settings {
     std::optional<double> budget = kDefaultBudget;  // max joint-position error: cm when the unit is known, else % of height
     template <class S, class F>

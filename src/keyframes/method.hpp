@@ -65,6 +65,10 @@ struct MethodInfo {
   std::string_view summary;  // one line for --help and the docs
   KUse k = KUse::Required;
   Role role = Role::Ours;
+  // Raised whenever the method picks other keys for the same settings. It is part of the params
+  // key (from 2 on), so an index run by an older build re-analyses the clips this method's
+  // change touches, and keeps the rest.
+  int revision = 1;
 };
 
 // One member of a method's Settings, as its `fields` function lists it. `value` is const when

@@ -274,7 +274,9 @@ void ForwardKinematics::clip_block(const double* rows, std::size_t columns, int 
 __attribute__((target_clones("avx2", "default")))
 #endif
 void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, double* out) {
-  if (lanes_workspace_.angle.size() != slot_column_.size() * kLanes)
+  // Sized on first use; judged by the positions, which every joint has (a skeleton with no
+  // rotation channel has no angles, so their size cannot tell).
+  if (lanes_workspace_.position.size() != plan_.size() * 3 * kLanes)
     lanes_workspace_.resize(plan_.size(), slot_column_.size(), kLanes);
   // n is the constant kLanes here: every loop over the frames has a fixed trip count.
   block<kLanes>(rows, columns, kLanes, lanes_workspace_, out);

@@ -1,5 +1,5 @@
 # libFuzzer targets (MOCAPKF_FUZZ=ON, clang only; scripts/fuzz.sh builds them into build-fuzz/).
-# Every crasher ever found goes to tests/data/fuzz-crashers/, which the normal suite replays
+# Every crasher ever found goes to tests/fuzz/crashers/, which the normal suite replays
 # (tests/io/fuzz_crashers_test.cpp).
 foreach(target bvh asf amc analysis)
   add_executable(fuzz_${target} fuzz_${target}.cpp)

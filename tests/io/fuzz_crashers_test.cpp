@@ -1,4 +1,4 @@
-// Replays every input the fuzzers ever found a fault with (tests/data/fuzz-crashers/<target>/),
+// Replays every input the fuzzers ever found a fault with (tests/fuzz/crashers/<target>/),
 // and the hand-made broken corpus (tests/data/bad/), through the fuzz targets' own bodies: each
 // must end in a clean, documented failure or a result. Under --sanitize this is the same check
 // the fuzzers make.
@@ -41,11 +41,11 @@ int replay(const fs::path& folder, const std::function<void(std::string_view)>& 
 
 TEST(FuzzCrashers, EveryRecordedInputFailsCleanly) {
   const motion::Skeleton skeleton = io::read_asf(kData / "cmu_asfamc/09-run.asf");
-  const fs::path crashers = kData / "fuzz-crashers";
+  const fs::path crashers = MOCAPKF_FUZZ_CRASHERS;
   int n = replay(crashers / "bvh", mocapkf::fuzz::bvh) + replay(crashers / "analysis", mocapkf::fuzz::analysis) +
           replay(crashers / "asf", mocapkf::fuzz::asf) +
           replay(crashers / "amc", [&](std::string_view t) { mocapkf::fuzz::amc(t, skeleton); });
-  EXPECT_GE(n, 0);
+  EXPECT_GE(n, 1);
 }
 
 TEST(FuzzCrashers, TheBrokenCorpusGoesThroughEveryTarget) {

@@ -122,6 +122,19 @@ TEST(ParamsKey, ChangesWithEveryFieldOfEveryMethod) {
   EXPECT_EQ(fields, 11);
 }
 
+TEST(ParamsKey, HoldsTheRevisionOfEveryChangedMethod) {
+  // A method at revision 1 adds nothing (keys written before revisions existed stay valid);
+  // budget is at revision 2, so an index from before its change re-analyses budget's clips.
+  analysis::AnalysisOptions a;
+  a.methods = {"amplitude", "uniform"};
+  EXPECT_EQ(nlohmann::json::parse(analysis::params_key(a)).count("revisions"), 0u);
+  a.methods = {"amplitude", "budget"};
+  const nlohmann::json key = nlohmann::json::parse(analysis::params_key(a));
+  ASSERT_EQ(key.count("revisions"), 1u);
+  EXPECT_EQ(key["revisions"], (nlohmann::json{{"budget", Budget::info.revision}}));
+  EXPECT_EQ(Budget::info.revision, 2);
+}
+
 TEST(ParamsKey, HoldsTheSettingsOfTheMethodsThatDecide) {
   analysis::AnalysisOptions a;
   a.methods = {"uniform"};

@@ -265,6 +265,24 @@ TEST(Budget, DefaultsTo1AndANegativeToleranceThrows) {
   EXPECT_EQ(keyframes::find_method("budget").k, keyframes::KUse::None);
 }
 
+TEST(Budget, StepsOverAnInfeasibleLengthToAFeasibleOneBeyond) {
+  // The root slides along x: 0, 0, 2.5, 3 (cm). Rebuilt from frames 0 and 2, frame 1 is at
+  // 1.25, 1.25 cm off; from 0 and 3, frames 1 and 2 are at 1 and 2, 1 and 0.5 cm off. With a
+  // 1.1 cm budget, [0, 2] is infeasible but the longer [0, 3] is feasible: two keys suffice,
+  // though a search that stops at the first infeasible length keeps three.
+  motion::ChannelMatrix v = motion::ChannelMatrix::Zero(4, 3);
+  v(2, 0) = 2.5;
+  v(3, 0) = 3.0;
+  const Prepared p(clip({joint("Hips", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
+                         joint("Head", 0, {0, 100, 0}, {})},
+                        v, 1.0));
+  EXPECT_EQ(select("budget", p, with_budget(1.1)), (std::vector<int>{0, 3}));
+  EXPECT_EQ(select("budget-exact", p, with_budget(1.1)), (std::vector<int>{0, 3}));
+  EXPECT_NEAR(p.measure({0, 3}).pos_max_cm, 1.0, 1e-12);
+  // At 0.9 cm neither [0, 2] nor [0, 3] holds: every frame is a key.
+  EXPECT_EQ(select("budget", p, with_budget(0.9)), (std::vector<int>{0, 1, 2, 3}));
+}
+
 TEST(Budget, CloseToTheExactMinimum) {
   int exact_total = 0, budget_total = 0, worst_gap = 0;
   for (unsigned seed : {31u, 32u}) {

@@ -303,6 +303,25 @@ TEST(ForwardKinematicsClip, LanesGiveTheBitsOfTheWholeClipPass) {
   }
 }
 
+TEST(ForwardKinematicsClip, LanesOfASkeletonWithoutRotationChannels) {
+  // A root that only translates and an end site: no angles at all. lanes() once sized its
+  // workspace by the angle count, so here it never sized it and wrote out of bounds.
+  Skeleton s;
+  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition}));
+  s.joints.push_back(make_joint("Head", 0, v(0, 10, 0), {}));
+  s.assign_channel_columns();
+  ForwardKinematics fk(s);
+  const int lanes = ForwardKinematics::kLanes;
+  std::vector<double> rows(static_cast<std::size_t>(lanes) * 3), out(static_cast<std::size_t>(lanes) * 6);
+  for (int i = 0; i < lanes; ++i) rows[static_cast<std::size_t>(3 * i)] = i;  // x = i
+  fk.lanes(rows.data(), out.data());
+  for (int i = 0; i < lanes; ++i) {
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 0)], i);        // Hips x
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 3)], i);        // Head x
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 4)], 10.0);     // Head y
+  }
+}
+
 TEST(ForwardKinematicsClip, AHugeSkeletonGoesFourFramesAtATimeWithTheSameResults) {
   // 4,000 chained joints: a 64-frame workspace would take 40 MB, so clip() takes the narrow path.
   Skeleton s;
