@@ -4,6 +4,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "eval/interpolator.hpp"
 #include "motion/fk.hpp"
 
 namespace mocapkf::analysis {
@@ -70,7 +71,9 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
   result.explained_variance = curve.explained_variance;
   result.approximated_roles = curve.approximated_roles;
 
-  const keyframes::SelectionInput selection{clip, positions, curve, result.height};
+  // Every method of a run rebuilds with the same interpolation: its key values are made once.
+  const eval::KeyValues key_values(clip, options.params.interpolation);
+  const keyframes::SelectionInput selection{clip, positions, curve, result.height, &key_values};
   for (const std::string& name : options.methods) keyframes::check_runnable(name, options.params);
 
   // Methods that need K and were given none take the default-K method's count. Each distinct
@@ -103,7 +106,7 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     method.keyframes = keys_of(name, params);
     method.params = keyframes::parameters_json(name, params);
     method.params["interp"] = std::string(eval::to_string(params.interpolation));
-    method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height);
+    method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values);
     result.methods.push_back(std::move(method));
   }
 

@@ -22,8 +22,21 @@ double nearest_turn(double degrees, double reference) {
 
 }  // namespace
 
-Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation)
-    : unwrapped_(interpolation == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {
+KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_)
+    : interpolation(interpolation_), values(interpolation_ == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {}
+
+namespace {
+
+bool fits(const KeyValues* shared, const motion::Clip& clip, Interpolation interpolation) {
+  return shared && shared->interpolation == interpolation && shared->values.rows() == clip.values.rows() &&
+         shared->values.cols() == clip.values.cols();
+}
+
+}  // namespace
+
+Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation, const KeyValues* shared)
+    : owned_(fits(shared, clip, interpolation) ? motion::ChannelMatrix() : KeyValues(clip, interpolation).values),
+      values_(fits(shared, clip, interpolation) ? &shared->values : &owned_) {
   if (interpolation != Interpolation::Slerp) return;
   for (const motion::Joint& joint : clip.skeleton.joints) {
     if (joint.rotation_order.size() != 3 || joint.rotation_channel_count() != 3) continue;
@@ -50,8 +63,8 @@ void Interpolator::set_segment(int a, int b) {
   a_ = a;
   b_ = b;
   for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
-    qa_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(a).data());
-    qb_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, unwrapped_.row(b).data());
+    qa_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, values_->row(a).data());
+    qb_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, values_->row(b).data());
     double cosine = qa_[j].dot(qb_[j]);
     if (cosine < 0.0) {
       qb_[j].coeffs() = -qb_[j].coeffs();
@@ -63,9 +76,9 @@ void Interpolator::set_segment(int a, int b) {
 }
 
 void Interpolator::frame(int t, double* out) const {
-  const Eigen::Index channels = unwrapped_.cols();
-  const double* ra = unwrapped_.row(a_).data();
-  const double* rb = unwrapped_.row(b_).data();
+  const Eigen::Index channels = values_->cols();
+  const double* ra = values_->row(a_).data();
+  const double* rb = values_->row(b_).data();
   if (t == a_ || t == b_) {
     const double* r = t == a_ ? ra : rb;
     for (Eigen::Index c = 0; c < channels; ++c) out[c] = r[c];

@@ -11,10 +11,23 @@
 
 namespace mocapkf::eval {
 
+// The values key frames hold and every other frame is rebuilt from: the clip's rotation channels
+// unwrapped along time (Raw: the values as stored). O(T · C) to make, so an analysis makes it once
+// per clip and hands it to every method that rebuilds the clip (SelectionInput::key_values).
+struct KeyValues {
+  KeyValues(const motion::Clip& clip, Interpolation interpolation);
+  Interpolation interpolation;
+  motion::ChannelMatrix values;
+};
+
 class Interpolator {
  public:
-  // Unwraps the clip's rotation channels once (O(T · C)) into its own copy (Raw: copies them as stored).
-  Interpolator(const motion::Clip& clip, Interpolation interpolation);
+  // Rebuilds from `shared` when it is given and holds this clip's values for this interpolation;
+  // otherwise makes its own KeyValues (O(T · C)).
+  Interpolator(const motion::Clip& clip, Interpolation interpolation, const KeyValues* shared = nullptr);
+  // It may point at its own copy: not copyable, not movable.
+  Interpolator(const Interpolator&) = delete;
+  Interpolator& operator=(const Interpolator&) = delete;
 
   // Selects the key frames a < b whose frames in between come next (slerp: their quaternions).
   void set_segment(int a, int b);
@@ -22,7 +35,7 @@ class Interpolator {
   void frame(int t, double* out) const;
 
   // The clip's values with rotation channels unwrapped along time (Raw: as stored): what a key frame holds.
-  const motion::ChannelMatrix& unwrapped() const { return unwrapped_; }
+  const motion::ChannelMatrix& unwrapped() const { return *values_; }
 
  private:
   // A joint with exactly three rotation channels about valid Euler axes: slerped.
@@ -31,7 +44,8 @@ class Interpolator {
     motion::EulerOrder order;
   };
 
-  motion::ChannelMatrix unwrapped_;
+  motion::ChannelMatrix owned_;           // empty when the values are shared
+  const motion::ChannelMatrix* values_;  // owned_ or the shared KeyValues
   std::vector<SlerpJoint> slerp_joints_;
   int a_ = 0;
   int b_ = 0;

@@ -47,7 +47,7 @@ int nearest_rank(double p, int n) {
 }
 
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions, const std::vector<int>& keys,
-                Interpolation interpolation, double height) {
+                Interpolation interpolation, double height, const KeyValues* shared) {
   const int frames = clip.frames();
   check_keys(keys, frames);
   const auto joints = static_cast<Eigen::Index>(clip.skeleton.joints.size());
@@ -61,7 +61,7 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.k = static_cast<int>(keys.size());
   m.ratio_pct = 100.0 * m.k / frames;
 
-  const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation);
+  const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation, shared);
   m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
   m.paper_rmse = std::sqrt(m.paper_error);
 

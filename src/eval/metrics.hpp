@@ -40,8 +40,10 @@ int nearest_rank(double p, int n);
 double paper_error(const motion::Clip& original, const motion::ChannelMatrix& reconstructed, bool wrap = true);
 
 // Reconstructs the clip from `keys` and measures it against the original (whose FK positions
-// the caller already has, so they are computed once per clip, not once per method).
+// the caller already has, so they are computed once per clip, not once per method; so are the
+// KeyValues, `shared`, when the caller has them).
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions,
-                const std::vector<int>& keys, Interpolation interpolation, double height);
+                const std::vector<int>& keys, Interpolation interpolation, double height,
+                const KeyValues* shared = nullptr);
 
 }  // namespace mocapkf::eval

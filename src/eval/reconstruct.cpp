@@ -30,9 +30,10 @@ bool parse_interpolation(std::string_view text, Interpolation& out) {
   return false;
 }
 
-motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation) {
+motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation,
+                                  const KeyValues* shared) {
   check_keys(keys, clip.frames());
-  Interpolator interpolator(clip, interpolation);
+  Interpolator interpolator(clip, interpolation, shared);
   // Key rows are the unwrapped values themselves, copied one by one (not the whole matrix: most
   // rows are rebuilt anyway); the rows between keys are interpolated.
   const motion::ChannelMatrix& unwrapped = interpolator.unwrapped();

@@ -17,8 +17,10 @@ bool parse_interpolation(std::string_view text, Interpolation& out);
 // Linear: per channel, linear in time between the surrounding key frames; rotation channels are
 // unwrapped first so a 179° → −179° step is 2°. Slerp: each joint's rotation (3 channels) as a
 // quaternion, spherical interpolation, back to the joint's Euler order; positions linear. Raw:
-// linear in the stored values as they are (a 179° → −179° step is a 358° sweep).
+// linear in the stored values as they are (a 179° → −179° step is a 358° sweep). `shared`: the
+// clip's KeyValues for this interpolation if the caller has them (eval/interpolator.hpp).
+struct KeyValues;
 motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys,
-                                  Interpolation interpolation);
+                                  Interpolation interpolation, const KeyValues* shared = nullptr);
 
 }  // namespace mocapkf::eval

@@ -34,6 +34,9 @@ struct SelectionInput {
   const motion::ClipPositions& positions;   // forward kinematics of `clip`
   const features::FeatureCurve& curve;      // compute_curve of `clip`
   double height = 0.0;                      // skeleton height, file units
+  // `clip`'s KeyValues, made once per clip, for methods that rebuild it; a method makes its own
+  // when these are missing or for another interpolation.
+  const eval::KeyValues* key_values = nullptr;
 };
 
 // What every method is given besides its own settings. Checked before a method sees it: k is

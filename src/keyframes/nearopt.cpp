@@ -18,6 +18,7 @@
 #include <string>
 
 #include "eval/angles.hpp"
+#include "eval/interpolator.hpp"
 #include "keyframes/frame_sets.hpp"
 
 namespace mocapkf::keyframes::nearopt {
@@ -355,10 +356,10 @@ std::vector<int> Nearopt::select(const SelectionInput& input, const Request& req
   eval::check_channel_columns(input.clip);
   const std::vector<double> weights =
       settings.position_cost ? nearopt::position_weights(input.clip.skeleton, input.positions) : std::vector<double>{};
-  // Raw interpolation: the values as stored, as raw eq. 2 measures them.
-  const bool raw = request.interpolation == eval::Interpolation::Raw;
-  return nearopt::select(
-      nearopt::SegmentCosts(raw ? input.clip.values : eval::unwrap_rotation_channels(input.clip), weights), k);
+  // The values key frames hold (Raw: as stored, as raw eq. 2 measures them).
+  if (input.key_values && input.key_values->interpolation == request.interpolation)
+    return nearopt::select(nearopt::SegmentCosts(input.key_values->values, weights), k);
+  return nearopt::select(nearopt::SegmentCosts(eval::KeyValues(input.clip, request.interpolation).values, weights), k);
 }
 
 }  // namespace mocapkf::keyframes

@@ -11,7 +11,7 @@ namespace mocapkf::keyframes {
 
 SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance)
     : input_(input),
-      interpolator_(input.clip, interpolation),
+      interpolator_(input.clip, interpolation, input.key_values),
       fk_(input.clip.skeleton),
       rows_(static_cast<std::size_t>(kLanes * input.clip.channels()), 0.0),
       positions_(static_cast<std::size_t>(kLanes * 3) * input.clip.skeleton.joints.size()),

@@ -7,6 +7,7 @@
 #include "analysis/analyse.hpp"
 #include "eval/angles.hpp"
 #include "eval/metrics.hpp"
+#include "eval/interpolator.hpp"
 #include "eval/reconstruct.hpp"
 #include "support/eval_clips.hpp"
 #include "io/bvh.hpp"
@@ -105,6 +106,25 @@ TEST(Reconstruct, LinearUnwrapsAcrossPlusMinus180) {
   EXPECT_NEAR(eval::wrap_degrees(r(2, 0)), -180.0 + 10.0 / 3.0, 1e-12);
   // Errors −7/3 and +7/3 degrees.
   EXPECT_NEAR(eval::paper_error(c, r), 2.0 * (49.0 / 9.0) / 4.0, 1e-12);
+}
+
+TEST(Reconstruct, SharedKeyValuesGiveTheSameBitsAndAreUsedOnlyForTheirInterpolation) {
+  motion::ChannelMatrix v(4, 1);
+  v << 170, 179, -179, -170;
+  const motion::Clip c = single_joint({CK::Zrotation}, v);
+  const eval::KeyValues linear(c, Interpolation::Linear);
+  EXPECT_EQ(linear.values(2, 0), 181.0) << "unwrapped";
+  EXPECT_EQ(eval::KeyValues(c, Interpolation::Raw).values(2, 0), -179.0) << "as stored";
+  for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp, Interpolation::Raw}) {
+    const motion::ChannelMatrix own = eval::reconstruct(c, {0, 3}, interp);
+    // Linear's values handed to any interpolation: used only by Linear (the others make their own).
+    const motion::ChannelMatrix shared = eval::reconstruct(c, {0, 3}, interp, &linear);
+    for (int t = 0; t < 4; ++t) EXPECT_EQ(shared(t, 0), own(t, 0)) << eval::to_string(interp) << " frame " << t;
+    const eval::Interpolator interpolator(c, interp, &linear);
+    EXPECT_EQ(&interpolator.unwrapped() == &linear.values, interp == Interpolation::Linear) << eval::to_string(interp);
+  }
+  // The raw rebuild sweeps the long way (170 → −170 through 0), so the check above can fail.
+  EXPECT_NE(eval::reconstruct(c, {0, 3}, Interpolation::Raw)(1, 0), eval::reconstruct(c, {0, 3}, Interpolation::Linear)(1, 0));
 }
 
 TEST(Reconstruct, SlerpHalfOfA90DegreeTurnIs45) {
