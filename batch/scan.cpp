@@ -16,6 +16,12 @@ namespace mocapkf::batch {
 
 namespace fs = std::filesystem;
 
+std::int64_t unix_ns(fs::file_time_type time) {
+  // file_clock's epoch is the library's own (libstdc++: 2174): convert to system_clock's, 1970.
+  const auto since_1970 = std::chrono::file_clock::to_sys(time).time_since_epoch();
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(since_1970).count();
+}
+
 bool file_fingerprint(const fs::path& file, std::int64_t& size, std::int64_t& mtime_ns) {
   std::error_code ec;
   const auto status = fs::status(file, ec);
@@ -25,7 +31,7 @@ bool file_fingerprint(const fs::path& file, std::int64_t& size, std::int64_t& mt
   const auto time = fs::last_write_time(file, ec);
   if (ec) return false;
   size = static_cast<std::int64_t>(bytes);
-  mtime_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(time.time_since_epoch()).count();
+  mtime_ns = unix_ns(time);
   return true;
 }
 
@@ -59,7 +65,7 @@ Job make_job(const fs::path& file, const fs::path& root) {
     std::error_code ec;
     const auto dir_time = fs::last_write_time(file.parent_path(), ec);
     if (!ec) {
-      dir_mtime = std::chrono::duration_cast<std::chrono::nanoseconds>(dir_time.time_since_epoch()).count();
+      dir_mtime = unix_ns(dir_time);
       job.mtime_ns = std::max(job.mtime_ns, dir_mtime);
     }
   }

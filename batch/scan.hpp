@@ -44,7 +44,9 @@ struct ScanReport {
 // `root` itself is not a readable folder.
 ScanReport scan_library(const std::filesystem::path& root);
 
-// Size and modification time of a file, ns since the epoch; false if it cannot be stat'ed.
+// A file time as ns since 1970-01-01 UTC (Unix time), what the index stores as mtime_ns.
+std::int64_t unix_ns(std::filesystem::file_time_type time);
+// Size and modification time of a file (unix_ns); false if it cannot be stat'ed.
 bool file_fingerprint(const std::filesystem::path& file, std::int64_t& size, std::int64_t& mtime_ns);
 
 }  // namespace mocapkf::batch

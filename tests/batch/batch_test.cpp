@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -83,6 +85,22 @@ TEST(Scan, SymlinkLoopsAndUnpairedAmcDoNotStopTheWalk) {
 
 TEST(Scan, MissingRootIsAnError) {
   EXPECT_THROW(batch::scan_library("/nonexistent/mocapkf/library"), std::runtime_error);
+}
+
+TEST(Scan, MtimeIsUnixTimeInNanoseconds) {
+  // Not file_clock's own epoch (libstdc++: 2174), which made every mtime a large negative number.
+  TempDir dir;
+  const fs::path file = dir.path() / "clip.bvh";
+  std::ofstream(file) << "x";
+  const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  std::int64_t size = 0, mtime = 0;
+  ASSERT_TRUE(batch::file_fingerprint(file, size, mtime));
+  EXPECT_EQ(size, 1);
+  EXPECT_LT(std::llabs(mtime - now_ns), 600LL * 1000000000LL) << "within 10 minutes of now";
+  // A file stamped at 2001-09-09 01:46:40 UTC is 10⁹ s after 1970.
+  fs::last_write_time(file, std::chrono::file_clock::from_sys(std::chrono::sys_seconds(std::chrono::seconds(1000000000))));
+  ASSERT_TRUE(batch::file_fingerprint(file, size, mtime));
+  EXPECT_EQ(mtime, 1000000000LL * 1000000000LL);
 }
 
 TEST(Scan, AmcTakesTheLaterMtimeOfItselfAndItsAsf) {

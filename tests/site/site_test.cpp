@@ -7,6 +7,7 @@
 
 #include "analysis/analyse.hpp"
 #include "analysis/assets.hpp"
+#include "batch/scan.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "db/writer.hpp"
@@ -124,8 +125,7 @@ class SiteFromIndex : public ::testing::Test {
     analysis::ClipRecord r;
     r.meta.path = "clip.bvh";
     r.meta.size = static_cast<std::int64_t>(std::filesystem::file_size(source));
-    const auto t = std::filesystem::last_write_time(source).time_since_epoch();
-    r.meta.mtime_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(t).count();
+    r.meta.mtime_ns = batch::unix_ns(std::filesystem::last_write_time(source));
     r.meta.format = "bvh";
     r.meta.motion_type = "unknown";
     r.meta.frames = clip.frames();
