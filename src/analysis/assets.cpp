@@ -12,7 +12,9 @@ namespace {
 constexpr std::string_view kBase64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
 
 std::int16_t quantise(double value) {
+  // NaN (a pose whose FK overflowed) would pass the clamp, and casting it is undefined: 0.
   const double q = std::round(value);
+  if (std::isnan(q)) return 0;
   return static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
 }
 
