@@ -4,7 +4,8 @@
 // frame between them has a joint further than the tolerance from its original position (after
 // FK). reach(a), the farthest feasible end from a, is found by galloping (lengths g, 2g, 4g, …),
 // bisecting, and then probing up to two lengths past the first infeasible one. From the last
-// key k, the next key is the frame a in (k, reach(k)] with the largest reach(a) (one step of look-ahead; reach(k) itself first, which is plain greedy).
+// key k, the next key is the frame a in (k, reach(k)] with the largest reach(a) (one step of
+// look-ahead; reach(k) itself first, which is plain greedy).
 // When every feasible segment's prefixes are feasible too, this is the breadth-first layering
 // of the segment graph and so the exact minimum; real motion is close to that, and
 // docs/evaluation.md gives the measured gap. Every segment used was checked frame by frame, so
