@@ -23,7 +23,7 @@ lib=${keep:-$(mktemp -d /tmp/mocapkf-browse-lib.XXXXXX)}
 work=$(mktemp -d /tmp/mocapkf-browse-work.XXXXXX)
 trap 'rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"' EXIT
 stamp="$lib/.synth-$clips-$frames_total"
-[ -f "$stamp" ] || { "$bin" synth --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 >/dev/null; touch "$stamp"; }
+[ -f "$stamp" ] || { "$bin" synth --data tests/data --out "$lib" --clips "$clips" --frames-total "$frames_total" --seed 1 >/dev/null; touch "$stamp"; }
 db="$lib/.bench-index.sqlite"   # not a .bvh/.amc: the walk leaves it alone
 "$bin" index "$lib" --db "$db" --threads "$threads" >/dev/null 2>&1 || true
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"

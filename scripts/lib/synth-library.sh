@@ -20,7 +20,7 @@ synth_library() {
   [ -f "$stamp" ] && return 0
   rm -rf "$dir"; mkdir -p "$dir"
   echo "synthesising $clips clips (~$frames_total frames) into $dir ..." >&2
-  "$bin" synth --out "$dir" --clips "$clips" --frames-total "$frames_total" --seed 1 > /dev/null
+  "$bin" synth --data tests/data --out "$dir" --clips "$clips" --frames-total "$frames_total" --seed 1 > /dev/null
   touch "$stamp"
 }
 

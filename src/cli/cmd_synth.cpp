@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +22,7 @@ namespace {
 
 struct SynthArgs {
   std::string out;
-  std::string data = std::string(MOCAPKF_SOURCE_DIR) + "/tests/data";
+  std::string data = "tests/data";  // relative: the repo's sample, when run from the checkout
   std::string from;  // default: <data>/cmu_mb
   std::string skeletons = "cmu";
   batch::SynthOptions options;
@@ -30,6 +31,11 @@ struct SynthArgs {
 
 batch::SynthSources load_sources(const SynthArgs& args) {
   const fs::path data(args.data);
+  // The default is relative to the working folder (the binary carries no checkout path), so
+  // name the folder it looked for when it is not there.
+  if (!fs::is_directory(data))
+    throw std::runtime_error("no folder of source clips at '" + args.data + "' (" + fs::absolute(data).string() +
+                             "): run from the repo, or pass --data <repo>/tests/data");
   batch::SynthSources sources;
   const fs::path main_dir = args.from.empty() ? data / "cmu_mb" : fs::path(args.from);
   sources.bvh.push_back({"cmu_mb", batch::load_largest_source_set(main_dir), 0.0});
@@ -70,7 +76,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
                   "cmu: the CMU 31-joint skeleton only; mixed: also 10% CMU DAZ (43 joints) and 5% Bandai-Namco BVH")
       ->check(CLI::IsMember({"cmu", "mixed"}))
       ->capture_default_str();
-  cmd->add_option("--data", args->data, "Folder of real clips (cmu_mb/, cmu_daz/, other/bandai*, cmu_asfamc/)")
+  cmd->add_option("--data", args->data, "Folder of real clips (cmu_mb/, cmu_daz/, other/bandai*, cmu_asfamc/); relative to the working folder")
       ->check(CLI::ExistingDirectory)
       ->capture_default_str();
   cmd->add_option("--from", args->from, "Folder of real BVH clips for the main skeleton (default: DATA/cmu_mb)")

@@ -73,7 +73,8 @@ TEST(ExitCodes, AnyOtherFailureOfAnIndexOrLibraryCommandIsFour) {
   expect_failure(run_cli({"index", (kData / "other").string(), "--db", db, "--labels", labels}), 4, "index", "labels.tsv");
   // synth onto a path that is a file, not a folder (a std::filesystem error).
   const std::string file = dir.touch("taken", "x").string();
-  expect_failure(run_cli({"synth", "--out", file, "--clips", "2", "--frames-total", "200"}), 4, "synth", "taken");
+  expect_failure(run_cli({"synth", "--data", kData.string(), "--out", file, "--clips", "2", "--frames-total", "200"}), 4,
+                 "synth", "taken");
 }
 
 TEST(ExitCodes, ABadCommandLineIsTwo) {

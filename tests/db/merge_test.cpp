@@ -178,7 +178,7 @@ TEST_F(MergeEquality, RealClipsMergeToTheOneMachineIndex) { check_library(kData)
 
 TEST_F(MergeEquality, SyntheticLibraryMergesToTheOneMachineIndex) {
   const fs::path lib = dir_ / "synth";
-  const CommandResult r = run("synth --out " + q(lib) + " --clips 30 --frames-total 15000 --asfamc 0.3 --skeletons mixed --seed 3");
+  const CommandResult r = run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 30 --frames-total 15000 --asfamc 0.3 --skeletons mixed --seed 3");
   ASSERT_EQ(r.code, 0) << r.err;
   check_library(lib);
 }
@@ -271,7 +271,7 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
 
 TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
   const fs::path lib = dir_ / "lib";
-  ASSERT_EQ(run("synth --out " + q(lib) + " --clips 24 --frames-total 8000 --seed 5").code, 0);
+  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 24 --frames-total 8000 --seed 5").code, 0);
   const std::vector<fs::path> shards = index_shards(lib, 3, "s");
   const fs::path out = dir_ / "merged.sqlite";
   ASSERT_EQ(merge(out, shards).code, 0);
@@ -319,7 +319,7 @@ TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
 // indexes those that moved in; the merge then equals a one-machine index again.
 TEST_F(MergeTest, ALibraryChangeIsMergedAfterEveryShardReRan) {
   const fs::path lib = dir_ / "lib";
-  ASSERT_EQ(run("synth --out " + q(lib) + " --clips 40 --frames-total 12000 --seed 9").code, 0);
+  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 40 --frames-total 12000 --seed 9").code, 0);
   std::vector<fs::path> shards = index_shards(lib, 4, "s");
   const fs::path out = dir_ / "merged.sqlite";
   ASSERT_EQ(merge(out, shards).code, 0);
@@ -340,7 +340,7 @@ TEST_F(MergeTest, ALibraryChangeIsMergedAfterEveryShardReRan) {
     EXPECT_EQ(content_of(out), content_of(one)) << extra;
   };
   // Five large clips more.
-  ASSERT_EQ(run("synth --out " + q(dir_ / "extra") + " --clips 5 --frames-total 6000 --seed 11").code, 0);
+  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(dir_ / "extra") + " --clips 5 --frames-total 6000 --seed 11").code, 0);
   fs::copy(dir_ / "extra", lib / "extra", fs::copy_options::recursive);
   expect_equal_after_rerun("");
   // The largest clip gone.

@@ -101,7 +101,7 @@ echo "Slurm up: controller on port $ctld_port, node localhost ($hardware)"
 # A synthetic library; 'optimal' makes each shard take a few seconds, so a task can be killed
 # while it runs.
 methods="--methods amplitude,uniform,optimal"
-"$bin" synth --out "$work/lib" --clips 40 --frames-total 80000 --asfamc 0.2 --seed 2 >/dev/null
+"$bin" synth --data "$repo/tests/data" --out "$work/lib" --clips 40 --frames-total 80000 --asfamc 0.2 --seed 2 >/dev/null
 "$bin" index "$work/lib" --db "$work/one.sqlite" $methods >/dev/null 2>&1 || [ $? -eq 3 ] || fail "one-machine index"
 
 # The index's content: every column but ids, run ids and timestamps.
