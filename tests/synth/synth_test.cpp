@@ -450,7 +450,7 @@ TEST(SynthLibrary, SameSeedSameBytesWhateverTheThreads) {
 TEST(SynthLibrary, CliWritesTheDefaultCmuLibrary) {
   mocapkf::testing::TempDir dir("mocapkf_synth_cli");
   const std::string json = (dir / "out.json").string();
-  const std::string command = std::string(MOCAPKF_BINARY) + " synth --out " + (dir / "lib").string() +
+  const std::string command = std::string(MOCAPKF_BINARY) + " synth --data " + kData + " --out " + (dir / "lib").string() +
                               " --clips 6 --frames-total 3000 --seed 4 --threads 2 --json > " + json;
   ASSERT_EQ(std::system(command.c_str()), 0);
   const std::string summary = file_bytes(json);
