@@ -73,7 +73,9 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
 
   // Every method of a run rebuilds with the same interpolation: its key values are made once.
   const eval::KeyValues key_values(clip, options.params.interpolation);
-  const keyframes::SelectionInput selection{clip, positions, curve, result.height, &key_values};
+  // Budget's verified segments, for measuring budget without FK of its rebuild a second time.
+  eval::SegmentErrors segment_errors(options.params.interpolation);
+  const keyframes::SelectionInput selection{clip, positions, curve, result.height, &key_values, &segment_errors};
   for (const std::string& name : options.methods) keyframes::check_runnable(name, options.params);
 
   // Methods that need K and were given none take the default-K method's count. Each distinct
@@ -106,7 +108,8 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     method.keyframes = keys_of(name, params);
     method.params = keyframes::parameters_json(name, params);
     method.params["interp"] = std::string(eval::to_string(params.interpolation));
-    method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values);
+    method.metrics =
+        eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values, &segment_errors);
     result.methods.push_back(std::move(method));
   }
 

@@ -47,7 +47,7 @@ int nearest_rank(double p, int n) {
 }
 
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions, const std::vector<int>& keys,
-                Interpolation interpolation, double height, const KeyValues* shared) {
+                Interpolation interpolation, double height, const KeyValues* shared, const SegmentErrors* known) {
   const int frames = clip.frames();
   check_keys(keys, frames);
   const auto joints = static_cast<Eigen::Index>(clip.skeleton.joints.size());
@@ -65,19 +65,46 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
   m.paper_rmse = std::sqrt(m.paper_error);
 
-  // FK of the whole reconstruction in one blocked pass (faster per frame than skipping the key
-  // frames one at a time, whose error is zero anyway: a key is the stored frame up to whole turns).
+  // Each frame's error, from `known` where its segment was recorded, else from FK of the rows
+  // left, in one blocked pass (faster per frame than skipping the key frames one at a time, whose
+  // error is zero anyway: a key is the stored frame up to whole turns). The buffers keep their
+  // capacity across the methods and clips a worker thread measures.
+  thread_local std::vector<FrameError> errors;
+  thread_local std::vector<char> recorded;
+  errors.resize(static_cast<std::size_t>(frames));
+  recorded.assign(static_cast<std::size_t>(frames), 0);
+  int left = frames;
+  if (known != nullptr && known->interpolation() == interpolation)
+    for (std::size_t i = 1; i < keys.size(); ++i)
+      if (const FrameError* e = known->find(keys[i - 1], keys[i])) {
+        std::copy(e, e + (keys[i] - keys[i - 1] - 1), errors.begin() + keys[i - 1] + 1);
+        std::fill(recorded.begin() + keys[i - 1] + 1, recorded.begin() + keys[i], 1);
+        left -= keys[i] - keys[i - 1] - 1;
+      }
   motion::ForwardKinematics fk(clip.skeleton);
   motion::ClipPositions rebuilt_positions;
-  fk.clip(rebuilt, rebuilt_positions);
-  // Each frame's worst joint, kept for the percentile; the buffer keeps its capacity across the
-  // methods and clips a worker thread measures.
+  if (left == frames) {
+    fk.clip(rebuilt, rebuilt_positions);
+    for (int t = 0; t < frames; ++t)
+      errors[static_cast<std::size_t>(t)] =
+          frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
+  } else if (left > 0) {
+    motion::ChannelMatrix rows(left, rebuilt.cols());
+    for (int t = 0, r = 0; t < frames; ++t)
+      if (!recorded[static_cast<std::size_t>(t)]) rows.row(r++) = rebuilt.row(t);
+    fk.clip(rows, rebuilt_positions);
+    for (int t = 0, r = 0; t < frames; ++t)
+      if (!recorded[static_cast<std::size_t>(t)])
+        errors[static_cast<std::size_t>(t)] =
+            frame_position_error(rebuilt_positions.row(r++).data(), original_positions.row(t).data(), joints);
+  }
+  // Each frame's worst joint, kept for the percentile.
   thread_local std::vector<double> worst;
   worst.resize(static_cast<std::size_t>(frames));
   double sum = 0.0;
   double max = 0.0;
   for (int t = 0; t < frames; ++t) {
-    const FrameError e = frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
+    const FrameError& e = errors[static_cast<std::size_t>(t)];
     sum += e.sum;
     max = std::max(max, e.max);
     worst[static_cast<std::size_t>(t)] = e.max;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "eval/reconstruct.hpp"
+#include "eval/segment_errors.hpp"
 #include "motion/clip.hpp"
 #include "motion/fk.hpp"
 
@@ -41,9 +42,10 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
 
 // Reconstructs the clip from `keys` and measures it against the original (whose FK positions
 // the caller already has, so they are computed once per clip, not once per method; so are the
-// KeyValues, `shared`, when the caller has them).
+// KeyValues, `shared`, when the caller has them). The frames of segments in `known` (when made
+// for `interpolation`) take their recorded errors instead of FK: the same bits either way.
 Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions,
                 const std::vector<int>& keys, Interpolation interpolation, double height,
-                const KeyValues* shared = nullptr);
+                const KeyValues* shared = nullptr, const SegmentErrors* known = nullptr);
 
 }  // namespace mocapkf::eval

@@ -28,7 +28,7 @@ void Budget::Settings::validate() const {
 std::vector<int> Budget::select(const SelectionInput& input, const Request& request, const Settings& settings) {
   const motion::Clip& clip = input.clip;
   const int frames = clip.frames();
-  SegmentChecker checker(input, request.interpolation, *settings.budget);
+  SegmentChecker checker(input, request.interpolation, *settings.budget, input.segment_errors);
   const int last = frames - 1;
   // The farthest length feasible from a by galloping from `guess` once `known` is feasible, then
   // bisecting: the longest if feasibility were monotone in the length.

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "eval/reconstruct.hpp"
+#include "eval/segment_errors.hpp"
 #include "features/curve.hpp"
 #include "motion/clip.hpp"
 #include "motion/fk.hpp"
@@ -37,6 +38,9 @@ struct SelectionInput {
   // `clip`'s KeyValues, made once per clip, for methods that rebuild it; a method makes its own
   // when these are missing or for another interpolation.
   const eval::KeyValues* key_values = nullptr;
+  // Where a method that verifies rebuilt segments (budget) leaves their per-frame errors, for
+  // measure() to reuse; the one member a method writes to. Optional.
+  eval::SegmentErrors* segment_errors = nullptr;
 };
 
 // What every method is given besides its own settings. Checked before a method sees it: k is

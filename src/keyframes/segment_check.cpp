@@ -9,7 +9,8 @@
 
 namespace mocapkf::keyframes {
 
-SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance)
+SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
+                               eval::SegmentErrors* record_into)
     : input_(input),
       interpolator_(input.clip, interpolation, input.key_values),
       fk_(input.clip.skeleton),
@@ -17,6 +18,8 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
       positions_(static_cast<std::size_t>(kLanes * 3) * input.clip.skeleton.joints.size()),
       queued_(static_cast<std::size_t>(input.clip.frames()), 0),
       row_(static_cast<std::size_t>(input.clip.channels())),
+      record_into_(record_into != nullptr && record_into->interpolation() == interpolation ? record_into : nullptr),
+      errors_(record_into_ != nullptr ? static_cast<std::size_t>(input.clip.frames()) : 0),
       tolerance_(tolerance),
       in_cm_(input.clip.skeleton.unit_to_cm > 0.0),
       height_(input.height > 0.0 ? input.height : motion::skeleton_height(input.clip.skeleton)) {
@@ -58,6 +61,8 @@ bool SegmentChecker::feasible(int a, int b) {
   for (const int t : frames_) queued_[static_cast<std::size_t>(t)] = 0;
   for (std::size_t from = 0; from < frames_.size(); from += kLanes)
     if (!within(from, static_cast<int>(std::min<std::size_t>(kLanes, frames_.size() - from)))) return false;
+  // Every frame between a and b was just checked, so errors_ holds all of them.
+  if (record_into_ != nullptr) record_into_->record(a, b, errors_.data() + a + 1);
   return true;
 }
 
@@ -76,7 +81,9 @@ bool SegmentChecker::within(std::size_t from, int count) {
     const int t = frames_[from + static_cast<std::size_t>(i)];
     const double* rebuilt = positions_.data() + static_cast<std::size_t>(i) * 3 * joints;
     const double* original = input_.positions.row(t).data();
-    const double worst = eval::frame_position_error(rebuilt, original, static_cast<Eigen::Index>(joints)).max;
+    const eval::FrameError error = eval::frame_position_error(rebuilt, original, static_cast<Eigen::Index>(joints));
+    if (record_into_ != nullptr) errors_[static_cast<std::size_t>(t)] = error;
+    const double worst = error.max;
     // Converted exactly as eval::measure converts pos_max, so a kept tolerance is a reported one.
     if (!(in_unit(worst) <= tolerance_)) {
       last_failure_ = t;

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "eval/interpolator.hpp"
+#include "eval/segment_errors.hpp"
 #include "keyframes/method.hpp"
 
 namespace mocapkf::keyframes {
@@ -13,7 +14,10 @@ namespace mocapkf::keyframes {
 // unit conversion as eval::measure: a tolerance accepted here is a reported pos_max.
 class SegmentChecker {
  public:
-  SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance);
+  // `record_into`, when given (and made for `interpolation`), receives the per-frame errors of
+  // every segment found feasible, for measure() to reuse.
+  SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
+                 eval::SegmentErrors* record_into = nullptr);
 
   // Stops at the first block of frames with one over the tolerance; the first block holds the
   // frame that broke the last check and frames spread over the segment, the likeliest to break.
@@ -35,6 +39,8 @@ class SegmentChecker {
   std::vector<int> frames_;        // the current segment's frames in checking order
   std::vector<char> queued_;       // per frame of the clip: already in frames_
   std::vector<double> row_;        // one frame's values for the quick rejection
+  eval::SegmentErrors* record_into_;
+  std::vector<eval::FrameError> errors_;  // per frame of the clip: its error in the current check
   double tolerance_;
   bool in_cm_;
   double height_;
