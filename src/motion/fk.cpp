@@ -1,6 +1,7 @@
 #include "motion/fk.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 #include "motion/fast_trig.hpp"
 
@@ -133,20 +134,50 @@ void ForwardKinematics::BlockWorkspace::resize(std::size_t joints, std::size_t s
   cos.resize(slots * width);
 }
 
+namespace {
+
+// The helpers below always inline, so a Quad never crosses a call: the ABI note GCC gives for a
+// 32-byte vector in the baseline clone does not apply. (To the end of the file: GCC reports it
+// where the translation unit ends.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+// Four frames' worth of one component: an AVX2 register (two SSE2 registers in the baseline
+// clone). The block kernel is written on these so that every lane goes through the same
+// instructions whatever the block width: 4-wide lanes() and 64-wide clip() agree to the bit, and
+// the compiler no longer turns a 4-frame loop into scalar code.
+using Quad = double __attribute__((vector_size(32)));
+constexpr std::size_t kQuad = 4;
+
+[[gnu::always_inline]] inline Quad load(const double* p) {
+  Quad v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
+[[gnu::always_inline]] inline Quad splat(double x) { return Quad{x, x, x, x}; }
+
+}  // namespace
+
 template <std::size_t B>
 [[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns, int n, BlockWorkspace& ws,
                                                            double* out) {
+  static_assert(B % kQuad == 0, "a block is whole quads of frames");
   // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
   double* const rotation = ws.rotation.data();
   double* const position = ws.position.data();
+  // Frames n … filled − 1 pad the last quad: angle 0 and the offsets, computed and ignored.
+  const std::size_t frames = static_cast<std::size_t>(n);
+  const std::size_t filled = (frames + kQuad - 1) / kQuad * kQuad;
 
   // Every angle of the block at once: one vectorised sincos pass.
+  for (std::size_t k = 0; k < slot_column_.size(); ++k) {
+    for (std::size_t i = 0; i < frames; ++i)
+      ws.angle[k * B + i] = rows[i * columns + static_cast<std::size_t>(slot_column_[k])];
+    for (std::size_t i = frames; i < filled; ++i) ws.angle[k * B + i] = 0.0;
+  }
   for (std::size_t k = 0; k < slot_column_.size(); ++k)
-    for (int i = 0; i < n; ++i)
-      ws.angle[k * B + static_cast<std::size_t>(i)] = rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(slot_column_[k])];
-  for (std::size_t k = 0; k < slot_column_.size(); ++k)
-    for (int i = 0; i < n; ++i) {
-      const std::size_t u = k * B + static_cast<std::size_t>(i);
+    for (std::size_t i = 0; i < filled; ++i) {
+      const std::size_t u = k * B + i;
       sincos_degrees(ws.angle[u], ws.sin[u], ws.cos[u]);
     }
 
@@ -157,34 +188,41 @@ template <std::size_t B>
     double* x = position + j * 3 * B;
     for (int a = 0; a < 3; ++a) {
       const int column = p.position_column[static_cast<std::size_t>(a)];
-      for (int i = 0; i < n; ++i)
-        translation[a][i] = column >= 0 ? rows[static_cast<std::size_t>(i) * columns + static_cast<std::size_t>(column)] : p.offset[a];
+      std::size_t i = 0;
+      if (column >= 0)
+        for (; i < frames; ++i) translation[a][i] = rows[i * columns + static_cast<std::size_t>(column)];
+      for (; i < filled; ++i) translation[a][i] = p.offset[a];
     }
     if (p.parent < 0) {
-      for (int a = 0; a < 3; ++a)
-        for (int i = 0; i < n; ++i) x[a * B + static_cast<std::size_t>(i)] = translation[a][i];
-      for (int e = 0; e < 9; ++e) {
-        const double value = p.has_axis ? p.axis(e % 3, e / 3) : (e % 4 == 0 ? 1.0 : 0.0);
-        for (int i = 0; i < n; ++i) g[static_cast<std::size_t>(e) * B + static_cast<std::size_t>(i)] = value;
+      for (std::size_t a = 0; a < 3; ++a)
+        #pragma GCC unroll 4
+        for (std::size_t i = 0; i < filled; i += kQuad) store(x + a * B + i, load(&translation[a][i]));
+      for (std::size_t e = 0; e < 9; ++e) {
+        const double value = p.has_axis ? p.axis(static_cast<Eigen::Index>(e % 3), static_cast<Eigen::Index>(e / 3))
+                                        : (e % 4 == 0 ? 1.0 : 0.0);
+        #pragma GCC unroll 4
+        for (std::size_t i = 0; i < filled; i += kQuad) store(g + e * B + i, splat(value));
       }
     } else {
       const double* pg = rotation + static_cast<std::size_t>(p.parent) * 9 * B;
       const double* px = position + static_cast<std::size_t>(p.parent) * 3 * B;
-      for (int a = 0; a < 3; ++a)
-        for (int i = 0; i < n; ++i) {
-          const std::size_t u = static_cast<std::size_t>(i);
-          x[a * B + u] = px[a * B + u] + pg[(0 + a) * B + u] * translation[0][i] + pg[(3 + a) * B + u] * translation[1][i] +
-                         pg[(6 + a) * B + u] * translation[2][i];
-        }
+      for (std::size_t a = 0; a < 3; ++a)
+        #pragma GCC unroll 4
+        for (std::size_t i = 0; i < filled; i += kQuad)
+          store(x + a * B + i, load(px + a * B + i) + load(pg + a * B + i) * load(&translation[0][i]) +
+                                   load(pg + (3 + a) * B + i) * load(&translation[1][i]) +
+                                   load(pg + (6 + a) * B + i) * load(&translation[2][i]));
       if (p.leaf) continue;  // end sites and other leaves: only their position matters
       if (p.has_axis) {  // g = parent · C
-        for (int b = 0; b < 3; ++b)
-          for (int a = 0; a < 3; ++a)
-            for (int i = 0; i < n; ++i) {
-              const std::size_t u = static_cast<std::size_t>(i);
-              g[(3 * b + a) * B + u] = pg[(0 + a) * B + u] * p.axis(0, b) + pg[(3 + a) * B + u] * p.axis(1, b) +
-                                       pg[(6 + a) * B + u] * p.axis(2, b);
-            }
+        for (std::size_t b = 0; b < 3; ++b)
+          for (std::size_t a = 0; a < 3; ++a) {
+            const auto column = static_cast<Eigen::Index>(b);
+            const Quad c0 = splat(p.axis(0, column)), c1 = splat(p.axis(1, column)), c2 = splat(p.axis(2, column));
+            #pragma GCC unroll 4
+            for (std::size_t i = 0; i < filled; i += kQuad)
+              store(g + (3 * b + a) * B + i, load(pg + a * B + i) * c0 + load(pg + (3 + a) * B + i) * c1 +
+                                                 load(pg + (6 + a) * B + i) * c2);
+          }
       }
     }
     // g ← source · R_axis(angle) for each rotation, mixing two columns (see rotate_columns). The
@@ -200,35 +238,41 @@ template <std::size_t B>
       const std::size_t ci = static_cast<std::size_t>((axis + 1) % 3);
       const std::size_t cj = static_cast<std::size_t>((axis + 2) % 3);
       const double* from = r == 0 ? source : g;
-      if (r == 0 && from != g) std::copy(from + 3 * static_cast<std::size_t>(axis) * B, from + (3 * static_cast<std::size_t>(axis) + 3) * B, g + 3 * static_cast<std::size_t>(axis) * B);
+      if (r == 0 && from != g) {
+        const std::size_t kept = 3 * static_cast<std::size_t>(axis) * B;
+        for (std::size_t e = 0; e < 3 * B; e += kQuad) store(g + kept + e, load(from + kept + e));
+      }
       for (std::size_t a = 0; a < 3; ++a) {
         const double* fi = from + (3 * ci + a) * B;
         const double* fj = from + (3 * cj + a) * B;
         double* gi = g + (3 * ci + a) * B;
         double* gj = g + (3 * cj + a) * B;
-        for (int i = 0; i < n; ++i) {
-          const double vi = fi[i], vj = fj[i];
-          gi[i] = c[i] * vi + s[i] * vj;
-          gj[i] = c[i] * vj - s[i] * vi;
+        #pragma GCC unroll 4
+        for (std::size_t i = 0; i < filled; i += kQuad) {
+          const Quad vi = load(fi + i), vj = load(fj + i), ci4 = load(c + i), si4 = load(s + i);
+          store(gi + i, ci4 * vi + si4 * vj);
+          store(gj + i, ci4 * vj - si4 * vi);
         }
       }
     }
     if (p.has_axis) {  // g ← g · Cᵀ
-      for (int i = 0; i < n; ++i) {
-        const std::size_t u = static_cast<std::size_t>(i);
-        double m[9];
-        for (int e = 0; e < 9; ++e) m[e] = g[static_cast<std::size_t>(e) * B + u];
-        for (int b = 0; b < 3; ++b)
-          for (int a = 0; a < 3; ++a)
-            g[static_cast<std::size_t>(3 * b + a) * B + u] = m[a] * p.axis(b, 0) + m[3 + a] * p.axis(b, 1) + m[6 + a] * p.axis(b, 2);
+      #pragma GCC unroll 4
+      for (std::size_t i = 0; i < filled; i += kQuad) {
+        Quad m[9];
+        for (std::size_t e = 0; e < 9; ++e) m[e] = load(g + e * B + i);
+        for (std::size_t b = 0; b < 3; ++b) {
+          const auto row = static_cast<Eigen::Index>(b);
+          const Quad c0 = splat(p.axis(row, 0)), c1 = splat(p.axis(row, 1)), c2 = splat(p.axis(row, 2));
+          for (std::size_t a = 0; a < 3; ++a) store(g + (3 * b + a) * B + i, m[a] * c0 + m[3 + a] * c1 + m[6 + a] * c2);
+        }
       }
     }
   }
   const std::size_t out_columns = 3 * plan_.size();
-  for (int i = 0; i < n; ++i) {
-    double* row = out + static_cast<std::size_t>(i) * out_columns;
+  for (std::size_t i = 0; i < frames; ++i) {
+    double* row = out + i * out_columns;
     for (std::size_t j = 0; j < plan_.size(); ++j)
-      for (int a = 0; a < 3; ++a) row[3 * j + static_cast<std::size_t>(a)] = position[(j * 3 + static_cast<std::size_t>(a)) * B + static_cast<std::size_t>(i)];
+      for (std::size_t a = 0; a < 3; ++a) row[3 * j + a] = position[(j * 3 + a) * B + i];
   }
 }
 

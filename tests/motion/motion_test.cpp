@@ -287,19 +287,24 @@ TEST(ForwardKinematicsClip, BlocksEqualFrameByFrameOnAGeneralSkeleton) {
 TEST(ForwardKinematicsClip, LanesGiveTheBitsOfTheWholeClipPass) {
   // The budget selector judges frames through lanes() and measure() reports clip(): a tolerance
   // accepted by one must be the error reported by the other, to the last bit.
-  const Clip clip = general_clip();
-  const ClipPositions all = forward_kinematics(clip);
-  ForwardKinematics fk(clip.skeleton);
-  const int lanes = ForwardKinematics::kLanes;
-  const auto channels = static_cast<std::size_t>(clip.channels());
-  std::vector<double> rows(lanes * channels), out(static_cast<std::size_t>(lanes) * all.cols());
-  for (int first : {0, 7, 133, 296}) {
-    for (int i = 0; i < lanes; ++i)
-      for (std::size_t c = 0; c < channels; ++c) rows[i * channels + c] = clip.values(first + i, static_cast<Eigen::Index>(c));
-    fk.lanes(rows.data(), out.data());
-    for (int i = 0; i < lanes; ++i)
-      for (Eigen::Index c = 0; c < all.cols(); ++c)
-        EXPECT_EQ(out[static_cast<std::size_t>(i * all.cols() + c)], all(first + i, c)) << "frame " << first + i << " column " << c;
+  // 297 frames: clip()'s last block has 41, so its last quad of frames is padded.
+  for (const int length : {300, 297}) {
+    Clip clip = general_clip();
+    clip.values.conservativeResize(length, clip.values.cols());
+    const ClipPositions all = forward_kinematics(clip);
+    ForwardKinematics fk(clip.skeleton);
+    const int lanes = ForwardKinematics::kLanes;
+    const auto channels = static_cast<std::size_t>(clip.channels());
+    std::vector<double> rows(lanes * channels), out(static_cast<std::size_t>(lanes) * all.cols());
+    for (int first : {0, 7, 133, length - lanes}) {
+      for (int i = 0; i < lanes; ++i)
+        for (std::size_t c = 0; c < channels; ++c) rows[i * channels + c] = clip.values(first + i, static_cast<Eigen::Index>(c));
+      fk.lanes(rows.data(), out.data());
+      for (int i = 0; i < lanes; ++i)
+        for (Eigen::Index c = 0; c < all.cols(); ++c)
+          EXPECT_EQ(out[static_cast<std::size_t>(i * all.cols() + c)], all(first + i, c))
+              << length << " frames: frame " << first + i << " column " << c;
+    }
   }
 }
 
