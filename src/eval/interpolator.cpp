@@ -35,8 +35,8 @@ bool fits(const KeyValues* shared, const motion::Clip& clip, Interpolation inter
 }  // namespace
 
 Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation, const KeyValues* shared)
-    : owned_(fits(shared, clip, interpolation) ? motion::ChannelMatrix() : KeyValues(clip, interpolation).values),
-      values_(fits(shared, clip, interpolation) ? &shared->values : &owned_) {
+    : values_(fits(shared, clip, interpolation) ? &shared->values : &owned_),
+      owned_(values_ == &owned_ ? KeyValues(clip, interpolation).values : motion::ChannelMatrix()) {
   if (interpolation != Interpolation::Slerp) return;
   for (const motion::Joint& joint : clip.skeleton.joints) {
     if (joint.rotation_order.size() != 3 || joint.rotation_channel_count() != 3) continue;

@@ -44,8 +44,8 @@ class Interpolator {
     motion::EulerOrder order;
   };
 
+  const motion::ChannelMatrix* values_;  // owned_ or the shared KeyValues (decided first)
   motion::ChannelMatrix owned_;           // empty when the values are shared
-  const motion::ChannelMatrix* values_;  // owned_ or the shared KeyValues
   std::vector<SlerpJoint> slerp_joints_;
   int a_ = 0;
   int b_ = 0;

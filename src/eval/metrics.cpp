@@ -81,18 +81,17 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
         std::fill(recorded.begin() + keys[i - 1] + 1, recorded.begin() + keys[i], 1);
         left -= keys[i] - keys[i - 1] - 1;
       }
-  motion::ForwardKinematics fk(clip.skeleton);
-  motion::ClipPositions rebuilt_positions;
-  if (left == frames) {
-    fk.clip(rebuilt, rebuilt_positions);
-    for (int t = 0; t < frames; ++t)
-      errors[static_cast<std::size_t>(t)] =
-          frame_position_error(rebuilt_positions.row(t).data(), original_positions.row(t).data(), joints);
-  } else if (left > 0) {
-    motion::ChannelMatrix rows(left, rebuilt.cols());
-    for (int t = 0, r = 0; t < frames; ++t)
-      if (!recorded[static_cast<std::size_t>(t)]) rows.row(r++) = rebuilt.row(t);
-    fk.clip(rows, rebuilt_positions);
+  if (left > 0) {
+    // The rows left, in frame order: the whole rebuild when nothing was recorded (no copy).
+    motion::ChannelMatrix compact;
+    if (left < frames) {
+      compact.resize(left, rebuilt.cols());
+      for (int t = 0, r = 0; t < frames; ++t)
+        if (!recorded[static_cast<std::size_t>(t)]) compact.row(r++) = rebuilt.row(t);
+    }
+    motion::ForwardKinematics fk(clip.skeleton);
+    motion::ClipPositions rebuilt_positions;
+    fk.clip(left < frames ? compact : rebuilt, rebuilt_positions);
     for (int t = 0, r = 0; t < frames; ++t)
       if (!recorded[static_cast<std::size_t>(t)])
         errors[static_cast<std::size_t>(t)] =
