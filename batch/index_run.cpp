@@ -33,7 +33,8 @@ Share share_of(ScanReport& scan, const std::optional<ShardSpec>& shard) {
   share.jobs = jobs_of_shard(scan.jobs, *shard);
   for (const Job& job : scan.jobs) share.others.insert(job.relative);
   for (const Job& job : share.jobs) share.others.erase(job.relative);
-  std::erase_if(share.folders, [&](const FolderError& f) { return shard_of_folder(f.relative, shard->count) != shard->index; });
+  std::erase_if(share.folders,
+                [&](const FolderError& f) { return shard_of_folder(f.relative, shard->count) != shard->index; });
   return share;
 }
 
@@ -71,7 +72,8 @@ void prune(const IndexRequest& request, const ScanReport& scan, const Share& sha
            const std::vector<std::string>& known_paths, IndexStore& store, IndexReport& report) {
   if (report.cancelled) return;
   if (request.prune) {
-    report.pruned = store.prune(paths_of(share.jobs), [&scan](std::string_view path) { return scan.incomplete_under(path); });
+    report.pruned =
+        store.prune(paths_of(share.jobs), [&scan](std::string_view path) { return scan.incomplete_under(path); });
   } else if (report.moved_to_other_shards > 0) {
     std::unordered_set<std::string> keep = paths_of(share.jobs);
     for (const FolderError& folder : share.folders) keep.insert(folder.relative);
@@ -87,7 +89,8 @@ IndexReport run_index(const IndexRequest& request, IndexStore& store, const Inde
   return run_index(request, scan_library(request.dir), store, callbacks);
 }
 
-IndexReport run_index(const IndexRequest& request, ScanReport scan, IndexStore& store, const IndexCallbacks& callbacks) {
+IndexReport run_index(const IndexRequest& request, ScanReport scan, IndexStore& store,
+                      const IndexCallbacks& callbacks) {
   IndexReport report;
   report.params_key = analysis::params_key(request.options.analysis);
   report.threads = resolve_threads(request.options.threads);

@@ -46,11 +46,11 @@ class IndexStore : public RecordSink {
 };
 
 struct IndexRequest {
-  std::filesystem::path dir;        // the library root
-  IndexOptions options;             // threads, clips in flight, analysis, read limits, commits
-  std::optional<ShardSpec> shard;   // index only this shard of the library
-  bool force = false;               // re-index unchanged files too
-  bool prune = false;               // delete the rows of files that are gone
+  std::filesystem::path dir;       // the library root
+  IndexOptions options;            // threads, clips in flight, analysis, read limits, commits
+  std::optional<ShardSpec> shard;  // index only this shard of the library
+  bool force = false;              // re-index unchanged files too
+  bool prune = false;              // delete the rows of files that are gone
 };
 
 struct IndexCallbacks {
@@ -63,18 +63,18 @@ struct IndexCallbacks {
 struct IndexReport {
   std::string params_key;
   int threads = 0;
-  std::int64_t seen = 0;            // files of this run's share of the library
+  std::int64_t seen = 0;  // files of this run's share of the library
   std::int64_t indexed = 0;
   std::int64_t skipped = 0;         // unchanged since the last run
   std::int64_t skipped_failed = 0;  // of those, files whose recorded result is a failure
   std::int64_t failed = 0;          // files and unreadable folders recorded as failures
   std::int64_t frames = 0;
-  double seconds = 0.0;             // of the graph
+  double seconds = 0.0;  // of the graph
   double sink_busy_s = 0.0;
   std::size_t pruned = 0;                 // paths removed because their file is gone
   std::size_t moved_to_other_shards = 0;  // rows of this shard's index now in another shard
   bool cancelled = false;
-  std::vector<std::string> failures;      // this run's failed files, in write order
+  std::vector<std::string> failures;  // this run's failed files, in write order
 };
 
 // Scans `request.dir` and runs. Throws std::runtime_error when the root cannot be read, and

@@ -16,9 +16,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double seconds_since(Clock::time_point start) {
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
+double seconds_since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 
 analysis::ClipMeta meta_of(const Job& job) {
   analysis::ClipMeta meta;
@@ -32,8 +30,8 @@ analysis::ClipMeta meta_of(const Job& job) {
 
 }  // namespace
 
-analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
-                           const std::string& key, const Annotator& annotate, const io::ReadLimits& limits) {
+analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options, const std::string& key,
+                                 const Annotator& annotate, const io::ReadLimits& limits) {
   analysis::ClipRecord record;
   record.meta = meta_of(job);
   record.params_key = key;
@@ -48,7 +46,8 @@ analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions
     // fingerprint of the content actually read (or fails, if it vanished).
     std::int64_t size = 0;
     std::int64_t mtime = 0;
-    if (!file_fingerprint(job.file, size, mtime)) throw std::runtime_error(job.relative + ": file vanished before it was read");
+    if (!file_fingerprint(job.file, size, mtime))
+      throw std::runtime_error(job.relative + ": file vanished before it was read");
     record.meta.size = size;
     record.meta.mtime_ns = std::max(mtime, job.mtime_ns);
 
@@ -67,8 +66,10 @@ analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions
     std::string message = e.what();
     // Readers name the file they were given (absolute); the index speaks in library-relative
     // paths, so the message starts with the relative one. Other failures get it in front.
-    if (message.rfind(job.file.string(), 0) == 0) message = job.relative + message.substr(job.file.string().size());
-    else if (message.rfind(job.relative, 0) != 0) message = job.relative + ": " + message;
+    if (message.rfind(job.file.string(), 0) == 0)
+      message = job.relative + message.substr(job.file.string().size());
+    else if (message.rfind(job.relative, 0) != 0)
+      message = job.relative + ": " + message;
     record.error = std::move(message);
     record.analysis.reset();
   } catch (...) {
@@ -127,8 +128,12 @@ class ClipProcessor {
 class RecordWriter {
  public:
   RecordWriter(RecordSink& sink, const IndexOptions& options, const ProgressCallback& progress, int total)
-      : sink_(sink), options_(options), progress_(progress), start_(Clock::now()),
-        last_commit_(start_), last_progress_(start_) {
+      : sink_(sink),
+        options_(options),
+        progress_(progress),
+        start_(Clock::now()),
+        last_commit_(start_),
+        last_progress_(start_) {
     state_.total = total;
   }
 
@@ -198,11 +203,11 @@ void run_graph(JobFeed feed, ClipProcessor processor, RecordWriter& writer, std:
   flow::input_node<const Job*> source(graph, feed);
   flow::limiter_node<const Job*> limiter(graph, in_flight);
   flow::function_node<const Job*, analysis::ClipRecord> process(graph, flow::unlimited, processor);
-  flow::function_node<analysis::ClipRecord, flow::continue_msg> write(
-      graph, flow::serial, [&writer](const analysis::ClipRecord& record) {
-        writer.write(record);
-        return flow::continue_msg();
-      });
+  flow::function_node<analysis::ClipRecord, flow::continue_msg> write(graph, flow::serial,
+                                                                      [&writer](const analysis::ClipRecord& record) {
+                                                                        writer.write(record);
+                                                                        return flow::continue_msg();
+                                                                      });
   flow::make_edge(source, limiter);
   flow::make_edge(limiter, process);
   flow::make_edge(process, write);
@@ -213,16 +218,16 @@ void run_graph(JobFeed feed, ClipProcessor processor, RecordWriter& writer, std:
 
 }  // namespace
 
-Summary index_jobs(const std::vector<Job>& jobs, const IndexOptions& options, const std::string& key,
-                   RecordSink& sink, const Annotator& annotate, const ProgressCallback& progress,
-                   const std::atomic<bool>* cancel) {
+Summary index_jobs(const std::vector<Job>& jobs, const IndexOptions& options, const std::string& key, RecordSink& sink,
+                   const Annotator& annotate, const ProgressCallback& progress, const std::atomic<bool>* cancel) {
   const int threads = resolve_threads(options.threads);
   const std::size_t in_flight =
       static_cast<std::size_t>(options.max_in_flight > 0 ? options.max_in_flight : 2 * threads);
   FeedState feed;
   RecordWriter writer(sink, options, progress, static_cast<int>(jobs.size()));
   oneapi::tbb::task_arena arena(threads);
-  arena.execute([&] { run_graph(JobFeed(jobs, cancel, feed), ClipProcessor(options, key, annotate), writer, in_flight); });
+  arena.execute(
+      [&] { run_graph(JobFeed(jobs, cancel, feed), ClipProcessor(options, key, annotate), writer, in_flight); });
   return writer.finish(feed.cancelled);
 }
 

@@ -31,17 +31,17 @@ class RecordSink {
 };
 
 struct IndexOptions {
-  int threads = 0;                  // 0: all cores (resolve_threads)
-  int max_in_flight = 0;            // 0: 2 × threads
+  int threads = 0;        // 0: all cores (resolve_threads)
+  int max_in_flight = 0;  // 0: 2 × threads
   analysis::AnalysisOptions analysis;
-  io::ReadLimits limits;            // what one file may declare (io/limits.hpp)
-  int commit_every = 256;           // commit after this many records ...
-  double commit_seconds = 0.5;      // ... or this much time, whichever comes first
+  io::ReadLimits limits;        // what one file may declare (io/limits.hpp)
+  int commit_every = 256;       // commit after this many records ...
+  double commit_seconds = 0.5;  // ... or this much time, whichever comes first
 };
 
 struct Progress {
-  int total = 0;       // jobs handed to the graph
-  int done = 0;        // records written (indexed + failed)
+  int total = 0;  // jobs handed to the graph
+  int done = 0;   // records written (indexed + failed)
   int failed = 0;
   std::int64_t frames = 0;  // frames of the clips indexed so far
   double elapsed_s = 0.0;
@@ -52,8 +52,8 @@ struct Summary {
   int failed = 0;
   std::int64_t frames = 0;
   double seconds = 0.0;
-  bool cancelled = false;  // stopped early by the cancel flag; what was written is committed
-  double sink_busy_s = 0.0;  // time spent inside the sink (writer busy share = this / seconds)
+  bool cancelled = false;             // stopped early by the cancel flag; what was written is committed
+  double sink_busy_s = 0.0;           // time spent inside the sink (writer busy share = this / seconds)
   std::vector<std::string> failures;  // the error of every failed record, in write order
 };
 
@@ -65,11 +65,12 @@ using ProgressCallback = std::function<void(const Progress&)>;
 // Never crashes on a hostile file either: the readers check every size against `limits` and
 // every conversion the analysis makes from file values is checked (fuzzed: tests/fuzz/).
 analysis::ClipRecord process_job(const Job& job, const analysis::AnalysisOptions& options,
-                           const std::string& params_key, const Annotator& annotate, const io::ReadLimits& limits = {});
+                                 const std::string& params_key, const Annotator& annotate,
+                                 const io::ReadLimits& limits = {});
 
-// Runs the graph over `jobs`: the records go to `sink`, committed as `options` says. `progress` (optional) is called from the writer thread after
-// each record, at most every ~100 ms, and once at the end. `cancel` (optional) stops feeding
-// new jobs when set; jobs in flight finish and are written.
+// Runs the graph over `jobs`: the records go to `sink`, committed as `options` says. `progress` (optional) is called
+// from the writer thread after each record, at most every ~100 ms, and once at the end. `cancel` (optional) stops
+// feeding new jobs when set; jobs in flight finish and are written.
 Summary index_jobs(const std::vector<Job>& jobs, const IndexOptions& options, const std::string& params_key,
                    RecordSink& sink, const Annotator& annotate, const ProgressCallback& progress = {},
                    const std::atomic<bool>* cancel = nullptr);

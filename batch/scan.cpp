@@ -125,9 +125,8 @@ ScanReport scan_library(const fs::path& root_in) {
     std::sort(subfolders.begin(), subfolders.end(), std::greater<>());  // popped in ascending order
     for (fs::path& sub : subfolders) pending.push_back(std::move(sub));
   }
-  std::sort(files.begin(), files.end(), [&](const fs::path& a, const fs::path& b) {
-    return a.generic_string() < b.generic_string();
-  });
+  std::sort(files.begin(), files.end(),
+            [&](const fs::path& a, const fs::path& b) { return a.generic_string() < b.generic_string(); });
   std::sort(report.unreadable.begin(), report.unreadable.end(),
             [](const FolderError& a, const FolderError& b) { return a.relative < b.relative; });
   report.jobs.reserve(files.size());

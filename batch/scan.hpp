@@ -12,13 +12,13 @@ namespace mocapkf::batch {
 // One motion file to index. A file whose skeleton cannot be paired still becomes a Job, with
 // `error` set, so the failure is recorded rather than silently dropped.
 struct Job {
-  std::filesystem::path file;          // absolute path of the .bvh or .amc
-  std::string relative;                // path relative to the library root, '/'-separated
+  std::filesystem::path file;                // absolute path of the .bvh or .amc
+  std::string relative;                      // path relative to the library root, '/'-separated
   std::optional<std::filesystem::path> asf;  // the paired skeleton of an .amc
   std::string asf_relative;
-  std::int64_t size = 0;               // bytes (AMC: the AMC's size)
-  std::int64_t mtime_ns = 0;           // AMC: the later of AMC and ASF, so a new ASF re-indexes
-  std::optional<std::string> error;    // pairing or stat failure
+  std::int64_t size = 0;             // bytes (AMC: the AMC's size)
+  std::int64_t mtime_ns = 0;         // AMC: the later of AMC and ASF, so a new ASF re-indexes
+  std::optional<std::string> error;  // pairing or stat failure
 };
 
 // A folder the walk could not read completely (permission denied, too many open files, removed
@@ -29,9 +29,9 @@ struct FolderError {
 };
 
 struct ScanReport {
-  std::vector<Job> jobs;                    // sorted by `relative`
-  std::vector<FolderError> unreadable;      // sorted by `relative`
-  int ignored = 0;                          // files that are not motion files (.asf, .txt, ...)
+  std::vector<Job> jobs;                // sorted by `relative`
+  std::vector<FolderError> unreadable;  // sorted by `relative`
+  int ignored = 0;                      // files that are not motion files (.asf, .txt, ...)
 
   // True when `relative` lies under a folder that was not fully read.
   bool incomplete_under(std::string_view relative) const;

@@ -22,7 +22,9 @@ std::optional<std::uint64_t> parse_number(std::string_view text) {
 
 std::uint32_t parse_count(std::string_view text, std::string_view spec) {
   const auto n = parse_number(text);
-  if (!n) throw ShardSpecError("--shard " + std::string(spec) + ": N must be a whole number, got '" + std::string(text) + "'");
+  if (!n)
+    throw ShardSpecError("--shard " + std::string(spec) + ": N must be a whole number, got '" + std::string(text) +
+                         "'");
   if (*n == 0) throw ShardSpecError("--shard " + std::string(spec) + ": N must be at least 1");
   if (*n > kMaxShards)
     throw ShardSpecError("--shard " + std::string(spec) + ": N must be at most " + std::to_string(kMaxShards));
@@ -31,16 +33,20 @@ std::uint32_t parse_count(std::string_view text, std::string_view spec) {
 
 std::uint64_t env_number(const EnvLookup& env, std::string_view name, std::string_view spec) {
   const std::optional<std::string> value = env ? env(name) : std::nullopt;
-  if (!value) throw ShardSpecError("--shard " + std::string(spec) + ": " + std::string(name) + " is not set (not inside a Slurm array task?)");
+  if (!value)
+    throw ShardSpecError("--shard " + std::string(spec) + ": " + std::string(name) +
+                         " is not set (not inside a Slurm array task?)");
   const auto n = parse_number(*value);
-  if (!n) throw ShardSpecError("--shard " + std::string(spec) + ": " + std::string(name) + "='" + *value + "' is not a whole number");
+  if (!n)
+    throw ShardSpecError("--shard " + std::string(spec) + ": " + std::string(name) + "='" + *value +
+                         "' is not a whole number");
   return *n;
 }
 
 ShardSpec checked(std::uint64_t index, std::uint32_t count, std::string_view spec) {
   if (index >= count)
-    throw ShardSpecError("--shard " + std::string(spec) + ": shard " + std::to_string(index) + " does not exist; shards are 0.." +
-                         std::to_string(count - 1));
+    throw ShardSpecError("--shard " + std::string(spec) + ": shard " + std::to_string(index) +
+                         " does not exist; shards are 0.." + std::to_string(count - 1));
   return ShardSpec{static_cast<std::uint32_t>(index), count};
 }
 
@@ -65,7 +71,9 @@ ShardSpec parse_shard_spec(std::string_view text, const EnvLookup& env) {
   const std::string_view first = text.substr(0, slash);
   if (first == "slurm") return checked(env_number(env, "SLURM_ARRAY_TASK_ID", text), count, text);
   const auto index = parse_number(first);
-  if (!index) throw ShardSpecError("--shard " + std::string(text) + ": I must be a whole number or 'slurm', got '" + std::string(first) + "'");
+  if (!index)
+    throw ShardSpecError("--shard " + std::string(text) + ": I must be a whole number or 'slurm', got '" +
+                         std::string(first) + "'");
   return checked(*index, count, text);
 }
 
@@ -89,7 +97,8 @@ std::uint64_t stable_hash(std::string_view text) {
 const std::string& shard_key(const Job& job) { return job.asf_relative.empty() ? job.relative : job.asf_relative; }
 
 std::vector<std::uint32_t> assign_shards(const std::vector<Job>& jobs, std::uint32_t count) {
-  if (count == 0 || count > kMaxShards) throw std::invalid_argument("assign_shards: count must be 1.." + std::to_string(kMaxShards));
+  if (count == 0 || count > kMaxShards)
+    throw std::invalid_argument("assign_shards: count must be 1.." + std::to_string(kMaxShards));
   struct Group {
     std::uint64_t hash = 0;
     std::uint64_t bytes = 0;
@@ -105,7 +114,8 @@ std::vector<std::uint32_t> assign_shards(const std::vector<Job>& jobs, std::uint
   order.reserve(by_key.size());
   for (auto& [key, group] : by_key) order.push_back(&group);
   std::stable_sort(order.begin(), order.end(), [](const Group* a, const Group* b) { return a->hash < b->hash; });
-  const u128 total = std::accumulate(order.begin(), order.end(), u128{0}, [](u128 s, const Group* g) { return s + g->bytes; });
+  const u128 total =
+      std::accumulate(order.begin(), order.end(), u128{0}, [](u128 s, const Group* g) { return s + g->bytes; });
 
   // Large groups (over 1/32 of a shard: long clips, ASFs with many AMCs) would unbalance the cut
   // by up to their size, so they are placed first, largest first, each on the lightest shard.
@@ -127,7 +137,8 @@ std::vector<std::uint32_t> assign_shards(const std::vector<Job>& jobs, std::uint
     free_total += load[k] < target ? target - load[k] : 0;
     free_end[k] = free_total;
   }
-  const u128 small_total = std::accumulate(small.begin(), small.end(), u128{0}, [](u128 s, const Group* g) { return s + g->bytes; });
+  const u128 small_total =
+      std::accumulate(small.begin(), small.end(), u128{0}, [](u128 s, const Group* g) { return s + g->bytes; });
   u128 before = 0;
   for (Group* g : small) {
     // Twice the midpoint, scaled from the small groups' bytes onto the free space, in integers.

@@ -61,7 +61,8 @@ std::vector<std::string> in_subject_order(std::vector<std::string> trials) {
   return trials;
 }
 
-std::vector<int> assign_sources(int clips, double asfamc_share, const std::vector<double>& extra_shares, std::uint64_t seed) {
+std::vector<int> assign_sources(int clips, double asfamc_share, const std::vector<double>& extra_shares,
+                                std::uint64_t seed) {
   clips = std::max(0, clips);
   const auto count = [](double share, int of) {
     return std::clamp(static_cast<int>(std::lround(std::clamp(share, 0.0, 1.0) * of)), 0, of);
@@ -102,9 +103,11 @@ std::int64_t write_text_file(const fs::path& path, const std::string& text) {
 
 }  // namespace
 
-SynthSummary write_synthetic_library(const fs::path& out, const SynthSources& sources, const std::vector<std::string>& names,
-                                     const SynthOptions& options, const std::function<void(int, int)>& progress) {
-  if (static_cast<int>(names.size()) < options.clips) throw std::invalid_argument("write_synthetic_library: too few names");
+SynthSummary write_synthetic_library(const fs::path& out, const SynthSources& sources,
+                                     const std::vector<std::string>& names, const SynthOptions& options,
+                                     const std::function<void(int, int)>& progress) {
+  if (static_cast<int>(names.size()) < options.clips)
+    throw std::invalid_argument("write_synthetic_library: too few names");
   if (sources.bvh.empty()) throw std::invalid_argument("write_synthetic_library: no BVH sources");
   for (const SkeletonSource& s : sources.bvh) synth::check_sources(s.sources);
   std::vector<double> extra_shares;
@@ -212,8 +215,9 @@ synth::SourceSet load_source_set(const std::vector<fs::path>& files, int min_fra
     }
     if (set.tpose.empty() && !set.clips.empty()) set.tpose = tpose;
   }
-  if (set.clips.empty()) throw std::runtime_error("no source clip of " + std::to_string(min_frames) + "+ frames among " +
-                                                  std::to_string(files.size()) + " files");
+  if (set.clips.empty())
+    throw std::runtime_error("no source clip of " + std::to_string(min_frames) + "+ frames among " +
+                             std::to_string(files.size()) + " files");
   synth::prepare_rotations(set);
   return set;
 }
@@ -240,7 +244,8 @@ synth::SourceSet load_largest_source_set(const fs::path& dir, int min_frames) {
   const auto most = std::max_element(files_in_group.begin(), files_in_group.end());
   const auto best = most == files_in_group.end() ? groups.end() : groups.begin() + (most - files_in_group.begin());
   if (best == groups.end())
-    throw std::runtime_error(dir.string() + ": no BVH clip of " + std::to_string(min_frames) + "+ frames to synthesise from");
+    throw std::runtime_error(dir.string() + ": no BVH clip of " + std::to_string(min_frames) +
+                             "+ frames to synthesise from");
   synth::prepare_rotations(*best);
   return std::move(*best);
 }

@@ -31,10 +31,10 @@ struct SynthOptions {
   int clips = 100;
   std::int64_t frames_total = 0;  // 0: lengths as drawn (≈ 1,680 frames per clip on average)
   std::uint64_t seed = 1;
-  int threads = 0;                // 0: all cores
-  int decimals = 4;               // digits after the point, as in the CMU BVH files
-  bool insert_tpose = true;       // frame 0 a T-pose when the sources had one (the cgspeed CMU BVHs)
-  double asfamc_share = 0.0;      // share of the clips written as ASF/AMC pairs
+  int threads = 0;            // 0: all cores
+  int decimals = 4;           // digits after the point, as in the CMU BVH files
+  bool insert_tpose = true;   // frame 0 a T-pose when the sources had one (the cgspeed CMU BVHs)
+  double asfamc_share = 0.0;  // share of the clips written as ASF/AMC pairs
 };
 
 struct SynthSummary {
@@ -50,7 +50,8 @@ struct SynthSummary {
 // Which source each clip is made from: -1 for ASF/AMC, else an index into SynthSources::bvh.
 // Exact counts — round(asfamc_share · clips) AMC clips, round(share · BVH clips) for each extra
 // skeleton, the main skeleton the rest — in an order shuffled by the seed.
-std::vector<int> assign_sources(int clips, double asfamc_share, const std::vector<double>& extra_shares, std::uint64_t seed);
+std::vector<int> assign_sources(int clips, double asfamc_share, const std::vector<double>& extra_shares,
+                                std::uint64_t seed);
 
 // Writes clip i as `out/<subject>/<names[i]>.bvh` (or `.amc`, with one `<subject>.asf` per
 // subject folder that has AMC clips) where names[i] is a CMU-style trial name "NN_MM" (subject =
@@ -87,6 +88,7 @@ synth::SourceSet load_largest_source_set(const std::filesystem::path& dir, int m
 
 // The ASF files' text, verbatim, after checking that each parses to the skeleton of `amc`.
 // Throws io::ParseError or std::runtime_error naming the file.
-std::vector<std::string> load_asf_texts(const std::vector<std::filesystem::path>& asf_files, const synth::SourceSet& amc);
+std::vector<std::string> load_asf_texts(const std::vector<std::filesystem::path>& asf_files,
+                                        const synth::SourceSet& amc);
 
 }  // namespace mocapkf::batch

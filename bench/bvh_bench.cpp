@@ -54,4 +54,3 @@ BENCHMARK_CAPTURE(parse_clip, cmu_01_01, "cmu_mb/01_01.bvh")->Unit(benchmark::kM
 BENCHMARK_CAPTURE(parse_clip, cmu_05_06, "cmu_mb/05_06.bvh")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(parse_clip, daz_09_06, "cmu_daz/09_06.bvh")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(write_clip, cmu_01_01, "cmu_mb/01_01.bvh")->Unit(benchmark::kMillisecond);
-

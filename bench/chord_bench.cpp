@@ -30,7 +30,8 @@ void BM_Chord(benchmark::State& state) {
   run_selector(state, "chord");
   const bench::AnalysedClip& f = fixture();
   std::vector<int> keys = keyframes::uniform_frames(f.clip.frames(), static_cast<int>(state.range(0)));
-  state.counters["sweeps"] = keyframes::chord::refine(f.positions, keys, keyframes::Params{}.of<keyframes::Chord>().max_sweeps);
+  state.counters["sweeps"] =
+      keyframes::chord::refine(f.positions, keys, keyframes::Params{}.of<keyframes::Chord>().max_sweeps);
 }
 void BM_Optimal(benchmark::State& state) { run_selector(state, "optimal"); }
 
@@ -38,4 +39,3 @@ void BM_Optimal(benchmark::State& state) { run_selector(state, "optimal"); }
 
 BENCHMARK(BM_Chord)->Arg(67)->Arg(110)->Arg(275)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Optimal)->Arg(67)->Unit(benchmark::kMillisecond);
-

@@ -29,7 +29,8 @@ analysis::ClipRecord realistic_record(int frames, int variant) {
     mocapkf::testing::MethodSpec m;
     m.method = method;
     const int k = kKeyframes + (variant % 5) - 2;  // 38–42
-    for (int i = 0; i < k; ++i) m.keyframes.push_back(static_cast<int>(static_cast<long long>(i) * (frames - 1) / (k - 1)));
+    for (int i = 0; i < k; ++i)
+      m.keyframes.push_back(static_cast<int>(static_cast<long long>(i) * (frames - 1) / (k - 1)));
     m.ratio_pct = 100.0 * k / frames;
     m.paper_error = 1.5;
     m.pos_mean_pct = 0.8;
@@ -51,16 +52,17 @@ void BM_IndexWriterWrite(benchmark::State& state) {
   for (auto _ : state) {
     analysis::ClipRecord& record = templates[static_cast<std::size_t>(written % 16)];
     const std::int64_t subject = 1 + written / 100;
-    record.meta.path = std::to_string(subject) + "/" + std::to_string(subject) + "_" + std::to_string(written % 100) + ".bvh";
+    record.meta.path =
+        std::to_string(subject) + "/" + std::to_string(subject) + "_" + std::to_string(written % 100) + ".bvh";
     writer.write(record);
     for (const auto& m : record.analysis->methods) keyframe_rows += static_cast<std::int64_t>(m.keyframes.size());
     if (++written % kCommitEvery == 0) writer.commit();
   }
   writer.commit();
   state.SetItemsProcessed(written);
-  state.counters["keyframe_rows/s"] = benchmark::Counter(static_cast<double>(keyframe_rows), benchmark::Counter::kIsRate);
+  state.counters["keyframe_rows/s"] =
+      benchmark::Counter(static_cast<double>(keyframe_rows), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_IndexWriterWrite)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
-

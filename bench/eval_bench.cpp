@@ -24,8 +24,8 @@ const bench::AnalysedClip& fixture(const benchmark::State& state) {
 
 void per_frame(benchmark::State& state, int frames) {
   // Seconds of CPU per clip frame (printed with an SI prefix: "3.5u" is 3.5 µs per frame).
-  state.counters["per_frame"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * frames, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["per_frame"] = benchmark::Counter(static_cast<double>(state.iterations()) * frames,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void BM_ForwardKinematics(benchmark::State& state) {

@@ -24,8 +24,9 @@ const bench::AnalysedClip& fixture() {
 
 void per_frame(benchmark::State& state) {
   state.counters["frames"] = fixture().clip.frames();
-  state.counters["per_frame"] = benchmark::Counter(static_cast<double>(fixture().clip.frames()),
-                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_frame"] =
+      benchmark::Counter(static_cast<double>(fixture().clip.frames()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Roles(benchmark::State& state) {
@@ -35,7 +36,8 @@ BENCHMARK(BM_Roles);
 
 void BM_Distances(benchmark::State& state) {
   const auto binding = features::bind_roles(fixture().clip.skeleton);
-  for (auto _ : state) benchmark::DoNotOptimize(features::joint_distances(fixture().positions, binding, fixture().height));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(features::joint_distances(fixture().positions, binding, fixture().height));
   per_frame(state);
 }
 BENCHMARK(BM_Distances);
@@ -92,4 +94,3 @@ BENCHMARK_CAPTURE(BM_Selector, saliency_k60, "saliency", 60);
 BENCHMARK_CAPTURE(BM_Selector, quaternion_k60, "quaternion", 60);
 
 }  // namespace
-

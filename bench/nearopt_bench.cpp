@@ -34,7 +34,12 @@ void BM_Optimal(benchmark::State& state) { run_selector(state, "optimal", false)
 }  // namespace
 
 BENCHMARK(BM_Nearopt)
-    ->Args({28, 0})->Args({67, 0})->Args({275, 0})->Args({100, 1})->Args({240, 1})->Args({1000, 1})
+    ->Args({28, 0})
+    ->Args({67, 0})
+    ->Args({275, 0})
+    ->Args({100, 1})
+    ->Args({240, 1})
+    ->Args({1000, 1})
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NearoptPosition)->Args({67, 0})->Args({240, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Optimal)->Args({67, 0})->Args({240, 1})->Unit(benchmark::kMillisecond);

@@ -26,8 +26,8 @@ const std::string& clip_text() {
 }
 
 void per_frame(benchmark::State& state, int frames) {
-  state.counters["per_frame"] = benchmark::Counter(static_cast<double>(frames),
-                                                   benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_frame"] = benchmark::Counter(
+      static_cast<double>(frames), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 void BM_Parse(benchmark::State& state) {
@@ -55,4 +55,3 @@ void BM_Analyse(benchmark::State& state) {
 BENCHMARK(BM_Analyse)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
-

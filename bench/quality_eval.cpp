@@ -6,10 +6,10 @@
 //        0.5 cm (or % of height where the unit is unknown)
 //   quality_eval synth N FRAMES                           the same two on N hand-made CMU-like clips
 #include <algorithm>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -97,29 +97,34 @@ void select_row(const Prepared& p, int exact_pos_frames, SelectSummary& s) {
                   s.exact_pos_variant_ratio.back());
     exact = buf;
   }
-  std::printf("%s\t%d\t%d\t%.4g\t%.4g\t%.3f\t%.3f\t%.3f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.2f\t%.2f\t%s\n", p.name.c_str(),
-              p.clip.frames(), k, opt.paper_error, near.paper_error, s.paper_ratio.back(), s.pos_ratio.back(),
-              s.pos_variant_ratio.back(), amp.pos_mean_pct, uni.pos_mean_pct, opt.pos_mean_pct, near.pos_mean_pct,
-              pos.pos_mean_pct, 1e6 * t_near / p.clip.frames(), 1e6 * t_opt / p.clip.frames(), exact.c_str());
+  std::printf("%s\t%d\t%d\t%.4g\t%.4g\t%.3f\t%.3f\t%.3f\t%.4f\t%.4f\t%.4f\t%.4f\t%.4f\t%.2f\t%.2f\t%s\n",
+              p.name.c_str(), p.clip.frames(), k, opt.paper_error, near.paper_error, s.paper_ratio.back(),
+              s.pos_ratio.back(), s.pos_variant_ratio.back(), amp.pos_mean_pct, uni.pos_mean_pct, opt.pos_mean_pct,
+              near.pos_mean_pct, pos.pos_mean_pct, 1e6 * t_near / p.clip.frames(), 1e6 * t_opt / p.clip.frames(),
+              exact.c_str());
 }
 
 void select_header() {
-  std::printf("clip\tT\tK\toptimal_eq2\tnearopt_eq2\tratio_eq2\tratio_pos\tratio_pos(position)\tamplitude_pos%%\tuniform_pos%%\t"
-              "optimal_pos%%\tnearopt_pos%%\tnearopt(position)_pos%%\tnearopt_us/frame\toptimal_us/frame\t"
-              "exact_pos%%\tnearopt/exact_pos\tnearopt(position)/exact_pos\n");
+  std::printf(
+      "clip\tT\tK\toptimal_eq2\tnearopt_eq2\tratio_eq2\tratio_pos\tratio_pos(position)\tamplitude_pos%%\tuniform_pos%%"
+      "\t"
+      "optimal_pos%%\tnearopt_pos%%\tnearopt(position)_pos%%\tnearopt_us/frame\toptimal_us/frame\t"
+      "exact_pos%%\tnearopt/exact_pos\tnearopt(position)/exact_pos\n");
 }
 
 void select_summary(const SelectSummary& s) {
   std::printf("# %zu clips; eq. 2 nearopt/optimal: median %.3f, 90th percentile %.3f, max %.3f\n", s.paper_ratio.size(),
               quantile(s.paper_ratio, 0.5), quantile(s.paper_ratio, 0.9), quantile(s.paper_ratio, 1.0));
-  std::printf("# mean position error / optimal's: nearopt median %.3f (90th %.3f); nearopt(position) median %.3f (90th %.3f)\n",
-              quantile(s.pos_ratio, 0.5), quantile(s.pos_ratio, 0.9), quantile(s.pos_variant_ratio, 0.5),
-              quantile(s.pos_variant_ratio, 0.9));
+  std::printf(
+      "# mean position error / optimal's: nearopt median %.3f (90th %.3f); nearopt(position) median %.3f (90th %.3f)\n",
+      quantile(s.pos_ratio, 0.5), quantile(s.pos_ratio, 0.9), quantile(s.pos_variant_ratio, 0.5),
+      quantile(s.pos_variant_ratio, 0.9));
   if (!s.exact_pos_ratio.empty())
-    std::printf("# %zu short clips, mean position error / the exact least: nearopt median %.3f (90th %.3f); "
-                "nearopt(position) median %.3f (90th %.3f)\n",
-                s.exact_pos_ratio.size(), quantile(s.exact_pos_ratio, 0.5), quantile(s.exact_pos_ratio, 0.9),
-                quantile(s.exact_pos_variant_ratio, 0.5), quantile(s.exact_pos_variant_ratio, 0.9));
+    std::printf(
+        "# %zu short clips, mean position error / the exact least: nearopt median %.3f (90th %.3f); "
+        "nearopt(position) median %.3f (90th %.3f)\n",
+        s.exact_pos_ratio.size(), quantile(s.exact_pos_ratio, 0.5), quantile(s.exact_pos_ratio, 0.9),
+        quantile(s.exact_pos_variant_ratio, 0.5), quantile(s.exact_pos_variant_ratio, 0.9));
   std::printf("# CPU time over all clips: nearopt %.2f us/frame, optimal %.2f us/frame\n", 1e6 * s.nearopt_s / s.frames,
               1e6 * s.optimal_s / s.frames);
 }
@@ -150,17 +155,21 @@ void budget_rows(const Prepared& p, BudgetSummary& s) {
   }
 }
 
-void budget_header() { std::printf("clip\tT\ttolerance\tbudget_K\texact_K\tratio\tpos_max\tbudget_us/frame\texact_ms\n"); }
+void budget_header() {
+  std::printf("clip\tT\ttolerance\tbudget_K\texact_K\tratio\tpos_max\tbudget_us/frame\texact_ms\n");
+}
 
 void budget_summary(const BudgetSummary& s) {
-  std::printf("# %zu cases; budget K / exact K: median %.3f, 90th percentile %.3f, max %.3f; clips with a known unit "
-              "over 1 cm: %d\n",
-              s.ratio.size(), quantile(s.ratio, 0.5), quantile(s.ratio, 0.9), quantile(s.ratio, 1.0), s.missed_cm);
+  std::printf(
+      "# %zu cases; budget K / exact K: median %.3f, 90th percentile %.3f, max %.3f; clips with a known unit "
+      "over 1 cm: %d\n",
+      s.ratio.size(), quantile(s.ratio, 0.5), quantile(s.ratio, 0.9), quantile(s.ratio, 1.0), s.missed_cm);
 }
 
 Prepared load(const std::string& path) {
   int first = 0;
-  return Prepared(path.substr(path.find_last_of('/') + 1), analysis::analysed_frames(io::load_clip(path), false, first));
+  return Prepared(path.substr(path.find_last_of('/') + 1),
+                  analysis::analysed_frames(io::load_clip(path), false, first));
 }
 
 }  // namespace
@@ -178,10 +187,12 @@ int main(int argc, char** argv) {
       SelectSummary s;
       BudgetSummary b;
       select_header();
-      for (int i = 0; i < n; ++i) select_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), 0, s);
+      for (int i = 0; i < n; ++i)
+        select_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), 0, s);
       select_summary(s);
       budget_header();
-      for (int i = 0; i < n; ++i) budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), b);
+      for (int i = 0; i < n; ++i)
+        budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), b);
       budget_summary(b);
       return 0;
     }

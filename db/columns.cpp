@@ -23,7 +23,8 @@ std::string insert_sql(std::string_view table, std::span<const std::string_view>
   std::string values;
   for (std::size_t i = 0; i < names.size(); ++i) {
     if (i > 0) values += ", ";
-    const auto it = std::find_if(computed.begin(), computed.end(), [&](const Computed& c) { return c.column == names[i]; });
+    const auto it =
+        std::find_if(computed.begin(), computed.end(), [&](const Computed& c) { return c.column == names[i]; });
     if (it != computed.end()) {
       values += it->expression;
     } else {  // appended in steps: g++ 12 warns falsely (-Wrestrict) on "?" + std::to_string(...)

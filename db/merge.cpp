@@ -74,7 +74,8 @@ std::vector<TablePlan> plan_tables(Connection& connection) {
       if (parent_key && (refs.is_null(2) || refs.text(2) == *parent_key)) mark(refs.text(1));
     }
     if (std::find(plan.shifted.begin(), plan.shifted.end(), true) == plan.shifted.end())
-      throw MergeError("merge: table '" + table + "' has neither an integer key nor a reference to one, so its rows "
+      throw MergeError("merge: table '" + table +
+                       "' has neither an integer key nor a reference to one, so its rows "
                        "cannot be told apart by shard; give it one (db/merge.hpp)");
     plans.push_back(std::move(plan));
   }
@@ -116,18 +117,21 @@ ShardFile check_shard(const fs::path& file) {
     {
       Statement check(connection, "PRAGMA quick_check");
       const std::string verdict = check.step() ? check.text(0) : "no answer";
-      if (verdict != "ok") throw MergeError(file.string() + ": the shard is corrupt (" + verdict + "); re-run its index");
+      if (verdict != "ok")
+        throw MergeError(file.string() + ": the shard is corrupt (" + verdict + "); re-run its index");
     }
     const int version = schema_version(connection);
     if (version != latest_schema_version())
-      throw MergeError(file.string() + ": index schema version " + std::to_string(version) + ", this mocapkf merges version " +
-                       std::to_string(latest_schema_version()) + (version == 0 ? " (not a mocapkf index?)" : ""));
+      throw MergeError(file.string() + ": index schema version " + std::to_string(version) +
+                       ", this mocapkf merges version " + std::to_string(latest_schema_version()) +
+                       (version == 0 ? " (not a mocapkf index?)" : ""));
     const auto info = read_shard_info(connection);
     if (!info) throw MergeError(file.string() + ": not a shard index (made without 'index --shard I/N')");
     shard.info = *info;
-    Statement last(connection,
-                   "SELECT r.id, r.started_at, coalesce(r.finished_at, ''), s.host, s.complete, s.shard_index, s.shard_count "
-                   "FROM runs r JOIN shard_runs s ON s.run_id = r.id ORDER BY r.id DESC LIMIT 1");
+    Statement last(
+        connection,
+        "SELECT r.id, r.started_at, coalesce(r.finished_at, ''), s.host, s.complete, s.shard_index, s.shard_count "
+        "FROM runs r JOIN shard_runs s ON s.run_id = r.id ORDER BY r.id DESC LIMIT 1");
     if (!last.step()) throw MergeError(file.string() + ": shard " + std::to_string(info->index) + " has no run");
     if (last.integer(4) == 0)
       throw MergeError(file.string() + ": the last run of shard " + std::to_string(info->index) + "/" +
@@ -159,15 +163,15 @@ std::vector<ShardFile> check_shards(const std::vector<fs::path>& files) {
       throw MergeError("merge: " + s.file.string() + " is a shard of " + std::to_string(s.info.count) + ", but " +
                        first.file.string() + " is a shard of " + std::to_string(first.info.count));
     if (s.info.params_key != first.info.params_key)
-      throw MergeError("merge: " + s.file.string() + " was indexed with other analysis parameters than " + first.file.string() +
-                       " (" + s.info.params_key + " vs " + first.info.params_key + ")");
+      throw MergeError("merge: " + s.file.string() + " was indexed with other analysis parameters than " +
+                       first.file.string() + " (" + s.info.params_key + " vs " + first.info.params_key + ")");
     if (s.info.tool_version != first.info.tool_version)
       throw MergeError("merge: " + s.file.string() + " was indexed by mocapkf " + s.info.tool_version + ", " +
                        first.file.string() + " by " + first.info.tool_version + "; re-run the older shards");
     const auto [it, fresh] = by_index.emplace(s.info.index, &s);
     if (!fresh)
-      throw MergeError("merge: shard " + std::to_string(s.info.index) + "/" + std::to_string(s.info.count) + " given twice: " +
-                       it->second->file.string() + " and " + s.file.string());
+      throw MergeError("merge: shard " + std::to_string(s.info.index) + "/" + std::to_string(s.info.count) +
+                       " given twice: " + it->second->file.string() + " and " + s.file.string());
   }
   if (by_index.size() != first.info.count) {
     std::string missing;
@@ -175,10 +179,11 @@ std::vector<ShardFile> check_shards(const std::vector<fs::path>& files) {
     for (std::uint32_t i = 0; i < first.info.count && listed < 10; ++i)
       if (!by_index.count(i)) missing += (listed++ ? ", " : "") + std::to_string(i);
     const std::size_t absent = first.info.count - by_index.size();
-    throw MergeError("merge: " + std::to_string(absent) + " of " + std::to_string(first.info.count) + " shards missing: " + missing +
-                     (absent > 10 ? ", ..." : ""));
+    throw MergeError("merge: " + std::to_string(absent) + " of " + std::to_string(first.info.count) +
+                     " shards missing: " + missing + (absent > 10 ? ", ..." : ""));
   }
-  std::sort(shards.begin(), shards.end(), [](const ShardFile& a, const ShardFile& b) { return a.info.index < b.info.index; });
+  std::sort(shards.begin(), shards.end(),
+            [](const ShardFile& a, const ShardFile& b) { return a.info.index < b.info.index; });
   return shards;
 }
 
@@ -202,7 +207,8 @@ void delete_shard_rows(Connection& out, const std::vector<TablePlan>& plans, std
   for (const TablePlan& plan : plans) {
     std::string where;
     for (std::size_t c = 0; c < plan.columns.size(); ++c)
-      if (plan.shifted[c]) where += (where.empty() ? "" : " OR ") + sql_name(plan.columns[c]) + " BETWEEN " + lo + " AND " + hi;
+      if (plan.shifted[c])
+        where += (where.empty() ? "" : " OR ") + sql_name(plan.columns[c]) + " BETWEEN " + lo + " AND " + hi;
     out.exec("DELETE FROM " + sql_name(plan.name) + " WHERE " + where);
   }
 }
@@ -222,9 +228,11 @@ void copy_shard_rows(Connection& out, const std::vector<TablePlan>& plans, const
     try {
       select = prepare(in, "SELECT " + columns + " FROM " + sql_name(plan.name));
     } catch (const DbError& e) {
-      throw MergeError(shard.file.string() + ": lacks table '" + plan.name + "' or one of its columns (" + e.what() + ")");
+      throw MergeError(shard.file.string() + ": lacks table '" + plan.name + "' or one of its columns (" + e.what() +
+                       ")");
     }
-    RawStatement insert = prepare(out, "INSERT INTO " + sql_name(plan.name) + " (" + columns + ") VALUES (" + values + ")");
+    RawStatement insert =
+        prepare(out, "INSERT INTO " + sql_name(plan.name) + " (" + columns + ") VALUES (" + values + ")");
     int rc = SQLITE_ROW;
     while ((rc = sqlite3_step(select.get())) == SQLITE_ROW) {
       for (std::size_t c = 0; c < plan.columns.size(); ++c) {
@@ -232,8 +240,9 @@ void copy_shard_rows(Connection& out, const std::vector<TablePlan>& plans, const
         if (plan.shifted[c] && sqlite3_column_type(select.get(), column) == SQLITE_INTEGER) {
           const std::int64_t id = sqlite3_column_int64(select.get(), column);
           if (id < 0 || id >= kIdsPerShard)
-            throw MergeError(shard.file.string() + ": " + plan.name + "." + plan.columns[c] + " = " + std::to_string(id) +
-                             " is outside 0..2^" + std::to_string(kShardIdShift) + "-1; a merge cannot place it");
+            throw MergeError(shard.file.string() + ": " + plan.name + "." + plan.columns[c] + " = " +
+                             std::to_string(id) + " is outside 0..2^" + std::to_string(kShardIdShift) +
+                             "-1; a merge cannot place it");
           sqlite3_bind_int64(insert.get(), column + 1, id + offset);
         } else {
           sqlite3_bind_value(insert.get(), column + 1, sqlite3_column_value(select.get(), column));
@@ -272,9 +281,8 @@ std::vector<std::string> merged_tables(Connection& connection) {
   for (const auto& [name, sql] : all) {
     if (name.rfind("sqlite_", 0) == 0 || excluded_from_copy(name)) continue;
     // A virtual table (the FTS index) and its shadow tables are rebuilt by triggers, not copied.
-    const bool is_virtual = std::any_of(virtual_tables.begin(), virtual_tables.end(), [&](const std::string& v) {
-      return name == v || name.rfind(v + "_", 0) == 0;
-    });
+    const bool is_virtual = std::any_of(virtual_tables.begin(), virtual_tables.end(),
+                                        [&](const std::string& v) { return name == v || name.rfind(v + "_", 0) == 0; });
     if (!is_virtual) tables.push_back(name);
   }
   return tables;
@@ -286,7 +294,8 @@ MergeReport merge_shards(const fs::path& out, const std::vector<fs::path>& files
   const std::uint32_t count = shards.front().info.count;
   for (const ShardFile& s : shards) {
     std::error_code ec;
-    if (fs::equivalent(s.file, out, ec)) throw MergeError("merge: " + out.string() + " is one of the shards; merge into another file");
+    if (fs::equivalent(s.file, out, ec))
+      throw MergeError("merge: " + out.string() + " is one of the shards; merge into another file");
   }
 
   const IndexFileState before = inspect_index_file(out);
@@ -309,16 +318,18 @@ MergeReport merge_shards(const fs::path& out, const std::vector<fs::path>& files
       {
         Statement previous(connection, "SELECT shard_index, shard_count, params_key, signature FROM merged_shards");
         while (previous.step()) {
-          if (static_cast<std::uint32_t>(previous.int64(1)) != count || previous.text(2) != shards.front().info.params_key)
+          if (static_cast<std::uint32_t>(previous.int64(1)) != count ||
+              previous.text(2) != shards.front().info.params_key)
             throw MergeError(out.string() + ": was merged from " + std::to_string(previous.int64(1)) +
                              " shards or with other parameters; merge into a new file");
           merged_signature[static_cast<std::uint32_t>(previous.int64(0))] = previous.text(3);
         }
       }
       const std::vector<TablePlan> plans = plan_tables(connection);
-      Statement record(connection,
-                       "INSERT OR REPLACE INTO merged_shards(shard_index, shard_count, params_key, tool_version, host, source, "
-                       "signature, merged_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
+      Statement record(
+          connection,
+          "INSERT OR REPLACE INTO merged_shards(shard_index, shard_count, params_key, tool_version, host, source, "
+          "signature, merged_at) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8)");
       const std::string now = now_utc();
       // Every changed shard's old rows go before any new ones come: a file may have moved
       // between two changed shards.

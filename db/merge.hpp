@@ -35,13 +35,13 @@ struct MergedShard {
   bool copied = false;  // false: unchanged since the last merge, left as it was
   std::int64_t clips = 0;
   std::int64_t failures = 0;
-  std::string host;     // where its last run ran
+  std::string host;  // where its last run ran
 };
 
 struct MergeReport {
-  std::uint32_t count = 0;  // N
+  std::uint32_t count = 0;          // N
   std::vector<MergedShard> shards;  // by shard index
-  std::int64_t clips = 0;    // in OUT afterwards
+  std::int64_t clips = 0;           // in OUT afterwards
   std::int64_t failures = 0;
   double seconds = 0.0;
 };

@@ -49,7 +49,7 @@ void read_summary(const Statement& s, int first, SummaryRow& row) {
 // A failures row read with select_list(kFailures).
 FailureRow read_failure(const Statement& s) {
   constexpr const auto& c = kFailures;
-  return FailureRow{s.text(c["path"]),     s.text(c["error"]),           s.int64(c["size"]),
+  return FailureRow{s.text(c["path"]),      s.text(c["error"]),           s.int64(c["size"]),
                     s.int64(c["mtime_ns"]), optional_int(s, c["run_id"]), s.text(c["at"])};
 }
 
@@ -87,8 +87,7 @@ std::string fts_query(std::string_view text) {
 }
 
 struct IndexReader::Impl {
-  explicit Impl(const std::filesystem::path& path)
-      : connection(open(path)) {
+  explicit Impl(const std::filesystem::path& path) : connection(open(path)) {
     configure(connection, false);
     const int version = schema_version(connection);
     const int latest = latest_schema_version();
@@ -193,16 +192,20 @@ std::vector<ClipRow> IndexReader::list_clips(const ClipFilter& filter) {
   // The clips first (filtered, ordered, limited), then their key-frame rows joined on: each
   // result row is a clips row (kClips), then a keyframes row (kKeyframes; NULL for a clip
   // without one).
-  Statement select(impl_->connection,
-                   "WITH sel AS (SELECT " + select_list(kClips, "c") + " FROM clips c"
-                   " WHERE (?1 IS NULL OR c.motion_type = ?1)"
-                   " AND (?2 IS NULL OR c.id IN (SELECT rowid FROM clips_fts WHERE clips_fts MATCH ?2))"
-                   " AND (?3 IS NULL OR c.frames >= ?3)"
-                   " AND (?4 IS NULL OR EXISTS (SELECT 1 FROM keyframes x WHERE x.clip_id = c.id AND x.method = ?4))"
-                   " ORDER BY c.path LIMIT ?5)"
-                   " SELECT " + select_list(kClips, "sel") + ", " + select_list(kKeyframes, "k") + " FROM sel"
-                   " LEFT JOIN keyframes k ON k.clip_id = sel.id AND (?4 IS NULL OR k.method = ?4)"
-                   " ORDER BY sel.path, k.method");
+  Statement select(
+      impl_->connection,
+      "WITH sel AS (SELECT " + select_list(kClips, "c") +
+          " FROM clips c"
+          " WHERE (?1 IS NULL OR c.motion_type = ?1)"
+          " AND (?2 IS NULL OR c.id IN (SELECT rowid FROM clips_fts WHERE clips_fts MATCH ?2))"
+          " AND (?3 IS NULL OR c.frames >= ?3)"
+          " AND (?4 IS NULL OR EXISTS (SELECT 1 FROM keyframes x WHERE x.clip_id = c.id AND x.method = ?4))"
+          " ORDER BY c.path LIMIT ?5)"
+          " SELECT " +
+          select_list(kClips, "sel") + ", " + select_list(kKeyframes, "k") +
+          " FROM sel"
+          " LEFT JOIN keyframes k ON k.clip_id = sel.id AND (?4 IS NULL OR k.method = ?4)"
+          " ORDER BY sel.path, k.method");
   std::optional<std::string> match;
   if (filter.search) {
     match = fts_query(*filter.search);
@@ -216,7 +219,8 @@ std::vector<ClipRow> IndexReader::list_clips(const ClipFilter& filter) {
     const std::int64_t id = select.int64(kClips["id"]);
     if (out.empty() || out.back().id != id) out.push_back(read_clip_row(select, 0));
     if (!select.is_null(kMethodAt + kKeyframes["method"]))
-      out.back().methods.push_back(read_method(select, kMethodAt, select.integer(kClips["analysed_frames"]), false, impl_->connection.path()));
+      out.back().methods.push_back(
+          read_method(select, kMethodAt, select.integer(kClips["analysed_frames"]), false, impl_->connection.path()));
   }
   return out;
 }
@@ -266,9 +270,9 @@ std::vector<T> parse_array(const std::string& text, const char* column, const st
 std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
   const std::string clip_columns = select_list(kClips);
   Statement exact(impl_->connection, "SELECT " + clip_columns + " FROM clips WHERE path = ?1");
-  Statement loose(impl_->connection,
-                  "SELECT " + clip_columns + " FROM clips WHERE trial = ?1"
-                  " OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
+  Statement loose(impl_->connection, "SELECT " + clip_columns +
+                                         " FROM clips WHERE trial = ?1"
+                                         " OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
   std::vector<ClipDetail> out;
   exact.bind(1, clip);
   read_details(exact, out);
@@ -280,7 +284,8 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
                     "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
   for (ClipDetail& d : out) {
     methods.bind(1, d.clip.id);
-    while (methods.step()) d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
+    while (methods.step())
+      d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
     methods.reset();
   }
   return out;
@@ -329,8 +334,7 @@ std::map<std::int64_t, analysis::ClipAssets> IndexReader::all_assets() {
 }
 
 std::vector<FailureRow> IndexReader::failures() {
-  Statement select(impl_->connection,
-                   "SELECT " + select_list(kFailures) + " FROM failures ORDER BY path");
+  Statement select(impl_->connection, "SELECT " + select_list(kFailures) + " FROM failures ORDER BY path");
   std::vector<FailureRow> out;
   while (select.step()) out.push_back(read_failure(select));
   return out;
@@ -338,8 +342,9 @@ std::vector<FailureRow> IndexReader::failures() {
 
 std::vector<FailureRow> IndexReader::find_failures(std::string_view clip) {
   Statement select(impl_->connection,
-                   "SELECT " + select_list(kFailures) + " FROM failures"
-                   " WHERE path = ?1 OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
+                   "SELECT " + select_list(kFailures) +
+                       " FROM failures"
+                       " WHERE path = ?1 OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
   select.bind(1, clip);
   std::vector<FailureRow> out;
   while (select.step()) out.push_back(read_failure(select));

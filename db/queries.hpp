@@ -32,15 +32,15 @@ struct SummaryRow {
   std::optional<double> mean_paper_error;
   std::optional<double> mean_pos_mean_pct;  // joint-position error, % of skeleton height
   std::optional<double> max_pos_max_pct;
-  std::optional<double> mean_pos_mean_cm;   // the same in cm, over clips whose unit is known
+  std::optional<double> mean_pos_mean_cm;  // the same in cm, over clips whose unit is known
   std::optional<double> max_pos_max_cm;
   std::int64_t clips_with_cm = 0;
   std::optional<double> max_pos_p99_pct;         // the worst clip's p99 (bounds the group's p99)
   std::optional<double> frame_mean_pos_p99_pct;  // clips' p99s weighted by analysed frames
   std::optional<double> max_pos_p99_cm;
   std::optional<double> frame_mean_pos_p99_cm;
-  std::int64_t frames_within_1cm = 0;  // analysed frames whose worst joint is within 1 cm
-  std::int64_t frames_with_cm = 0;     // analysed frames of the clips with a known unit
+  std::int64_t frames_within_1cm = 0;    // analysed frames whose worst joint is within 1 cm
+  std::int64_t frames_with_cm = 0;       // analysed frames of the clips with a known unit
   std::optional<double> within_1cm_pct;  // 100 · frames_within_1cm / frames_with_cm
 };
 
@@ -56,8 +56,8 @@ struct MethodStats {
   // A value the row does not hold (NULL: a column added after the row was written) is NaN, and
   // frames_within_1cm unset, as eval::Metrics marks an unknown cm figure; eval::known() reads it.
   eval::Metrics metrics;
-  nlohmann::json params;   // filled by find_clips and all_clips only
-  std::vector<int> frames; // key frames, indices into the analysed frames; find_clips and all_clips only
+  nlohmann::json params;    // filled by find_clips and all_clips only
+  std::vector<int> frames;  // key frames, indices into the analysed frames; find_clips and all_clips only
 };
 
 struct ClipRow {
@@ -108,7 +108,7 @@ struct ClipFilter {
   std::optional<std::string> motion_type{};  // exact
   std::optional<std::string> search{};       // words that must all occur (FTS5; "walk*" = prefix)
   std::optional<int> min_frames{};
-  std::optional<std::string> method{};       // only clips with this method, and only its stats
+  std::optional<std::string> method{};  // only clips with this method, and only its stats
   std::optional<int> limit{};
 };
 

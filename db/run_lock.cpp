@@ -42,7 +42,12 @@ std::string utc_now() {
 void record_holder(int fd, const std::filesystem::path& file) {
   // Appended piece by piece: g++ 12 warns falsely (-Wrestrict) on a chain of string operator+.
   std::string text = "pid=";
-  text.append(std::to_string(::getpid())).append("\nhost=").append(host_name()).append("\nsince=").append(utc_now()).append("\n");
+  text.append(std::to_string(::getpid()))
+      .append("\nhost=")
+      .append(host_name())
+      .append("\nsince=")
+      .append(utc_now())
+      .append("\n");
   if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
     fail(file, "cannot write the index's lock file");
 }
@@ -71,9 +76,12 @@ LockHolder read_lock_holder(const std::filesystem::path& db) {
     const auto eq = line.find('=');
     if (eq == std::string::npos) continue;
     const std::string key = line.substr(0, eq), value = line.substr(eq + 1);
-    if (key == "pid") std::from_chars(value.data(), value.data() + value.size(), holder.pid);
-    else if (key == "host") holder.host = value;
-    else if (key == "since") holder.since = value;
+    if (key == "pid")
+      std::from_chars(value.data(), value.data() + value.size(), holder.pid);
+    else if (key == "host")
+      holder.host = value;
+    else if (key == "since")
+      holder.since = value;
   }
   return holder;
 }

@@ -20,28 +20,40 @@ struct ViewAdditions {
 
 // Aggregates of keyframes joined to clips, grouped by `group_columns`. The median uses the window
 // rank of each row in its group: the middle one (odd counts) or the mean of the middle two.
-std::string summary_view(std::string_view name, std::string_view group_columns,
-                         std::string_view select_columns, ViewAdditions additions = {}) {
+std::string summary_view(std::string_view name, std::string_view group_columns, std::string_view select_columns,
+                         ViewAdditions additions = {}) {
   const std::string g(group_columns);
-  std::string sql = "CREATE VIEW " + std::string(name) + " AS\nWITH r AS (\n  SELECT c.motion_type, k.method,"
-      " c.frames, c.fps, k.ratio_pct, k.paper_error,\n"
-      "         k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm" + std::string(additions.inputs) + ",\n"
-      "         ROW_NUMBER() OVER (PARTITION BY " + g + " ORDER BY k.ratio_pct) AS rn,\n"
-      "         COUNT(*) OVER (PARTITION BY " + g + ") AS n\n"
-      "  FROM keyframes k JOIN clips c ON c.id = k.clip_id)\n"
-      "SELECT " + std::string(select_columns) + ",\n"
-      "       COUNT(*) AS clips,\n"
-      "       SUM(frames) AS frames,\n"
-      "       SUM(frames / fps) / 3600.0 AS hours,\n"
-      "       AVG(ratio_pct) AS mean_ratio_pct,\n"
-      "       AVG(CASE WHEN rn IN ((n + 1) / 2, (n + 2) / 2) THEN ratio_pct END) AS median_ratio_pct,\n"
-      "       AVG(paper_error) AS mean_paper_error,\n"
-      "       AVG(pos_mean_pct) AS mean_pos_mean_pct,\n"
-      "       MAX(pos_max_pct) AS max_pos_max_pct,\n"
-      "       AVG(pos_mean_cm) AS mean_pos_mean_cm,\n"
-      "       MAX(pos_max_cm) AS max_pos_max_cm,\n"
-      "       COUNT(pos_mean_cm) AS clips_with_cm" + std::string(additions.aggregates) + "\n"
-      "FROM r GROUP BY " + g + ";\n";
+  std::string sql = "CREATE VIEW " + std::string(name) +
+                    " AS\nWITH r AS (\n  SELECT c.motion_type, k.method,"
+                    " c.frames, c.fps, k.ratio_pct, k.paper_error,\n"
+                    "         k.pos_mean_pct, k.pos_max_pct, k.pos_mean_cm, k.pos_max_cm" +
+                    std::string(additions.inputs) +
+                    ",\n"
+                    "         ROW_NUMBER() OVER (PARTITION BY " +
+                    g +
+                    " ORDER BY k.ratio_pct) AS rn,\n"
+                    "         COUNT(*) OVER (PARTITION BY " +
+                    g +
+                    ") AS n\n"
+                    "  FROM keyframes k JOIN clips c ON c.id = k.clip_id)\n"
+                    "SELECT " +
+                    std::string(select_columns) +
+                    ",\n"
+                    "       COUNT(*) AS clips,\n"
+                    "       SUM(frames) AS frames,\n"
+                    "       SUM(frames / fps) / 3600.0 AS hours,\n"
+                    "       AVG(ratio_pct) AS mean_ratio_pct,\n"
+                    "       AVG(CASE WHEN rn IN ((n + 1) / 2, (n + 2) / 2) THEN ratio_pct END) AS median_ratio_pct,\n"
+                    "       AVG(paper_error) AS mean_paper_error,\n"
+                    "       AVG(pos_mean_pct) AS mean_pos_mean_pct,\n"
+                    "       MAX(pos_max_pct) AS max_pos_max_pct,\n"
+                    "       AVG(pos_mean_cm) AS mean_pos_mean_cm,\n"
+                    "       MAX(pos_max_cm) AS max_pos_max_cm,\n"
+                    "       COUNT(pos_mean_cm) AS clips_with_cm" +
+                    std::string(additions.aggregates) +
+                    "\n"
+                    "FROM r GROUP BY " +
+                    g + ";\n";
   return sql;
 }
 

@@ -65,7 +65,8 @@ IndexFileState inspect_index_file(const fs::path& path) {
 std::optional<std::string> index_target_problem(const fs::path& path, const IndexFileState& state,
                                                 const std::optional<ShardInfo>& wanted) {
   const std::string name = path.string();
-  if (state.merged) return name + " is a merged index (mocapkf merge); index shards into their own files and merge again";
+  if (state.merged)
+    return name + " is a merged index (mocapkf merge); index shards into their own files and merge again";
   if (!wanted) {
     if (state.shard)
       return name + " is shard " + std::to_string(state.shard->index) + "/" + std::to_string(state.shard->count) +
@@ -122,10 +123,11 @@ void begin_shard_run(const fs::path& path, const ShardInfo& info, std::int64_t r
   connection.exec("BEGIN IMMEDIATE");
   try {
     ensure_shard_tables(connection);
-    Statement shard(connection,
-                    "INSERT INTO shard(id, shard_index, shard_count, params_key, tool_version) VALUES (1, ?1, ?2, ?3, ?4) "
-                    "ON CONFLICT(id) DO UPDATE SET shard_index = excluded.shard_index, shard_count = excluded.shard_count, "
-                    "params_key = excluded.params_key, tool_version = excluded.tool_version");
+    Statement shard(
+        connection,
+        "INSERT INTO shard(id, shard_index, shard_count, params_key, tool_version) VALUES (1, ?1, ?2, ?3, ?4) "
+        "ON CONFLICT(id) DO UPDATE SET shard_index = excluded.shard_index, shard_count = excluded.shard_count, "
+        "params_key = excluded.params_key, tool_version = excluded.tool_version");
     shard.bind(1, static_cast<std::int64_t>(info.index)).bind(2, static_cast<std::int64_t>(info.count));
     shard.bind(3, info.params_key).bind(4, info.tool_version).run();
     Statement run(connection, "INSERT INTO shard_runs(run_id, shard_index, shard_count, host) VALUES (?1, ?2, ?3, ?4)");

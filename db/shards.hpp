@@ -27,9 +27,9 @@ struct ShardInfo {
 // What an index file on disk is, read without writing (or creating) anything.
 struct IndexFileState {
   bool exists = false;
-  bool has_rows = false;             // holds clips, failures or runs
-  std::optional<ShardInfo> shard;    // set for a shard index
-  bool merged = false;               // made by `mocapkf merge`
+  bool has_rows = false;           // holds clips, failures or runs
+  std::optional<ShardInfo> shard;  // set for a shard index
+  bool merged = false;             // made by `mocapkf merge`
 };
 
 // Inspects `path`. Throws DbError naming the file when it exists but cannot be read.
@@ -51,7 +51,8 @@ void ensure_merge_tables(Connection& connection);
 
 // Records that `run_id` of the index at `path` is shard `info` running on `host` (complete = 0),
 // and sets the shard row to `info`. One transaction.
-void begin_shard_run(const std::filesystem::path& path, const ShardInfo& info, std::int64_t run_id, const std::string& host);
+void begin_shard_run(const std::filesystem::path& path, const ShardInfo& info, std::int64_t run_id,
+                     const std::string& host);
 // Marks the run complete (it saw every file of its shard: not interrupted, not killed).
 void complete_shard_run(const std::filesystem::path& path, std::int64_t run_id);
 

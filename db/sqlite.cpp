@@ -78,7 +78,8 @@ Connection::Connection(const std::filesystem::path& path, Mode mode) : path_(pat
     const std::filesystem::path file = path.string() + log;
     if (std::filesystem::exists(file, ec))
       throw DbError(path.string() + ": cannot read the index: its folder is not writable and it has a log (" +
-                    file.filename().string() + ") from a run that is still going or was killed; let it finish, or run "
+                    file.filename().string() +
+                    ") from a run that is still going or was killed; let it finish, or run "
                     "'mocapkf index' once as a user who can write there");
   }
   // Immutable takes no locks: a writer that starts meanwhile is not seen (docs/reliability.md).
@@ -92,8 +93,7 @@ Connection::~Connection() {
 
 void Connection::exec(std::string_view sql) {
   const std::string statement(sql);
-  if (sqlite3_exec(db_, statement.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK)
-    fail("'" + excerpt(sql) + "'");
+  if (sqlite3_exec(db_, statement.c_str(), nullptr, nullptr, nullptr) != SQLITE_OK) fail("'" + excerpt(sql) + "'");
 }
 
 std::int64_t Connection::last_insert_rowid() const { return sqlite3_last_insert_rowid(db_); }
@@ -108,19 +108,16 @@ void Connection::fail(std::string_view what) const {
 
 // ---- Statement ------------------------------------------------------------------------------
 
-Statement::Statement(Connection& connection, std::string_view sql)
-    : connection_(&connection), sql_(excerpt(sql)) {
-  if (sqlite3_prepare_v3(connection.handle(), sql.data(), static_cast<int>(sql.size()),
-                         SQLITE_PREPARE_PERSISTENT, &stmt_, nullptr) != SQLITE_OK)
+Statement::Statement(Connection& connection, std::string_view sql) : connection_(&connection), sql_(excerpt(sql)) {
+  if (sqlite3_prepare_v3(connection.handle(), sql.data(), static_cast<int>(sql.size()), SQLITE_PREPARE_PERSISTENT,
+                         &stmt_, nullptr) != SQLITE_OK)
     connection.fail("cannot prepare '" + sql_ + "'");
 }
 
 Statement::~Statement() { sqlite3_finalize(stmt_); }
 
 Statement::Statement(Statement&& other) noexcept
-    : connection_(other.connection_),
-      stmt_(std::exchange(other.stmt_, nullptr)),
-      sql_(std::move(other.sql_)) {}
+    : connection_(other.connection_), stmt_(std::exchange(other.stmt_, nullptr)), sql_(std::move(other.sql_)) {}
 
 Statement& Statement::operator=(Statement&& other) noexcept {
   if (this != &other) {
@@ -132,9 +129,7 @@ Statement& Statement::operator=(Statement&& other) noexcept {
   return *this;
 }
 
-void Statement::fail(std::string_view what) const {
-  connection_->fail(std::string(what) + " '" + sql_ + "'");
-}
+void Statement::fail(std::string_view what) const { connection_->fail(std::string(what) + " '" + sql_ + "'"); }
 
 Statement& Statement::bind(int index, std::int64_t value) {
   if (sqlite3_bind_int64(stmt_, index, value) != SQLITE_OK) fail("cannot bind to");
@@ -148,8 +143,7 @@ Statement& Statement::bind(int index, double value) {
 }
 
 Statement& Statement::bind(int index, std::string_view value) {
-  if (sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT,
-                          SQLITE_UTF8) != SQLITE_OK)
+  if (sqlite3_bind_text64(stmt_, index, value.data(), value.size(), SQLITE_TRANSIENT, SQLITE_UTF8) != SQLITE_OK)
     fail("cannot bind to");
   return *this;
 }

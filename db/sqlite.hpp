@@ -54,7 +54,7 @@ class Statement {
   bool is_null(int column) const;
   std::int64_t int64(int column) const;
   int integer(int column) const { return static_cast<int>(int64(column)); }
-  double real(int column) const;  // NULL → NaN
+  double real(int column) const;       // NULL → NaN
   std::string text(int column) const;  // NULL → ""
   int columns() const;                 // columns in the result
   std::optional<double> optional_real(int column) const;

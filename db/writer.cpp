@@ -177,8 +177,7 @@ void IndexWriter::Impl::write_failure(const analysis::ClipRecord& record) {
       .run();
 }
 
-IndexWriter::IndexWriter(const std::filesystem::path& db_path)
-    : impl_(std::make_unique<Impl>(db_path)) {}
+IndexWriter::IndexWriter(const std::filesystem::path& db_path) : impl_(std::make_unique<Impl>(db_path)) {}
 
 IndexWriter::~IndexWriter() {
   try {
@@ -238,8 +237,9 @@ std::size_t IndexWriter::pending() const { return impl_->pending; }
 void IndexWriter::finish_run(const RunCounts& counts) {
   impl_->commit_open();
   if (!impl_->run) throw std::logic_error("finish_run() without begin_run()");
-  Statement update(impl_->connection, with_now(
-      "UPDATE runs SET seen = ?1, indexed = ?2, skipped = ?3, failed = ?4, finished_at = ", " WHERE id = ?5"));
+  Statement update(
+      impl_->connection,
+      with_now("UPDATE runs SET seen = ?1, indexed = ?2, skipped = ?3, failed = ?4, finished_at = ", " WHERE id = ?5"));
   update.bind(1, counts.seen)
       .bind(2, counts.indexed)
       .bind(3, counts.skipped)

@@ -32,7 +32,8 @@ bool needs_default_k_run(const AnalysisOptions& options) {
 std::vector<std::string> methods_selected(const AnalysisOptions& options) {
   std::vector<std::string> out = options.methods;
   const std::string default_k(keyframes::DefaultKMethod::info.id);
-  if (needs_default_k_run(options) && std::find(out.begin(), out.end(), default_k) == out.end()) out.push_back(default_k);
+  if (needs_default_k_run(options) && std::find(out.begin(), out.end(), default_k) == out.end())
+    out.push_back(default_k);
   return out;
 }
 
@@ -61,7 +62,8 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
   const motion::Clip clip = analysed_frames(input, options.keep_tpose, result.first_frame, &result.blend_frames);
   result.frames = clip.frames();
   if (result.frames < 2)
-    throw std::runtime_error("clip has " + std::to_string(result.frames) + " frame(s) to analyse; key frames need at least 2");
+    throw std::runtime_error("clip has " + std::to_string(result.frames) +
+                             " frame(s) to analyse; key frames need at least 2");
 
   result.height = motion::skeleton_height(clip.skeleton);
   if (!(result.height > 0.0)) throw std::runtime_error("skeleton has zero height in its rest pose");
@@ -97,8 +99,9 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
   };
   const bool needs_default_k = needs_default_k_run(options);
   const std::optional<int> default_k =
-      needs_default_k ? std::optional<int>(static_cast<int>(keys_of(std::string(DefaultK::info.id), options.params).size()))
-                      : std::nullopt;
+      needs_default_k
+          ? std::optional<int>(static_cast<int>(keys_of(std::string(DefaultK::info.id), options.params).size()))
+          : std::nullopt;
 
   for (const std::string& name : options.methods) {
     keyframes::Params params = options.params;
@@ -108,8 +111,8 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     method.keyframes = keys_of(name, params);
     method.params = keyframes::parameters_json(name, params);
     method.params["interp"] = std::string(eval::to_string(params.interpolation));
-    method.metrics =
-        eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values, &segment_errors);
+    method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values,
+                                   &segment_errors);
     result.methods.push_back(std::move(method));
   }
 

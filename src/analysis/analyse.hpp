@@ -18,10 +18,10 @@ struct AnalysisOptions {
   // The paper's method (kept for reproduction), the baseline, ours at the paper's K, and the
   // fewest keys within the default budget: what `index` stores unless told otherwise.
   std::vector<std::string> methods{"amplitude", "uniform", "nearopt", "budget"};
-  keyframes::Params params;          // params.k unset: methods that need K use the default-K method's K
+  keyframes::Params params;  // params.k unset: methods that need K use the default-K method's K
   features::CurveOptions curve;
-  bool keep_tpose = false;           // analyse an inserted T-pose frame 0 too
-  bool keep_curve = false;           // keep FeatureCurve::distances etc. (plots); else summary only
+  bool keep_tpose = false;  // analyse an inserted T-pose frame 0 too
+  bool keep_curve = false;  // keep FeatureCurve::distances etc. (plots); else summary only
 };
 
 struct MethodResult {
@@ -32,16 +32,16 @@ struct MethodResult {
 };
 
 struct ClipAnalysis {
-  int file_frames = 0;      // frames in the file
-  int first_frame = 0;      // frames left out at the start: an inserted T-pose and its blend-in
-  int blend_frames = 0;     // of those, the blend-in frames after the T-pose
-  int frames = 0;           // frames analysed (file_frames − first_frame)
-  double height = 0.0;      // skeleton height, file units
+  int file_frames = 0;   // frames in the file
+  int first_frame = 0;   // frames left out at the start: an inserted T-pose and its blend-in
+  int blend_frames = 0;  // of those, the blend-in frames after the T-pose
+  int frames = 0;        // frames analysed (file_frames − first_frame)
+  double height = 0.0;   // skeleton height, file units
   double explained_variance = 0.0;
   std::vector<std::string> approximated_roles;
   features::FeatureCurve curve;  // full only with keep_curve; candidates are always kept
   std::vector<MethodResult> methods;
-  ClipAssets assets;             // key poses and a thinned curve, for browsing (see assets.hpp)
+  ClipAssets assets;  // key poses and a thinned curve, for browsing (see assets.hpp)
 };
 
 // Methods run in the order given; each is selected once (the default-K method's keys are reused

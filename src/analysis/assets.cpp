@@ -22,7 +22,8 @@ std::int16_t quantise(double value) {
 constexpr std::array<signed char, 256> kBase64Values = [] {
   std::array<signed char, 256> t{};
   t.fill(-1);
-  for (std::size_t i = 0; i < kBase64.size(); ++i) t[static_cast<unsigned char>(kBase64[i])] = static_cast<signed char>(i);
+  for (std::size_t i = 0; i < kBase64.size(); ++i)
+    t[static_cast<unsigned char>(kBase64[i])] = static_cast<signed char>(i);
   return t;
 }();
 
@@ -88,10 +89,8 @@ std::string encode_base64(std::string_view bytes) {
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
     const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
     std::uint32_t chunk = 0;
-    for (std::size_t k = 0; k < 3; ++k)
-      chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k)
-      out.push_back(k <= n ? kBase64[(chunk >> (18 - 6 * k)) & 63] : '=');
+    for (std::size_t k = 0; k < 3; ++k) chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
+    for (std::size_t k = 0; k < 4; ++k) out.push_back(k <= n ? kBase64[(chunk >> (18 - 6 * k)) & 63] : '=');
   }
   return out;
 }
@@ -106,8 +105,10 @@ std::string decode_base64(std::string_view text) {
     for (std::size_t k = 0; k < 4; ++k) {
       const char c = text[i + k];
       int v = 0;
-      if (c == '=' && i + 4 == text.size() && k >= 2) ++pad;
-      else if ((v = base64_value(c)) < 0 || pad > 0) throw std::invalid_argument("base64: bad character");
+      if (c == '=' && i + 4 == text.size() && k >= 2)
+        ++pad;
+      else if ((v = base64_value(c)) < 0 || pad > 0)
+        throw std::invalid_argument("base64: bad character");
       chunk = (chunk << 6) | static_cast<std::uint32_t>(v);
     }
     for (int k = 0; k < 3 - pad; ++k) bytes.push_back(static_cast<char>((chunk >> (16 - 8 * k)) & 0xff));
@@ -137,7 +138,7 @@ std::vector<std::int16_t> decode_int16(std::string_view text) {
   std::vector<std::int16_t> out(bytes.size() / 2);
   for (std::size_t i = 0; i < out.size(); ++i)
     out[i] = static_cast<std::int16_t>(static_cast<std::uint16_t>(static_cast<unsigned char>(bytes[2 * i]) |
-                                                                 (static_cast<unsigned char>(bytes[2 * i + 1]) << 8)));
+                                                                  (static_cast<unsigned char>(bytes[2 * i + 1]) << 8)));
   return out;
 }
 

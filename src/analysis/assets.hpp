@@ -19,12 +19,12 @@ inline constexpr double kPoseUnitsPerHeight = 1000.0;
 inline constexpr int kCurveSamples = 300;
 
 struct ClipAssets {
-  std::vector<int> parents;           // per joint (end sites included); −1 for the root
-  std::vector<int> pose_frames;       // analysed frames whose pose is kept, sorted, unique
-  std::vector<std::int16_t> poses;    // pose_frames.size() × 3J: x, y, z per joint, row per pose
-  std::vector<int> curve_frames;      // analysed frames of the curve samples, sorted, unique
-  std::vector<float> curve;           // the smoothed curve at curve_frames
-  std::vector<int> candidates;        // the curve's candidates (extrema), analysed frames
+  std::vector<int> parents;         // per joint (end sites included); −1 for the root
+  std::vector<int> pose_frames;     // analysed frames whose pose is kept, sorted, unique
+  std::vector<std::int16_t> poses;  // pose_frames.size() × 3J: x, y, z per joint, row per pose
+  std::vector<int> curve_frames;    // analysed frames of the curve samples, sorted, unique
+  std::vector<float> curve;         // the smoothed curve at curve_frames
+  std::vector<int> candidates;      // the curve's candidates (extrema), analysed frames
 
   int joint_count() const { return static_cast<int>(parents.size()); }
   bool empty() const { return pose_frames.empty(); }
@@ -33,8 +33,7 @@ struct ClipAssets {
 // `positions` are the analysed frames' FK positions; `frames` the key frames of every method
 // (their union is kept); `height` the skeleton height that sets the quantisation step.
 ClipAssets make_assets(const motion::Skeleton& skeleton, const motion::ClipPositions& positions,
-                       const features::FeatureCurve& curve, const std::vector<std::vector<int>>& frames,
-                       double height);
+                       const features::FeatureCurve& curve, const std::vector<std::vector<int>>& frames, double height);
 
 // Positions of stored pose `index` in skeleton heights (x, y, z per joint; y up as in the file).
 std::vector<double> pose_in_heights(const ClipAssets& assets, std::size_t index);

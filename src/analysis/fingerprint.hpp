@@ -28,8 +28,7 @@ class Fingerprints {
   // nullptr when the path is neither indexed nor recorded as failed.
   const Fingerprint* find(std::string_view path) const;
   // True when the path was indexed — or failed — with this size, mtime and params key.
-  bool unchanged(std::string_view path, std::int64_t size, std::int64_t mtime_ns,
-                 std::string_view params_key) const;
+  bool unchanged(std::string_view path, std::int64_t size, std::int64_t mtime_ns, std::string_view params_key) const;
   std::size_t size() const { return by_path_.size(); }
   std::vector<std::string> paths() const;  // sorted
   void add(std::string path, Fingerprint fingerprint);

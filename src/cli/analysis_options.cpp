@@ -26,7 +26,7 @@ struct FlagBinder {
     CLI::Option* option = nullptr;
     std::string methods;  // "amplitude, saliency": whose setting it is
     std::string help;
-    std::any targets;     // std::shared_ptr<std::vector<T*>>
+    std::any targets;  // std::shared_ptr<std::vector<T*>>
   };
   std::map<std::string, Bound, std::less<>> bound;
 
@@ -38,7 +38,10 @@ struct FlagBinder {
       auto targets = std::make_shared<Targets>();
       it->second.targets = targets;
       it->second.option = cmd->add_option_function<T>(
-          "--" + std::string(field.flag), [targets](const T& v) { for (T* t : *targets) *t = v; },
+          "--" + std::string(field.flag),
+          [targets](const T& v) {
+            for (T* t : *targets) *t = v;
+          },
           "");
       it->second.help = std::string(field.help);
       if (const std::string d = default_text(field.value); !d.empty()) it->second.option->default_str(d);
@@ -73,7 +76,8 @@ void add_read_limit_options(CLI::App* cmd, io::ReadLimits& limits) {
       ->check(CLI::Range(1, 1 << 24))
       ->capture_default_str()
       ->group(group);
-  cmd->add_option("--max-joint-frames", limits.max_joint_frames, "Most frames × joints per clip (24 bytes each once FK ran)")
+  cmd->add_option("--max-joint-frames", limits.max_joint_frames,
+                  "Most frames × joints per clip (24 bytes each once FK ran)")
       ->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40))
       ->capture_default_str()
       ->group(group);
@@ -82,7 +86,7 @@ void add_read_limit_options(CLI::App* cmd, io::ReadLimits& limits) {
 void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
   add_read_limit_options(cmd, cli.limits);
   cmd->add_option("--k", cli.options.params.k, "Exactly this many key frames (default: the amplitude method's own K)")
-        ->check(CLI::Range(2, 1 << 30));
+      ->check(CLI::Range(2, 1 << 30));
   cmd->add_option("--interp", cli.interp,
                   "Reconstruction: linear (unwrapped), slerp, or raw (the stored values as they are, no unwrapping)")
       ->check(CLI::IsMember({"linear", "slerp", "raw"}))
@@ -115,7 +119,8 @@ CLI::Validator method_check(bool list) {
   return CLI::Validator(
       [list](std::string& text) -> std::string {
         try {
-          for (const std::string& m : list ? split_methods(text) : std::vector<std::string>{text}) keyframes::find_method(m);
+          for (const std::string& m : list ? split_methods(text) : std::vector<std::string>{text})
+            keyframes::find_method(m);
         } catch (const std::invalid_argument& e) {
           return e.what();
         }

@@ -47,10 +47,18 @@ int run_browse(const BrowseOptions& o) {
   }
   for (const std::string& e : r.playback_errors) std::cerr << "mocapkf browse: no playback for " << e << '\n';
   if (o.json) {
-    std::cout << nlohmann::json{{"out", o.out},           {"pages", r.pages},        {"rendered", r.rendered},   {"written", r.written},
-                                {"unchanged", r.unchanged}, {"removed", r.removed},    {"playable", r.playable},
-                                {"missing", missing},       {"changed", changed},      {"failures", model.failures.size()},
-                                {"bytes", r.bytes},         {"seconds", seconds}}
+    std::cout << nlohmann::json{{"out", o.out},
+                                {"pages", r.pages},
+                                {"rendered", r.rendered},
+                                {"written", r.written},
+                                {"unchanged", r.unchanged},
+                                {"removed", r.removed},
+                                {"playable", r.playable},
+                                {"missing", missing},
+                                {"changed", changed},
+                                {"failures", model.failures.size()},
+                                {"bytes", r.bytes},
+                                {"seconds", seconds}}
                      .dump()
               << '\n';
   } else {
@@ -71,13 +79,16 @@ void add_browse_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
   cmd->add_option("--out,-o", o->out, "Folder to write the site into (open DIR/index.html)")->required();
   cmd->add_option("--library", o->library, "Library folder for playback (default: the one each run indexed)");
-  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--playback-fps", o->playback_fps, "The player's frame rate at most (frames are sampled)")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
-  cmd->footer("Exit codes: 0 ok, 1 some source files could not be read for playback (named on stderr), "
-              "2 usage, 4 no usable index or the site cannot be written.");
+  cmd->footer(
+      "Exit codes: 0 ok, 1 some source files could not be read for playback (named on stderr), "
+      "2 usage, 4 no usable index or the site cannot be written.");
   set_command(cmd, exit_code, OnError::Fatal, [o] { return run_browse(*o); });
 }
 

@@ -76,8 +76,10 @@ std::string fixed(double value, int digits) {
 std::string cell_text(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '|') out += "\\|";
-    else out += (c == '\n' || c == '\r') ? ' ' : c;
+    if (c == '|')
+      out += "\\|";
+    else
+      out += (c == '\n' || c == '\r') ? ' ' : c;
   }
   return out;
 }
@@ -112,25 +114,27 @@ void print_mm_table(const std::vector<ClipRow>& rows, std::size_t methods) {
 
 // The library-wide figures of ACL's regression reports, per method, over the clips whose unit is
 // known (report::library_figures).
-void print_library_summary(const std::vector<const analysis::ClipAnalysis*>& clips, const std::vector<std::string>& methods) {
+void print_library_summary(const std::vector<const analysis::ClipAnalysis*>& clips,
+                           const std::vector<std::string>& methods) {
   const report::LibraryFigures figures = report::library_figures(clips, methods);
   if (figures.methods.empty() || figures.methods.front().clips == 0) {
     std::cout << "\nNo clip has a known length unit: no library figures in mm.\n";
     return;
   }
   const auto clip_count = [](long long n) { return std::to_string(n) + (n == 1 ? " clip" : " clips"); };
-  std::cout << "\nLibrary-wide, over the " << clip_count(figures.methods.front().clips) << " whose length unit is known"
-            << (figures.unknown_unit > 0 ? " (" + clip_count(figures.unknown_unit) + " without one left out)" : std::string())
-            << ". Ratio: "
-            << "Σ K / Σ frames. p99: each clip's 99th percentile over frames of the worst joint's error (nearest rank); "
-               "worst clip: the largest, an upper bound on the p99 over all frames; weighted: their mean weighted by "
-               "frames. Within 1 cm: frames whose worst joint is within 1 cm, of all frames.\n\n"
-            << "| method | clips | frames | ratio % | max mm | p99 mm (worst clip) | p99 mm (weighted) | within 1 cm % |\n"
-            << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::cout
+      << "\nLibrary-wide, over the " << clip_count(figures.methods.front().clips) << " whose length unit is known"
+      << (figures.unknown_unit > 0 ? " (" + clip_count(figures.unknown_unit) + " without one left out)" : std::string())
+      << ". Ratio: "
+      << "Σ K / Σ frames. p99: each clip's 99th percentile over frames of the worst joint's error (nearest rank); "
+         "worst clip: the largest, an upper bound on the p99 over all frames; weighted: their mean weighted by "
+         "frames. Within 1 cm: frames whose worst joint is within 1 cm, of all frames.\n\n"
+      << "| method | clips | frames | ratio % | max mm | p99 mm (worst clip) | p99 mm (weighted) | within 1 cm % |\n"
+      << "|---|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const report::LibraryTotals& t : figures.methods) {
-    std::cout << "| " << method_md(t.method) << " | " << t.clips << " | " << t.frames << " | " << fixed(t.ratio_pct(), 2)
-              << " | " << mm_cell(t.max_cm, 1) << " | " << mm_cell(t.worst_p99_cm, 1) << " | "
-              << mm_cell(t.weighted_p99_cm(), 1) << " | " << fixed(t.within_1cm_pct(), 1) << " |\n";
+    std::cout << "| " << method_md(t.method) << " | " << t.clips << " | " << t.frames << " | "
+              << fixed(t.ratio_pct(), 2) << " | " << mm_cell(t.max_cm, 1) << " | " << mm_cell(t.worst_p99_cm, 1)
+              << " | " << mm_cell(t.weighted_p99_cm(), 1) << " | " << fixed(t.within_1cm_pct(), 1) << " |\n";
   }
 }
 
@@ -181,7 +185,8 @@ void print_markdown(const std::vector<ClipRow>& rows) {
   const report::CompareSummary summary = report::summarise_methods(analysed, methods);
   if (summary.clips == 0) return;
 
-  std::cout << "\nOver " << summary.clips << " clips (means of the per-clip values; position errors in % of height):\n\n"
+  std::cout << "\nOver " << summary.clips
+            << " clips (means of the per-clip values; position errors in % of height):\n\n"
             << "| method | paper error | mean pos. error | max pos. error | best paper error | best mean pos. "
                "error | ≤ uniform: paper / mean pos. / max pos. |\n|---|---:|---:|---:|---:|---:|---|\n";
   for (const report::MethodTotals& t : summary.methods) {
@@ -189,7 +194,8 @@ void print_markdown(const std::vector<ClipRow>& rows) {
               << " | " << fixed(t.mean_pos_max_pct, 2) << " | " << (t.bound ? "–" : std::to_string(t.best_paper_error))
               << " | " << (t.bound ? "–" : std::to_string(t.best_pos_mean)) << " | ";
     if (summary.has_uniform)
-      std::cout << t.le_uniform_paper << " / " << t.le_uniform_mean << " / " << t.le_uniform_max << " of " << summary.clips;
+      std::cout << t.le_uniform_paper << " / " << t.le_uniform_mean << " / " << t.le_uniform_max << " of "
+                << summary.clips;
     std::cout << " |\n";
   }
   print_mm_table(rows, n);
@@ -213,8 +219,8 @@ void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
     const char* star_paper = e.paper_error == best_paper ? " *" : "  ";
     const char* star_pos = e.pos_max_pct == best_pos ? " *" : "  ";
     std::cout << "  " << std::left << std::setw(12) << m.method << std::right << std::setprecision(4) << std::setw(12)
-              << e.paper_error << star_paper << std::setw(12) << e.paper_rmse << std::setw(14) << e.pos_mean_pct
-              << "  " << std::setw(14) << e.pos_max_pct << star_pos << '\n';
+              << e.paper_error << star_paper << std::setw(12) << e.paper_rmse << std::setw(14) << e.pos_mean_pct << "  "
+              << std::setw(14) << e.pos_max_pct << star_pos << '\n';
   }
 }
 

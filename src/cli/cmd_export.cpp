@@ -56,7 +56,8 @@ int run_export(const ExportOptions& o) {
   db::IndexReader reader(o.db);
   const auto found = reader.find_clips(o.clip);
   if (found.size() != 1) {
-    if (found.empty()) std::cerr << "mocapkf export: no clip matches '" << o.clip << "' in " << o.db << '\n';
+    if (found.empty())
+      std::cerr << "mocapkf export: no clip matches '" << o.clip << "' in " << o.db << '\n';
     else {
       std::cerr << "mocapkf export: '" << o.clip << "' is ambiguous; " << found.size() << " clips match:\n";
       for (const auto& d : found) std::cerr << "  " << d.clip.path << '\n';
@@ -70,7 +71,8 @@ int run_export(const ExportOptions& o) {
   if (method == nullptr) {
     std::string have;
     for (const auto& m : d.clip.methods) have += (have.empty() ? "" : ", ") + m.method;
-    std::cerr << "mocapkf export: " << d.clip.path << " has no '" << o.method << "' key frames (indexed: " << have << ")\n";
+    std::cerr << "mocapkf export: " << d.clip.path << " has no '" << o.method << "' key frames (indexed: " << have
+              << ")\n";
     return kExitInputFailed;
   }
 
@@ -80,7 +82,8 @@ int run_export(const ExportOptions& o) {
     root = *o.root;
   } else if (d.run_id) {
     const nlohmann::json params = reader.run_params(*d.run_id);
-    if (params.is_object() && params.contains("dir") && params["dir"].is_string()) root = params["dir"].get<std::string>();
+    if (params.is_object() && params.contains("dir") && params["dir"].is_string())
+      root = params["dir"].get<std::string>();
   }
   if (root.empty()) {
     std::cerr << "mocapkf export: the index does not record where " << d.clip.path << " lives; pass --root DIR\n";
@@ -98,7 +101,8 @@ int run_export(const ExportOptions& o) {
   if (!d.asf_path.empty()) load.asf = root / d.asf_path;
   std::int64_t size = 0, mtime = 0;
   if (batch::file_fingerprint(file, size, mtime) && (size != d.size || mtime < d.mtime_ns))
-    std::cerr << "mocapkf export: warning: " << file.string() << " changed since it was indexed; key frames may not fit\n";
+    std::cerr << "mocapkf export: warning: " << file.string()
+              << " changed since it was indexed; key frames may not fit\n";
   const motion::Clip clip = io::load_clip(file, load);
 
   // Stored key frames index the analysed frames; the file's frame is index + first_frame.
@@ -133,12 +137,15 @@ int run_export(const ExportOptions& o) {
     write.frames = &file_frames;
     io::write_bvh_file(clip, *o.keyframes_out, write);
     report["keyframes"] = *o.keyframes_out;
-    if (!o.json) std::cerr << "wrote " << *o.keyframes_out << ": " << file_frames.size() << " key poses of " << d.clip.path << '\n';
+    if (!o.json)
+      std::cerr << "wrote " << *o.keyframes_out << ": " << file_frames.size() << " key poses of " << d.clip.path
+                << '\n';
   }
   if (o.reconstructed_out) {
     eval::Interpolation interpolation = eval::Interpolation::Linear;
     const std::string interp = o.interp ? *o.interp : method->params.value("interp", std::string("linear"));
-    if (!eval::parse_interpolation(interp, interpolation)) throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
+    if (!eval::parse_interpolation(interp, interpolation))
+      throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
     motion::Clip rebuilt = analysed;
     rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
     io::write_bvh_file(rebuilt, *o.reconstructed_out);
@@ -162,7 +169,7 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--method,-m", o->method, "Whose key frames")->capture_default_str();
   cmd->add_option("--keyframes", o->keyframes_out, "BVH of the K key poses only (in order; the file's frame time)");
   cmd->add_option("--reconstructed", o->reconstructed_out,
-                            "BVH of every analysed frame rebuilt from the key frames by interpolation");
+                  "BVH of every analysed frame rebuilt from the key frames by interpolation");
   cmd->add_option("--interp", o->interp, "linear or slerp for --reconstructed (default: what the index used)")
       ->check(CLI::IsMember({"linear", "slerp", "raw"}));
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");

@@ -68,7 +68,9 @@ int run_extract(ExtractArgs& args) {
             << std::setprecision(4) << "paper error (eq. 2): " << e.paper_error << "   rmse " << e.paper_rmse << '\n'
             << "position error: mean " << e.pos_mean_pct << " %, max " << e.pos_max_pct << " % of height";
   if (std::isfinite(e.pos_max_cm)) std::cout << "  (mean " << e.pos_mean_cm << " cm, max " << e.pos_max_cm << " cm)";
-  std::cout << '\n' << std::setprecision(3) << "feature curve: first component explains " << 100 * result.explained_variance << " %";
+  std::cout << '\n'
+            << std::setprecision(3) << "feature curve: first component explains " << 100 * result.explained_variance
+            << " %";
   for (const auto& r : result.approximated_roles) std::cout << "\n  approximated role: " << r;
   std::cout << '\n';
   return kExitOk;
@@ -83,7 +85,8 @@ void add_extract_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--method,-m", args->method, method_help("Key-frame method"))
       ->check(method_check(false))
       ->capture_default_str();
-  cmd->add_option("--asf", args->asf, "Skeleton for an .amc (default: paired by subject number)")->check(CLI::ExistingFile);
+  cmd->add_option("--asf", args->asf, "Skeleton for an .amc (default: paired by subject number)")
+      ->check(CLI::ExistingFile);
   cmd->add_flag("--json", args->json,
                 "One JSON object: file, frames, method, k, ratio_pct, keyframes, paper_error, pos_mean, pos_max "
                 "(pos_* in % of height), plus paper_rmse, pos_*_cm, first_frame, params, ...");

@@ -11,13 +11,13 @@
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
-#include "cli/text_output.hpp"
 #include "cli/progress.hpp"
-#include "labels/labels.hpp"
+#include "cli/text_output.hpp"
 #include "db/run_lock.hpp"
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
 #include "db/writer.hpp"
+#include "labels/labels.hpp"
 
 namespace mocapkf::cli {
 
@@ -174,8 +174,8 @@ int run_index_command(IndexArgs& a) {
   }
   std::optional<db::ShardInfo> shard_info;
   if (request.shard)
-    shard_info = db::ShardInfo{request.shard->index, request.shard->count, analysis::params_key(request.options.analysis),
-                               MOCAPKF_VERSION};
+    shard_info = db::ShardInfo{request.shard->index, request.shard->count,
+                               analysis::params_key(request.options.analysis), MOCAPKF_VERSION};
   // Checked before the writer opens (and so creates or migrates) the file: a wrong target is left untouched.
   if (const auto problem = db::index_target_problem(a.db, db::inspect_index_file(a.db), shard_info)) {
     std::cerr << "mocapkf index: " << *problem << '\n';
@@ -238,11 +238,14 @@ int run_index_command(IndexArgs& a) {
 void add_index_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<IndexArgs>();
   auto* cmd = app.add_subcommand("index", "Index every .bvh and .amc under DIR into an SQLite database, in parallel");
-  cmd->add_option("dir", a->dir, "Library folder (searched recursively; links to folders are not followed)")->required();
-  cmd->add_option("--db", a->db, "SQLite index to create or update")->capture_default_str()->each([a](const std::string&) {
-    a->db_given = true;
-  });
-  cmd->add_option("--threads,-j", a->threads, "Worker threads (0 = all cores)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("dir", a->dir, "Library folder (searched recursively; links to folders are not followed)")
+      ->required();
+  cmd->add_option("--db", a->db, "SQLite index to create or update")
+      ->capture_default_str()
+      ->each([a](const std::string&) { a->db_given = true; });
+  cmd->add_option("--threads,-j", a->threads, "Worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   cmd->add_option("--methods", a->methods,
                   method_help("Comma-separated key-frame methods (methods needing K use amplitude's K)"))
       ->check(method_check(true))
@@ -255,13 +258,15 @@ void add_index_command(CLI::App& app, int& exit_code) {
                   "SLURM_ARRAY_TASK_ID, auto takes I and N from the Slurm array. Merge with 'mocapkf merge'");
   cmd->add_flag("--force", a->force, "Re-index every file, even unchanged ones");
   cmd->add_flag("--wait", a->wait, "If another index run holds the database, wait for it instead of exiting with 5");
-  cmd->add_option("--max-in-flight", a->max_in_flight, "Clips loaded at once (0 = 2 × threads)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--max-in-flight", a->max_in_flight, "Clips loaded at once (0 = 2 × threads)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_flag("--json", a->json, "Print the final summary as JSON: seen, indexed, skipped, failed, frames, seconds");
   cmd->add_flag("--stats", a->stats, "With --json: also writer_busy_s, threads, pruned, cancelled");
   add_analysis_options(cmd, a->analysis);
-  cmd->footer("Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
-              "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
-              "130 interrupted (committed work is kept).");
+  cmd->footer(
+      "Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
+      "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
+      "130 interrupted (committed work is kept).");
   set_command(cmd, exit_code, OnError::Fatal, [a] { return run_index_command(*a); });
 }
 

@@ -61,9 +61,7 @@ ClipSummary summarise(const std::string& file, const motion::Clip& clip) {
 }
 
 // File names need not be UTF-8: replace invalid bytes instead of throwing.
-std::string json_line(const nlohmann::ordered_json& object) {
-  return json_text(object);
-}
+std::string json_line(const nlohmann::ordered_json& object) { return json_text(object); }
 
 std::string fixed(double value, int decimals) {
   char buffer[64];
@@ -72,14 +70,15 @@ std::string fixed(double value, int decimals) {
 }
 
 void print_table(const std::vector<ClipSummary>& rows) {
-  const std::vector<std::string> header = {"file", "format", "joints", "channels", "frames", "frame time", "fps",
-                                           "duration s", "height", "unit", "height cm"};
+  const std::vector<std::string> header = {"file", "format",     "joints", "channels", "frames",   "frame time",
+                                           "fps",  "duration s", "height", "unit",     "height cm"};
   std::vector<std::vector<std::string>> cells;
   for (const ClipSummary& r : rows) {
     const bool known = r.unit_to_cm > 0;
-    cells.push_back({printable(r.file), r.format, std::to_string(r.joints), std::to_string(r.channels), std::to_string(r.frames),
-                     fixed(r.frame_time, 6), fixed(r.fps, 2), fixed(r.duration_s, 2), fixed(r.height, 2),
-                     known ? std::string(motion::to_string(r.unit)) : "-", known ? fixed(r.height * r.unit_to_cm, 1) : "-"});
+    cells.push_back({printable(r.file), r.format, std::to_string(r.joints), std::to_string(r.channels),
+                     std::to_string(r.frames), fixed(r.frame_time, 6), fixed(r.fps, 2), fixed(r.duration_s, 2),
+                     fixed(r.height, 2), known ? std::string(motion::to_string(r.unit)) : "-",
+                     known ? fixed(r.height * r.unit_to_cm, 1) : "-"});
   }
   std::vector<std::size_t> width(header.size());
   for (std::size_t c = 0; c < header.size(); ++c) {
@@ -120,15 +119,18 @@ int run_info(const InfoOptions& options) {
     }
     if (!summary) {
       failed = true;
-      if (options.json) std::cout << json_line({{"file", file}, {"error", error}}) << '\n';
-      else std::cerr << "mocapkf info: " << printable(error) << '\n';
+      if (options.json)
+        std::cout << json_line({{"file", file}, {"error", error}}) << '\n';
+      else
+        std::cerr << "mocapkf info: " << printable(error) << '\n';
       continue;
     }
     if (options.json) {
       const ClipSummary& s = *summary;
-      const nlohmann::ordered_json line = {{"file", s.file},         {"format", s.format},   {"joints", s.joints},
-                                   {"channels", s.channels}, {"frames", s.frames},   {"frame_time", s.frame_time},
-                                   {"fps", s.fps},           {"duration_s", s.duration_s}, {"height", s.height}};
+      const nlohmann::ordered_json line = {
+          {"file", s.file},         {"format", s.format},         {"joints", s.joints},
+          {"channels", s.channels}, {"frames", s.frames},         {"frame_time", s.frame_time},
+          {"fps", s.fps},           {"duration_s", s.duration_s}, {"height", s.height}};
       std::cout << json_line(line) << '\n';
     } else {
       rows.push_back(*summary);
@@ -143,7 +145,8 @@ int run_info(const InfoOptions& options) {
 void add_info_command(CLI::App& app, int& exit_code) {
   auto options = std::make_shared<InfoOptions>();
   auto* cmd = app.add_subcommand("info", "Summarise motion files: format, joints, channels, frames, timing, height");
-  cmd->add_option("FILE", options->files, "BVH or AMC files (an AMC finds its subject's .asf in its folder)")->required();
+  cmd->add_option("FILE", options->files, "BVH or AMC files (an AMC finds its subject's .asf in its folder)")
+      ->required();
   cmd->add_flag("--json", options->json, "one JSON object per file, one per line");
   cmd->add_option("--asf", options->asf, "skeleton for every .amc given (instead of pairing by name)");
   add_read_limit_options(cmd, options->limits);

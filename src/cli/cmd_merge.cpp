@@ -27,16 +27,21 @@ int run_merge_command(const MergeArgs& a) {
   if (a.json) {
     nlohmann::json shards = nlohmann::json::array();
     for (const auto& s : report.shards)
-      shards.push_back({{"index", s.index}, {"file", s.file.string()}, {"copied", s.copied}, {"clips", s.clips},
-                        {"failures", s.failures}, {"host", s.host}});
-    std::cout << nlohmann::json{{"shards", report.count}, {"copied", copied}, {"clips", report.clips},
+      shards.push_back({{"index", s.index},
+                        {"file", s.file.string()},
+                        {"copied", s.copied},
+                        {"clips", s.clips},
+                        {"failures", s.failures},
+                        {"host", s.host}});
+    std::cout << nlohmann::json{{"shards", report.count},      {"copied", copied},          {"clips", report.clips},
                                 {"failures", report.failures}, {"seconds", report.seconds}, {"per_shard", shards}}
                      .dump()
               << '\n';
   } else {
-    std::cout << "merged " << report.count << " shard" << (report.count == 1 ? "" : "s") << " (" << copied << " copied, "
-              << report.count - static_cast<std::uint32_t>(copied) << " unchanged): " << report.clips << " clips, "
-              << report.failures << " failures in " << human_duration(report.seconds) << " → " << a.db << '\n';
+    std::cout << "merged " << report.count << " shard" << (report.count == 1 ? "" : "s") << " (" << copied
+              << " copied, " << report.count - static_cast<std::uint32_t>(copied) << " unchanged): " << report.clips
+              << " clips, " << report.failures << " failures in " << human_duration(report.seconds) << " → " << a.db
+              << '\n';
   }
   return kExitOk;  // files that failed to index are data here (query --failures), not a failed merge
 }
@@ -49,9 +54,11 @@ void add_merge_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--db", a->db, "Merged index to create or update (an earlier merge of the same shards)")->required();
   cmd->add_option("shards", a->shards, "Every shard file, 0..N-1, in any order")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--json", a->json, "Print the summary as JSON: shards, copied, clips, failures, seconds, per_shard");
-  cmd->footer("Only shards that changed since the last merge are copied again. Exit codes: 0 merged (files that failed to index are "
-              "listed by 'mocapkf query --failures'), 4 fatal (a shard missing, given twice, of another N or other parameters, "
-              "incomplete or corrupt; the merged index is then left as it was).");
+  cmd->footer(
+      "Only shards that changed since the last merge are copied again. Exit codes: 0 merged (files that failed to "
+      "index are "
+      "listed by 'mocapkf query --failures'), 4 fatal (a shard missing, given twice, of another N or other parameters, "
+      "incomplete or corrupt; the merged index is then left as it was).");
   set_command(cmd, exit_code, OnError::Fatal, [a] { return run_merge_command(*a); });
 }
 

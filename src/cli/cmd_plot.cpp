@@ -34,7 +34,8 @@ void write_text(const std::string& path, const std::string& text) {
 
 void add_plot_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<PlotArgs>();
-  auto* cmd = app.add_subcommand("plot", "SVG of a clip's feature curve with candidates and key frames (the paper's Fig. 2)");
+  auto* cmd =
+      app.add_subcommand("plot", "SVG of a clip's feature curve with candidates and key frames (the paper's Fig. 2)");
   cmd->add_option("file", args->file, "A .bvh or .amc file")->required()->check(CLI::ExistingFile);
   cmd->add_option("--out,-o", args->out, "SVG file to write")->required();
   cmd->add_option("--method,-m", args->method, method_help("Whose key frames to mark"))

@@ -6,8 +6,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
-#include "cli/text_output.hpp"
 #include "cli/index_tables.hpp"
+#include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
@@ -52,11 +52,22 @@ void print_summary(const db::Summary& s) {
     std::cout << "No analysed clips in the index.\n";
     return;
   }
-  TextTable table({{"type"}, {"method"}, {"clips", Align::Right}, {"frames", Align::Right},
-                   {"hours", Align::Right}, {"ratio %", Align::Right}, {"median %", Align::Right},
-                   {"paper err", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
-                   {"pos mean cm", Align::Right}, {"pos max cm", Align::Right}, {"p99 max %", Align::Right},
-                   {"p99 max cm", Align::Right}, {"p99 fw cm", Align::Right}, {"within 1cm %", Align::Right}});
+  TextTable table({{"type"},
+                   {"method"},
+                   {"clips", Align::Right},
+                   {"frames", Align::Right},
+                   {"hours", Align::Right},
+                   {"ratio %", Align::Right},
+                   {"median %", Align::Right},
+                   {"paper err", Align::Right},
+                   {"pos mean %", Align::Right},
+                   {"pos max %", Align::Right},
+                   {"pos mean cm", Align::Right},
+                   {"pos max cm", Align::Right},
+                   {"p99 max %", Align::Right},
+                   {"p99 max cm", Align::Right},
+                   {"p99 fw cm", Align::Right},
+                   {"within 1cm %", Align::Right}});
   add_summary_rows(table, s.by_type, "");
   if (!s.all_types.empty()) {
     table.add_separator();
@@ -64,9 +75,10 @@ void print_summary(const db::Summary& s) {
   }
   table.print(std::cout);
   // The columns' names are short; what they mean is said once, under the table.
-  std::cout << "p99: a clip's 99th-percentile frame error (nearest rank over its frames' worst joint); max: the worst\n"
-               "clip's, an upper bound on the group's; fw: the clips' mean weighted by frames. within 1cm: share of the\n"
-               "frames whose worst joint is within 1 cm. cm columns: over the clips whose length unit is known.\n";
+  std::cout
+      << "p99: a clip's 99th-percentile frame error (nearest rank over its frames' worst joint); max: the worst\n"
+         "clip's, an upper bound on the group's; fw: the clips' mean weighted by frames. within 1cm: share of the\n"
+         "frames whose worst joint is within 1 cm. cm columns: over the clips whose length unit is known.\n";
 }
 
 void print_clips(const std::vector<db::ClipRow>& clips) {
@@ -74,9 +86,17 @@ void print_clips(const std::vector<db::ClipRow>& clips) {
     std::cout << "No clips match.\n";
     return;
   }
-  TextTable table({{"path"}, {"type"}, {"frames", Align::Right}, {"description"}, {"method"},
-                   {"K", Align::Right}, {"ratio %", Align::Right}, {"paper err", Align::Right},
-                   {"pos mean %", Align::Right}, {"pos max %", Align::Right}, {"pos mean cm", Align::Right}});
+  TextTable table({{"path"},
+                   {"type"},
+                   {"frames", Align::Right},
+                   {"description"},
+                   {"method"},
+                   {"K", Align::Right},
+                   {"ratio %", Align::Right},
+                   {"paper err", Align::Right},
+                   {"pos mean %", Align::Right},
+                   {"pos max %", Align::Right},
+                   {"pos mean cm", Align::Right}});
   for (const auto& c : clips) {
     std::vector<std::string> head{c.path, c.motion_type, format_int(c.frames), truncate(c.description, 32)};
     if (c.methods.empty()) table.add_row(head);
@@ -84,9 +104,10 @@ void print_clips(const std::vector<db::ClipRow>& clips) {
       const db::MethodStats& m = c.methods[i];
       const eval::Metrics& x = m.metrics;
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
-      row.insert(row.end(), {method_cell(m.method), format_int(x.k), format_number(x.ratio_pct, 2),
-                             format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.pos_mean_pct), 2),
-                             format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_mean_cm), 2)});
+      row.insert(row.end(),
+                 {method_cell(m.method), format_int(x.k), format_number(x.ratio_pct, 2),
+                  format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.pos_mean_pct), 2),
+                  format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_mean_cm), 2)});
       table.add_row(std::move(row));
     }
   }
@@ -100,8 +121,7 @@ void print_failures(const std::vector<db::FailureRow>& failures) {
     return;
   }
   TextTable table({{"path"}, {"run", Align::Right}, {"at"}, {"error"}});
-  for (const auto& f : failures)
-    table.add_row({f.path, f.run_id ? format_int(*f.run_id) : "-", f.at, f.error});
+  for (const auto& f : failures) table.add_row({f.path, f.run_id ? format_int(*f.run_id) : "-", f.at, f.error});
   table.print(std::cout);
 }
 
@@ -149,11 +169,13 @@ void add_query_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<QueryOptions>();
   auto* cmd = app.add_subcommand("query", "List the index's clips, its summary per motion type, or its failures");
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
-  auto* summary = cmd->add_flag("--summary", o->summary, "Per motion type and method: clips, hours, ratio, errors, p99, share of frames within 1 cm");
+  auto* summary =
+      cmd->add_flag("--summary", o->summary,
+                    "Per motion type and method: clips, hours, ratio, errors, p99, share of frames within 1 cm");
   auto* failures = cmd->add_flag("--failures", o->failures, "The files that could not be indexed, and why");
   o->type_option = cmd->add_option("--type", o->type, "Only this motion type (walk, run, jump, ...)");
-  o->search_option = cmd->add_option("--search", o->search,
-                                     "Words that must all occur in description, type, path or trial ('jump*' = prefix)");
+  o->search_option = cmd->add_option(
+      "--search", o->search, "Words that must all occur in description, type, path or trial ('jump*' = prefix)");
   o->min_frames_option = cmd->add_option("--min-frames", o->min_frames, "Only clips with at least N frames")
                              ->check(CLI::NonNegativeNumber);
   o->method_option = cmd->add_option("--method", o->method, "Only this method's results (amplitude, uniform, ...)");

@@ -7,8 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
-#include "cli/text_output.hpp"
 #include "cli/index_tables.hpp"
+#include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
@@ -57,11 +57,12 @@ void print_detail(const db::ClipDetail& d) {
                       " s); analysed " + format_int(d.analysed_frames) + " from frame " + format_int(c.first_frame) +
                       (left_out.empty() ? "" : " (" + left_out + " left out)"));
   field("skeleton", format_int(d.joints) + " joints, " + format_int(d.channels) + " channels, height " +
-                        format_number(d.height, 2) + " (" + (d.length_unit.empty() ? "unit unknown" : d.length_unit) + ")");
+                        format_number(d.height, 2) + " (" + (d.length_unit.empty() ? "unit unknown" : d.length_unit) +
+                        ")");
   std::string roles;
   for (const auto& r : d.approximated_roles) roles += (roles.empty() ? "" : ", ") + r;
-  field("curve", "explained variance " + format_number(d.explained_variance, 3) + "; approximated roles: " +
-                     (roles.empty() ? "none" : roles));
+  field("curve", "explained variance " + format_number(d.explained_variance, 3) +
+                     "; approximated roles: " + (roles.empty() ? "none" : roles));
   field("file", format_int(d.size) + " bytes, mtime_ns " + format_int(d.mtime_ns));
   field("indexed", d.indexed_at + (d.run_id ? " (run " + format_int(*d.run_id) + ")" : ""));
   field("params", d.params_key);
@@ -70,9 +71,16 @@ void print_detail(const db::ClipDetail& d) {
     std::cout << "No key frames recorded.\n";
     return;
   }
-  TextTable table({{"method"}, {"K", Align::Right}, {"ratio %", Align::Right}, {"paper err", Align::Right},
-                   {"rmse", Align::Right}, {"pos mean %", Align::Right}, {"pos max %", Align::Right},
-                   {"p99 %", Align::Right}, {"pos mean cm", Align::Right}, {"pos max cm", Align::Right},
+  TextTable table({{"method"},
+                   {"K", Align::Right},
+                   {"ratio %", Align::Right},
+                   {"paper err", Align::Right},
+                   {"rmse", Align::Right},
+                   {"pos mean %", Align::Right},
+                   {"pos max %", Align::Right},
+                   {"p99 %", Align::Right},
+                   {"pos mean cm", Align::Right},
+                   {"pos max cm", Align::Right},
                    {"p99 cm", Align::Right}});
   for (const auto& m : c.methods) {
     const eval::Metrics& x = m.metrics;
@@ -110,7 +118,8 @@ int run_show(const ShowOptions& o) {
   }
   const auto failed = reader.find_failures(o.clip);
   if (!failed.empty()) {
-    for (const auto& f : failed) std::cerr << "mocapkf show: " << printable(f.path) << " could not be indexed: " << printable(f.error) << '\n';
+    for (const auto& f : failed)
+      std::cerr << "mocapkf show: " << printable(f.path) << " could not be indexed: " << printable(f.error) << '\n';
   } else {
     std::cerr << "mocapkf show: no clip matches '" << o.clip << "' in " << o.db << '\n';
   }
@@ -122,8 +131,7 @@ int run_show(const ShowOptions& o) {
 void add_show_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ShowOptions>();
   auto* cmd = app.add_subcommand("show", "One indexed clip: metadata, each method's key frames and metrics");
-  cmd->add_option("CLIP", o->clip, "Relative path (or its tail, e.g. 01_01.bvh) or CMU trial name (01_01)")
-      ->required();
+  cmd->add_option("CLIP", o->clip, "Relative path (or its tail, e.g. 01_01.bvh) or CMU trial name (01_01)")->required();
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
   cmd->add_flag("--json", o->json, "JSON instead of text");
   set_command(cmd, exit_code, OnError::Fatal, [o] { return run_show(*o); });

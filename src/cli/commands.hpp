@@ -7,12 +7,12 @@ namespace mocapkf::cli {
 
 // Exit codes, documented in the README.
 enum ExitCode : int {
-  kExitOk = 0,          // everything asked for was done
-  kExitInputFailed = 1, // some input file could not be read or analysed (named on stderr)
-  kExitUsage = 2,       // bad command line
-  kExitPartial = 3,     // index: completed, some files failed (recorded in the index)
-  kExitFatal = 4,       // index/query: cannot proceed (DIR missing, database not writable, ...)
-  kExitLocked = 5,      // index: another run holds the database (without --wait)
+  kExitOk = 0,             // everything asked for was done
+  kExitInputFailed = 1,    // some input file could not be read or analysed (named on stderr)
+  kExitUsage = 2,          // bad command line
+  kExitPartial = 3,        // index: completed, some files failed (recorded in the index)
+  kExitFatal = 4,          // index/query: cannot proceed (DIR missing, database not writable, ...)
+  kExitLocked = 5,         // index: another run holds the database (without --wait)
   kExitInterrupted = 130,  // index: stopped by SIGINT/SIGTERM; what was written is committed
 };
 

@@ -94,10 +94,11 @@ void order_by_method(std::vector<Row>& rows) {
 
 void order_methods(db::Summary& summary) {
   // by_type stays grouped by motion type; within a type, table order.
-  std::stable_sort(summary.by_type.begin(), summary.by_type.end(), [](const db::SummaryRow& a, const db::SummaryRow& b) {
-    if (a.motion_type != b.motion_type) return a.motion_type < b.motion_type;
-    return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
-  });
+  std::stable_sort(summary.by_type.begin(), summary.by_type.end(),
+                   [](const db::SummaryRow& a, const db::SummaryRow& b) {
+                     if (a.motion_type != b.motion_type) return a.motion_type < b.motion_type;
+                     return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
+                   });
   order_by_method(summary.all_types);
 }
 
@@ -196,8 +197,12 @@ nlohmann::json to_json(const db::ClipDetail& d) {
 }
 
 nlohmann::json to_json(const db::FailureRow& f) {
-  return {{"path", f.path}, {"error", f.error},   {"size", f.size},
-          {"mtime_ns", f.mtime_ns}, {"run_id", optional_json(f.run_id)}, {"at", f.at}};
+  return {{"path", f.path},
+          {"error", f.error},
+          {"size", f.size},
+          {"mtime_ns", f.mtime_ns},
+          {"run_id", optional_json(f.run_id)},
+          {"at", f.at}};
 }
 
 }  // namespace mocapkf::cli

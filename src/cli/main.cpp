@@ -12,8 +12,9 @@ int main(int argc, char** argv) {
   CLI::App app{"mocapkf: extract, measure and index key frames of motion-capture clips (BVH, ASF/AMC)"};
   app.set_version_flag("--version", std::string("mocapkf ") + MOCAPKF_VERSION);
   app.require_subcommand(1, 1);
-  app.footer("Run 'mocapkf SUBCOMMAND --help' for a subcommand's options. Exit codes: 0 ok, 1 an input failed, "
-             "2 usage, 3 index completed with failures, 4 fatal.");
+  app.footer(
+      "Run 'mocapkf SUBCOMMAND --help' for a subcommand's options. Exit codes: 0 ok, 1 an input failed, "
+      "2 usage, 3 index completed with failures, 4 fatal.");
 
   int exit_code = kExitOk;
   add_info_command(app, exit_code);

@@ -11,10 +11,14 @@ ProgressBar::ProgressBar() : enabled_(::isatty(STDERR_FILENO) == 1) {}
 
 std::string human_count(double v) {
   char buffer[32];
-  if (v >= 1e9) std::snprintf(buffer, sizeof buffer, "%.2fG", v / 1e9);
-  else if (v >= 1e6) std::snprintf(buffer, sizeof buffer, "%.2fM", v / 1e6);
-  else if (v >= 1e4) std::snprintf(buffer, sizeof buffer, "%.1fk", v / 1e3);
-  else std::snprintf(buffer, sizeof buffer, "%.0f", v);
+  if (v >= 1e9)
+    std::snprintf(buffer, sizeof buffer, "%.2fG", v / 1e9);
+  else if (v >= 1e6)
+    std::snprintf(buffer, sizeof buffer, "%.2fM", v / 1e6);
+  else if (v >= 1e4)
+    std::snprintf(buffer, sizeof buffer, "%.1fk", v / 1e3);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.0f", v);
   return buffer;
 }
 
@@ -22,8 +26,10 @@ std::string human_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "--:--";
   const long s = std::lround(seconds);
   char buffer[32];
-  if (s >= 3600) std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-  else std::snprintf(buffer, sizeof buffer, "%ld:%02ld", s / 60, s % 60);
+  if (s >= 3600)
+    std::snprintf(buffer, sizeof buffer, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%ld:%02ld", s / 60, s % 60);
   return buffer;
 }
 

@@ -22,10 +22,14 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   unsigned min = 0;
   unsigned code = 0;
   if (c < 0x80) return 1;
-  if ((c & 0xE0) == 0xC0) n = 2, min = 0x80, code = c & 0x1F;
-  else if ((c & 0xF0) == 0xE0) n = 3, min = 0x800, code = c & 0x0F;
-  else if ((c & 0xF8) == 0xF0) n = 4, min = 0x10000, code = c & 0x07;
-  else return 0;
+  if ((c & 0xE0) == 0xC0)
+    n = 2, min = 0x80, code = c & 0x1F;
+  else if ((c & 0xF0) == 0xE0)
+    n = 3, min = 0x800, code = c & 0x0F;
+  else if ((c & 0xF8) == 0xF0)
+    n = 4, min = 0x10000, code = c & 0x07;
+  else
+    return 0;
   if (i + n > text.size()) return 0;
   for (std::size_t k = 1; k < n; ++k) {
     if ((byte(i + k) & 0xC0) != 0x80) return 0;

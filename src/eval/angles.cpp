@@ -7,7 +7,6 @@
 
 namespace mocapkf::eval {
 
-
 void check_channel_columns(const motion::Clip& clip) {
   if (clip.skeleton.channel_count() != clip.channels())
     throw std::invalid_argument("clip " + clip.source + ": the skeleton declares " +

@@ -11,7 +11,7 @@ inline double wrap_degrees(double degrees) {
   constexpr double kRound = 6755399441055744.0;
   const double x = (degrees - 180.0) * (1.0 / 360.0);
   double n = (x + kRound) - kRound;  // nearest integer
-  n += n < x ? 1.0 : 0.0;  // → ceiling (branch-free, so loops over it vectorise)
+  n += n < x ? 1.0 : 0.0;            // → ceiling (branch-free, so loops over it vectorise)
   return degrees - 360.0 * n;
 }
 

@@ -23,7 +23,8 @@ double nearest_turn(double degrees, double reference) {
 }  // namespace
 
 KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_)
-    : interpolation(interpolation_), values(interpolation_ == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {}
+    : interpolation(interpolation_),
+      values(interpolation_ == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {}
 
 namespace {
 
@@ -104,7 +105,8 @@ void Interpolator::frame(int t, double* out) const {
     const bool proper = s.order.axes[0] == s.order.axes[2];
     const std::array<Eigen::Vector3d, 2> candidates{
         Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),
-        Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0, proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
+        Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0,
+                        proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
                         motion::rad_to_deg(e[2]) + 180.0)};
     Eigen::Vector3d best;
     double best_distance = 0.0;

@@ -45,7 +45,7 @@ class Interpolator {
   };
 
   const motion::ChannelMatrix* values_;  // owned_ or the shared KeyValues (decided first)
-  motion::ChannelMatrix owned_;           // empty when the values are shared
+  motion::ChannelMatrix owned_;          // empty when the values are shared
   std::vector<SlerpJoint> slerp_joints_;
   int a_ = 0;
   int b_ = 0;

@@ -23,7 +23,8 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
   std::vector<double> is_rotation(columns, 0.0);
   for (const motion::Joint& joint : original.skeleton.joints)
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
-      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] = wrap && motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
+      is_rotation[static_cast<std::size_t>(joint.first_channel) + c] =
+          wrap && motion::is_rotation(joint.channels[c]) ? 1.0 : 0.0;
   // Straight through each row with positions masked in, so the loop vectorises.
   const double* __restrict mask = is_rotation.data();
   double sum = 0.0;

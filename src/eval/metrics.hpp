@@ -19,7 +19,7 @@ struct Metrics {
   double paper_rmse = 0.0;   // √paper_error
   double pos_mean = 0.0;     // joint-position error after FK, file length units
   double pos_max = 0.0;
-  double pos_mean_pct = 0.0; // the same as % of the skeleton height
+  double pos_mean_pct = 0.0;  // the same as % of the skeleton height
   double pos_max_pct = 0.0;
   double pos_mean_cm = std::numeric_limits<double>::quiet_NaN();  // NaN when the unit is unknown
   double pos_max_cm = std::numeric_limits<double>::quiet_NaN();
@@ -44,8 +44,8 @@ double paper_error(const motion::Clip& original, const motion::ChannelMatrix& re
 // the caller already has, so they are computed once per clip, not once per method; so are the
 // KeyValues, `shared`, when the caller has them). The frames of segments in `known` (when made
 // for `interpolation`) take their recorded errors instead of FK: the same bits either way.
-Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions,
-                const std::vector<int>& keys, Interpolation interpolation, double height,
-                const KeyValues* shared = nullptr, const SegmentErrors* known = nullptr);
+Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_positions, const std::vector<int>& keys,
+                Interpolation interpolation, double height, const KeyValues* shared = nullptr,
+                const SegmentErrors* known = nullptr);
 
 }  // namespace mocapkf::eval

@@ -13,18 +13,12 @@ struct RealKey {
 };
 
 constexpr RealKey kRealKeys[] = {
-    {"ratio_pct", &Metrics::ratio_pct},
-    {"paper_error", &Metrics::paper_error},
-    {"paper_rmse", &Metrics::paper_rmse},
-    {"pos_mean", &Metrics::pos_mean_pct},
-    {"pos_max", &Metrics::pos_max_pct},
-    {"pos_p99", &Metrics::pos_p99_pct},
-    {"pos_mean_cm", &Metrics::pos_mean_cm},
-    {"pos_max_cm", &Metrics::pos_max_cm},
-    {"pos_p99_cm", &Metrics::pos_p99_cm},
-    {"pos_mean_units", &Metrics::pos_mean},
-    {"pos_max_units", &Metrics::pos_max},
-    {"pos_p99_units", &Metrics::pos_p99},
+    {"ratio_pct", &Metrics::ratio_pct},     {"paper_error", &Metrics::paper_error},
+    {"paper_rmse", &Metrics::paper_rmse},   {"pos_mean", &Metrics::pos_mean_pct},
+    {"pos_max", &Metrics::pos_max_pct},     {"pos_p99", &Metrics::pos_p99_pct},
+    {"pos_mean_cm", &Metrics::pos_mean_cm}, {"pos_max_cm", &Metrics::pos_max_cm},
+    {"pos_p99_cm", &Metrics::pos_p99_cm},   {"pos_mean_units", &Metrics::pos_mean},
+    {"pos_max_units", &Metrics::pos_max},   {"pos_p99_units", &Metrics::pos_p99},
 };
 
 template <typename T>

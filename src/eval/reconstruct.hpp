@@ -10,7 +10,7 @@ namespace mocapkf::eval {
 // Raw: the literal reading of the paper (docs/table3.md): linear in the stored values, no
 // unwrapping, and eq. 2 without the wrapped difference.
 enum class Interpolation { Linear, Slerp, Raw };
-std::string_view to_string(Interpolation interpolation);          // "linear", "slerp", "raw"
+std::string_view to_string(Interpolation interpolation);  // "linear", "slerp", "raw"
 bool parse_interpolation(std::string_view text, Interpolation& out);
 
 // T × C channel values rebuilt from `keys` (sorted, unique, first 0 and last T − 1).
@@ -20,7 +20,7 @@ bool parse_interpolation(std::string_view text, Interpolation& out);
 // linear in the stored values as they are (a 179° → −179° step is a 358° sweep). `shared`: the
 // clip's KeyValues for this interpolation if the caller has them (eval/interpolator.hpp).
 struct KeyValues;
-motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys,
-                                  Interpolation interpolation, const KeyValues* shared = nullptr);
+motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation,
+                                  const KeyValues* shared = nullptr);
 
 }  // namespace mocapkf::eval

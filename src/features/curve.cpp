@@ -9,8 +9,8 @@
 
 namespace mocapkf::features {
 
-FeatureCurve compute_curve(const motion::Skeleton& skeleton, const motion::ClipPositions& positions,
-                           double height, const CurveOptions& options) {
+FeatureCurve compute_curve(const motion::Skeleton& skeleton, const motion::ClipPositions& positions, double height,
+                           const CurveOptions& options) {
   FeatureCurve curve;
   const RoleBinding binding = bind_roles(skeleton);
   curve.approximated_roles = binding.approximated;

@@ -16,17 +16,17 @@ struct CurveOptions {
 };
 
 struct FeatureCurve {
-  Eigen::MatrixXd distances;            // 9 × T, d1..d9 divided by the skeleton height
-  Eigen::VectorXd projected;            // c(t): centred distances projected on the first PC
-  Eigen::VectorXd smoothed;             // Lowess of `projected`; what the selectors use
-  Eigen::VectorXd direction;            // the 9-vector of the first principal component
-  double explained_variance = 0.0;      // first eigenvalue / sum of eigenvalues, in [0, 1]
-  std::vector<int> candidates;          // sorted, unique: 0, extrema of `smoothed`, T − 1
+  Eigen::MatrixXd distances;                    // 9 × T, d1..d9 divided by the skeleton height
+  Eigen::VectorXd projected;                    // c(t): centred distances projected on the first PC
+  Eigen::VectorXd smoothed;                     // Lowess of `projected`; what the selectors use
+  Eigen::VectorXd direction;                    // the 9-vector of the first principal component
+  double explained_variance = 0.0;              // first eigenvalue / sum of eigenvalues, in [0, 1]
+  std::vector<int> candidates;                  // sorted, unique: 0, extrema of `smoothed`, T − 1
   std::vector<std::string> approximated_roles;  // roles bound to a stand-in joint (see roles)
 };
 
 // `positions` is forward_kinematics of the clip being analysed; `height` its skeleton height.
-FeatureCurve compute_curve(const motion::Skeleton& skeleton, const motion::ClipPositions& positions,
-                           double height, const CurveOptions& options = {});
+FeatureCurve compute_curve(const motion::Skeleton& skeleton, const motion::ClipPositions& positions, double height,
+                           const CurveOptions& options = {});
 
 }  // namespace mocapkf::features

@@ -14,9 +14,9 @@ namespace mocapkf::features {
 
 namespace {
 
-constexpr std::array<std::string_view, kRoleCount> kRoleNames{
-    "Hips",     "LeftUpLeg", "LeftFoot", "RightUpLeg", "RightFoot", "LeftArm",
-    "LeftHand", "RightArm",  "RightHand", "Head",      "HeadTop",   "Spine1"};
+constexpr std::array<std::string_view, kRoleCount> kRoleNames{"Hips",      "LeftUpLeg", "LeftFoot", "RightUpLeg",
+                                                              "RightFoot", "LeftArm",   "LeftHand", "RightArm",
+                                                              "RightHand", "Head",      "HeadTop",  "Spine1"};
 
 std::string_view trim(std::string_view s) {
   const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
@@ -264,11 +264,16 @@ RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
   }
   if (at(Role::HeadTop) < 0) {
     const int tip = head_end_site();
-    if (tip >= 0) at(Role::HeadTop) = tip;
-    else stand_in(Role::HeadTop, at(Role::Head));
+    if (tip >= 0)
+      at(Role::HeadTop) = tip;
+    else
+      stand_in(Role::HeadTop, at(Role::Head));
   }
 
-  struct Limb { Role upper, lower; int anchor; };
+  struct Limb {
+    Role upper, lower;
+    int anchor;
+  };
   for (const Limb& limb : {Limb{Role::LeftUpLeg, Role::LeftFoot, hips}, Limb{Role::RightUpLeg, Role::RightFoot, hips},
                            Limb{Role::LeftArm, Role::LeftHand, at(Role::Spine1)},
                            Limb{Role::RightArm, Role::RightHand, at(Role::Spine1)}}) {

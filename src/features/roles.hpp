@@ -13,12 +13,22 @@
 namespace mocapkf::features {
 
 enum class Role : std::uint8_t {
-  Hips, LeftUpLeg, LeftFoot, RightUpLeg, RightFoot, LeftArm, LeftHand, RightArm, RightHand,
-  Head, HeadTop, Spine1
+  Hips,
+  LeftUpLeg,
+  LeftFoot,
+  RightUpLeg,
+  RightFoot,
+  LeftArm,
+  LeftHand,
+  RightArm,
+  RightHand,
+  Head,
+  HeadTop,
+  Spine1
 };
 constexpr int kRoleCount = 12;
 
-std::string_view to_string(Role role);                 // "LeftUpLeg"
+std::string_view to_string(Role role);                  // "LeftUpLeg"
 std::optional<Role> parse_role(std::string_view name);  // exact spelling of to_string
 
 struct RoleEntry {
@@ -28,7 +38,7 @@ struct RoleEntry {
 };
 
 struct RoleTable {
-  std::vector<RoleEntry> entries;  // table order; earlier rows win within a role and scheme
+  std::vector<RoleEntry> entries;    // table order; earlier rows win within a role and scheme
   std::vector<std::string> schemes;  // in order of first appearance (ties go to the earlier)
 };
 
@@ -43,7 +53,7 @@ std::string normalise_joint_name(std::string_view name);
 
 struct RoleBinding {
   std::array<int, kRoleCount> joints{};  // index into Skeleton::joints per role
-  std::string scheme;                     // the scheme that named the most roles ("" if none)
+  std::string scheme;                    // the scheme that named the most roles ("" if none)
   // "Role=joint" for each role no table name matched and that a stand-in joint fills.
   std::vector<std::string> approximated;
 

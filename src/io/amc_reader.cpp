@@ -20,9 +20,15 @@ using namespace detail;
 
 class AmcParser {
  public:
-  AmcParser(std::string_view text, std::string_view file_name, const motion::Skeleton& skeleton, const ReadLimits& limits)
-      : text_(text), file_(file_name), skeleton_(skeleton), limits_(limits), lines_(text, '#'),
-        channels_(skeleton.channel_count()), seen_(skeleton.joints.size(), -1) {
+  AmcParser(std::string_view text, std::string_view file_name, const motion::Skeleton& skeleton,
+            const ReadLimits& limits)
+      : text_(text),
+        file_(file_name),
+        skeleton_(skeleton),
+        limits_(limits),
+        lines_(text, '#'),
+        channels_(skeleton.channel_count()),
+        seen_(skeleton.joints.size(), -1) {
     for (std::size_t j = 0; j < skeleton.joints.size(); ++j)
       if (!skeleton.joints[j].end_site) joint_of_.emplace(skeleton.joints[j].name, static_cast<int>(j));
   }
@@ -37,11 +43,15 @@ class AmcParser {
       std::string_view first;
       if (!tokens.next(first)) continue;
       long long number = 0;
-      if (first.front() == ':') header_keyword(first, tokens);
-      else if (parse_int(first, number) && tokens.done()) start_frame(number, tokens.column());
-      else bone_line(first, tokens);
+      if (first.front() == ':')
+        header_keyword(first, tokens);
+      else if (parse_int(first, number) && tokens.done())
+        start_frame(number, tokens.column());
+      else
+        bone_line(first, tokens);
     }
-    if (frames_ == 0) throw ParseError(Kind::MissingMotion, std::string(file_), 0, 0, "no frames (no frame-number line)");
+    if (frames_ == 0)
+      throw ParseError(Kind::MissingMotion, std::string(file_), 0, 0, "no frames (no frame-number line)");
     close_frame();
     return make_clip();
   }
@@ -70,8 +80,9 @@ class AmcParser {
       close_frame();
       // A gap or repeat means lost or duplicated data and breaks the 1/120 s timing: refuse it.
       if (frame_number_ == LLONG_MAX || number != frame_number_ + 1)
-        fail(Kind::Syntax, column, "frame number " + std::to_string(number) + " does not follow frame " +
-                                       std::to_string(frame_number_) + " (frames must be consecutive)");
+        fail(Kind::Syntax, column,
+             "frame number " + std::to_string(number) + " does not follow frame " + std::to_string(frame_number_) +
+                 " (frames must be consecutive)");
     }
     frame_number_ = number;
     frame_line_ = lines_.line_number();
@@ -92,15 +103,15 @@ class AmcParser {
   }
 
   void bone_line(std::string_view name, Tokens& tokens) {
-    if (frames_ == 0)
-      fail(Kind::Syntax, tokens.column(), "'" + std::string(name) + "' before the first frame number");
+    if (frames_ == 0) fail(Kind::Syntax, tokens.column(), "'" + std::string(name) + "' before the first frame number");
     const auto it = joint_of_.find(name);
     if (it == joint_of_.end())
       fail(Kind::MissingBone, tokens.column(), "bone '" + std::string(name) + "' is not defined by the skeleton (ASF)");
     const auto j = static_cast<std::size_t>(it->second);
     const motion::Joint& joint = skeleton_.joints[j];
     if (seen_[j] == frames_)
-      fail(Kind::Syntax, tokens.column(), "bone '" + joint.name + "' appears twice in frame " + std::to_string(frame_number_));
+      fail(Kind::Syntax, tokens.column(),
+           "bone '" + joint.name + "' appears twice in frame " + std::to_string(frame_number_));
     seen_[j] = frames_;
 
     double* out = values_.data() + values_.size() - static_cast<std::size_t>(channels_) + joint.first_channel;
@@ -120,8 +131,9 @@ class AmcParser {
       ++count;
     }
     if (count != expected)
-      fail(Kind::FrameLength, 0, "bone '" + joint.name + "' has " + std::to_string(count) + " values, expected " +
-                                     std::to_string(expected) + " (its dofs) in frame " + std::to_string(frame_number_));
+      fail(Kind::FrameLength, 0,
+           "bone '" + joint.name + "' has " + std::to_string(count) + " values, expected " + std::to_string(expected) +
+               " (its dofs) in frame " + std::to_string(frame_number_));
   }
 
   motion::Clip make_clip() {
@@ -149,7 +161,7 @@ class AmcParser {
   LineReader lines_;
   int channels_;
   std::unordered_map<std::string_view, int> joint_of_;  // views into skeleton_ names
-  std::vector<int> seen_;  // per joint: the frame count when its line was last read
+  std::vector<int> seen_;                               // per joint: the frame count when its line was last read
   std::vector<double> values_;
   std::vector<std::string> warnings_;
   bool radians_ = false;

@@ -31,7 +31,8 @@ void append_value(std::string& out, double value, int decimals) {
   if (result.ec != std::errc()) result = std::to_chars(buffer, buffer + sizeof buffer, value);  // huge: shortest
   char* begin = buffer;
   // "-0.000000" reads back as 0 anyway; write it without the sign.
-  if (*begin == '-' && std::string_view(begin + 1, result.ptr).find_first_not_of("0.") == std::string_view::npos) ++begin;
+  if (*begin == '-' && std::string_view(begin + 1, result.ptr).find_first_not_of("0.") == std::string_view::npos)
+    ++begin;
   out.append(begin, result.ptr);
 }
 
@@ -41,7 +42,8 @@ void write_amc(const motion::Clip& clip, std::ostream& out, const AmcWriteOption
   if (options.decimals < 0 || options.decimals > 12) throw std::invalid_argument("write_amc: decimals must be 0–12");
   if (clip.values.cols() != clip.skeleton.channel_count())
     throw std::invalid_argument("write_amc: the clip has " + std::to_string(clip.values.cols()) +
-                                " value columns but its skeleton " + std::to_string(clip.skeleton.channel_count()) + " channels");
+                                " value columns but its skeleton " + std::to_string(clip.skeleton.channel_count()) +
+                                " channels");
   std::vector<const motion::Joint*> animated;
   for (const motion::Joint& joint : clip.skeleton.joints) {
     if (joint.channels.empty()) continue;

@@ -18,7 +18,8 @@ motion::Skeleton parse_asf(std::string_view text, std::string_view file_name, co
 
 // AMC motion for a skeleton read from its ASF. Angles in degrees unless the file says :RADIANS
 // (values are then converted to degrees). Frame time: 1/120 s (the CMU capture rate).
-motion::Clip read_amc(const std::filesystem::path& path, const motion::Skeleton& skeleton, const ReadLimits& limits = {});
+motion::Clip read_amc(const std::filesystem::path& path, const motion::Skeleton& skeleton,
+                      const ReadLimits& limits = {});
 motion::Clip parse_amc(std::string_view text, std::string_view file_name, const motion::Skeleton& skeleton,
                        const ReadLimits& limits = {});
 

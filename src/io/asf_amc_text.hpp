@@ -16,7 +16,7 @@ void check_text(std::string_view text, std::string_view file_name);
 class LineReader {
  public:
   LineReader(std::string_view text, char comment) : text_(text), comment_(comment) {}
-  bool next(std::string_view& line);  // false at the end of the text
+  bool next(std::string_view& line);                // false at the end of the text
   int line_number() const { return line_number_; }  // 1-based number of the last line returned
 
  private:
@@ -31,7 +31,7 @@ class LineReader {
 class Tokens {
  public:
   Tokens(std::string_view line, bool acclaim_separators) : line_(line), acclaim_(acclaim_separators) {}
-  bool next(std::string_view& token);  // false when the line has no more tokens
+  bool next(std::string_view& token);     // false when the line has no more tokens
   int column() const { return column_; }  // 1-based column of the last token returned
   bool done();                            // true when only separators remain
 

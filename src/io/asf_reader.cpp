@@ -29,7 +29,7 @@ struct Bone {
   double length = 0.0;
   bool has_direction = false;
   bool has_length = false;
-  Eigen::Vector3d axis_angles = Eigen::Vector3d::Zero();  // x, y, z in the file's angle unit
+  Eigen::Vector3d axis_angles = Eigen::Vector3d::Zero();      // x, y, z in the file's angle unit
   std::array<Axis, 3> axis_order{Axis::X, Axis::Y, Axis::Z};  // application order
   std::vector<ChannelKind> dofs;
   int parent = -2;  // bone index; -1 the root; -2 not attached by :hierarchy
@@ -70,7 +70,8 @@ class AsfParser {
         continue;
       }
       switch (section_) {
-        case Section::None: fail(Kind::Syntax, tokens.column(), "expected a ':keyword', found '" + std::string(first) + "'");
+        case Section::None:
+          fail(Kind::Syntax, tokens.column(), "expected a ':keyword', found '" + std::string(first) + "'");
         case Section::Documentation: break;
         case Section::Units: unit_line(first, tokens); break;
         case Section::Root: root_line(first, tokens); break;
@@ -102,7 +103,8 @@ class AsfParser {
     double value = 0;
     bool finite = false;
     if (!parse_number(t, value, finite) || !finite)
-      fail(Kind::BadNumber, tokens.column(), "expected " + std::string(what) + " (a finite number), found '" + std::string(t) + "'");
+      fail(Kind::BadNumber, tokens.column(),
+           "expected " + std::string(what) + " (a finite number), found '" + std::string(t) + "'");
     return value;
   }
   Eigen::Vector3d vector3(Tokens& tokens, std::string_view what) const {
@@ -130,7 +132,9 @@ class AsfParser {
         order[i] = static_cast<Axis>(a);
       }
     }
-    if (!ok) fail(Kind::Syntax, tokens.column(), "expected a rotation order (a permutation of XYZ), found '" + std::string(t) + "'");
+    if (!ok)
+      fail(Kind::Syntax, tokens.column(),
+           "expected a rotation order (a permutation of XYZ), found '" + std::string(t) + "'");
     return order;
   }
 
@@ -161,7 +165,8 @@ class AsfParser {
       section_ = Section::Documentation;  // free text until the next keyword line
     } else if (word == ":root") {
       if (root_line_ != 0)
-        fail(Kind::MultipleRoots, column, "second :root section (the first is at line " + std::to_string(root_line_) + ")");
+        fail(Kind::MultipleRoots, column,
+             "second :root section (the first is at line " + std::to_string(root_line_) + ")");
       root_line_ = lines_.line_number();
       section_ = Section::Root;
       line_done(tokens);
@@ -179,7 +184,8 @@ class AsfParser {
   // Called when a section ends (next keyword or end of file): a bone or hierarchy block left open.
   void finish_section() {
     if (limits_left_ > 0)
-      fail(Kind::Syntax, 0, "limits of bone '" + current().name + "' end early: " + std::to_string(limits_left_) + " values missing");
+      fail(Kind::Syntax, 0,
+           "limits of bone '" + current().name + "' end early: " + std::to_string(limits_left_) + " values missing");
     if (in_bone_) fail_at(Kind::Syntax, bones_.back().line, 0, "bone 'begin' without 'end'");
     if (in_hierarchy_) fail_at(Kind::Syntax, hierarchy_line_, 0, ":hierarchy 'begin' without 'end'");
   }
@@ -191,9 +197,12 @@ class AsfParser {
       length_unit_ = number(tokens, "the length unit");
     } else if (key == "angle") {
       const std::string_view t = token(tokens, "deg or rad");
-      if (iequals(t, "deg")) radians_ = false;
-      else if (iequals(t, "rad")) radians_ = true;
-      else fail(Kind::Syntax, tokens.column(), "expected angle deg or rad, found '" + std::string(t) + "'");
+      if (iequals(t, "deg"))
+        radians_ = false;
+      else if (iequals(t, "rad"))
+        radians_ = true;
+      else
+        fail(Kind::Syntax, tokens.column(), "expected angle deg or rad, found '" + std::string(t) + "'");
     } else {
       fail(Kind::Syntax, tokens.column(), "unknown unit '" + std::string(key) + "' (expected mass, length, angle)");
     }
@@ -226,7 +235,8 @@ class AsfParser {
       return;
     }
     if (!in_bone_) {
-      if (key != "begin") fail(Kind::Syntax, tokens.column(), "expected 'begin' of a bone, found '" + std::string(key) + "'");
+      if (key != "begin")
+        fail(Kind::Syntax, tokens.column(), "expected 'begin' of a bone, found '" + std::string(key) + "'");
       line_done(tokens);
       // The root and an end site per leaf come on top of the bones: keep the joint total in bounds.
       if (static_cast<std::int64_t>(bones_.size()) + 1 >= limits_.max_joints / 2)
@@ -304,7 +314,8 @@ class AsfParser {
     in_bone_ = false;
     const Bone& bone = current();
     const auto missing = [&](const char* field) {
-      fail_at(Kind::Syntax, bone.line, 0, "bone" + (bone.name.empty() ? std::string() : " '" + bone.name + "'") + " has no '" + field + "'");
+      fail_at(Kind::Syntax, bone.line, 0,
+              "bone" + (bone.name.empty() ? std::string() : " '" + bone.name + "'") + " has no '" + field + "'");
     };
     if (bone.name.empty()) missing("name");
     if (!bone.has_direction) missing("direction");
@@ -313,7 +324,8 @@ class AsfParser {
 
   void hierarchy_line(std::string_view first, Tokens& tokens) {
     if (!in_hierarchy_) {
-      if (first != "begin") fail(Kind::Syntax, tokens.column(), "expected 'begin' of :hierarchy, found '" + std::string(first) + "'");
+      if (first != "begin")
+        fail(Kind::Syntax, tokens.column(), "expected 'begin' of :hierarchy, found '" + std::string(first) + "'");
       line_done(tokens);
       in_hierarchy_ = true;
       hierarchy_line_ = lines_.line_number();
@@ -330,8 +342,7 @@ class AsfParser {
       if (child_name == "root") fail(Kind::Syntax, tokens.column(), "the root cannot be a child");
       const int child = bone_named(child_name, tokens.column());
       Bone& bone = bones_[static_cast<std::size_t>(child)];
-      if (bone.parent != -2)
-        fail(Kind::Syntax, tokens.column(), "bone '" + bone.name + "' already has a parent");
+      if (bone.parent != -2) fail(Kind::Syntax, tokens.column(), "bone '" + bone.name + "' already has a parent");
       if (child == parent) fail(Kind::Syntax, tokens.column(), "bone '" + bone.name + "' is its own parent");
       bone.parent = parent;
       (parent < 0 ? root_children_ : bones_[static_cast<std::size_t>(parent)].children).push_back(child);
@@ -402,7 +413,8 @@ class AsfParser {
     }
     for (std::size_t b = 0; b < bones_.size(); ++b)
       if (!placed[b])
-        fail_at(Kind::Syntax, bones_[b].line, 0, "bone '" + bones_[b].name + "' is not connected to the root by :hierarchy");
+        fail_at(Kind::Syntax, bones_[b].line, 0,
+                "bone '" + bones_[b].name + "' is not connected to the root by :hierarchy");
 
     skeleton.assign_channel_columns();
     if (std::abs(length_unit_ - 0.45) < 1e-9) {

@@ -61,7 +61,8 @@ class HierarchyParser {
   Skeleton parse() {
     const Token first = next_token(in_);
     if (!equals_ignore_case(first.text, "HIERARCHY"))
-      in_.fail_at(first.at, Kind::Syntax, "expected HIERARCHY at the start of a BVH file, found " + quote_token(first.text));
+      in_.fail_at(first.at, Kind::Syntax,
+                  "expected HIERARCHY at the start of a BVH file, found " + quote_token(first.text));
     const Token root = next_token(in_);
     if (!equals_ignore_case(root.text, "ROOT"))
       in_.fail_at(root.at, Kind::Syntax, "expected ROOT after HIERARCHY, found " + quote_token(root.text));
@@ -99,15 +100,18 @@ class HierarchyParser {
     const std::string_view name(start, static_cast<std::size_t>(stop - start));
     in_.advance_on_line(p);
     if (name.empty())
-      in_.fail_at(name_at, Kind::Syntax, "expected a joint name after " + std::string(keyword.text) + ", found " +
-                                             quote_token(next_token(in_).text));
+      in_.fail_at(
+          name_at, Kind::Syntax,
+          "expected a joint name after " + std::string(keyword.text) + ", found " + quote_token(next_token(in_).text));
     if (name.size() > limits_.max_name_bytes)
       in_.fail_at(name_at, Kind::TooLarge,
-                  "joint name of " + std::to_string(name.size()) + " bytes (" + quote_token(name) + ") is longer than the limit of " +
-                      std::to_string(limits_.max_name_bytes) + " bytes (raise it with --max-name-bytes)");
+                  "joint name of " + std::to_string(name.size()) + " bytes (" + quote_token(name) +
+                      ") is longer than the limit of " + std::to_string(limits_.max_name_bytes) +
+                      " bytes (raise it with --max-name-bytes)");
     if (!names_.insert(std::string(name)).second)
-      in_.fail_at(name_at, Kind::DuplicateJoint, "joint name '" + std::string(name) + "' is used twice (first at line " +
-                                                     std::to_string(first_line_of(name)) + ")");
+      in_.fail_at(name_at, Kind::DuplicateJoint,
+                  "joint name '" + std::string(name) + "' is used twice (first at line " +
+                      std::to_string(first_line_of(name)) + ")");
     Joint joint;
     joint.name = std::string(name);
     joint.parent = parent;
@@ -136,7 +140,8 @@ class HierarchyParser {
 
   void push(Joint joint, TextPosition at, const std::string& context) {
     const Token brace = next_token(in_);
-    if (brace.text != "{") in_.fail_at(brace.at, Kind::Syntax, "expected '{' " + context + ", found " + quote_token(brace.text));
+    if (brace.text != "{")
+      in_.fail_at(brace.at, Kind::Syntax, "expected '{' " + context + ", found " + quote_token(brace.text));
     if (static_cast<std::int64_t>(skeleton_.joints.size()) >= limits_.max_joints)
       in_.fail_at(at, Kind::TooLarge,
                   "more than " + std::to_string(limits_.max_joints) +
@@ -165,7 +170,8 @@ class HierarchyParser {
       open.has_channels = true;
       read_channels();
     } else if (equals_ignore_case(t.text, "JOINT")) {
-      if (joint.end_site) in_.fail_at(t.at, Kind::Syntax, "a JOINT cannot be inside an End Site (" + joint_label(joint) + ")");
+      if (joint.end_site)
+        in_.fail_at(t.at, Kind::Syntax, "a JOINT cannot be inside an End Site (" + joint_label(joint) + ")");
       open_joint(t, open.joint);
     } else if (equals_ignore_case(t.text, "End")) {
       open_end_site(t);
@@ -181,7 +187,8 @@ class HierarchyParser {
                       std::to_string(open.opened_at.line) + "): missing '}'");
     } else {
       in_.fail_at(t.at, Kind::Syntax,
-                  "expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + joint_label(joint) + ", found " + quote_token(t.text));
+                  "expected OFFSET, CHANNELS, JOINT, End Site or '}' in " + joint_label(joint) + ", found " +
+                      quote_token(t.text));
     }
   }
 
@@ -212,8 +219,9 @@ class HierarchyParser {
     int count = -1;
     const auto [next, ec] = std::from_chars(count_text.data(), count_text.data() + count_text.size(), count);
     if (ec != std::errc() || next != count_text.data() + count_text.size() || count < 0)
-      in_.fail_at(count_at, Kind::Syntax, "expected the channel count after CHANNELS in " + joint_label(joint) + ", found " +
-                                              quote_token(count_text));
+      in_.fail_at(
+          count_at, Kind::Syntax,
+          "expected the channel count after CHANNELS in " + joint_label(joint) + ", found " + quote_token(count_text));
     std::string listed;
     while (true) {
       in_.skip_inline_space();
@@ -226,32 +234,37 @@ class HierarchyParser {
                     "unknown channel " + quote_token(name) + " in " + joint_label(joint) +
                         ": expected Xposition, Yposition, Zposition, Xrotation, Yrotation or Zrotation");
       for (ChannelKind c : joint.channels)
-        if (c == kind) in_.fail_at(name_at, Kind::Syntax, "channel " + std::string(name) + " listed twice in " + joint_label(joint));
+        if (c == kind)
+          in_.fail_at(name_at, Kind::Syntax, "channel " + std::string(name) + " listed twice in " + joint_label(joint));
       if (++channels_ > limits_.max_channels)
         in_.fail_at(name_at, Kind::TooLarge,
                     "more than " + std::to_string(limits_.max_channels) +
                         " channels in the hierarchy: over the limit (raise it with --max-channels)");
       joint.channels.push_back(kind);
-      if (motion::is_rotation(kind)) joint.rotation_order.push_back(static_cast<std::uint8_t>(joint.channels.size() - 1));
+      if (motion::is_rotation(kind))
+        joint.rotation_order.push_back(static_cast<std::uint8_t>(joint.channels.size() - 1));
       listed += listed.empty() ? "" : " ";
       listed += name;
     }
     if (static_cast<int>(joint.channels.size()) != count)
       in_.fail_at(count_at, Kind::Syntax,
-                  "CHANNELS declares " + std::to_string(count) + " channel(s) in " + joint_label(joint) + " but lists " +
-                      std::to_string(joint.channels.size()) + (listed.empty() ? "" : " (" + listed + ")"));
+                  "CHANNELS declares " + std::to_string(count) + " channel(s) in " + joint_label(joint) +
+                      " but lists " + std::to_string(joint.channels.size()) +
+                      (listed.empty() ? "" : " (" + listed + ")"));
   }
 
   void check_after_hierarchy() {
     in_.skip_space();
     const TextPosition at = in_.position();
     const std::string_view t = in_.word();
-    if (t.empty())
-      in_.fail_at(at, Kind::MissingMotion, "the file ends after the hierarchy: no MOTION section");
+    if (t.empty()) in_.fail_at(at, Kind::MissingMotion, "the file ends after the hierarchy: no MOTION section");
     if (equals_ignore_case(t, "ROOT"))
-      in_.fail_at(at, Kind::MultipleRoots, "a second ROOT: a BVH file has exactly one root joint (the first, " +
-                                               skeleton_.joints.front().name + ", ends before this line)");
-    if (t == "}") in_.fail_at(at, Kind::Syntax, "unbalanced '}': the ROOT joint " + skeleton_.joints.front().name + " is already closed");
+      in_.fail_at(at, Kind::MultipleRoots,
+                  "a second ROOT: a BVH file has exactly one root joint (the first, " + skeleton_.joints.front().name +
+                      ", ends before this line)");
+    if (t == "}")
+      in_.fail_at(at, Kind::Syntax,
+                  "unbalanced '}': the ROOT joint " + skeleton_.joints.front().name + " is already closed");
     if (!equals_ignore_case(t, "MOTION"))
       in_.fail_at(at, Kind::Syntax, "expected MOTION after the hierarchy, found " + quote_token(t));
   }
@@ -260,8 +273,8 @@ class HierarchyParser {
   const ReadLimits& limits_;
   int channels_ = 0;  // declared so far, all joints
   Skeleton skeleton_;
-  std::vector<OpenJoint> open_;     // joints whose '}' is still to come, innermost last
-  std::vector<int> line_of_;        // line where each joint was declared
+  std::vector<OpenJoint> open_;                // joints whose '}' is still to come, innermost last
+  std::vector<int> line_of_;                   // line where each joint was declared
   std::unordered_set<std::string> names_;      // joints declared so far
   std::unordered_set<std::string> end_names_;  // names given to end sites
 };
@@ -280,7 +293,8 @@ void expect_label(TextCursor& in, std::initializer_list<std::string_view> words,
     first = false;
     if (!in.consume_keyword(w)) {
       const std::string_view found = in.word();
-      in.fail_at(at, Kind::Syntax, "expected '" + std::string(shown) + "' in the MOTION section, found " + quote_token(found));
+      in.fail_at(at, Kind::Syntax,
+                 "expected '" + std::string(shown) + "' in the MOTION section, found " + quote_token(found));
     }
   }
   in.skip_inline_space();
@@ -326,8 +340,9 @@ BvhHeader parse_header(TextCursor& in, const ReadLimits& limits) {
   }
   if (header.frame_time < kMinFrameTime || header.frame_time > kMaxFrameTime)
     in.fail_at(time_at, Kind::BadNumber,
-               "frame time " + quote_token(in.word()) + " s is outside the plausible range [0.0001, 1000] s "
-               "(10 kHz down to one frame in 1000 s)");
+               "frame time " + quote_token(in.word()) +
+                   " s is outside the plausible range [0.0001, 1000] s "
+                   "(10 kHz down to one frame in 1000 s)");
   in.advance_on_line(p);
   expect_line_end(in, "the frame time");
   return header;
@@ -346,7 +361,8 @@ std::string channel_label(const Skeleton& skeleton, int column) {
 
 bool looks_like_nan_or_inf(std::string_view token) {
   if (!token.empty() && (token[0] == '-' || token[0] == '+')) token.remove_prefix(1);
-  return token.size() >= 3 && (equals_ignore_case(token.substr(0, 3), "nan") || equals_ignore_case(token.substr(0, 3), "inf"));
+  return token.size() >= 3 &&
+         (equals_ignore_case(token.substr(0, 3), "nan") || equals_ignore_case(token.substr(0, 3), "inf"));
 }
 
 // The motion section: one frame per line, `channels` values per frame. Inline so the hot loop
@@ -354,8 +370,14 @@ bool looks_like_nan_or_inf(std::string_view token) {
 class MotionScanner {
  public:
   MotionScanner(const TextCursor& in, const Skeleton& skeleton, int declared_frames)
-      : p_(in.pos()), end_(in.end()), line_start_(in.pos()), line_(in.line()), file_(in.file()),
-        skeleton_(skeleton), channels_(skeleton.channel_count()), declared_(declared_frames) {}
+      : p_(in.pos()),
+        end_(in.end()),
+        line_start_(in.pos()),
+        line_(in.line()),
+        file_(in.file()),
+        skeleton_(skeleton),
+        channels_(skeleton.channel_count()),
+        declared_(declared_frames) {}
 
   // Skips blank lines and leading spaces; false at the end of the text.
   bool next_line() {
@@ -403,7 +425,8 @@ class MotionScanner {
 
   std::string frame_label(int frame) const {
     if (frame < declared_) return "frame " + std::to_string(frame + 1) + " of " + std::to_string(declared_);
-    return "extra frame line " + std::to_string(frame - declared_ + 1) + " after the " + std::to_string(declared_) + " declared frames";
+    return "extra frame line " + std::to_string(frame - declared_ + 1) + " after the " + std::to_string(declared_) +
+           " declared frames";
   }
 
   std::string_view token_at(const char* p) const {
@@ -438,8 +461,8 @@ class MotionScanner {
     const char* q = p_;
     while (q != end_ && is_space(*q)) ++q;
     if (q == end_ && frame < declared_)
-      fail(Kind::Truncated, "the file ends in the middle of " + frame_label(frame) + " (" + std::to_string(found) + " of " +
-                                std::to_string(channels_) + " values) after " + std::to_string(frame) +
+      fail(Kind::Truncated, "the file ends in the middle of " + frame_label(frame) + " (" + std::to_string(found) +
+                                " of " + std::to_string(channels_) + " values) after " + std::to_string(frame) +
                                 " complete frame(s)");
     fail(Kind::FrameLength, "line " + std::to_string(line_) + " has " + std::to_string(found) + " values; " +
                                 frame_label(frame) + " needs " + std::to_string(channels_) + " (one per channel)");

@@ -66,7 +66,8 @@ void append_motion_value(std::string& out, double value, int decimals) {
 
 void append_number(std::string& out, double value, int significant_digits) {
   char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, significant_digits);
+  const auto result =
+      std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::general, significant_digits);
   out.append(buffer, result.ptr);
 }
 
@@ -105,7 +106,8 @@ class BvhWriter {
     for (std::size_t j = 0; j < joints.size(); ++j) {
       const int parent = joints[j].parent;
       if (parent < 0) {
-        if (root >= 0) throw std::invalid_argument("write_bvh: the skeleton has more than one root joint; BVH allows one");
+        if (root >= 0)
+          throw std::invalid_argument("write_bvh: the skeleton has more than one root joint; BVH allows one");
         root = static_cast<int>(j);
       } else if (parent >= static_cast<int>(joints.size()) || parent == static_cast<int>(j)) {
         throw std::invalid_argument("write_bvh: joint " + joints[j].name + " has an invalid parent index");
@@ -114,7 +116,8 @@ class BvhWriter {
       }
     }
     if (root < 0) throw std::invalid_argument("write_bvh: the skeleton has no root joint");
-    if (joints[static_cast<std::size_t>(root)].end_site) throw std::invalid_argument("write_bvh: the root joint is an end site");
+    if (joints[static_cast<std::size_t>(root)].end_site)
+      throw std::invalid_argument("write_bvh: the root joint is an end site");
     root_ = root;
   }
 
@@ -134,7 +137,8 @@ class BvhWriter {
                                 std::to_string(clip_.frames()) + " frames)");
     if (clip_.values.cols() != clip_.skeleton.channel_count())
       throw std::invalid_argument("write_bvh: the clip has " + std::to_string(clip_.values.cols()) +
-                                  " value columns but its skeleton " + std::to_string(clip_.skeleton.channel_count()) + " channels");
+                                  " value columns but its skeleton " + std::to_string(clip_.skeleton.channel_count()) +
+                                  " channels");
 
     std::string text = "HIERARCHY\n";
     write_joint(text, root_, 0);
@@ -163,7 +167,8 @@ class BvhWriter {
       text += indent + "}\n";
       return;
     }
-    text += indent + (depth == 0 ? "ROOT " : "JOINT ") + names_[static_cast<std::size_t>(index)] + '\n' + indent + "{\n";
+    text +=
+        indent + (depth == 0 ? "ROOT " : "JOINT ") + names_[static_cast<std::size_t>(index)] + '\n' + indent + "{\n";
     write_offset(text, joint, indent + '\t');
 
     WrittenJoint written;
@@ -172,7 +177,8 @@ class BvhWriter {
     if (written.convert) {
       for (ChannelKind c : joint.channels)
         if (!motion::is_rotation(c)) written.channels.push_back(c);
-      written.channels.insert(written.channels.end(), {ChannelKind::Zrotation, ChannelKind::Yrotation, ChannelKind::Xrotation});
+      written.channels.insert(written.channels.end(),
+                              {ChannelKind::Zrotation, ChannelKind::Yrotation, ChannelKind::Xrotation});
     } else {
       written.channels = joint.channels;
     }
@@ -215,8 +221,10 @@ class BvhWriter {
       w.previous = angles;
       w.has_previous = true;
       for (int i = 0; i < 3; ++i) {
-        if (decimals_ >= 0) append_motion_value(line, motion::rad_to_deg(angles[i]), decimals_);
-        else append_number(line, motion::rad_to_deg(angles[i]), 9);  // computed, so 9 digits suffice
+        if (decimals_ >= 0)
+          append_motion_value(line, motion::rad_to_deg(angles[i]), decimals_);
+        else
+          append_number(line, motion::rad_to_deg(angles[i]), 9);  // computed, so 9 digits suffice
         line += ' ';
       }
     }

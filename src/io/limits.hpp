@@ -11,9 +11,9 @@ namespace mocapkf::io {
 
 struct ReadLimits {
   std::uint64_t max_file_bytes = std::uint64_t{64} << 20;  // a larger file is refused before it is read
-  int max_joints = 1000;                                    // joints including end sites (BVH) / bones (ASF)
-  int max_channels = 3000;                                  // columns of the motion matrix
-  std::size_t max_name_bytes = 256;                         // one joint or bone name
+  int max_joints = 1000;                                   // joints including end sites (BVH) / bones (ASF)
+  int max_channels = 3000;                                 // columns of the motion matrix
+  std::size_t max_name_bytes = 256;                        // one joint or bone name
   // Frames × joints (the FK positions of the whole clip, 24 bytes each): 8 M is 192 MB.
   std::int64_t max_joint_frames = std::int64_t{8} << 20;
 };

@@ -22,7 +22,8 @@ using Kind = ParseError::Kind;
 
 std::string lower_extension(const fs::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
@@ -100,11 +101,14 @@ fs::path pick_asf_for(const fs::path& amc) {
   // 3. The only ASF in the folder.
   if (asfs.size() == 1) return asfs.front();
 
-  const std::string looked_for =
-      subject.empty() ? stem + ".asf or a single .asf" : stem + ".asf, " + subject + ".asf, " + subject + "-*.asf or a single .asf";
+  const std::string looked_for = subject.empty()
+                                     ? stem + ".asf or a single .asf"
+                                     : stem + ".asf, " + subject + ".asf, " + subject + "-*.asf or a single .asf";
   throw ParseError(Kind::MissingSkeleton, amc.string(), 0, 0,
-                   "no skeleton (.asf) for this motion: looked for " + looked_for + " in " + folder.string() + " and found " +
-                       (asfs.empty() ? std::string("no .asf files") : std::to_string(asfs.size()) + " others (" + join_names(asfs) + ")") +
+                   "no skeleton (.asf) for this motion: looked for " + looked_for + " in " + folder.string() +
+                       " and found " +
+                       (asfs.empty() ? std::string("no .asf files")
+                                     : std::to_string(asfs.size()) + " others (" + join_names(asfs) + ")") +
                        "; name one with --asf");
 }
 
@@ -124,8 +128,10 @@ void infer_bvh_length_unit(motion::Skeleton& skeleton) {
   // (LHipJoint, LowerBack, ...) and BVHs with the ASF bone names (lhipjoint, lowerback, ...) —
   // keep its units too: the ASF/AMC cross-check of trial 01_01 matches at scale 1 (docs/asf_amc.md),
   // so one unit is 1/0.45 inch. Other BVHs declare nothing and stay unknown.
-  const bool cgspeed_mb = skeleton.find("LHipJoint") >= 0 && skeleton.find("RHipJoint") >= 0 && skeleton.find("LowerBack") >= 0;
-  const bool asf_names = skeleton.find("lhipjoint") >= 0 && skeleton.find("rhipjoint") >= 0 && skeleton.find("lowerback") >= 0;
+  const bool cgspeed_mb =
+      skeleton.find("LHipJoint") >= 0 && skeleton.find("RHipJoint") >= 0 && skeleton.find("LowerBack") >= 0;
+  const bool asf_names =
+      skeleton.find("lhipjoint") >= 0 && skeleton.find("rhipjoint") >= 0 && skeleton.find("lowerback") >= 0;
   const double height = motion::skeleton_height(skeleton);
   if ((cgspeed_mb || asf_names) && height > 15.0 && height < 40.0) {  // 85–225 cm tall in those units
     skeleton.unit = motion::LengthUnit::AsfInchOver045;
@@ -149,8 +155,9 @@ motion::Clip load_clip(const fs::path& path, const LoadOptions& options) {
     return read_amc(path, skeleton, options.limits);
   }
   if (ext == ".asf")
-    throw ParseError(Kind::UnknownFormat, path.string(), 0, 0,
-                     "an .asf file is a skeleton without motion: load one of its .amc files (the .asf is found automatically)");
+    throw ParseError(
+        Kind::UnknownFormat, path.string(), 0, 0,
+        "an .asf file is a skeleton without motion: load one of its .amc files (the .asf is found automatically)");
   throw ParseError(Kind::UnknownFormat, path.string(), 0, 0,
                    "not a motion file: expected a .bvh or .amc extension, found '" + path.extension().string() + "'");
 }

@@ -114,8 +114,9 @@ std::string read_text_file(const std::filesystem::path& path, std::uint64_t max_
     const std::string_view before(text.data(), nul);
     const auto line = static_cast<int>(std::count(before.begin(), before.end(), '\n')) + 1;
     const std::size_t line_start = before.rfind('\n') == std::string_view::npos ? 0 : before.rfind('\n') + 1;
-    throw ParseError(Kind::Binary, path.string(), line, static_cast<int>(nul - line_start) + 1,
-                     "control byte 0x00 at byte offset " + std::to_string(nul) + ": this is binary data, not a text motion file");
+    throw ParseError(
+        Kind::Binary, path.string(), line, static_cast<int>(nul - line_start) + 1,
+        "control byte 0x00 at byte offset " + std::to_string(nul) + ": this is binary data, not a text motion file");
   }
   if (text.size() == kSniff) {
     // The rest, plus one byte to notice a file that grew past the limit since fstat.
@@ -124,14 +125,16 @@ std::string read_text_file(const std::filesystem::path& path, std::uint64_t max_
     text.resize(static_cast<std::size_t>(want));
     text.resize(head + read_fully(fd.get(), text.data() + head, text.size() - head, path));
     if (text.size() > max_bytes)
-      throw ParseError(Kind::TooLarge, path.string(), 0, 0,
-                       "the file grew past the limit of " + size_text(max_bytes) + " for a motion file while it was read");
+      throw ParseError(
+          Kind::TooLarge, path.string(), 0, 0,
+          "the file grew past the limit of " + size_text(max_bytes) + " for a motion file while it was read");
     // A file that grew since fstat (a capture still being written): read what follows.
     char chunk[65536];
     while (const std::size_t got = read_fully(fd.get(), chunk, sizeof chunk, path)) {
       if (text.size() + got > max_bytes)
-        throw ParseError(Kind::TooLarge, path.string(), 0, 0,
-                         "the file grew past the limit of " + size_text(max_bytes) + " for a motion file while it was read");
+        throw ParseError(
+            Kind::TooLarge, path.string(), 0, 0,
+            "the file grew past the limit of " + size_text(max_bytes) + " for a motion file while it was read");
       text.append(chunk, got);
     }
   }

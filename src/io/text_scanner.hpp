@@ -38,7 +38,8 @@ inline bool parse_finite_number(const char*& p, const char* end, double& out) {
   const char* q = digit;
   std::uint64_t mantissa = 0;
   int digits = 0;
-  while (q != end && *q >= '0' && *q <= '9' && digits < 16) mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0'), ++digits;
+  while (q != end && *q >= '0' && *q <= '9' && digits < 16)
+    mantissa = mantissa * 10 + static_cast<unsigned>(*q++ - '0'), ++digits;
   int fraction = 0;
   if (q != end && *q == '.') {
     ++q;
@@ -102,7 +103,9 @@ class TextCursor {
   // Case-insensitive: does the text at the cursor start with `prefix`? Advances past it if so.
   bool consume_keyword(std::string_view prefix);
 
-  [[noreturn]] void fail(ParseError::Kind kind, std::string detail) const { fail_at(position(), kind, std::move(detail)); }
+  [[noreturn]] void fail(ParseError::Kind kind, std::string detail) const {
+    fail_at(position(), kind, std::move(detail));
+  }
   [[noreturn]] void fail_at(TextPosition at, ParseError::Kind kind, std::string detail) const;
 
  private:

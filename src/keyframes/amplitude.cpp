@@ -80,9 +80,12 @@ void drop_closest(const Eigen::VectorXd& curve, std::size_t k, std::vector<int>&
     const auto l = static_cast<std::size_t>(pair.left), r = static_cast<std::size_t>(pair.right);
     if (!alive[l] || !alive[r] || next[l] != pair.right) continue;
     int victim;
-    if (pair.left == 0) victim = pair.right;
-    else if (pair.right == n - 1) victim = pair.left;
-    else victim = deviation(pair.left) < deviation(pair.right) ? pair.left : pair.right;
+    if (pair.left == 0)
+      victim = pair.right;
+    else if (pair.right == n - 1)
+      victim = pair.left;
+    else
+      victim = deviation(pair.left) < deviation(pair.right) ? pair.left : pair.right;
     const auto v = static_cast<std::size_t>(victim);
     const int p = prev[v], q = next[v];
     alive[v] = 0;
@@ -131,10 +134,13 @@ void merge(const std::vector<int>& sorted, int min_gap, std::vector<int>& out) {
   out.push_back(sorted.front());
   for (std::size_t i = 1; i < sorted.size(); ++i) {
     const int f = sorted[i];
-    if (f - out.back() >= min_gap) out.push_back(f);
+    if (f - out.back() >= min_gap)
+      out.push_back(f);
     else if (i + 1 == sorted.size()) {  // the last frame stays; the crowding one goes
-      if (out.size() > 1) out.back() = f;
-      else out.push_back(f);
+      if (out.size() > 1)
+        out.back() = f;
+      else
+        out.push_back(f);
     }
   }
 }
@@ -184,8 +190,10 @@ std::vector<int> exactly_k(const Eigen::VectorXd& curve, const std::vector<int>&
       }
     }
   }
-  if (best.size() < target) add_splits(curve, min_gap, target, best);
-  else if (best.size() > target) drop_closest(curve, target, best);
+  if (best.size() < target)
+    add_splits(curve, min_gap, target, best);
+  else if (best.size() > target)
+    drop_closest(curve, target, best);
   return best;
 }
 
@@ -194,7 +202,8 @@ std::vector<int> exactly_k(const Eigen::VectorXd& curve, const std::vector<int>&
 void Amplitude::Settings::validate() const {
   if (!(tau >= 0.0)) throw std::invalid_argument("amplitude: tau must be >= 0, got " + std::to_string(tau));
   if (!(s > 0.0)) throw std::invalid_argument("amplitude: s must be > 0, got " + std::to_string(s));
-  if (!(min_gap_s >= 0.0)) throw std::invalid_argument("amplitude: min_gap_s must be >= 0, got " + std::to_string(min_gap_s));
+  if (!(min_gap_s >= 0.0))
+    throw std::invalid_argument("amplitude: min_gap_s must be >= 0, got " + std::to_string(min_gap_s));
 }
 
 std::vector<int> Amplitude::select(const SelectionInput& input, const Request& request, const Settings& settings) {
@@ -208,7 +217,8 @@ std::vector<int> Amplitude::select(const SelectionInput& input, const Request& r
 
   const double sigma = amplitude::curve_sigma(curve.smoothed);
   const int min_gap = gap_frames(settings.min_gap_s, input.clip.fps());
-  if (request.k) return amplitude::exactly_k(curve.smoothed, curve.candidates, sigma, settings.tau, min_gap, *request.k);
+  if (request.k)
+    return amplitude::exactly_k(curve.smoothed, curve.candidates, sigma, settings.tau, min_gap, *request.k);
   std::vector<int> inserted, keys;
   amplitude::split(curve.smoothed, curve.candidates, sigma, settings.tau, settings.s, inserted);
   amplitude::merge(inserted, min_gap, keys);

@@ -16,8 +16,8 @@ struct Amplitude {
   static constexpr MethodInfo info{"amplitude", "the paper's: extrema of the feature curve, split by amplitude, merged",
                                    KUse::Optional, Role::Paper};
   struct Settings {
-    double tau = 0.5;        // curve std devs: an amplitude <= tau between neighbours inserts nothing
-    double s = 1.0;          // curve std devs: one inserted frame per s of amplitude above that
+    double tau = 0.5;         // curve std devs: an amplitude <= tau between neighbours inserts nothing
+    double s = 1.0;           // curve std devs: one inserted frame per s of amplitude above that
     double min_gap_s = 0.05;  // seconds: frames closer than this collapse
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {

@@ -54,9 +54,9 @@ std::vector<int> Budget::select(const SelectionInput& input, const Request& requ
   };
   // It is not quite: the interpolation error of a frame changes with both ends, so a segment
   // one or two frames longer than an infeasible one is often feasible again. So the end also
-  // steps over up to kSlack − 1 infeasible lengths, and gallops on from any feasible one. Measured on 14 CMU clips at 1 and 0.5 (docs/evaluation.md): K over the exact minimum
-  // went from at most 1.125 to at most 1.036, at no measurable cost (most probes fail at the
-  // chain test).
+  // steps over up to kSlack − 1 infeasible lengths, and gallops on from any feasible one. Measured on 14 CMU clips at 1
+  // and 0.5 (docs/evaluation.md): K over the exact minimum went from at most 1.125 to at most 1.036, at no measurable
+  // cost (most probes fail at the chain test).
   constexpr int kSlack = 3;
   auto farthest = [&](int a, int known, int guess) {
     int good = gallop(a, known, guess);
@@ -69,8 +69,8 @@ std::vector<int> Budget::select(const SelectionInput& input, const Request& requ
   };
 
   std::vector<int> keys{0};
-  int key = 0;                        // the last key placed
-  int reach = farthest(0, 1, 2);      // its farthest feasible end
+  int key = 0;                    // the last key placed
+  int reach = farthest(0, 1, 2);  // its farthest feasible end
   while (reach < last) {
     // Among the frames the key can reach, the next key is the one that reaches farthest. The
     // farthest frame itself is tried first (plain greedy); a frame below it is worth a full look

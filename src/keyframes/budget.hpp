@@ -16,7 +16,8 @@ struct Budget {
   static constexpr MethodInfo info{"budget", "the fewest key frames keeping every joint within --budget (greedy reach)",
                                    KUse::None, Role::Ours, 2};
   struct Settings {
-    std::optional<double> budget = kDefaultBudget;  // max joint-position error: cm when the unit is known, else % of height
+    std::optional<double> budget =
+        kDefaultBudget;  // max joint-position error: cm when the unit is known, else % of height
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {
       f(Field{"budget", x.budget, "budget",

@@ -81,7 +81,8 @@ namespace mocapkf::keyframes {
 
 void BudgetExact::Settings::validate() const {
   if (budget && (!std::isfinite(*budget) || *budget < 0.0))
-    throw std::invalid_argument("budget-exact: the tolerance " + std::to_string(*budget) + " must be a finite value >= 0");
+    throw std::invalid_argument("budget-exact: the tolerance " + std::to_string(*budget) +
+                                " must be a finite value >= 0");
   if (max_segment < 0)
     throw std::invalid_argument("budget-exact: max_segment must be >= 0, got " + std::to_string(max_segment));
 }

@@ -16,7 +16,7 @@ struct BudgetExact {
                                    KUse::None, Role::Bound};
   struct Settings {
     std::optional<double> budget = kDefaultBudget;  // as budget's: cm when the unit is known, else % of height
-    int max_segment = 0;           // longest segment searched, frames; 0: any length
+    int max_segment = 0;                            // longest segment searched, frames; 0: any length
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {
       f(Field{"budget", x.budget, "budget",

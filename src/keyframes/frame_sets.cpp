@@ -17,7 +17,8 @@ std::vector<int> uniform_frames(int frames, int k) {
   k = std::clamp(k, 2, frames);
   std::vector<int> out(static_cast<std::size_t>(k));
   for (int i = 0; i < k; ++i)
-    out[static_cast<std::size_t>(i)] = static_cast<int>(std::floor(static_cast<double>(frames - 1) * i / (k - 1) + 0.5));
+    out[static_cast<std::size_t>(i)] =
+        static_cast<int>(std::floor(static_cast<double>(frames - 1) * i / (k - 1) + 0.5));
   return out;
 }
 

@@ -31,10 +31,10 @@
 namespace mocapkf::keyframes {
 
 struct SelectionInput {
-  const motion::Clip& clip;                 // the analysed frames (inserted T-pose left out)
-  const motion::ClipPositions& positions;   // forward kinematics of `clip`
-  const features::FeatureCurve& curve;      // compute_curve of `clip`
-  double height = 0.0;                      // skeleton height, file units
+  const motion::Clip& clip;                // the analysed frames (inserted T-pose left out)
+  const motion::ClipPositions& positions;  // forward kinematics of `clip`
+  const features::FeatureCurve& curve;     // compute_curve of `clip`
+  double height = 0.0;                     // skeleton height, file units
   // `clip`'s KeyValues, made once per clip, for methods that rebuild it; a method makes its own
   // when these are missing or for another interpolation.
   const eval::KeyValues* key_values = nullptr;
@@ -82,7 +82,7 @@ struct MethodInfo {
 // the Settings are.
 template <class T>
 struct Field {
-  std::string_view key;   // JSON key: stored parameters and the params key
+  std::string_view key;  // JSON key: stored parameters and the params key
   T& value;
   std::string_view flag;  // command-line option without "--"; empty: not on the command line.
                           // Methods may share a flag (both then take its value).
@@ -117,8 +117,10 @@ constexpr bool brace_initialisable(std::index_sequence<I...>) {
 
 template <class T, std::size_t N = 0>
 constexpr std::size_t member_count() {
-  if constexpr (brace_initialisable<T>(std::make_index_sequence<N + 1>{})) return member_count<T, N + 1>();
-  else return N;
+  if constexpr (brace_initialisable<T>(std::make_index_sequence<N + 1>{}))
+    return member_count<T, N + 1>();
+  else
+    return N;
 }
 
 template <class S>

@@ -123,9 +123,12 @@ std::vector<int> select(std::string_view id, const SelectionInput& input, const 
     if (request.k && *request.k < 2)
       throw std::invalid_argument("method '" + name + "': k must be at least 2 (first and last frame), got " +
                                   std::to_string(*request.k));
-    if (frames == 1) keys = {0};
-    else if (request.k && *request.k >= frames) keys = all_frames(frames);
-    else keys = M::select(input, request, params.of<M>());
+    if (frames == 1)
+      keys = {0};
+    else if (request.k && *request.k >= frames)
+      keys = all_frames(frames);
+    else
+      keys = M::select(input, request, params.of<M>());
   });
   return keys;
 }

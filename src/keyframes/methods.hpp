@@ -53,9 +53,13 @@ struct Params {
   Methods::Settings settings;
 
   template <class M>
-  typename M::Settings& of() { return std::get<typename M::Settings>(settings); }
+  typename M::Settings& of() {
+    return std::get<typename M::Settings>(settings);
+  }
   template <class M>
-  const typename M::Settings& of() const { return std::get<typename M::Settings>(settings); }
+  const typename M::Settings& of() const {
+    return std::get<typename M::Settings>(settings);
+  }
 };
 
 // The rows of the table, in order.
@@ -89,7 +93,7 @@ nlohmann::json parameters_json(std::string_view id, const Params& params);
 
 // Calls f(info, field) for every field of every method's settings, in table order.
 template <class P, class F>
-  requires std::is_same_v<std::remove_const_t<P>, Params>
+requires std::is_same_v<std::remove_const_t<P>, Params>
 void for_each_field(P& params, F&& f) {
   Methods::for_each([&]<class M>(std::type_identity<M>) {
     auto& settings = std::get<typename M::Settings>(params.settings);

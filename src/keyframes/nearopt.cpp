@@ -169,7 +169,8 @@ SegmentCosts::SegmentCosts(const motion::ChannelMatrix& values, const std::vecto
                                 std::to_string(channels) + " channels");
   // Row by row (the values are row major), so every pass streams through memory once. Channels
   // that never change (fingers, eyes, weight 0) add exactly 0 to every cost: left out.
-  std::vector<double> lo(values.row(0).begin(), values.row(0).end()), hi = lo, mean(static_cast<std::size_t>(channels), 0.0);
+  std::vector<double> lo(values.row(0).begin(), values.row(0).end()), hi = lo,
+                                                                      mean(static_cast<std::size_t>(channels), 0.0);
   for (Eigen::Index t = 0; t < frames; ++t)
     for (Eigen::Index c = 0; c < channels; ++c) {
       const auto i = static_cast<std::size_t>(c);
@@ -228,8 +229,8 @@ double SegmentCosts::operator()(int a, int b) const {
   const Row xa(x_.row(a).data(), channels);
   const Row xb(x_.row(b).data(), channels);
   const auto s0 = Row(sum_x_.row(b).data(), channels) - Row(sum_x_.row(a + 1).data(), channels);
-  const auto s1 = (Row(sum_tx_.row(b).data(), channels) - Row(sum_tx_.row(a + 1).data(), channels)) -
-                  static_cast<double>(a) * s0;
+  const auto s1 =
+      (Row(sum_tx_.row(b).data(), channels) - Row(sum_tx_.row(a + 1).data(), channels)) - static_cast<double>(a) * s0;
   const auto beta = (xb - xa) * (1.0 / (b - a));
   const double cross = (xa * (n * xa - 2.0 * s0 + (2.0 * tau1) * beta) + beta * (tau2 * beta - 2.0 * s1)).sum();
   const double squares = sum_xx_[static_cast<std::size_t>(b)] - sum_xx_[static_cast<std::size_t>(a) + 1];

@@ -7,14 +7,15 @@
 
 #include <Eigen/Core>
 
-#include "motion/clip.hpp"
 #include "keyframes/method.hpp"
+#include "motion/clip.hpp"
 #include "motion/fk.hpp"
 
 namespace mocapkf::keyframes {
 
 struct Nearopt {
-  static constexpr MethodInfo info{"nearopt", "exactly K key frames within a few per cent of optimal's eq. 2 error, fast (ours)",
+  static constexpr MethodInfo info{"nearopt",
+                                   "exactly K key frames within a few per cent of optimal's eq. 2 error, fast (ours)",
                                    KUse::Required, Role::Ours};
   struct Settings {
     bool position_cost = false;  // minimise channel errors weighted by the joint-position error they cause
@@ -48,8 +49,8 @@ class SegmentCosts {
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   // Values centred per channel (prefix sums then stay small) and scaled by √w.
   Matrix x_;
-  Matrix sum_x_;    // row i: Σ_{s < i} x(s, ·)
-  Matrix sum_tx_;   // row i: Σ_{s < i} s · x(s, ·)
+  Matrix sum_x_;                // row i: Σ_{s < i} x(s, ·)
+  Matrix sum_tx_;               // row i: Σ_{s < i} s · x(s, ·)
   std::vector<double> sum_xx_;  // [i]: Σ_{s < i} Σ_c x(s, c)²
 };
 

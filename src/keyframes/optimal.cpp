@@ -75,7 +75,8 @@ std::vector<int> least_cost_keys(int frames, int k, int max_segment,
 }
 
 void Optimal::Settings::validate() const {
-  if (max_segment < 0) throw std::invalid_argument("optimal: max_segment must be >= 0, got " + std::to_string(max_segment));
+  if (max_segment < 0)
+    throw std::invalid_argument("optimal: max_segment must be >= 0, got " + std::to_string(max_segment));
 }
 
 std::vector<int> Optimal::select(const SelectionInput& input, const Request& request, const Settings& settings) {
@@ -85,8 +86,9 @@ std::vector<int> Optimal::select(const SelectionInput& input, const Request& req
   const int max_segment =
       settings.max_segment > 0 ? std::min(settings.max_segment, frames - 1) : automatic_max_segment(frames, k);
   if (static_cast<long long>(k - 1) * max_segment < frames - 1)
-    throw std::invalid_argument("optimal: " + std::to_string(k - 1) + " segments of at most " + std::to_string(max_segment) +
-                                " frames cannot cover the " + std::to_string(frames) + " frames of " + clip.source);
+    throw std::invalid_argument("optimal: " + std::to_string(k - 1) + " segments of at most " +
+                                std::to_string(max_segment) + " frames cannot cover the " + std::to_string(frames) +
+                                " frames of " + clip.source);
   // Raw interpolation: the cost of the values as stored (no unwrapping), as raw eq. 2 measures.
   const bool raw = request.interpolation == eval::Interpolation::Raw;
   const Trajectory u = raw ? Trajectory(clip.values) : Trajectory(eval::unwrap_rotation_channels(clip));

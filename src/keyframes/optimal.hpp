@@ -8,7 +8,8 @@
 namespace mocapkf::keyframes {
 
 struct Optimal {
-  static constexpr MethodInfo info{"optimal", "exactly K key frames of least eq. 2 error (dynamic programming; a bound)",
+  static constexpr MethodInfo info{"optimal",
+                                   "exactly K key frames of least eq. 2 error (dynamic programming; a bound)",
                                    KUse::Required, Role::Bound};
   struct Settings {
     int max_segment = 0;  // longest segment the DP considers, frames; 0: min(T − 1, max(4 T / K, 64))

@@ -22,7 +22,8 @@ Eigen::VectorXd pose_steps(const motion::Clip& clip) {
   if (frames < 2 || rotating.empty()) return steps;
 
   std::vector<Eigen::Quaterniond> previous(rotating.size());
-  for (std::size_t j = 0; j < rotating.size(); ++j) previous[j] = motion::local_quaternion(*rotating[j], clip.values.row(0).data());
+  for (std::size_t j = 0; j < rotating.size(); ++j)
+    previous[j] = motion::local_quaternion(*rotating[j], clip.values.row(0).data());
   for (int t = 1; t < frames; ++t) {
     const double* values = clip.values.row(t).data();
     double sum = 0.0;
@@ -54,8 +55,10 @@ std::vector<int> arc_length_frames(const Eigen::VectorXd& steps, int k) {
     while (t < frames - 1 && cumulative[t] < target) ++t;  // targets ascend: one pass overall
     int f = -1;
     for (int d = 0; f < 0; ++d) {  // nearest free frame; k − 2 ≤ frames − 2 leaves one
-      if (t + d < frames && !taken[static_cast<std::size_t>(t + d)]) f = t + d;
-      else if (t - d >= 0 && !taken[static_cast<std::size_t>(t - d)]) f = t - d;
+      if (t + d < frames && !taken[static_cast<std::size_t>(t + d)])
+        f = t + d;
+      else if (t - d >= 0 && !taken[static_cast<std::size_t>(t - d)])
+        f = t - d;
     }
     taken[static_cast<std::size_t>(f)] = 1;
     keys.push_back(f);

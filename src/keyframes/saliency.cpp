@@ -106,8 +106,10 @@ Eigen::VectorXd curve_saliency(const motion::ClipPositions& positions, const std
     double cached_sigma = -1.0;
     for (std::size_t i = 0; i < sigmas.size(); ++i) {
       const double sigma = sigmas[i];
-      if (sigma == cached_sigma) fine.swap(cached);
-      else gaussian_mean(sigma, fine);
+      if (sigma == cached_sigma)
+        fine.swap(cached);
+      else
+        gaussian_mean(sigma, fine);
       gaussian_mean(2.0 * sigma, coarse);
       squared.row(static_cast<Eigen::Index>(i)) +=
           (fine.middleRows(pad, frames) - coarse.middleRows(pad, frames)).rowwise().squaredNorm().transpose();
@@ -165,7 +167,8 @@ void Saliency::Settings::validate() const {
   if (sigmas_s.empty()) throw std::invalid_argument("saliency: no Gaussian scales given");
   for (double s : sigmas_s)
     if (!(s > 0.0)) throw std::invalid_argument("saliency: Gaussian scales must be > 0 s, got " + std::to_string(s));
-  if (!(min_gap_s >= 0.0)) throw std::invalid_argument("saliency: min_gap_s must be >= 0, got " + std::to_string(min_gap_s));
+  if (!(min_gap_s >= 0.0))
+    throw std::invalid_argument("saliency: min_gap_s must be >= 0, got " + std::to_string(min_gap_s));
 }
 
 std::vector<int> Saliency::select(const SelectionInput& input, const Request& request, const Settings& settings) {

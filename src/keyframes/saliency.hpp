@@ -11,7 +11,8 @@
 namespace mocapkf::keyframes {
 
 struct Saliency {
-  static constexpr MethodInfo info{"saliency", "curve saliency (Bulut & Capin): where the joint paths bend, across scales",
+  static constexpr MethodInfo info{"saliency",
+                                   "curve saliency (Bulut & Capin): where the joint paths bend, across scales",
                                    KUse::Required, Role::Baseline};
   struct Settings {
     std::vector<double> sigmas_s{0.025, 0.05, 0.1, 0.2};  // Gaussian scales, seconds

@@ -26,7 +26,8 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
   const auto joints = static_cast<Eigen::Index>(input.clip.skeleton.joints.size());
   if (input.positions.cols() != 3 * joints)
     throw std::invalid_argument("budget: positions of " + input.clip.source + " have " +
-                                std::to_string(input.positions.cols()) + " columns, expected " + std::to_string(3 * joints));
+                                std::to_string(input.positions.cols()) + " columns, expected " +
+                                std::to_string(3 * joints));
   if (!in_cm_ && !(height_ > 0.0))
     throw std::invalid_argument("budget: " + input.clip.source +
                                 " has neither a known length unit nor a skeleton height to scale the tolerance");
@@ -56,7 +57,8 @@ bool SegmentChecker::feasible(int a, int b) {
   queue(last_failure_);
   const int length = b - a;
   if (length - 1 > kLanes)
-    for (int k = 1; k < kLanes && static_cast<int>(frames_.size()) < kLanes; ++k) queue(a + static_cast<int>((static_cast<long long>(k) * length) / kLanes));
+    for (int k = 1; k < kLanes && static_cast<int>(frames_.size()) < kLanes; ++k)
+      queue(a + static_cast<int>((static_cast<long long>(k) * length) / kLanes));
   for (int t = a + 1; t < b; ++t) queue(t);
   for (const int t : frames_) queued_[static_cast<std::size_t>(t)] = 0;
   for (std::size_t from = 0; from < frames_.size(); from += kLanes)
@@ -75,7 +77,9 @@ bool SegmentChecker::within(std::size_t from, int count) {
   const std::size_t channels = static_cast<std::size_t>(input_.clip.channels());
   const std::size_t joints = input_.clip.skeleton.joints.size();
   // Lanes past `count` keep whatever they held: finite values, computed and ignored.
-  for (int i = 0; i < count; ++i) interpolator_.frame(frames_[from + static_cast<std::size_t>(i)], rows_.data() + static_cast<std::size_t>(i) * channels);
+  for (int i = 0; i < count; ++i)
+    interpolator_.frame(frames_[from + static_cast<std::size_t>(i)],
+                        rows_.data() + static_cast<std::size_t>(i) * channels);
   fk_.lanes(rows_.data(), positions_.data());
   for (int i = 0; i < count; ++i) {
     const int t = frames_[from + static_cast<std::size_t>(i)];

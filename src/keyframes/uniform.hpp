@@ -7,7 +7,8 @@
 namespace mocapkf::keyframes {
 
 struct Uniform {
-  static constexpr MethodInfo info{"uniform", "K frames evenly spaced in time (the baseline)", KUse::Required, Role::Baseline};
+  static constexpr MethodInfo info{"uniform", "K frames evenly spaced in time (the baseline)", KUse::Required,
+                                   Role::Baseline};
   struct Settings {
     template <class S, class F>
     static constexpr void fields(S&, F&&) {}

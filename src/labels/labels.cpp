@@ -120,9 +120,9 @@ MotionTypeRules MotionTypeRules::parse(std::string_view text, std::string_view s
     if (!valid_type(type))
       fail(source, number, "motion type '" + std::string(type) + "' must be one word (letters, digits, '_', '-')");
     try {
-      rules.rules_.push_back(Rule{std::regex(std::string(cells[0]), std::regex::ECMAScript | std::regex::icase |
-                                                                        std::regex::optimize),
-                                  std::string(type)});
+      rules.rules_.push_back(
+          Rule{std::regex(std::string(cells[0]), std::regex::ECMAScript | std::regex::icase | std::regex::optimize),
+               std::string(type)});
     } catch (const std::regex_error& e) {
       fail(source, number, "invalid pattern '" + std::string(cells[0]) + "': " + e.what());
     }
@@ -162,8 +162,10 @@ CmuTrialIndex CmuTrialIndex::parse(std::string_view text, std::string_view sourc
     if (number == 1 || trim(line).empty()) return;  // header
     const auto cells = split_tabs(line);
     if (cells.size() != 5)
-      fail(source, number, "expected 5 tab-separated columns (motion_id, subject, trial, description, "
-                           "subject_description), found " + std::to_string(cells.size()));
+      fail(source, number,
+           "expected 5 tab-separated columns (motion_id, subject, trial, description, "
+           "subject_description), found " +
+               std::to_string(cells.size()));
     const std::string id(trim(cells[0]));
     if (cmu_trial_from_path(id) != id) fail(source, number, "motion id '" + id + "' is not of the form NN_NN");
     index.trials_.insert_or_assign(id, CmuTrial{std::string(trim(cells[3])), std::string(trim(cells[4]))});
@@ -193,8 +195,7 @@ std::string cmu_trial_from_path(std::string_view path) {
   return padded(name.substr(0, subject_end)) + "_" + padded(name.substr(trial_start, i - trial_start));
 }
 
-Labeler::Labeler(CmuTrialIndex index, MotionTypeRules rules)
-    : index_(std::move(index)), rules_(std::move(rules)) {}
+Labeler::Labeler(CmuTrialIndex index, MotionTypeRules rules) : index_(std::move(index)), rules_(std::move(rules)) {}
 
 Labeler Labeler::builtin() { return Labeler(CmuTrialIndex::builtin(), MotionTypeRules::builtin()); }
 
@@ -216,8 +217,9 @@ void Labeler::add_labels(std::string_view text, std::string_view source) {
     first = false;
     if (header) return;
     if (cells.size() != 3)
-      fail(source, number, "expected 3 tab-separated columns (path-or-trial, description, type), found " +
-                               std::to_string(cells.size()));
+      fail(
+          source, number,
+          "expected 3 tab-separated columns (path-or-trial, description, type), found " + std::to_string(cells.size()));
     std::string key = normalised_key(cells[0]);
     const std::string_view description = trim(cells[1]);
     const std::string_view type = trim(cells[2]);

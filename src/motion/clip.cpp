@@ -22,7 +22,8 @@ Clip select_frames(const Clip& clip, const std::vector<int>& frames) {
   out.format = clip.format;
   out.source = clip.source;
   out.values.resize(static_cast<Eigen::Index>(frames.size()), clip.values.cols());
-  for (std::size_t i = 0; i < frames.size(); ++i) out.values.row(static_cast<Eigen::Index>(i)) = clip.values.row(frames[i]);
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    out.values.row(static_cast<Eigen::Index>(i)) = clip.values.row(frames[i]);
   return out;
 }
 
@@ -46,7 +47,8 @@ InsertedPose detect_inserted_pose(const Clip& clip) {
   for (const Joint& j : clip.skeleton.joints)
     for (std::size_t c = 0; c < j.channels.size(); ++c) {
       const auto column = static_cast<std::size_t>(j.first_channel) + c;
-      if (is_rotation(j.channels[c]) && hi[column] - lo[column] >= 1e-6) moving.push_back(static_cast<Eigen::Index>(column));
+      if (is_rotation(j.channels[c]) && hi[column] - lo[column] >= 1e-6)
+        moving.push_back(static_cast<Eigen::Index>(column));
     }
   if (moving.size() < 3) return {};
   const double count = static_cast<double>(moving.size());

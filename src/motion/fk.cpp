@@ -49,7 +49,10 @@ Eigen::Quaterniond local_quaternion(const Joint& joint, const double* frame_valu
 }
 
 ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
-    : skeleton_(&skeleton), channels_(static_cast<std::size_t>(skeleton.channel_count())), plan_(skeleton.joints.size()), global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {
+    : skeleton_(&skeleton),
+      channels_(static_cast<std::size_t>(skeleton.channel_count())),
+      plan_(skeleton.joints.size()),
+      global_(skeleton.joints.size(), Eigen::Matrix3d::Identity()) {
   for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
     const Joint& joint = skeleton.joints[j];
     JointPlan& p = plan_[j];
@@ -96,7 +99,8 @@ Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, in
     }
     if (*it == joint) break;  // its own rotation moves only its children
     for (int r = 0; r < p.rotations; ++r)
-      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)], frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
+      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
+                     frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
     if (p.has_axis) g = g * p.axis.transpose();
   }
   return x;
@@ -121,7 +125,8 @@ void ForwardKinematics::frame(const double* frame_values, Eigen::Ref<FramePositi
       g = p.has_axis ? Eigen::Matrix3d(parent * p.axis) : parent;
     }
     for (int r = 0; r < p.rotations; ++r)
-      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)], frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
+      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
+                     frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
     if (p.has_axis) g = g * p.axis.transpose();
   }
 }
@@ -159,8 +164,8 @@ constexpr std::size_t kQuad = 4;
 }  // namespace
 
 template <std::size_t B>
-[[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns, int n, BlockWorkspace& ws,
-                                                           double* out) {
+[[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns, int n,
+                                                            BlockWorkspace& ws, double* out) {
   static_assert(B % kQuad == 0, "a block is whole quads of frames");
   // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
   double* const rotation = ws.rotation.data();
@@ -195,33 +200,33 @@ template <std::size_t B>
     }
     if (p.parent < 0) {
       for (std::size_t a = 0; a < 3; ++a)
-        #pragma GCC unroll 4
+#pragma GCC unroll 4
         for (std::size_t i = 0; i < filled; i += kQuad) store(x + a * B + i, load(&translation[a][i]));
       for (std::size_t e = 0; e < 9; ++e) {
         const double value = p.has_axis ? p.axis(static_cast<Eigen::Index>(e % 3), static_cast<Eigen::Index>(e / 3))
                                         : (e % 4 == 0 ? 1.0 : 0.0);
-        #pragma GCC unroll 4
+#pragma GCC unroll 4
         for (std::size_t i = 0; i < filled; i += kQuad) store(g + e * B + i, splat(value));
       }
     } else {
       const double* pg = rotation + static_cast<std::size_t>(p.parent) * 9 * B;
       const double* px = position + static_cast<std::size_t>(p.parent) * 3 * B;
       for (std::size_t a = 0; a < 3; ++a)
-        #pragma GCC unroll 4
+#pragma GCC unroll 4
         for (std::size_t i = 0; i < filled; i += kQuad)
           store(x + a * B + i, load(px + a * B + i) + load(pg + a * B + i) * load(&translation[0][i]) +
                                    load(pg + (3 + a) * B + i) * load(&translation[1][i]) +
                                    load(pg + (6 + a) * B + i) * load(&translation[2][i]));
       if (p.leaf) continue;  // end sites and other leaves: only their position matters
-      if (p.has_axis) {  // g = parent · C
+      if (p.has_axis) {      // g = parent · C
         for (std::size_t b = 0; b < 3; ++b)
           for (std::size_t a = 0; a < 3; ++a) {
             const auto column = static_cast<Eigen::Index>(b);
             const Quad c0 = splat(p.axis(0, column)), c1 = splat(p.axis(1, column)), c2 = splat(p.axis(2, column));
-            #pragma GCC unroll 4
+#pragma GCC unroll 4
             for (std::size_t i = 0; i < filled; i += kQuad)
-              store(g + (3 * b + a) * B + i, load(pg + a * B + i) * c0 + load(pg + (3 + a) * B + i) * c1 +
-                                                 load(pg + (6 + a) * B + i) * c2);
+              store(g + (3 * b + a) * B + i,
+                    load(pg + a * B + i) * c0 + load(pg + (3 + a) * B + i) * c1 + load(pg + (6 + a) * B + i) * c2);
           }
       }
     }
@@ -247,7 +252,7 @@ template <std::size_t B>
         const double* fj = from + (3 * cj + a) * B;
         double* gi = g + (3 * ci + a) * B;
         double* gj = g + (3 * cj + a) * B;
-        #pragma GCC unroll 4
+#pragma GCC unroll 4
         for (std::size_t i = 0; i < filled; i += kQuad) {
           const Quad vi = load(fi + i), vj = load(fj + i), ci4 = load(c + i), si4 = load(s + i);
           store(gi + i, ci4 * vi + si4 * vj);
@@ -256,7 +261,7 @@ template <std::size_t B>
       }
     }
     if (p.has_axis) {  // g ← g · Cᵀ
-      #pragma GCC unroll 4
+#pragma GCC unroll 4
       for (std::size_t i = 0; i < filled; i += kQuad) {
         Quad m[9];
         for (std::size_t e = 0; e < 9; ++e) m[e] = load(g + e * B + i);
@@ -300,9 +305,7 @@ void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positio
                static_cast<int>(std::min<Eigen::Index>(kBlock, values.rows() - first)), positions.row(first).data());
 }
 
-void ForwardKinematics::lanes(const double* rows, double* out) {
-  lanes_block(rows, channels_, out);
-}
+void ForwardKinematics::lanes(const double* rows, double* out) { lanes_block(rows, channels_, out); }
 
 // The two entry points of the blocked kernel, each compiled for AVX2 and for the x86-64 baseline
 // and picked at load time (like sincos_degrees): the kernel is inlined into both, so a lane of

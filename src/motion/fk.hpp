@@ -49,10 +49,10 @@ class ForwardKinematics {
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     std::array<int, 3> position_column{-1, -1, -1};  // per axis; -1 keeps the offset
     int rotations = 0;
-    std::array<int, 3> rotation_column{};              // in composition order
+    std::array<int, 3> rotation_column{};  // in composition order
     std::array<Axis, 3> rotation_axis{};
-    bool has_axis = false;                             // ASF bone axis C present
-    bool leaf = false;                                 // no child: its rotation is never needed
+    bool has_axis = false;  // ASF bone axis C present
+    bool leaf = false;      // no child: its rotation is never needed
     Eigen::Matrix3d axis = Eigen::Matrix3d::Identity();
   };
 

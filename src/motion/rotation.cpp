@@ -9,10 +9,18 @@ namespace mocapkf::motion {
 const std::array<EulerOrder, 12>& all_euler_orders() {
   using A = Axis;
   static const std::array<EulerOrder, 12> orders{{
-      {{A::X, A::Y, A::Z}}, {{A::X, A::Z, A::Y}}, {{A::Y, A::X, A::Z}},
-      {{A::Y, A::Z, A::X}}, {{A::Z, A::X, A::Y}}, {{A::Z, A::Y, A::X}},
-      {{A::X, A::Y, A::X}}, {{A::X, A::Z, A::X}}, {{A::Y, A::X, A::Y}},
-      {{A::Y, A::Z, A::Y}}, {{A::Z, A::X, A::Z}}, {{A::Z, A::Y, A::Z}},
+      {{A::X, A::Y, A::Z}},
+      {{A::X, A::Z, A::Y}},
+      {{A::Y, A::X, A::Z}},
+      {{A::Y, A::Z, A::X}},
+      {{A::Z, A::X, A::Y}},
+      {{A::Z, A::Y, A::X}},
+      {{A::X, A::Y, A::X}},
+      {{A::X, A::Z, A::X}},
+      {{A::Y, A::X, A::Y}},
+      {{A::Y, A::Z, A::Y}},
+      {{A::Z, A::X, A::Z}},
+      {{A::Z, A::Y, A::Z}},
   }};
   return orders;
 }

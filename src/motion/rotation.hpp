@@ -22,7 +22,7 @@ struct EulerOrder {
 
 // All 12 orders: the 6 Tait-Bryan (XYZ, XZY, ...) and the 6 proper Euler (XYX, XZX, ...).
 const std::array<EulerOrder, 12>& all_euler_orders();
-std::string to_string(EulerOrder order);                  // "ZXY"
+std::string to_string(EulerOrder order);                         // "ZXY"
 bool parse_euler_order(std::string_view text, EulerOrder& out);  // "zxy" or "ZXY"; false if invalid
 
 Eigen::Matrix3d axis_rotation(Axis axis, double angle_rad);

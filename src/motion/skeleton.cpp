@@ -21,9 +21,7 @@ std::optional<ChannelKind> parse_channel_kind(std::string_view name) {
 int Joint::rotation_channel_count() const {
   return static_cast<int>(std::count_if(channels.begin(), channels.end(), is_rotation));
 }
-int Joint::position_channel_count() const {
-  return static_cast<int>(channels.size()) - rotation_channel_count();
-}
+int Joint::position_channel_count() const { return static_cast<int>(channels.size()) - rotation_channel_count(); }
 
 int Skeleton::channel_count() const {
   int n = 0;

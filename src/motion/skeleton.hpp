@@ -17,7 +17,7 @@ enum class ChannelKind : std::uint8_t { Xposition, Yposition, Zposition, Xrotati
 
 constexpr bool is_rotation(ChannelKind c) { return c >= ChannelKind::Xrotation; }
 constexpr Axis axis_of(ChannelKind c) { return static_cast<Axis>(static_cast<int>(c) % 3); }
-std::string_view to_string(ChannelKind c);                          // "Xposition"
+std::string_view to_string(ChannelKind c);                             // "Xposition"
 std::optional<ChannelKind> parse_channel_kind(std::string_view name);  // BVH spelling
 
 struct Joint {
@@ -48,7 +48,7 @@ struct Skeleton {
   double unit_to_cm = 0.0;  // file length unit in cm, 0 when unknown
 
   int channel_count() const;
-  int joint_count() const;     // joints that are not end sites
+  int joint_count() const;  // joints that are not end sites
   int end_site_count() const;
   // Index of the joint (or end site) of that exact name, or -1.
   int find(std::string_view name) const;

@@ -64,8 +64,8 @@ struct Panel {
   double y(double value) const { return top + height - (value - y0) / (y1 - y0) * height; }
 };
 
-void polyline(std::ostringstream& svg, const Panel& p, const std::vector<int>& frames, const std::vector<double>& values,
-              const std::string& style) {
+void polyline(std::ostringstream& svg, const Panel& p, const std::vector<int>& frames,
+              const std::vector<double>& values, const std::string& style) {
   svg << "<polyline fill=\"none\" " << style << " points=\"";
   for (std::size_t t = 0; t < values.size() && t < frames.size(); ++t)
     svg << num(p.x(frames[t])) << ',' << num(p.y(values[t])) << ' ';
@@ -74,7 +74,8 @@ void polyline(std::ostringstream& svg, const Panel& p, const std::vector<int>& f
 
 void polyline(std::ostringstream& svg, const Panel& p, const Eigen::VectorXd& values, const std::string& style) {
   svg << "<polyline fill=\"none\" " << style << " points=\"";
-  for (Eigen::Index t = 0; t < values.size(); ++t) svg << num(p.x(static_cast<double>(t))) << ',' << num(p.y(values[t])) << ' ';
+  for (Eigen::Index t = 0; t < values.size(); ++t)
+    svg << num(p.x(static_cast<double>(t))) << ',' << num(p.y(values[t])) << ' ';
   svg << "\"/>\n";
 }
 
@@ -106,8 +107,8 @@ void axes(std::ostringstream& svg, const Panel& p, double frame_time, bool x_lab
       << num(p.height) << "\" fill=\"none\" stroke=\"#444\"/>\n";
   const double xs = nice_step(p.x1 - p.x0, 10);
   for (double f = std::ceil(p.x0 / xs) * xs; f <= p.x1 + 1e-9; f += xs) {
-    svg << "<line x1=\"" << num(p.x(f)) << "\" y1=\"" << num(p.top + p.height) << "\" x2=\"" << num(p.x(f)) << "\" y2=\""
-        << num(p.top + p.height + 4) << "\" stroke=\"#444\"/>\n";
+    svg << "<line x1=\"" << num(p.x(f)) << "\" y1=\"" << num(p.top + p.height) << "\" x2=\"" << num(p.x(f))
+        << "\" y2=\"" << num(p.top + p.height + 4) << "\" stroke=\"#444\"/>\n";
     if (x_labels)
       svg << "<text x=\"" << num(p.x(f)) << "\" y=\"" << num(p.top + p.height + 16)
           << "\" text-anchor=\"middle\" font-size=\"11\">" << static_cast<long>(std::lround(f)) << "</text>\n";
@@ -121,8 +122,8 @@ void axes(std::ostringstream& svg, const Panel& p, double frame_time, bool x_lab
     svg << "<line x1=\"" << num(p.left - 4) << "\" y1=\"" << num(p.y(v)) << "\" x2=\"" << num(p.left) << "\" y2=\""
         << num(p.y(v)) << "\" stroke=\"#444\"/>\n";
     if (y_labels)
-      svg << "<text x=\"" << num(p.left - 7) << "\" y=\"" << num(p.y(v) + 4) << "\" text-anchor=\"end\" font-size=\"11\">"
-          << num(v, ys < 0.1 ? 2 : 1) << "</text>\n";
+      svg << "<text x=\"" << num(p.left - 7) << "\" y=\"" << num(p.y(v) + 4)
+          << "\" text-anchor=\"end\" font-size=\"11\">" << num(v, ys < 0.1 ? 2 : 1) << "</text>\n";
   }
 }
 
@@ -139,7 +140,8 @@ void asterisk(std::ostringstream& svg, double x, double y, double r, const std::
 std::pair<double, double> padded_range(const std::vector<double>& a, const std::vector<double>& b) {
   double lo = a.empty() ? 0.0 : *std::min_element(a.begin(), a.end());
   double hi = a.empty() ? 1.0 : *std::max_element(a.begin(), a.end());
-  if (!b.empty()) lo = std::min(lo, *std::min_element(b.begin(), b.end())), hi = std::max(hi, *std::max_element(b.begin(), b.end()));
+  if (!b.empty())
+    lo = std::min(lo, *std::min_element(b.begin(), b.end())), hi = std::max(hi, *std::max_element(b.begin(), b.end()));
   if (!(hi > lo)) lo -= 1, hi += 1;
   const double pad = 0.06 * (hi - lo);
   return {lo - pad, hi + pad};
@@ -147,7 +149,7 @@ std::pair<double, double> padded_range(const std::vector<double>& a, const std::
 
 const char* const kDistanceNames[9] = {"d1 left leg bend", "d2 right leg bend", "d3 feet apart",
                                        "d4 left arm bend", "d5 right arm bend", "d6 bending down",
-                                       "d7 head nod", "d8 left arm swing", "d9 right arm swing"};
+                                       "d7 head nod",      "d8 left arm swing", "d9 right arm swing"};
 
 }  // namespace
 
@@ -183,10 +185,12 @@ std::string feature_curve_svg(const CurveData& c, const std::vector<KeyMarks>& m
   axes(svg, p, frame_time, true, true);
   svg << "<text x=\"18\" y=\"" << num(p.top + p.height / 2) << "\" font-size=\"12\" transform=\"rotate(-90 18 "
       << num(p.top + p.height / 2) << ")\" text-anchor=\"middle\">feature curve c(t)</text>\n";
-  if (c.projected.size() == c.smoothed.size()) polyline(svg, p, c.frames, c.projected, "stroke=\"#bbb\" stroke-width=\"1\"");
+  if (c.projected.size() == c.smoothed.size())
+    polyline(svg, p, c.frames, c.projected, "stroke=\"#bbb\" stroke-width=\"1\"");
   polyline(svg, p, c.frames, c.smoothed, "stroke=\"#1f77b4\" stroke-width=\"1.8\"");
   for (int f : c.candidates)
-    svg << "<circle class=\"candidate\" cx=\"" << num(p.x(f)) << "\" cy=\"" << num(p.y(value_at(c.frames, c.smoothed, f)))
+    svg << "<circle class=\"candidate\" cx=\"" << num(p.x(f)) << "\" cy=\""
+        << num(p.y(value_at(c.frames, c.smoothed, f)))
         << "\" r=\"5\" fill=\"none\" stroke=\"#1f3fb4\" stroke-width=\"1.4\"/>\n";
   const std::string key_colour = primary.empty() ? "#d62728" : method_colour(primary);
   if (!marks.empty())
@@ -194,15 +198,18 @@ std::string feature_curve_svg(const CurveData& c, const std::vector<KeyMarks>& m
 
   // Legend, top right inside the panel.
   const double lx = p.left + p.width - 190, ly = p.top + 12;
-  svg << "<rect x=\"" << num(lx - 8) << "\" y=\"" << num(ly - 4) << "\" width=\"190\" height=\"74\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n"
-      << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly + 8) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly + 8)
-      << "\" stroke=\"#1f77b4\" stroke-width=\"1.8\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 12)
-      << "\" font-size=\"12\">Lowess-smoothed curve</text>\n";
+  svg << "<rect x=\"" << num(lx - 8) << "\" y=\"" << num(ly - 4)
+      << "\" width=\"190\" height=\"74\" fill=\"white\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n"
+      << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly + 8) << "\" x2=\"" << num(lx + 22) << "\" y2=\""
+      << num(ly + 8) << "\" stroke=\"#1f77b4\" stroke-width=\"1.8\"/><text x=\"" << num(lx + 30) << "\" y=\""
+      << num(ly + 12) << "\" font-size=\"12\">Lowess-smoothed curve</text>\n";
   if (c.projected.size() == c.smoothed.size())
-    svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly + 24) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly + 24)
-        << "\" stroke=\"#bbb\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 28) << "\" font-size=\"12\">PCA curve</text>\n";
-  svg << "<circle cx=\"" << num(lx + 11) << "\" cy=\"" << num(ly + 40) << "\" r=\"5\" fill=\"none\" stroke=\"#1f3fb4\"/><text x=\""
-      << num(lx + 30) << "\" y=\"" << num(ly + 44) << "\" font-size=\"12\">candidates (extrema)</text>\n";
+    svg << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly + 24) << "\" x2=\"" << num(lx + 22) << "\" y2=\""
+        << num(ly + 24) << "\" stroke=\"#bbb\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 28)
+        << "\" font-size=\"12\">PCA curve</text>\n";
+  svg << "<circle cx=\"" << num(lx + 11) << "\" cy=\"" << num(ly + 40)
+      << "\" r=\"5\" fill=\"none\" stroke=\"#1f3fb4\"/><text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 44)
+      << "\" font-size=\"12\">candidates (extrema)</text>\n";
   asterisk(svg, lx + 11, ly + 56, 6, key_colour);
   svg << "<text x=\"" << num(lx + 30) << "\" y=\"" << num(ly + 60) << "\" font-size=\"12\">key frames"
       << (primary.empty() ? "" : " (" + xml_escape(primary) + ")") << "</text>\n";
@@ -212,9 +219,10 @@ std::string feature_curve_svg(const CurveData& c, const std::vector<KeyMarks>& m
     const KeyMarks& m = marks[static_cast<std::size_t>(r)];
     const double y = rows_top + r * row_h;
     const std::string colour = method_colour(m.method);
-    svg << "<text x=\"" << num(p.left - 7) << "\" y=\"" << num(y + 11) << "\" text-anchor=\"end\" font-size=\"11\" fill=\""
-        << colour << "\">" << xml_escape(m.method) << "</text>\n<line x1=\"" << num(p.left) << "\" y1=\"" << num(y + 7)
-        << "\" x2=\"" << num(p.left + p.width) << "\" y2=\"" << num(y + 7) << "\" stroke=\"#eee\"/>\n<path class=\"ticks\" d=\"";
+    svg << "<text x=\"" << num(p.left - 7) << "\" y=\"" << num(y + 11)
+        << "\" text-anchor=\"end\" font-size=\"11\" fill=\"" << colour << "\">" << xml_escape(m.method)
+        << "</text>\n<line x1=\"" << num(p.left) << "\" y1=\"" << num(y + 7) << "\" x2=\"" << num(p.left + p.width)
+        << "\" y2=\"" << num(y + 7) << "\" stroke=\"#eee\"/>\n<path class=\"ticks\" d=\"";
     for (int f : m.frames) svg << 'M' << num(p.x(f)) << ',' << num(y + 1) << "v12";
     svg << "\" stroke=\"" << colour << "\" stroke-width=\"2\"/>\n";
   }
@@ -325,7 +333,8 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
   const std::size_t joints = parents.size();
   std::vector<std::vector<std::size_t>> children(joints);
   for (std::size_t j = 0; j < joints; ++j)
-    if (parents[j] >= 0 && static_cast<std::size_t>(parents[j]) < joints) children[static_cast<std::size_t>(parents[j])].push_back(j);
+    if (parents[j] >= 0 && static_cast<std::size_t>(parents[j]) < joints)
+      children[static_cast<std::size_t>(parents[j])].push_back(j);
   double floor = 0.0, top = 1.0;
   bool first = true;
   for (const Pose& p : poses)
@@ -344,12 +353,13 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
   std::ostringstream svg;
   svg << svg_open(width, full_h, o.standalone, "poses");
   if (!o.title.empty())
-    svg << "<text x=\"" << num(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">" << xml_escape(o.title)
-        << "</text>\n";
+    svg << "<text x=\"" << num(width / 2) << "\" y=\"24\" text-anchor=\"middle\" font-size=\"15\">"
+        << xml_escape(o.title) << "</text>\n";
   const double stroke = std::max(1.0, cell / 60);
   // The figures' style once for the strip (hundreds of figures for a long clip's budget keys):
   // the bones take the group's stroke, the labels turn it off.
-  svg << "<g stroke=\"" << o.colour << "\" stroke-width=\"" << num(stroke) << "\" stroke-linecap=\"round\" fill=\"none\"";
+  svg << "<g stroke=\"" << o.colour << "\" stroke-width=\"" << num(stroke)
+      << "\" stroke-linecap=\"round\" fill=\"none\"";
   if (o.labels) svg << " font-size=\"11\" text-anchor=\"middle\"><style>.poses g text{fill:#444;stroke:none}</style";
   svg << ">\n";
   for (std::size_t i = 0; i < poses.size(); ++i) {
@@ -364,8 +374,8 @@ std::string key_poses_svg(const std::vector<int>& parents, const std::vector<Pos
         << num(oy, 0) << "\" x2=\"" << num(ox + cell / 2 - 6, 0) << "\" y2=\"" << num(oy, 0)
         << "\" stroke=\"#ccc\" stroke-width=\"1\"/><path d=\"" << figure_path(parents, children, X, Y) << "\"/>";
     if (o.labels)
-      svg << "<text x=\"" << num(ox, 0) << "\" y=\"" << num(oy + 17, 0) << "\">" << p.frame << " · " << num(p.seconds, 2)
-          << " s</text>";
+      svg << "<text x=\"" << num(ox, 0) << "\" y=\"" << num(oy + 17, 0) << "\">" << p.frame << " · "
+          << num(p.seconds, 2) << " s</text>";
     svg << "</g>\n";
   }
   svg << "</g>\n";

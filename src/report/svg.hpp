@@ -23,11 +23,11 @@ struct KeyMarks {
 };
 
 struct CurveData {
-  std::vector<int> frames;         // sample positions (analysed frames), sorted
-  std::vector<double> smoothed;    // the Lowess curve at `frames`
-  std::vector<double> projected;   // the unsmoothed curve at `frames`, or empty
-  std::vector<int> candidates;     // extrema, analysed frames
-  Eigen::MatrixXd distances;       // 9 × T raw distances at every frame, or empty
+  std::vector<int> frames;        // sample positions (analysed frames), sorted
+  std::vector<double> smoothed;   // the Lowess curve at `frames`
+  std::vector<double> projected;  // the unsmoothed curve at `frames`, or empty
+  std::vector<int> candidates;    // extrema, analysed frames
+  Eigen::MatrixXd distances;      // 9 × T raw distances at every frame, or empty
   int analysed_frames = 0;
   double explained_variance = 0.0;
 };
@@ -36,7 +36,7 @@ struct CurvePlotOptions {
   std::string title;            // usually the clip's file name
   bool with_distances = false;  // the nine raw distances in small panels under the curve
   int width = 960;
-  bool standalone = true;       // an SVG file (XML prolog, white background) or inline markup
+  bool standalone = true;  // an SVG file (XML prolog, white background) or inline markup
 };
 
 // The paper's Fig. 2: the smoothed feature curve (and the unsmoothed one, faint), the
@@ -46,15 +46,15 @@ std::string feature_curve_svg(const CurveData& curve, const std::vector<KeyMarks
                               const CurvePlotOptions& options);
 
 // The same for a fresh analysis (made with keep_curve = true), marking `method`'s key frames.
-std::string feature_curve_svg(const analysis::ClipAnalysis& analysis, std::size_t method,
-                              double frame_time, const CurvePlotOptions& options);
+std::string feature_curve_svg(const analysis::ClipAnalysis& analysis, std::size_t method, double frame_time,
+                              const CurvePlotOptions& options);
 
 // ---- Key poses ------------------------------------------------------------------------------
 
 struct Pose {
-  int frame = 0;             // the label: file frame number
+  int frame = 0;  // the label: file frame number
   double seconds = 0.0;
-  std::vector<double> xyz;   // x, y, z per joint, in skeleton heights; y is up
+  std::vector<double> xyz;  // x, y, z per joint, in skeleton heights; y is up
 };
 
 // Screen x = ax·x + az·z (a horizontal unit vector); screen y is the world's y.
@@ -68,11 +68,11 @@ struct Camera {
 Camera side_camera(const std::vector<Pose>& poses);
 
 struct PoseStripOptions {
-  std::string title;            // empty: no title line
+  std::string title;  // empty: no title line
   std::string colour = "#333";
-  double cell = 120;            // px per figure
-  int columns = 8;              // figures per row
-  bool labels = true;           // frame number and time under each figure
+  double cell = 120;   // px per figure
+  int columns = 8;     // figures per row
+  bool labels = true;  // frame number and time under each figure
   bool standalone = true;
 };
 

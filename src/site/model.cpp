@@ -21,7 +21,8 @@ std::string_view to_string(SourceState state) {
 std::string slug_of(const std::string& path) {
   std::string stem;
   for (char c : path) {
-    const bool safe = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
+    const bool safe =
+        (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '-' || c == '_';
     stem.push_back(safe ? c : '_');
   }
   if (stem.size() > 80) stem = stem.substr(stem.size() - 80);
@@ -65,7 +66,8 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
       page.run_params = it->second;
     }
     std::filesystem::path root;
-    if (options.library) root = *options.library;
+    if (options.library)
+      root = *options.library;
     else if (page.run_params.is_object() && page.run_params.contains("dir") && page.run_params["dir"].is_string())
       root = page.run_params["dir"].get<std::string>();
     if (!root.empty()) {
@@ -75,7 +77,8 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
     for (const db::MethodStats& m : d.clip.methods) {
       methods.insert(m.method);
       const eval::Metrics& x = m.metrics;
-      if (page.cm_per_unit == 0.0 && std::isfinite(x.pos_mean_cm) && x.pos_mean > 0) page.cm_per_unit = x.pos_mean_cm / x.pos_mean;
+      if (page.cm_per_unit == 0.0 && std::isfinite(x.pos_mean_cm) && x.pos_mean > 0)
+        page.cm_per_unit = x.pos_mean_cm / x.pos_mean;
     }
     const auto a = model.assets.find(d.clip.id);
     page.assets = a == model.assets.end() ? nullptr : &a->second;

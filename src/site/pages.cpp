@@ -58,7 +58,6 @@ ErrorUnit error_unit(const ClipPage& page) {
   return unit;
 }
 
-
 std::string head(const std::string& title, const std::string& prefix) {
   return "<!doctype html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
          "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
@@ -105,7 +104,8 @@ std::string thumbnail_svg(const ClipPage& page, const SiteModel& model) {
   if (m) {  // up to five, evenly spread over the key frames
     const std::size_t n = m->frames.size(), shown = std::min<std::size_t>(5, n);
     for (std::size_t i = 0; i < shown; ++i)
-      frames.push_back(m->frames[shown == 1 ? 0 : static_cast<std::size_t>(std::lround(i * (n - 1.0) / (shown - 1.0)))]);
+      frames.push_back(
+          m->frames[shown == 1 ? 0 : static_cast<std::size_t>(std::lround(i * (n - 1.0) / (shown - 1.0)))]);
   }
   report::PoseStripOptions o;
   o.cell = 30;
@@ -126,7 +126,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   std::ostringstream h;
   h << head(name + " · mocapkf", "../") << "<body class=\"clip-page\" data-slug=\"" << page.slug << "\" data-source=\""
     << to_string(page.source_state) << "\">\n"
-    << "<header class=\"top\"><a class=\"brand\" href=\"../index.html\">mocapkf</a><a href=\"../index.html\">← library</a></header>\n<main>\n"
+    << "<header class=\"top\"><a class=\"brand\" href=\"../index.html\">mocapkf</a><a href=\"../index.html\">← "
+       "library</a></header>\n<main>\n"
     << "<h1>" << html_escape(name) << " <span class=\"type\">" << html_escape(c.motion_type) << "</span></h1>\n";
   if (!c.description.empty()) h << "<p class=\"desc\">" << html_escape(c.description) << "</p>\n";
   if (page.source_state == SourceState::Changed)
@@ -160,8 +161,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
 
   // Metrics per method, best value per column marked.
   h << "<section><h2>Methods</h2>\n<table class=\"methods\"><thead><tr><th>method</th><th>K</th><th>ratio %</th>"
-       "<th>eq. 2 error</th><th>mean error (" << unit.label() << ")</th><th>max error (" << unit.label()
-    << ")</th></tr></thead><tbody>\n";
+       "<th>eq. 2 error</th><th>mean error ("
+    << unit.label() << ")</th><th>max error (" << unit.label() << ")</th></tr></thead><tbody>\n";
   auto best_of = [&](auto get) {
     double best = std::numeric_limits<double>::infinity();
     for (const db::MethodStats& m : c.methods)
@@ -181,15 +182,16 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   for (const std::string& name_m : model.methods) {
     const db::MethodStats* m = find_method(page, name_m);
     if (!m) continue;
-    h << "<tr><td>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << "</td><td>" << m->metrics.k
-      << "</td>";
+    h << "<tr><td>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << "</td><td>"
+      << m->metrics.k << "</td>";
     cell(get_ratio(*m), best_ratio, 2);
     cell(get_paper(*m), best_paper, 4);
     cell(get_mean(*m), best_mean, 2);
     cell(get_max(*m), best_max, 2);
     h << "</tr>\n";
   }
-  h << "</tbody></table><p class=\"note\">Best value per column in bold. Errors are joint positions of the clip rebuilt "
+  h << "</tbody></table><p class=\"note\">Best value per column in bold. Errors are joint positions of the clip "
+       "rebuilt "
        "from the key frames against the original, after forward kinematics.</p></section>\n";
 
   // Key-pose strips, one camera and one scale for the whole clip.
@@ -205,10 +207,10 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
       o.columns = static_cast<int>(poses.size());
       o.colour = report::method_colour(m->method);
       o.standalone = false;
-      h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->metrics.k << "\"><h3>"
-        << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << " <span class=\"muted\">K = " << m->metrics.k
-        << "</span></h3><div class=\"scroll\">" << report::key_poses_svg(page.assets->parents, poses, camera, o)
-        << "</div></div>\n";
+      h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->metrics.k
+        << "\"><h3>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method)
+        << " <span class=\"muted\">K = " << m->metrics.k << "</span></h3><div class=\"scroll\">"
+        << report::key_poses_svg(page.assets->parents, poses, camera, o) << "</div></div>\n";
     }
   } else {
     h << "<p class=\"muted\">No stored key poses.</p>\n";
@@ -246,9 +248,11 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
          "<div class=\"controls\"><label>method <select id=\"method\">";
     for (const std::string& name_m : model.methods)
       if (find_method(page, name_m)) h << "<option>" << html_escape(name_m) << "</option>";
-    h << "</select></label><label>speed <select id=\"speed\"><option value=\"0.25\">¼×</option><option value=\"0.5\">½×</option>"
+    h << "</select></label><label>speed <select id=\"speed\"><option value=\"0.25\">¼×</option><option "
+         "value=\"0.5\">½×</option>"
          "<option value=\"1\" selected>1×</option><option value=\"2\">2×</option></select></label>"
-         "<label><input id=\"overlay\" type=\"checkbox\"> overlay</label><span id=\"error\" class=\"counter\"></span></div>\n"
+         "<label><input id=\"overlay\" type=\"checkbox\"> overlay</label><span id=\"error\" "
+         "class=\"counter\"></span></div>\n"
          "<canvas id=\"stage\" width=\"960\" height=\"360\"></canvas>\n<div id=\"timeline\" class=\"timeline\"></div>\n"
          "<p class=\"legend\"><span class=\"swatch\" style=\"background:#333\"></span>original "
          "<span class=\"swatch\" id=\"rebuilt-swatch\"></span><span id=\"rebuilt-name\">rebuilt</span> "
@@ -264,8 +268,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   h << "<section><h2>Export</h2>\n<pre class=\"cmd\">";
   for (const std::string& name_m : model.methods)
     if (find_method(page, name_m))
-      h << html_escape("mocapkf export '" + c.path + "' --db '" + db + "' --method " + name_m + " --keyframes " + stem + "-" +
-                       name_m + "-keys.bvh --reconstructed " + stem + "-" + name_m + "-rebuilt.bvh")
+      h << html_escape("mocapkf export '" + c.path + "' --db '" + db + "' --method " + name_m + " --keyframes " + stem +
+                       "-" + name_m + "-keys.bvh --reconstructed " + stem + "-" + name_m + "-rebuilt.bvh")
         << '\n';
   h << "</pre></section>\n</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
   return h.str();
@@ -277,11 +281,16 @@ std::string library_data_js(const SiteModel& model) {
   lib["db"] = model.db_path.string();
   json methods = json::array();
   for (const std::string& m : model.methods)
-    methods.push_back({{"name", m}, {"role", std::string(keyframes::role_label(m))}, {"colour", report::method_colour(m)}});
+    methods.push_back(
+        {{"name", m}, {"role", std::string(keyframes::role_label(m))}, {"colour", report::method_colour(m)}});
   lib["methods"] = methods;
   auto summary_row = [](const db::SummaryRow& r) {
-    return json{{"type", r.motion_type}, {"method", r.method}, {"clips", r.clips}, {"frames", r.frames},
-                {"hours", r.hours}, {"median_ratio", r.median_ratio_pct},
+    return json{{"type", r.motion_type},
+                {"method", r.method},
+                {"clips", r.clips},
+                {"frames", r.frames},
+                {"hours", r.hours},
+                {"median_ratio", r.median_ratio_pct},
                 {"mean_paper", r.mean_paper_error ? json(*r.mean_paper_error) : json()},
                 {"mean_pct", r.mean_pos_mean_pct ? json(*r.mean_pos_mean_pct) : json()},
                 {"max_pct", r.max_pos_max_pct ? json(*r.max_pos_max_pct) : json()},
@@ -301,11 +310,13 @@ std::string library_data_js(const SiteModel& model) {
   };
   for (const ClipPage& p : model.clips) {
     const db::ClipRow& c = p.detail.clip;
-    json row = {p.slug, c.trial, c.description, c.motion_type, c.frames, c.fps, c.path, std::string(to_string(p.source_state))};
+    json row = {p.slug,   c.trial, c.description, c.motion_type,
+                c.frames, c.fps,   c.path,        std::string(to_string(p.source_state))};
     for (const std::string& name : model.methods) {
       const db::MethodStats* m = find_method(p, name);
       row.push_back(m ? json{m->metrics.k, std::round(m->metrics.ratio_pct * 100) / 100,
-                             rounded(eval::known(m->metrics.pos_mean_pct), 1000), rounded(eval::known(m->metrics.pos_max_pct), 1000)}
+                             rounded(eval::known(m->metrics.pos_mean_pct), 1000),
+                             rounded(eval::known(m->metrics.pos_max_pct), 1000)}
                       : json());
     }
     clips.push_back(std::move(row));
@@ -321,16 +332,22 @@ std::string library_page_html(const SiteModel& model) {
   std::ostringstream h;
   h << head("mocapkf · " + model.db_path.filename().string(), "") << "<body class=\"library-page\">\n"
     << "<header class=\"top\"><a class=\"brand\" href=\"index.html\">mocapkf</a><span class=\"muted\">"
-    << html_escape(model.db_path.filename().string()) << " · " << model.clips.size() << " clips</span></header>\n<main>\n"
+    << html_escape(model.db_path.filename().string()) << " · " << model.clips.size()
+    << " clips</span></header>\n<main>\n"
     << "<h1>Library</h1>\n<p class=\"lead\" id=\"lead\"></p>\n"
     << "<section><h2>Methods by motion type</h2>\n<p class=\"note\">Mean joint-position error per motion type "
        "(% of skeleton height); shorter is better. Each panel is one motion type, one bar per method.</p>\n"
-       "<div id=\"chart\" class=\"chart\"></div>\n<details open><summary>table</summary><div class=\"scroll\"><table id=\"summary\" class=\"summary\"></table></div></details></section>\n"
-    << "<section><h2>Clips</h2>\n<div class=\"filters\"><input id=\"search\" type=\"search\" placeholder=\"search descriptions "
-       "(e.g. jump* playground)\" aria-label=\"search\"><select id=\"type\" aria-label=\"motion type\"><option value=\"\">all types</option></select>"
+       "<div id=\"chart\" class=\"chart\"></div>\n<details open><summary>table</summary><div class=\"scroll\"><table "
+       "id=\"summary\" class=\"summary\"></table></div></details></section>\n"
+    << "<section><h2>Clips</h2>\n<div class=\"filters\"><input id=\"search\" type=\"search\" placeholder=\"search "
+       "descriptions "
+       "(e.g. jump* playground)\" aria-label=\"search\"><select id=\"type\" aria-label=\"motion type\"><option "
+       "value=\"\">all types</option></select>"
        "<span id=\"count\" class=\"muted\"></span></div>\n"
-       "<div id=\"list\" class=\"list\"><div class=\"row head\" id=\"list-head\"></div><div id=\"viewport\" class=\"viewport\"><div id=\"rows\" class=\"rows\"></div></div></div>\n"
-       "<p class=\"note\">Click a column to sort; click a clip for its page. Search finds what <code>mocapkf query --search</code> finds.</p></section>\n"
+       "<div id=\"list\" class=\"list\"><div class=\"row head\" id=\"list-head\"></div><div id=\"viewport\" "
+       "class=\"viewport\"><div id=\"rows\" class=\"rows\"></div></div></div>\n"
+       "<p class=\"note\">Click a column to sort; click a clip for its page. Search finds what <code>mocapkf query "
+       "--search</code> finds.</p></section>\n"
     << "<section><h2>Failures</h2><div id=\"failures\"></div></section>\n</main>\n"
     << "<script src=\"data/library.js\"></script>\n<script src=\"assets/library.js\"></script>\n</body>\n</html>\n";
   return h.str();

@@ -41,7 +41,8 @@ T predicted(const std::vector<T>& x, std::size_t i, std::size_t width) {
 }
 
 // The values the packing predicts: the positions, or their difference from the reference.
-std::vector<std::int32_t> packed_signal(const std::vector<std::int16_t>& values, const std::vector<std::int16_t>* reference) {
+std::vector<std::int32_t> packed_signal(const std::vector<std::int16_t>& values,
+                                        const std::vector<std::int16_t>* reference) {
   std::vector<std::int32_t> x(values.begin(), values.end());
   if (reference)
     for (std::size_t i = 0; i < x.size(); ++i) x[i] -= (*reference)[i];
@@ -171,7 +172,9 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
     first_method = false;
     keys[m.method] = m.frames;
   }
-  text.append("},\"keys\":").append(keys.dump()).append("};\n");  // analysed frames; sample i shows analysed frame i·step
+  text.append("},\"keys\":")
+      .append(keys.dump())
+      .append("};\n");  // analysed frames; sample i shows analysed frame i·step
   return text;
 }
 

@@ -25,12 +25,12 @@ std::string_view to_string(SourceState state);  // "available", "missing", "chan
 struct ClipPage {
   db::ClipDetail detail;
   const analysis::ClipAssets* assets = nullptr;  // null: indexed before schema 2
-  std::string slug;                  // file name stem of its page, from the path (stable across merges)
-  std::filesystem::path source;      // the library file (absolute), empty when no root is known
-  std::filesystem::path asf;         // its ASF, for AMC
+  std::string slug;                              // file name stem of its page, from the path (stable across merges)
+  std::filesystem::path source;                  // the library file (absolute), empty when no root is known
+  std::filesystem::path asf;                     // its ASF, for AMC
   SourceState source_state = SourceState::Missing;
-  nlohmann::json run_params;         // the parameters of the run that indexed it
-  double cm_per_unit = 0.0;          // from the stored metrics; 0 when the unit is unknown
+  nlohmann::json run_params;  // the parameters of the run that indexed it
+  double cm_per_unit = 0.0;   // from the stored metrics; 0 when the unit is unknown
 };
 
 struct SiteModel {
@@ -38,7 +38,7 @@ struct SiteModel {
   std::vector<std::string> methods;  // every method the index holds, paper first, then baselines, ours
   db::Summary summary;
   std::vector<db::FailureRow> failures;
-  std::vector<ClipPage> clips;       // ordered by path
+  std::vector<ClipPage> clips;                          // ordered by path
   std::map<std::int64_t, analysis::ClipAssets> assets;  // owned here; ClipPage points in
 };
 
@@ -53,19 +53,19 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
 std::string slug_of(const std::string& path);
 
 struct WriteOptions {
-  int threads = 0;            // 0: all cores
-  double playback_fps = 30;   // the player's frames per second at most (samples of the file's frames)
+  int threads = 0;           // 0: all cores
+  double playback_fps = 30;  // the player's frames per second at most (samples of the file's frames)
 };
 
 struct WriteReport {
-  int pages = 0;              // clip pages in the site
-  int rendered = 0;           // clip pages rendered this run (the others' inputs had not changed)
-  int written = 0;            // clip pages (re)written this run
-  int unchanged = 0;          // clip pages left as they were
-  int removed = 0;            // pages of clips no longer in the index
-  int playable = 0;           // clips with playback data
+  int pages = 0;                             // clip pages in the site
+  int rendered = 0;                          // clip pages rendered this run (the others' inputs had not changed)
+  int written = 0;                           // clip pages (re)written this run
+  int unchanged = 0;                         // clip pages left as they were
+  int removed = 0;                           // pages of clips no longer in the index
+  int playable = 0;                          // clips with playback data
   std::vector<std::string> playback_errors;  // "path: error" for sources that failed to load
-  std::uintmax_t bytes = 0;   // size of the whole site on disk
+  std::uintmax_t bytes = 0;                  // size of the whole site on disk
 };
 
 // Writes (or updates) the site in `out`. Only pages whose content changed are rewritten.

@@ -77,7 +77,11 @@ std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::s
   h.add(page.run_params.dump()).add(to_string(page.source_state)).add_double(page.cm_per_unit);
   for (const db::MethodStats& m : c.methods) {
     const eval::Metrics& x = m.metrics;
-    h.add(m.method).add_int(x.k).add_double(x.ratio_pct).add_opt(eval::known(x.paper_error)).add_opt(eval::known(x.paper_rmse));
+    h.add(m.method)
+        .add_int(x.k)
+        .add_double(x.ratio_pct)
+        .add_opt(eval::known(x.paper_error))
+        .add_opt(eval::known(x.paper_rmse));
     for (const double v : {x.pos_mean, x.pos_max, x.pos_mean_pct, x.pos_max_pct, x.pos_mean_cm, x.pos_max_cm, x.pos_p99,
                            x.pos_p99_pct, x.pos_p99_cm})
       h.add_opt(eval::known(v));
@@ -249,8 +253,10 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
     state["pages"][model.clips[i].slug] = {{"inputs", r.inputs}, {"page", r.page_hash}, {"play", r.play_hash}};
     ++report.pages;
     if (r.rendered) ++report.rendered;
-    if (r.written) ++report.written;
-    else ++report.unchanged;
+    if (r.written)
+      ++report.written;
+    else
+      ++report.unchanged;
     if (!r.play_hash.empty()) ++report.playable;
     if (!r.error.empty()) report.playback_errors.push_back(r.error);
   }

@@ -80,7 +80,7 @@ Quaternion slerp_as_given(const Quaternion& a, const Quaternion& b, double w) {
   Quaternion q;
   if (s < 1e-6) {
     q.coeffs() = (1.0 - w) * a.coeffs() + w * b.coeffs();  // (nearly) equal: linear is exact enough
-    if (q.coeffs().squaredNorm() < 1e-12) return a;  // exactly opposite: no defined arc
+    if (q.coeffs().squaredNorm() < 1e-12) return a;        // exactly opposite: no defined arc
   } else {
     q.coeffs() = (std::sin((1.0 - w) * theta) / s) * a.coeffs() + (std::sin(w * theta) / s) * b.coeffs();
   }
@@ -90,7 +90,9 @@ Quaternion slerp_as_given(const Quaternion& a, const Quaternion& b, double w) {
 
 bool euler_triple(const motion::Joint& joint) {
   if (joint.rotation_order.size() != 3) return false;
-  const auto axis = [&](int k) { return motion::axis_of(joint.channels[joint.rotation_order[static_cast<std::size_t>(k)]]); };
+  const auto axis = [&](int k) {
+    return motion::axis_of(joint.channels[joint.rotation_order[static_cast<std::size_t>(k)]]);
+  };
   return axis(0) != axis(1) && axis(1) != axis(2) && axis(0) != axis(2);
 }
 
@@ -121,7 +123,7 @@ struct RotationJoint {
   int joint = 0;
   int columns[3] = {0, 0, 0};  // in composition order
   motion::EulerOrder order;
-  bool blendable = false;      // below the path joint
+  bool blendable = false;  // below the path joint
 };
 
 // What each column of the shared channel layout is, and which joint carries the root path.
@@ -133,8 +135,8 @@ struct Layout {
   std::vector<char> blendable;  // rotation columns of joints below the path joint
   std::vector<char> as_value;   // per column: interpolated as a value (not by a RotationJoint)
   std::vector<RotationJoint> rotations;
-  int path[3] = {-1, -1, -1};   // the path joint's position column per axis (X, Y, Z), or -1
-  double extent[3] = {0, 0, 0}; // largest range of each path column over the sources
+  int path[3] = {-1, -1, -1};    // the path joint's position column per axis (X, Y, Z), or -1
+  double extent[3] = {0, 0, 0};  // largest range of each path column over the sources
   // Index into `rotations` of the path joint when the path can be turned about Y: it has an
   // Euler triple, X and Z positions, and no rotating ancestor (its frame is the world's); or -1.
   int turn = -1;
@@ -165,7 +167,8 @@ Layout layout_of(const SourceSet& sources) {
       for (std::size_t c = 0; c < joint.channels.size(); ++c) {
         const int col = joint.first_channel + static_cast<int>(c);
         if (motion::is_rotation(joint.channels[c])) continue;
-        if (pass == 1 || (motion::axis_of(joint.channels[c]) != motion::Axis::Y && l.varying[static_cast<std::size_t>(col)]))
+        if (pass == 1 ||
+            (motion::axis_of(joint.channels[c]) != motion::Axis::Y && l.varying[static_cast<std::size_t>(col)]))
           path_joint = static_cast<int>(j);
       }
     }
@@ -231,7 +234,7 @@ struct Segment {
   int clip = 0;  // index into the sources
   int begin = 0;
   int length = 0;
-  double start = 0.0;   // source frame at output frame `begin`
+  double start = 0.0;  // source frame at output frame `begin`
   double speed = 1.0;
   double wobble = 0.0;  // relative speed variation, speed · (1 + wobble · sin(2π s / period))
   double period = 1.0;  // output frames
@@ -243,7 +246,8 @@ struct Segment {
   // The integral of the warped speed: the source frame shown at output frame t.
   double source_frame(int t) const {
     const double s = t - begin;
-    return start + speed * (s + wobble * period / (2.0 * motion::kPi) * (1.0 - std::cos(2.0 * motion::kPi * s / period)));
+    return start +
+           speed * (s + wobble * period / (2.0 * motion::kPi) * (1.0 - std::cos(2.0 * motion::kPi * s / period)));
   }
 };
 
@@ -311,7 +315,8 @@ void place(const Layout& l, const Segment& g, Frame& f) {
     z = g.anchor_output[2] - s * dx + c * dz;
   } else {
     for (int axis : {0, 2})
-      if (l.path[axis] >= 0) f.values[static_cast<std::size_t>(l.path[axis])] += g.anchor_output[axis] - g.anchor_source[axis];
+      if (l.path[axis] >= 0)
+        f.values[static_cast<std::size_t>(l.path[axis])] += g.anchor_output[axis] - g.anchor_source[axis];
   }
   if (l.turn >= 0 && g.turn != 0.0) {
     Quaternion& q = f.rotations[static_cast<std::size_t>(l.turn)];
@@ -327,8 +332,13 @@ class Stream {
  public:
   Stream(const Material& material, int frames, double rate, int fade, std::mt19937_64& rng, bool placed,
          const double* offset, double first_turn)
-      : m_(material), fade_(fade), placed_(placed), old_(material.layout), probe_(material.layout),
-        difference_(material.layout.as_value.size(), 0.0), hemisphere_(material.layout.rotations.size(), 1.0) {
+      : m_(material),
+        fade_(fade),
+        placed_(placed),
+        old_(material.layout),
+        probe_(material.layout),
+        difference_(material.layout.as_value.size(), 0.0),
+        hemisphere_(material.layout.rotations.size(), 1.0) {
     const Layout& l = m_.layout;
     segments_.push_back(draw_segment(m_.sources, 0, rate, fade, rng));
     if (placed_) {
@@ -403,8 +413,8 @@ class Stream {
   bool placed_;
   std::vector<Segment> segments_;
   std::size_t current_ = 0;
-  Frame old_;    // the fading-out segment's frame
-  Frame probe_;  // scratch for placing segments
+  Frame old_;                       // the fading-out segment's frame
+  Frame probe_;                     // scratch for placing segments
   std::vector<double> difference_;  // per value column: new − old angle at the previous fade frame
   std::vector<double> hemisphere_;  // per rotation joint: ±1, the fade's sign for the new rotation
 };
@@ -430,7 +440,8 @@ bool same_layout(const motion::Skeleton& a, const motion::Skeleton& b) {
   for (std::size_t j = 0; j < a.joints.size(); ++j) {
     const motion::Joint& x = a.joints[j];
     const motion::Joint& y = b.joints[j];
-    if (x.parent != y.parent || x.end_site != y.end_site || x.channels != y.channels || x.rotation_order != y.rotation_order)
+    if (x.parent != y.parent || x.end_site != y.end_site || x.channels != y.channels ||
+        x.rotation_order != y.rotation_order)
       return false;
   }
   return true;
@@ -441,7 +452,8 @@ void make_angles_continuous(motion::Clip& clip) {
     const std::size_t count = joint.rotation_order.size();
     if (count == 0 || count > 3) continue;
     std::size_t cols[3];  // rotation columns in composition order
-    for (std::size_t k = 0; k < count; ++k) cols[k] = static_cast<std::size_t>(joint.first_channel + joint.rotation_order[k]);
+    for (std::size_t k = 0; k < count; ++k)
+      cols[k] = static_cast<std::size_t>(joint.first_channel + joint.rotation_order[k]);
     const bool triple = euler_triple(joint);
     double previous[3] = {0, 0, 0};
     for (int t = 0; t < clip.frames(); ++t) {
@@ -488,9 +500,11 @@ void check_sources(const SourceSet& sources) {
   if (sources.clips.empty()) throw std::invalid_argument("synthesize: no source clips");
   const motion::Clip& first = sources.clips.front();
   for (const motion::Clip& clip : sources.clips) {
-    if (clip.frames() < 2) throw std::invalid_argument("synthesize: source " + clip.source + " has fewer than 2 frames");
+    if (clip.frames() < 2)
+      throw std::invalid_argument("synthesize: source " + clip.source + " has fewer than 2 frames");
     if (clip.channels() != first.skeleton.channel_count() || !same_layout(clip.skeleton, first.skeleton))
-      throw std::invalid_argument("synthesize: source " + clip.source + " does not share the skeleton of " + first.source);
+      throw std::invalid_argument("synthesize: source " + clip.source + " does not share the skeleton of " +
+                                  first.source);
   }
   if (!sources.tpose.empty() && static_cast<int>(sources.tpose.size()) != first.channels())
     throw std::invalid_argument("synthesize: the T-pose has " + std::to_string(sources.tpose.size()) +
@@ -498,8 +512,10 @@ void check_sources(const SourceSet& sources) {
   if (sources.rotations.empty()) return;
   bool match = sources.rotations.size() == sources.clips.size();
   for (std::size_t i = 0; match && i < sources.clips.size(); ++i)
-    match = sources.rotations[i].size() == static_cast<std::size_t>(sources.clips[i].frames()) * first.skeleton.joints.size();
-  if (!match) throw std::invalid_argument("synthesize: the rotations do not match the source clips (call prepare_rotations)");
+    match = sources.rotations[i].size() ==
+            static_cast<std::size_t>(sources.clips[i].frames()) * first.skeleton.joints.size();
+  if (!match)
+    throw std::invalid_argument("synthesize: the rotations do not match the source clips (call prepare_rotations)");
 }
 
 motion::Clip synthesize_clip(const SourceSet& sources, const ClipRecipe& recipe, bool insert_tpose) {

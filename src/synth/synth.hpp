@@ -19,8 +19,8 @@ struct ClipRecipe {
 // Clip lengths drawn like CMU's: log-normal (median ≈ 1,270 frames, σ = 0.75 in log space, so
 // a long tail of several thousand), clamped to [min_frames, max_frames]; when frames_total > 0
 // every length is rescaled so they sum to about frames_total. Deterministic for a seed.
-std::vector<ClipRecipe> plan_library(int clips, std::int64_t frames_total, std::uint64_t seed,
-                                     int min_frames = 200, int max_frames = 12000);
+std::vector<ClipRecipe> plan_library(int clips, std::int64_t frames_total, std::uint64_t seed, int min_frames = 200,
+                                     int max_frames = 12000);
 
 // True when both skeletons have the same tree (parents, end sites) and the same channels per
 // joint, so one's channel values animate the other. Names and offsets may differ: the cgspeed

@@ -24,7 +24,6 @@ const fs::path kData = MOCAPKF_TEST_DATA;
 
 using mocapkf::testing::TempDir;
 
-
 // Records in a vector; counts how many jobs were between "started" and "written" at most.
 class VectorSink : public batch::RecordSink {
  public:
@@ -92,13 +91,15 @@ TEST(Scan, MtimeIsUnixTimeInNanoseconds) {
   TempDir dir;
   const fs::path file = dir.path() / "clip.bvh";
   std::ofstream(file) << "x";
-  const auto now_ns = std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  const auto now_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
   std::int64_t size = 0, mtime = 0;
   ASSERT_TRUE(batch::file_fingerprint(file, size, mtime));
   EXPECT_EQ(size, 1);
   EXPECT_LT(std::llabs(mtime - now_ns), 600LL * 1000000000LL) << "within 10 minutes of now";
   // A file stamped at 2001-09-09 01:46:40 UTC is 10⁹ s after 1970.
-  fs::last_write_time(file, std::chrono::file_clock::from_sys(std::chrono::sys_seconds(std::chrono::seconds(1000000000))));
+  fs::last_write_time(file,
+                      std::chrono::file_clock::from_sys(std::chrono::sys_seconds(std::chrono::seconds(1000000000))));
   ASSERT_TRUE(batch::file_fingerprint(file, size, mtime));
   EXPECT_EQ(mtime, 1000000000LL * 1000000000LL);
 }
@@ -210,6 +211,7 @@ TEST_F(IndexGraph, CancellingStopsFeedingAndKeepsWhatWasDone) {
       VectorSink::write(r);
       if (records.size() == 2) cancel_ = true;
     }
+
    private:
     std::atomic<bool>& cancel_;
   } cancelling(cancel);

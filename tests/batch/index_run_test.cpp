@@ -44,9 +44,8 @@ class MemoryStore : public batch::IndexStore {
   }
   std::size_t prune(const std::unordered_set<std::string>& existing,
                     const std::function<bool(std::string_view)>& keep) override {
-    return std::erase_if(rows, [&](const auto& row) {
-      return !existing.contains(row.first) && !(keep && keep(row.first));
-    });
+    return std::erase_if(rows,
+                         [&](const auto& row) { return !existing.contains(row.first) && !(keep && keep(row.first)); });
   }
   void finish_run(const batch::IndexReport& report) override {
     finished = report;
@@ -122,9 +121,12 @@ TEST(IndexRun, TheBundledSampleGivesItsThirteenClipsAndSixFailures) {
   EXPECT_EQ(report.threads, 2);
   EXPECT_GT(report.frames, 0);
   EXPECT_EQ(store.rows.size(), 19u);
-  const std::set<std::string> failed{"broken/amc_without_asf.amc", "broken/download_cut_short.bvh",
-                                     "broken/nan_value.bvh",       "cmu_mb/rest_tpose.bvh",
-                                     "other/testA.bvh",            "other/test_simple.bvh"};
+  const std::set<std::string> failed{"broken/amc_without_asf.amc",
+                                     "broken/download_cut_short.bvh",
+                                     "broken/nan_value.bvh",
+                                     "cmu_mb/rest_tpose.bvh",
+                                     "other/testA.bvh",
+                                     "other/test_simple.bvh"};
   EXPECT_EQ(store.failed_paths(), failed);
   ASSERT_EQ(report.failures.size(), 6u);
   std::set<std::string> named;  // each message starts with its file's library-relative path

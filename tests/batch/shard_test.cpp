@@ -13,9 +13,9 @@
 namespace {
 
 using mocapkf::batch::Job;
+using mocapkf::batch::parse_shard_spec;
 using mocapkf::batch::ShardSpec;
 using mocapkf::batch::ShardSpecError;
-using mocapkf::batch::parse_shard_spec;
 
 mocapkf::batch::EnvLookup env_of(std::map<std::string, std::string> vars) {
   return [vars](std::string_view name) -> std::optional<std::string> {
@@ -86,8 +86,10 @@ TEST(ShardSpecTest, RejectsWhatIsInvalidSayingWhy) {
   EXPECT_NE(error_of("1/4x").find("N must be a whole number"), std::string::npos);
   EXPECT_NE(error_of(" 1/4").find("I must be a whole number"), std::string::npos);
   EXPECT_NE(error_of("slurm/4").find("SLURM_ARRAY_TASK_ID is not set"), std::string::npos);
-  EXPECT_NE(error_of("slurm/4", env_of({{"SLURM_ARRAY_TASK_ID", "4"}})).find("shard 4 does not exist"), std::string::npos);
-  EXPECT_NE(error_of("slurm/4", env_of({{"SLURM_ARRAY_TASK_ID", "x"}})).find("is not a whole number"), std::string::npos);
+  EXPECT_NE(error_of("slurm/4", env_of({{"SLURM_ARRAY_TASK_ID", "4"}})).find("shard 4 does not exist"),
+            std::string::npos);
+  EXPECT_NE(error_of("slurm/4", env_of({{"SLURM_ARRAY_TASK_ID", "x"}})).find("is not a whole number"),
+            std::string::npos);
   // A re-submitted subset of the array: auto cannot know N.
   EXPECT_NE(error_of("auto", env_of({{"SLURM_ARRAY_TASK_ID", "2"},
                                      {"SLURM_ARRAY_TASK_COUNT", "1"},

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <cstddef>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -95,7 +95,8 @@ TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
       EXPECT_EQ(m["k"], 6) << m["method"];
       EXPECT_NEAR(m["ratio_pct"].get<double>(), 600.0 / row["frames"].get<int>(), 1e-9) << m["method"];
     }
-    EXPECT_EQ(names, (std::vector<std::string>{"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal"}));
+    EXPECT_EQ(names, (std::vector<std::string>{"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt",
+                                               "optimal"}));
     // optimal has the least eq. 2 error of any K frames whose segments are at most its bound,
     // max(4T/K, 64) frames: uniform's and chord's (moved within their uniform neighbours) are.
     const double optimal = row["methods"][6]["paper_error"].get<double>();
@@ -130,27 +131,30 @@ TEST(CompareCli, MarkdownHasTheMillimetreTableAndTheLibraryFigures) {
   const auto& u = run["methods"][1];
   ASSERT_EQ(u["method"], "uniform");
   const int frames = run["frames"].get<int>();
-  const std::string row = "| cmu_asfamc/09_06-run.amc | `uniform` (baseline) | 6 | " +
-                          fixed(u["ratio_pct"].get<double>(), 1) + " | " + fixed(10 * u["pos_max_cm"].get<double>(), 1) +
-                          " | " + fixed(10 * u["pos_mean_cm"].get<double>(), 2) + " | " +
-                          fixed(u["pos_max"].get<double>(), 2) + " | " + fixed(u["pos_mean"].get<double>(), 3) + " |\n";
+  const std::string row =
+      "| cmu_asfamc/09_06-run.amc | `uniform` (baseline) | 6 | " + fixed(u["ratio_pct"].get<double>(), 1) + " | " +
+      fixed(10 * u["pos_max_cm"].get<double>(), 1) + " | " + fixed(10 * u["pos_mean_cm"].get<double>(), 2) + " | " +
+      fixed(u["pos_max"].get<double>(), 2) + " | " + fixed(u["pos_mean"].get<double>(), 3) + " |\n";
   EXPECT_NE(md.out.find(row), std::string::npos) << row << md.out;
-  EXPECT_NE(md.out.find("| cmu_daz/09_06.bvh | `uniform` (baseline) | 6 | " + fixed(daz["methods"][1]["ratio_pct"].get<double>(), 1) +
-                        " | unit unknown | unit unknown | " + fixed(daz["methods"][1]["pos_max"].get<double>(), 2) + " | "),
+  EXPECT_NE(md.out.find("| cmu_daz/09_06.bvh | `uniform` (baseline) | 6 | " +
+                        fixed(daz["methods"][1]["ratio_pct"].get<double>(), 1) + " | unit unknown | unit unknown | " +
+                        fixed(daz["methods"][1]["pos_max"].get<double>(), 2) + " | "),
             std::string::npos)
       << md.out;
   EXPECT_TRUE(daz["methods"][1]["frames_within_1cm"].is_null());
 
-  EXPECT_NE(md.out.find("over the 1 clip whose length unit is known (1 clip without one left out)"), std::string::npos) << md.out;
+  EXPECT_NE(md.out.find("over the 1 clip whose length unit is known (1 clip without one left out)"), std::string::npos)
+      << md.out;
   const double p99 = u["pos_p99_cm"].get<double>();
   const int within = u["frames_within_1cm"].get<int>();
   EXPECT_LE(p99, u["pos_max_cm"].get<double>());
   EXPECT_GT(p99, 0.0);
   EXPECT_GE(within, 6);  // at least the keys
   EXPECT_LT(within, frames);
-  const std::string library = "| `uniform` (baseline) | 1 | " + std::to_string(frames) + " | " + fixed(600.0 / frames, 2) +
-                              " | " + fixed(10 * u["pos_max_cm"].get<double>(), 1) + " | " + fixed(10 * p99, 1) + " | " +
-                              fixed(10 * p99, 1) + " | " + fixed(100.0 * within / frames, 1) + " |\n";
+  const std::string library = "| `uniform` (baseline) | 1 | " + std::to_string(frames) + " | " +
+                              fixed(600.0 / frames, 2) + " | " + fixed(10 * u["pos_max_cm"].get<double>(), 1) + " | " +
+                              fixed(10 * p99, 1) + " | " + fixed(10 * p99, 1) + " | " +
+                              fixed(100.0 * within / frames, 1) + " |\n";
   EXPECT_NE(md.out.find(library), std::string::npos) << library << md.out;
 }
 
@@ -186,8 +190,7 @@ TEST(PlotCli, WritesTheCurveAndThePosesOfTheChosenMethod) {
   // are file frames 5, 50, 96, 141 once the T-pose and its blend-in are left out.
   const std::string strip = slurp(poses);
   EXPECT_EQ(count(strip, "<g class=\"pose\""), 4u);
-  for (int f : {5, 50, 96, 141})
-    EXPECT_NE(strip.find(">" + std::to_string(f) + " · "), std::string::npos) << f;
+  for (int f : {5, 50, 96, 141}) EXPECT_NE(strip.find(">" + std::to_string(f) + " · "), std::string::npos) << f;
   EXPECT_NE(r.err.find("wrote " + curve.string()), std::string::npos);
 }
 

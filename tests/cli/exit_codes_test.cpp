@@ -70,11 +70,12 @@ TEST(ExitCodes, AnyOtherFailureOfAnIndexOrLibraryCommandIsFour) {
   // A labels file with a bad line: index stops before it writes anything.
   const std::string labels = dir.touch("labels.tsv", "01_01\n").string();
   const std::string db = (dir / "i.sqlite").string();
-  expect_failure(run_cli({"index", (kData / "other").string(), "--db", db, "--labels", labels}), 4, "index", "labels.tsv");
+  expect_failure(run_cli({"index", (kData / "other").string(), "--db", db, "--labels", labels}), 4, "index",
+                 "labels.tsv");
   // synth onto a path that is a file, not a folder (a std::filesystem error).
   const std::string file = dir.touch("taken", "x").string();
-  expect_failure(run_cli({"synth", "--data", kData.string(), "--out", file, "--clips", "2", "--frames-total", "200"}), 4,
-                 "synth", "taken");
+  expect_failure(run_cli({"synth", "--data", kData.string(), "--out", file, "--clips", "2", "--frames-total", "200"}),
+                 4, "synth", "taken");
 }
 
 TEST(ExitCodes, ABadCommandLineIsTwo) {

@@ -56,7 +56,8 @@ class Hostile : public ::testing::Test {
   }
   std::set<std::string> indexed_paths() const {
     std::set<std::string> out;
-    for (const auto& c : json::parse(run("query --db '" + db_.string() + "' --json").out)) out.insert(c["path"].get<std::string>());
+    for (const auto& c : json::parse(run("query --db '" + db_.string() + "' --json").out))
+      out.insert(c["path"].get<std::string>());
     return out;
   }
   std::map<std::string, std::string> failures() const {
@@ -84,7 +85,8 @@ TEST_F(Hostile, SpecialFilesAndAbsurdFrameTimesAreFailuresOfTheirOwnNotAHangOrAC
   ASSERT_EQ(::mkfifo((lib_ / "amc/01.asf").c_str(), 0600), 0);  // the FIFO that hung `index` forever
   copy("cmu_asfamc/09_06-run.amc", "amc/01_01.amc");
   const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
-  std::ofstream(lib_ / "tiny_frames.bvh") << std::regex_replace(good, std::regex("Frame Time:[^\\n]*"), "Frame Time: 1e-12");
+  std::ofstream(lib_ / "tiny_frames.bvh")
+      << std::regex_replace(good, std::regex("Frame Time:[^\\n]*"), "Frame Time: 1e-12");
 
   const Result r = index("--methods amplitude,saliency");
   ASSERT_EQ(r.exit_code, 3) << r.err;  // completed, with failures: no hang (timeout), no crash
@@ -141,7 +143,7 @@ TEST_F(Hostile, AnUnreadableFolderIsReportedAndNothingUnderItIsPruned) {
   fs::permissions(lib_ / "locked", fs::perms::none);
   const Result r = index("--prune", "", root);
   fs::permissions(lib_ / "locked", fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec |
-                                         fs::perms::others_read | fs::perms::others_exec);
+                                       fs::perms::others_read | fs::perms::others_exec);
   EXPECT_EQ(r.exit_code, 3) << r.err;  // a folder failed: not a clean run
   EXPECT_NE(r.err.find("locked/: cannot list the folder: Permission denied"), std::string::npos) << r.err;
   EXPECT_EQ(json::parse(r.out)["failed"], 1);
@@ -163,8 +165,9 @@ TEST_F(Hostile, AHugeSparseFileIsRefusedForItsSize) {
   fs::resize_file(lib_ / "huge.bvh", std::uint64_t{3} << 30);
   const Result r = index();
   ASSERT_EQ(r.exit_code, 3) << r.err;
-  EXPECT_NE(failures().at("huge.bvh").find("more than the limit of 64 MiB for a motion file (raise it with --max-file-mb)"),
-            std::string::npos);
+  EXPECT_NE(
+      failures().at("huge.bvh").find("more than the limit of 64 MiB for a motion file (raise it with --max-file-mb)"),
+      std::string::npos);
 }
 
 TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTerminalRaw) {
@@ -180,7 +183,7 @@ TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTermi
   std::set<std::string> paths;
   for (const auto& c : clips) paths.insert(c["path"].get<std::string>());
   EXPECT_EQ(paths.count("bad\xEF\xBF\xBD\xEF\xBF\xBD.bvh"), 1u);  // each invalid byte → U+FFFD
-  EXPECT_EQ(paths.count("esc\x1b[31mred.bvh"), 1u);                 // JSON escapes ESC itself (\u001b)
+  EXPECT_EQ(paths.count("esc\x1b[31mred.bvh"), 1u);               // JSON escapes ESC itself (\u001b)
   EXPECT_EQ(q.out.find('\x1b'), std::string::npos);
 
   const Result show = run("show 'esc\x1b[31mred.bvh' --db '" + db_.string() + "' --json");
@@ -234,13 +237,13 @@ TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibra
 // on stderr and in --json, and the file reads back with the clip's motion.
 TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
   std::ostringstream bvh;
-  bvh << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+  bvh << "HIERARCHY\nROOT Hips\n{\n\tOFFSET 0 0 0\n\tCHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation "
+         "Yrotation\n"
          "\tJOINT Left Arm\n\t{\n\t\tOFFSET 0 10 0\n\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
          "\t\tJOINT Left_Arm\n\t\t{\n\t\t\tOFFSET 0 10 0\n\t\t\tCHANNELS 3 Zrotation Xrotation Yrotation\n"
          "\t\t\tEnd Site\n\t\t\t{\n\t\t\t\tOFFSET 0 10 0\n\t\t\t}\n\t\t}\n\t}\n}\n"
          "MOTION\nFrames: 60\nFrame Time: 0.0333333\n";
-  for (int f = 0; f < 60; ++f)
-    bvh << f << " 90 0 0 0 0 " << (f % 20) * 4 << " 0 0 " << 80 - (f % 30) * 2 << " 10 0\n";
+  for (int f = 0; f < 60; ++f) bvh << f << " 90 0 0 0 0 " << (f % 20) * 4 << " 0 0 " << 80 - (f % 30) * 2 << " 10 0\n";
   std::ofstream(lib_ / "names.bvh") << bvh.str();
   ASSERT_EQ(index().exit_code, 0);
 
@@ -273,7 +276,8 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
   // A clip with nothing to rename says so with an empty list.
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
   ASSERT_EQ(index().exit_code, 0);
-  const Result plain = run("export 05_06 --db '" + db_.string() + "' --json --keyframes '" + (dir_ / "plain.bvh").string() + "'");
+  const Result plain =
+      run("export 05_06 --db '" + db_.string() + "' --json --keyframes '" + (dir_ / "plain.bvh").string() + "'");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_TRUE(json::parse(plain.out)["renamed_joints"].empty());
 }
@@ -327,7 +331,8 @@ TEST_F(Hostile, AnIndexInAReadOnlyFolderIsQueryableByEveryReader) {
   if (!root) fs::permissions(dir_.path(), fs::perms::owner_read | fs::perms::owner_exec);
   const Result stale = run("query" + db, "", root);
   EXPECT_EQ(stale.exit_code, 4);
-  EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos) << stale.err;
+  EXPECT_NE(stale.err.find("its folder is not writable and it has a log (index.sqlite-wal)"), std::string::npos)
+      << stale.err;
   fs::permissions(dir_.path(), fs::perms::owner_all);
 }
 
@@ -342,8 +347,8 @@ TEST_F(Hostile, AWriteFailureBeforeTheSchemaExistsNamesTheCause) {
   EXPECT_EQ(r.exit_code, 4) << r.err;
   EXPECT_EQ(r.err.find("cannot rollback"), std::string::npos) << r.err;
   EXPECT_EQ(r.err.rfind("mocapkf index: " + db_.string() + ": ", 0), 0u) << r.err;
-  const bool cause = r.err.find("database or disk is full") != std::string::npos ||
-                     r.err.find("disk I/O error") != std::string::npos;
+  const bool cause =
+      r.err.find("database or disk is full") != std::string::npos || r.err.find("disk I/O error") != std::string::npos;
   EXPECT_TRUE(cause) << r.err;
   // Room again: the same database is built from scratch.
   EXPECT_EQ(index().exit_code, 0);

@@ -72,7 +72,6 @@ int exit_code_of(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-
 class Library : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -93,7 +92,9 @@ class Library : public ::testing::Test {
     const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
     write(lib_ / "bad/truncated.bvh", good.substr(0, good.size() * 9 / 10));
     write(lib_ / "bad/empty.bvh", "");
-    static constexpr char kJunk[] = "\x7f" "ELF\x02\x01\x01\x00\x00\x00 binary junk";  // NULs inside
+    static constexpr char kJunk[] =
+        "\x7f"
+        "ELF\x02\x01\x01\x00\x00\x00 binary junk";  // NULs inside
     write(lib_ / "bad/junk.bvh", std::string(kJunk, sizeof kJunk - 1));
     write(lib_ / "notes.txt", "not a motion file");
     fs::create_directory_symlink(lib_, lib_ / "cmu/loop");
@@ -148,7 +149,8 @@ TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
   EXPECT_EQ(s["failed"], 4);
   EXPECT_EQ(s["skipped"], 0);
   EXPECT_EQ(s["frames"], 885 + 142 + 68 + 141);
-  for (const char* key : {"seen", "indexed", "skipped", "failed", "frames", "seconds"}) EXPECT_TRUE(s.contains(key)) << key;
+  for (const char* key : {"seen", "indexed", "skipped", "failed", "frames", "seconds"})
+    EXPECT_TRUE(s.contains(key)) << key;
   EXPECT_EQ(s.size(), 6u);
 
   const json clips = json::parse(run("query --db '" + db_.string() + "' --json").out);
@@ -237,14 +239,17 @@ TEST_F(Library, QueryShowAndExportTheResult) {
 
   const fs::path kf = root_ / "kf.bvh";
   const fs::path rec = root_ / "rec.bvh";
-  const CommandResult exported = run("export 05_06 --db '" + db_.string() + "' --keyframes '" + kf.string() + "' --reconstructed '" + rec.string() + "'");
+  const CommandResult exported = run("export 05_06 --db '" + db_.string() + "' --keyframes '" + kf.string() +
+                                     "' --reconstructed '" + rec.string() + "'");
   ASSERT_EQ(exported.code, 0) << exported.err;
   const mocapkf::motion::Clip key_poses = mocapkf::io::read_bvh(kf);
   const mocapkf::motion::Clip original = mocapkf::io::read_bvh(kData / "cmu_mb/05_06.bvh");
   ASSERT_EQ(key_poses.frames(), static_cast<int>(keys.size()));
   const int offset = detail["first_frame"];
   for (std::size_t i = 0; i < keys.size(); ++i)
-    EXPECT_TRUE(key_poses.values.row(static_cast<Eigen::Index>(i)).isApprox(original.values.row(keys[i] + offset), 1e-9)) << i;
+    EXPECT_TRUE(
+        key_poses.values.row(static_cast<Eigen::Index>(i)).isApprox(original.values.row(keys[i] + offset), 1e-9))
+        << i;
   const mocapkf::motion::Clip rebuilt = mocapkf::io::read_bvh(rec);
   EXPECT_EQ(rebuilt.frames(), 885 - offset);
   // At the key frames the reconstruction is the original (up to whole turns of unwrapping).
@@ -324,7 +329,8 @@ TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForI
     const CommandResult refused = run(index);
     EXPECT_EQ(refused.code, 5) << refused.err;
     const std::string who = "(pid " + std::to_string(::getpid()) + " on host " + mocapkf::db::host_name() + " since ";
-    EXPECT_NE(refused.err.find("another index run holds " + db_.string() + " " + who), std::string::npos) << refused.err;
+    EXPECT_NE(refused.err.find("another index run holds " + db_.string() + " " + who), std::string::npos)
+        << refused.err;
     EXPECT_NE(refused.err.find("pass --wait to wait for it"), std::string::npos) << refused.err;
     EXPECT_FALSE(fs::exists(db_));
 
@@ -338,7 +344,8 @@ TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForI
     EXPECT_FALSE(fs::exists(db_));
     lock.reset();
     EXPECT_EQ(exit_code_of(waiting), 3);  // the fixture's bad files: completed with failures
-    EXPECT_NE(slurp(err).find("waiting for the index run that holds " + db_.string() + " " + who), std::string::npos) << slurp(err);
+    EXPECT_NE(slurp(err).find("waiting for the index run that holds " + db_.string() + " " + who), std::string::npos)
+        << slurp(err);
     ASSERT_TRUE(fs::exists(db_));
   }
 
@@ -351,7 +358,8 @@ TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForI
     fs::create_hard_link(lib_ / "cmu/copy_0.bvh", copy, ec);
     if (ec) fs::copy_file(lib_ / "cmu/copy_0.bvh", copy);
   }
-  const pid_t first = spawn_mocapkf({"index", lib_.string(), "--db", db_.string(), "--threads", "1"}, root_ / "first.err");
+  const pid_t first =
+      spawn_mocapkf({"index", lib_.string(), "--db", db_.string(), "--threads", "1"}, root_ / "first.err");
   ASSERT_GT(first, 0);
   for (int tries = 0; tries < 5000 && mocapkf::db::read_lock_holder(db_).pid != first; ++tries)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));

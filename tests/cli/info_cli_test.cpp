@@ -76,7 +76,8 @@ TEST(InfoCliTest, JsonForAsfAmc) {
   ASSERT_EQ(lines.size(), 2u) << r.out;
   const nlohmann::json a = nlohmann::json::parse(lines[0]);
   const nlohmann::json b = nlohmann::json::parse(lines[1]);
-  const std::set<std::string> expected_keys = {"file", "format", "joints", "channels", "frames", "frame_time", "fps", "duration_s", "height"};
+  const std::set<std::string> expected_keys = {"file",       "format", "joints",     "channels", "frames",
+                                               "frame_time", "fps",    "duration_s", "height"};
   EXPECT_EQ(keys_of(a), expected_keys);
   EXPECT_EQ(keys_of(b), expected_keys);
   EXPECT_EQ(a.at("file"), kAmc01);
@@ -101,7 +102,8 @@ TEST(InfoCliTest, TableForHumans) {
   const std::vector<std::string> lines = lines_of(r.out);
   ASSERT_EQ(lines.size(), 3u) << r.out;
   EXPECT_EQ(lines[0].rfind("file", 0), 0u) << lines[0];
-  for (const char* column : {"format", "joints", "channels", "frames", "frame time", "fps", "duration s", "height", "unit", "height cm"})
+  for (const char* column :
+       {"format", "joints", "channels", "frames", "frame time", "fps", "duration s", "height", "unit", "height cm"})
     EXPECT_NE(lines[0].find(column), std::string::npos) << column;
   EXPECT_EQ(lines[1].rfind(kAmc01, 0), 0u) << lines[1];
   EXPECT_NE(lines[1].find(" 2751 "), std::string::npos) << lines[1];
@@ -147,9 +149,7 @@ TEST(InfoCliTest, FailingFileGoesToStderrWithoutJson) {
   EXPECT_NE(err[1].find(missing), std::string::npos) << err[1];
 }
 
-TEST(InfoCliTest, NoFileIsUsageError) {
-  EXPECT_EQ(run({"info"}).exit_code, 2);
-}
+TEST(InfoCliTest, NoFileIsUsageError) { EXPECT_EQ(run({"info"}).exit_code, 2); }
 
 TEST(InfoCliTest, Bvh) {
   const RunResult r = run({"info", "--json", kBvh01});

@@ -64,15 +64,27 @@ class QueryCli : public ::testing::Test {
     w.begin_run({{"methods", {"amplitude", "uniform"}}}, 2);
     auto clip = [](std::string path, std::string trial, std::string type, std::string description, int frames,
                    std::vector<MethodSpec> methods) {
-      return make_record(ClipSpec{.path = std::move(path), .motion_type = std::move(type), .frames = frames,
-                                  .fps = 120.0, .description = std::move(description), .trial = std::move(trial),
+      return make_record(ClipSpec{.path = std::move(path),
+                                  .motion_type = std::move(type),
+                                  .frames = frames,
+                                  .fps = 120.0,
+                                  .description = std::move(description),
+                                  .trial = std::move(trial),
                                   .methods = std::move(methods)});
     };
     const std::string jumps = "playground - forward jumps, turn around";
     w.write(clip("cmu_mb/01_01.bvh", "01_01", "jump", jumps, 2752,
-                 {{.method = "amplitude", .ratio_pct = 4, .paper_error = 1, .pos_mean_pct = 0.5, .pos_max_pct = 2,
-                   .pos_mean_cm = 0.9, .pos_max_cm = 3.5, .pos_p99_pct = 1.5, .pos_p99_cm = 2.5,
-                   .frames_within_1cm = 2000, .keyframes = {0, 40, 90, 2751}},
+                 {{.method = "amplitude",
+                   .ratio_pct = 4,
+                   .paper_error = 1,
+                   .pos_mean_pct = 0.5,
+                   .pos_max_pct = 2,
+                   .pos_mean_cm = 0.9,
+                   .pos_max_cm = 3.5,
+                   .pos_p99_pct = 1.5,
+                   .pos_p99_cm = 2.5,
+                   .frames_within_1cm = 2000,
+                   .keyframes = {0, 40, 90, 2751}},
                   {.method = "uniform", .ratio_pct = 5, .paper_error = 7}}));
     w.write(clip("cmu_asfamc/01_01.amc", "01_01", "jump", jumps, 2751,
                  {{.method = "amplitude", .ratio_pct = 6, .paper_error = 3}, {.method = "uniform", .ratio_pct = 5}}));
@@ -156,13 +168,17 @@ TEST_F(QueryCli, SummaryTable) {
   std::getline(lines, header);
   std::getline(lines, rule);
   std::getline(lines, first);
-  EXPECT_EQ(header, "type   method              clips  frames  hours  ratio %  median %  paper err  pos mean %  pos max %"
-                    "  pos mean cm  pos max cm  p99 max %  p99 max cm  p99 fw cm  within 1cm %") << header;
+  EXPECT_EQ(header,
+            "type   method              clips  frames  hours  ratio %  median %  paper err  pos mean %  pos max %"
+            "  pos mean cm  pos max cm  p99 max %  p99 max cm  p99 fw cm  within 1cm %")
+      << header;
   EXPECT_EQ(rule.find_first_not_of('-'), std::string::npos);
   // Every row says its method's role (paper, baseline, ours, bound). jump/amplitude: p99 1.5 % and
   // 0 % → max 1.50; the cm figures and the share from the one clip with a unit: 2000 of 2752 frames.
-  EXPECT_EQ(first, "jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00"
-                   "         0.90        3.50       1.50        2.50       2.50          72.7") << first;
+  EXPECT_EQ(first,
+            "jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00"
+            "         0.90        3.50       1.50        2.50       2.50          72.7")
+      << first;
   EXPECT_TRUE(contains(r.out, "\np99: a clip's 99th-percentile frame error")) << r.out;
   EXPECT_TRUE(contains(r.out, "\n(all)  amplitude (paper)")) << r.out;
   EXPECT_TRUE(contains(r.out, "uniform (baseline)")) << r.out;

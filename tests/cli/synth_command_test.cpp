@@ -27,16 +27,18 @@ std::size_t count_bvh(const fs::path& dir) {
 TEST(SynthCommand, ByDefaultItReadsTestsDataUnderTheWorkingFolder) {
   TempDir dir;
   const fs::path repo = kData.parent_path().parent_path();  // <repo>/tests/data
-  const CliResult r = run_cli_line("synth --out " + shell_quoted((dir / "lib").string()) + " --clips 3 --frames-total 600",
-                                   "cd " + shell_quoted(repo.string()) + " && ");
+  const CliResult r =
+      run_cli_line("synth --out " + shell_quoted((dir / "lib").string()) + " --clips 3 --frames-total 600",
+                   "cd " + shell_quoted(repo.string()) + " && ");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(count_bvh(dir / "lib"), 3u);
 }
 
 TEST(SynthCommand, WithoutTestsDataUnderTheWorkingFolderItSaysWhereItLookedAndExitsFour) {
   TempDir dir;
-  const CliResult r = run_cli_line("synth --out " + shell_quoted((dir / "lib").string()) + " --clips 3 --frames-total 600",
-                                   "cd " + shell_quoted(dir.path().string()) + " && ");
+  const CliResult r =
+      run_cli_line("synth --out " + shell_quoted((dir / "lib").string()) + " --clips 3 --frames-total 600",
+                   "cd " + shell_quoted(dir.path().string()) + " && ");
   EXPECT_EQ(r.exit_code, 4);
   EXPECT_NE(r.err.find("no folder of source clips at 'tests/data'"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find((dir.path() / "tests/data").string()), std::string::npos) << r.err;

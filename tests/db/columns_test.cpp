@@ -74,8 +74,14 @@ TEST_F(Columns, NamesArePositionsAndParametersFollowThem) {
 
 TEST_F(Columns, AnInsertLeavingTheKeyUnboundGetsANewId) {
   db::Statement insert(connection, db::insert_sql(db::kRuns, {{"started_at", "'then'"}}));
-  insert.bind(db::kRuns.param("tool_version"), "t").bind(db::kRuns.param("params"), "{}").bind(db::kRuns.param("threads"), 2).run();
-  insert.bind(db::kRuns.param("tool_version"), "t").bind(db::kRuns.param("params"), "{}").bind(db::kRuns.param("threads"), 3).run();
+  insert.bind(db::kRuns.param("tool_version"), "t")
+      .bind(db::kRuns.param("params"), "{}")
+      .bind(db::kRuns.param("threads"), 2)
+      .run();
+  insert.bind(db::kRuns.param("tool_version"), "t")
+      .bind(db::kRuns.param("params"), "{}")
+      .bind(db::kRuns.param("threads"), 3)
+      .run();
   db::Statement s(connection, "SELECT " + db::select_list(db::kRuns) + " FROM runs ORDER BY id");
   ASSERT_TRUE(s.step());
   EXPECT_EQ(s.int64(db::kRuns["id"]), 1);

@@ -11,12 +11,12 @@
 
 #include <gtest/gtest.h>
 
-#include "labels/labels.hpp"
 #include "db/queries.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 #include "db/transaction.hpp"
 #include "db/writer.hpp"
+#include "labels/labels.hpp"
 #include "support/db_fixtures.hpp"
 
 namespace db = mocapkf::db;
@@ -115,13 +115,13 @@ TEST(Schema, Migration3UpgradesASchema2Index) {
   TempDir dir("db_test_migrate3");
   const auto file = dir / "index.sqlite";
   old_index(file, 2,
-           "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
-           " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
-           " VALUES (1, 'old.bvh', 10, 20, 'bvh', 'walk', 100, 100.0, 70.0, 'cm', 0, 100, '[]', 'key', 'then');"
-           "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
-           "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
-           " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
-           " VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0, '[0,99]')");
+            "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+            " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
+            " VALUES (1, 'old.bvh', 10, 20, 'bvh', 'walk', 100, 100.0, 70.0, 'cm', 0, 100, '[]', 'key', 'then');"
+            "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
+            "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
+            " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames)"
+            " VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0, '[0,99]')");
   {
     db::IndexWriter w(file);
     EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
@@ -135,7 +135,7 @@ TEST(Schema, Migration3UpgradesASchema2Index) {
     ASSERT_EQ(found.size(), 1u);
     const db::MethodStats& m = found[0].clip.methods.at(0);
     EXPECT_DOUBLE_EQ(m.metrics.pos_max_cm, 1.0);  // kept
-    EXPECT_TRUE(std::isnan(m.metrics.pos_p99));  // no value, not 0
+    EXPECT_TRUE(std::isnan(m.metrics.pos_p99));   // no value, not 0
     EXPECT_FALSE(m.metrics.frames_within_1cm.has_value());
     const db::Summary s = r.summary();
     ASSERT_EQ(s.all_types.size(), 1u);
@@ -146,9 +146,12 @@ TEST(Schema, Migration3UpgradesASchema2Index) {
   }
   {
     db::IndexWriter w(file);
-    w.write(make_record(ClipSpec{.path = "old.bvh", .motion_type = "walk", .frames = 100,
-                                 .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 2, .pos_p99_pct = 1.0,
-                                                        .pos_p99_cm = 0.7, .frames_within_1cm = 90}}}));
+    w.write(make_record(ClipSpec{
+        .path = "old.bvh",
+        .motion_type = "walk",
+        .frames = 100,
+        .methods = {MethodSpec{
+            .method = "amplitude", .ratio_pct = 2, .pos_p99_pct = 1.0, .pos_p99_cm = 0.7, .frames_within_1cm = 90}}}));
     w.commit();
     EXPECT_NE(w.fingerprints().find("old.bvh")->params_key, "");
   }
@@ -165,15 +168,16 @@ TEST(Schema, Migration4KeepsASchema3IndexsRowsAndAddsTheBlendInCount) {
   TempDir dir("db_test_migrate4");
   const auto file = dir / "index.sqlite";
   old_index(file, 3,
-           "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
-           " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
-           " VALUES (1, 'daz.bvh', 10, 20, 'bvh', 'run', 142, 120.0, 70.0, 'in/0.45', 5, 137, '[]', 'key', 'then');"
-           "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
-           "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
-           " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames, pos_p99, pos_p99_pct, pos_p99_cm,"
-           " frames_within_1cm) VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0,"
-           " '[0,136]', 0.9, 1.3, 0.9, 130)");
-  EXPECT_NE(db_error([&] { db::IndexReader r(file); }).find("run 'mocapkf index' on it once to upgrade"), std::string::npos);
+            "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+            " first_frame, analysed_frames, approximated_roles, params_key, indexed_at)"
+            " VALUES (1, 'daz.bvh', 10, 20, 'bvh', 'run', 142, 120.0, 70.0, 'in/0.45', 5, 137, '[]', 'key', 'then');"
+            "INSERT INTO clip_assets VALUES (1, '[]', '[]', '', '[]', '[]', '[]');"
+            "INSERT INTO keyframes (clip_id, method, params, k, ratio_pct, paper_error, paper_rmse, pos_mean, pos_max,"
+            " pos_mean_pct, pos_max_pct, pos_mean_cm, pos_max_cm, frames, pos_p99, pos_p99_pct, pos_p99_cm,"
+            " frames_within_1cm) VALUES (1, 'amplitude', '{}', 2, 2.0, 1.0, 1.0, 0.5, 1.0, 0.7, 1.4, 0.5, 1.0,"
+            " '[0,136]', 0.9, 1.3, 0.9, 130)");
+  EXPECT_NE(db_error([&] { db::IndexReader r(file); }).find("run 'mocapkf index' on it once to upgrade"),
+            std::string::npos);
   {
     db::IndexWriter w(file);
     EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
@@ -191,7 +195,9 @@ TEST(Schema, Migration4KeepsASchema3IndexsRowsAndAddsTheBlendInCount) {
   }
   {
     db::IndexWriter w(file);
-    analysis::ClipRecord record = make_record(ClipSpec{.path = "daz.bvh", .motion_type = "run", .frames = 137,
+    analysis::ClipRecord record = make_record(ClipSpec{.path = "daz.bvh",
+                                                       .motion_type = "run",
+                                                       .frames = 137,
                                                        .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 2}}});
     record.analysis->first_frame = 5;
     record.analysis->blend_frames = 4;
@@ -240,7 +246,8 @@ TEST(Schema, ADiskFullBeforeTheSchemaExistsSaysSo) {
   const std::string error = db_error([&] { db::migrate(c); });
   EXPECT_NE(error.find("database or disk is full"), std::string::npos) << error;
   EXPECT_EQ(error.find("cannot rollback"), std::string::npos) << error;
-  EXPECT_EQ(error.rfind(file.string() + ": ' CREATE TABLE runs (", 0), 0u) << error;  // names the file and the statement
+  EXPECT_EQ(error.rfind(file.string() + ": ' CREATE TABLE runs (", 0), 0u)
+      << error;  // names the file and the statement
   EXPECT_FALSE(c.in_transaction());
   EXPECT_EQ(db::schema_version(c), 0);  // nothing half-made
   // Room again: the same connection migrates.
@@ -292,10 +299,17 @@ TEST(Writer, WritesAndReadsBackAClip) {
                 .fps = 120.0,
                 .description = "playground - forward jumps, turn around",
                 .trial = "01_01",
-                .methods = {MethodSpec{.method = "amplitude", .ratio_pct = 5.0, .paper_error = 2.5,
-                                       .pos_mean_pct = 0.8, .pos_max_pct = 3.0, .pos_mean_cm = 1.2,
-                                       .pos_max_cm = 4.5, .pos_p99_pct = 2.5, .pos_p99_cm = 3.75,
-                                       .frames_within_1cm = 2000, .keyframes = {0, 17, 42, 2751}},
+                .methods = {MethodSpec{.method = "amplitude",
+                                       .ratio_pct = 5.0,
+                                       .paper_error = 2.5,
+                                       .pos_mean_pct = 0.8,
+                                       .pos_max_pct = 3.0,
+                                       .pos_mean_cm = 1.2,
+                                       .pos_max_cm = 4.5,
+                                       .pos_p99_pct = 2.5,
+                                       .pos_p99_cm = 3.75,
+                                       .frames_within_1cm = 2000,
+                                       .keyframes = {0, 17, 42, 2751}},
                             MethodSpec{.method = "uniform", .ratio_pct = 5.0, .paper_error = 9.0}}};
   auto record = make_record(spec);
   record.analysis->approximated_roles = {"left_toe"};
@@ -493,8 +507,7 @@ TEST(Writer, RunsRecordParamsAndCounts) {
   }
   EXPECT_EQ(text_scalar(file, "SELECT params FROM runs WHERE id = 1"), R"({"methods":["amplitude"]})");
   EXPECT_EQ(scalar(file, "SELECT threads FROM runs WHERE id = 1"), 8);
-  EXPECT_EQ(scalar(file, "SELECT seen * 1000 + indexed * 100 + skipped * 10 + failed FROM runs WHERE id = 1"),
-            10721);
+  EXPECT_EQ(scalar(file, "SELECT seen * 1000 + indexed * 100 + skipped * 10 + failed FROM runs WHERE id = 1"), 10721);
   EXPECT_EQ(text_scalar(file, "SELECT tool_version FROM runs WHERE id = 1"), MOCAPKF_VERSION);
   EXPECT_EQ(scalar(file, "SELECT finished_at IS NOT NULL FROM runs WHERE id = 1"), 1);
   EXPECT_EQ(scalar(file, "SELECT finished_at IS NULL FROM runs WHERE id = 2"), 1);  // never finished
@@ -563,21 +576,48 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
   {
     db::IndexWriter w(file);
     auto clip = [](std::string path, std::string type, int frames, double fps, std::vector<MethodSpec> m) {
-      return make_record(ClipSpec{.path = std::move(path), .motion_type = std::move(type), .frames = frames,
-                                  .fps = fps, .methods = std::move(m)});
+      return make_record(ClipSpec{.path = std::move(path),
+                                  .motion_type = std::move(type),
+                                  .frames = frames,
+                                  .fps = fps,
+                                  .methods = std::move(m)});
     };
     w.write(clip("w1.bvh", "walk", 120, 120.0,
-                 {{.method = "amplitude", .ratio_pct = 10, .paper_error = 1, .pos_mean_pct = 0.5, .pos_max_pct = 2,
-                   .pos_mean_cm = 1.0, .pos_max_cm = 4.0, .pos_p99_pct = 1.5, .pos_p99_cm = 3.0, .frames_within_1cm = 100},
+                 {{.method = "amplitude",
+                   .ratio_pct = 10,
+                   .paper_error = 1,
+                   .pos_mean_pct = 0.5,
+                   .pos_max_pct = 2,
+                   .pos_mean_cm = 1.0,
+                   .pos_max_cm = 4.0,
+                   .pos_p99_pct = 1.5,
+                   .pos_p99_cm = 3.0,
+                   .frames_within_1cm = 100},
                   {.method = "uniform", .ratio_pct = 7, .paper_error = 8, .pos_mean_pct = 3, .pos_max_pct = 9}}));
     w.write(clip("w2.bvh", "walk", 240, 120.0,
-                 {{.method = "amplitude", .ratio_pct = 20, .paper_error = 2, .pos_mean_pct = 1.0, .pos_max_pct = 5,
-                   .pos_mean_cm = 2.0, .pos_max_cm = 6.0, .pos_p99_pct = 4, .pos_p99_cm = 5.0, .frames_within_1cm = 60}}));
+                 {{.method = "amplitude",
+                   .ratio_pct = 20,
+                   .paper_error = 2,
+                   .pos_mean_pct = 1.0,
+                   .pos_max_pct = 5,
+                   .pos_mean_cm = 2.0,
+                   .pos_max_cm = 6.0,
+                   .pos_p99_pct = 4,
+                   .pos_p99_cm = 5.0,
+                   .frames_within_1cm = 60}}));
     w.write(clip("w3.bvh", "walk", 360, 60.0,
-                 {{.method = "amplitude", .ratio_pct = 40, .paper_error = 3, .pos_mean_pct = 1.5, .pos_max_pct = 3,
+                 {{.method = "amplitude",
+                   .ratio_pct = 40,
+                   .paper_error = 3,
+                   .pos_mean_pct = 1.5,
+                   .pos_max_pct = 3,
                    .pos_p99_pct = 2}}));
     w.write(clip("w4.bvh", "walk", 600, 30.0,
-                 {{.method = "amplitude", .ratio_pct = 90, .paper_error = 6, .pos_mean_pct = 1.0, .pos_max_pct = 4,
+                 {{.method = "amplitude",
+                   .ratio_pct = 90,
+                   .paper_error = 6,
+                   .pos_mean_pct = 1.0,
+                   .pos_max_pct = 4,
                    .pos_p99_pct = 3}}));
     w.write(clip("r1.bvh", "run", 100, 100.0, {{.method = "amplitude", .ratio_pct = 5, .paper_error = 4}}));
     w.write(clip("r2.bvh", "run", 100, 100.0, {{.method = "amplitude", .ratio_pct = 50, .paper_error = 4}}));
@@ -610,8 +650,8 @@ TEST(Queries, SummaryMatchesHandComputedAggregates) {
   EXPECT_NEAR(walk.hours, 29.0 / 3600.0, 1e-12);
   EXPECT_NEAR(walk.mean_ratio_pct, 40.0, 1e-12);
   EXPECT_NEAR(walk.median_ratio_pct, 30.0, 1e-12);
-  EXPECT_NEAR(*walk.mean_paper_error, 3.0, 1e-12);  // (1 + 2 + 3 + 6) / 4
-  EXPECT_NEAR(*walk.mean_pos_mean_pct, 1.0, 1e-12); // (0.5 + 1 + 1.5 + 1) / 4
+  EXPECT_NEAR(*walk.mean_paper_error, 3.0, 1e-12);   // (1 + 2 + 3 + 6) / 4
+  EXPECT_NEAR(*walk.mean_pos_mean_pct, 1.0, 1e-12);  // (0.5 + 1 + 1.5 + 1) / 4
   EXPECT_NEAR(*walk.max_pos_max_pct, 5.0, 1e-12);
   EXPECT_NEAR(*walk.mean_pos_mean_cm, 1.5, 1e-12);  // over the 2 clips with cm
   EXPECT_NEAR(*walk.max_pos_max_cm, 6.0, 1e-12);
@@ -655,16 +695,20 @@ TEST(Queries, ListClipsFilters) {
   {
     db::IndexWriter w(file);
     auto clip = [](std::string path, std::string type, int frames, std::string description) {
-      return make_record(ClipSpec{.path = std::move(path), .motion_type = std::move(type), .frames = frames,
-                                  .description = std::move(description),
-                                  .methods = {{.method = "amplitude", .ratio_pct = 4},
-                                              {.method = "uniform", .ratio_pct = 4}}});
+      return make_record(
+          ClipSpec{.path = std::move(path),
+                   .motion_type = std::move(type),
+                   .frames = frames,
+                   .description = std::move(description),
+                   .methods = {{.method = "amplitude", .ratio_pct = 4}, {.method = "uniform", .ratio_pct = 4}}});
     };
     w.write(clip("cmu/02_01.bvh", "walk", 300, "walk"));
     w.write(clip("cmu/01_01.bvh", "jump", 2752, "playground - forward jumps, turn around"));
     w.write(clip("cmu/09_06.bvh", "run", 141, "run"));
     w.write(clip("cmu/16_15.bvh", "walk", 500, "walk/wander"));
-    ClipSpec only_amp{.path = "x/solo.bvh", .motion_type = "walk", .frames = 50,
+    ClipSpec only_amp{.path = "x/solo.bvh",
+                      .motion_type = "walk",
+                      .frames = 50,
                       .methods = {{.method = "amplitude", .ratio_pct = 10}}};
     w.write(make_record(only_amp));
     w.commit();
@@ -694,7 +738,7 @@ TEST(Queries, ListClipsFilters) {
   EXPECT_EQ(r.list_clips({.search = "wander"}).size(), 1u);
   EXPECT_EQ(r.list_clips({.search = "solo"}).size(), 1u);
   EXPECT_EQ(r.list_clips({.search = "walk/wander"}).size(), 1u);  // punctuation is no syntax error
-  EXPECT_EQ(r.list_clips({.search = "   "}).size(), 5u);           // no words: no filter
+  EXPECT_EQ(r.list_clips({.search = "   "}).size(), 5u);          // no words: no filter
   const auto uniform = r.list_clips({.method = "uniform"});
   ASSERT_EQ(uniform.size(), 4u);  // solo.bvh has no uniform row
   for (const auto& c : uniform) {

@@ -6,12 +6,12 @@
 
 #include <sys/wait.h>
 
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <map>
-#include <chrono>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <numeric>
 #include <sstream>
 
@@ -61,8 +61,8 @@ class MergeTest : public ::testing::Test {
     fs::create_directories(dir_ / tag);
     for (std::uint32_t i = 0; i < n; ++i) {
       files.push_back(dir_ / tag / ("shard-" + std::to_string(i) + ".sqlite"));
-      const CommandResult r = run("index " + q(lib) + " --threads 2 --shard " + std::to_string(i) + "/" + std::to_string(n) +
-                                  " --db " + q(files.back()) + " " + extra);
+      const CommandResult r = run("index " + q(lib) + " --threads 2 --shard " + std::to_string(i) + "/" +
+                                  std::to_string(n) + " --db " + q(files.back()) + " " + extra);
       EXPECT_TRUE(r.code == 0 || r.code == 3) << r.err;
     }
     return files;
@@ -128,8 +128,9 @@ std::string content_of(const fs::path& db) {
   out += "failures\n" + dump(c, "SELECT " + content_columns(c, "failures", "f") + " FROM failures f ORDER BY f.path");
   out += "type_summary\n" + dump(c, "SELECT * FROM type_summary ORDER BY motion_type, method");
   out += "method_summary\n" + dump(c, "SELECT * FROM method_summary ORDER BY method");
-  out += "fts\n" + dump(c, "SELECT c.path FROM clips_fts JOIN clips c ON c.id = clips_fts.rowid "
-                           "WHERE clips_fts MATCH 'walk OR jump OR run OR unknown' ORDER BY c.path");
+  out += "fts\n" + dump(c,
+                        "SELECT c.path FROM clips_fts JOIN clips c ON c.id = clips_fts.rowid "
+                        "WHERE clips_fts MATCH 'walk OR jump OR run OR unknown' ORDER BY c.path");
   return out;
 }
 
@@ -139,7 +140,8 @@ std::int64_t rows(const fs::path& db, const std::string& table) {
   return stmt.step() ? stmt.int64(0) : -1;
 }
 
-void expect_equal_to_one_machine(const MergeTest& t, const CommandResult& merged, const fs::path& one, const fs::path& out) {
+void expect_equal_to_one_machine(const MergeTest& t, const CommandResult& merged, const fs::path& one,
+                                 const fs::path& out) {
   ASSERT_EQ(merged.code, 0) << merged.err;
   const std::string expected = content_of(one);
   EXPECT_GT(expected.size(), 1000u);
@@ -178,7 +180,8 @@ TEST_F(MergeEquality, RealClipsMergeToTheOneMachineIndex) { check_library(kData)
 
 TEST_F(MergeEquality, SyntheticLibraryMergesToTheOneMachineIndex) {
   const fs::path lib = dir_ / "synth";
-  const CommandResult r = run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 30 --frames-total 15000 --asfamc 0.3 --skeletons mixed --seed 3");
+  const CommandResult r = run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) +
+                              " --clips 30 --frames-total 15000 --asfamc 0.3 --skeletons mixed --seed 3");
   ASSERT_EQ(r.code, 0) << r.err;
   check_library(lib);
 }
@@ -192,18 +195,21 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
   {
     // Every run and every failure says which shard and which host it came from.
     mocapkf::db::Connection c(out, mocapkf::db::Connection::Mode::ReadOnly);
-    EXPECT_EQ(dump(c, "SELECT count(*) FROM failures f LEFT JOIN shard_runs s ON s.run_id = f.run_id WHERE s.host IS NULL"),
-              "0|\n");
+    EXPECT_EQ(
+        dump(c, "SELECT count(*) FROM failures f LEFT JOIN shard_runs s ON s.run_id = f.run_id WHERE s.host IS NULL"),
+        "0|\n");
     EXPECT_EQ(dump(c, "SELECT group_concat(DISTINCT shard_index) FROM (SELECT shard_index FROM shard_runs ORDER BY 1)"),
               "0,1,2|\n");
     EXPECT_EQ(dump(c, "SELECT count(*) FROM runs r JOIN shard_runs s ON s.run_id = r.id AND s.complete = 1"), "3|\n");
     // A row's shard is its id >> 40.
-    EXPECT_EQ(dump(c, "SELECT count(*) FROM clips c JOIN shard_runs s ON s.run_id = c.run_id "
-                      "WHERE (c.id >> 40) != s.shard_index"),
+    EXPECT_EQ(dump(c,
+                   "SELECT count(*) FROM clips c JOIN shard_runs s ON s.run_id = c.run_id "
+                   "WHERE (c.id >> 40) != s.shard_index"),
               "0|\n");
   }
-  for (const std::string args : {"query --json", "query --summary --json", "query --failures --json", "query --search walk --json",
-                                  "show cmu_mb/01_01.bvh --json", "show cmu_asfamc/09_06-run.amc --json"}) {
+  for (const std::string args :
+       {"query --json", "query --summary --json", "query --failures --json", "query --search walk --json",
+        "show cmu_mb/01_01.bvh --json", "show cmu_asfamc/09_06-run.amc --json"}) {
     const CommandResult a = run(args + " --db " + q(one));
     const CommandResult b = run(args + " --db " + q(out));
     EXPECT_EQ(a.code, b.code) << args;
@@ -271,7 +277,10 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
 
 TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
   const fs::path lib = dir_ / "lib";
-  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 24 --frames-total 8000 --seed 5").code, 0);
+  ASSERT_EQ(
+      run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 24 --frames-total 8000 --seed 5")
+          .code,
+      0);
   const std::vector<fs::path> shards = index_shards(lib, 3, "s");
   const fs::path out = dir_ / "merged.sqlite";
   ASSERT_EQ(merge(out, shards).code, 0);
@@ -310,8 +319,8 @@ TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
   mocapkf::db::Connection s1(shards[1], mocapkf::db::Connection::Mode::ReadOnly);
   const std::string sql = "SELECT mtime_ns, indexed_at FROM clips WHERE path = '" + victim + "'";
   EXPECT_EQ(dump(c, sql), dump(s1, sql));
-  EXPECT_EQ(dump(c, "SELECT count(*) FROM clips"), std::to_string(rows(shards[0], "clips") + rows(shards[1], "clips") +
-                                                                  rows(shards[2], "clips")) + "|\n");
+  EXPECT_EQ(dump(c, "SELECT count(*) FROM clips"),
+            std::to_string(rows(shards[0], "clips") + rows(shards[1], "clips") + rows(shards[2], "clips")) + "|\n");
 }
 
 // Adding or removing files moves the cuts of the partition: some files change shard. Re-running
@@ -319,7 +328,10 @@ TEST_F(MergeTest, ReMergeCopiesOnlyTheShardThatRanAgain) {
 // indexes those that moved in; the merge then equals a one-machine index again.
 TEST_F(MergeTest, ALibraryChangeIsMergedAfterEveryShardReRan) {
   const fs::path lib = dir_ / "lib";
-  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 40 --frames-total 12000 --seed 9").code, 0);
+  ASSERT_EQ(
+      run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(lib) + " --clips 40 --frames-total 12000 --seed 9")
+          .code,
+      0);
   std::vector<fs::path> shards = index_shards(lib, 4, "s");
   const fs::path out = dir_ / "merged.sqlite";
   ASSERT_EQ(merge(out, shards).code, 0);
@@ -340,7 +352,10 @@ TEST_F(MergeTest, ALibraryChangeIsMergedAfterEveryShardReRan) {
     EXPECT_EQ(content_of(out), content_of(one)) << extra;
   };
   // Five large clips more.
-  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(dir_ / "extra") + " --clips 5 --frames-total 6000 --seed 11").code, 0);
+  ASSERT_EQ(run("synth --data " + q(MOCAPKF_TEST_DATA) + " --out " + q(dir_ / "extra") +
+                " --clips 5 --frames-total 6000 --seed 11")
+                .code,
+            0);
   fs::copy(dir_ / "extra", lib / "extra", fs::copy_options::recursive);
   expect_equal_after_rerun("");
   // The largest clip gone.
@@ -418,8 +433,8 @@ TEST_F(MergeTest, IndexShardRejectsBadSpecsAndForeignFilesWritingNothing) {
   ASSERT_EQ(run("index " + q(kData / "cmu_mb") + " --shard 0/2 --db " + q(db)).code, 0);
   const std::string bytes = slurp(db);
   const auto unchanged = [&] { return slurp(db) == bytes; };  // not EXPECT_EQ: binary
-  for (const std::string& args : {std::string("--shard 1/2"), std::string("--shard 0/3"), std::string("--shard 0/2 --tau 0.7"),
-                                  std::string("")}) {
+  for (const std::string& args : {std::string("--shard 1/2"), std::string("--shard 0/3"),
+                                  std::string("--shard 0/2 --tau 0.7"), std::string("")}) {
     const CommandResult r = run("index " + q(kData / "cmu_mb") + " " + args + " --db " + q(db));
     EXPECT_EQ(r.code, 4) << args;
     EXPECT_NE(r.err.find("shard 0/2"), std::string::npos) << args << ": " << r.err;

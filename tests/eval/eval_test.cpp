@@ -6,13 +6,13 @@
 
 #include "analysis/analyse.hpp"
 #include "eval/angles.hpp"
-#include "eval/metrics.hpp"
 #include "eval/interpolator.hpp"
+#include "eval/metrics.hpp"
 #include "eval/reconstruct.hpp"
-#include "support/eval_clips.hpp"
 #include "io/bvh.hpp"
 #include "io/load.hpp"
 #include "motion/fk.hpp"
+#include "support/eval_clips.hpp"
 
 using namespace mocapkf;
 using eval::Interpolation;
@@ -76,11 +76,11 @@ TEST(Reconstruct, EveryFrameAKeyIsExact) {
 
 TEST(Reconstruct, LinearByHand) {
   motion::ChannelMatrix v(6, 2);
-  v << 0, 10,   //
-      9, 0,     //
-      9, 0,     //
-      6, 40,    //
-      9, 0,     //
+  v << 0, 10,  //
+      9, 0,    //
+      9, 0,    //
+      6, 40,   //
+      9, 0,    //
       12, 20;
   const motion::Clip c = single_joint({CK::Xposition, CK::Zrotation}, v);
   const std::vector<int> keys{0, 3, 5};
@@ -124,7 +124,8 @@ TEST(Reconstruct, SharedKeyValuesGiveTheSameBitsAndAreUsedOnlyForTheirInterpolat
     EXPECT_EQ(&interpolator.unwrapped() == &linear.values, interp == Interpolation::Linear) << eval::to_string(interp);
   }
   // The raw rebuild sweeps the long way (170 → −170 through 0), so the check above can fail.
-  EXPECT_NE(eval::reconstruct(c, {0, 3}, Interpolation::Raw)(1, 0), eval::reconstruct(c, {0, 3}, Interpolation::Linear)(1, 0));
+  EXPECT_NE(eval::reconstruct(c, {0, 3}, Interpolation::Raw)(1, 0),
+            eval::reconstruct(c, {0, 3}, Interpolation::Linear)(1, 0));
 }
 
 TEST(Reconstruct, SlerpHalfOfA90DegreeTurnIs45) {
@@ -134,7 +135,8 @@ TEST(Reconstruct, SlerpHalfOfA90DegreeTurnIs45) {
     v(2, axis) = 90;
     const motion::Clip c = single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v);
     const motion::ChannelMatrix r = eval::reconstruct(c, {0, 2}, Interpolation::Slerp);
-    for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(r(1, ch), ch == axis ? 45.0 : 0.0, 1e-9) << "axis " << axis << " ch " << ch;
+    for (int ch = 0; ch < 3; ++ch)
+      EXPECT_NEAR(r(1, ch), ch == axis ? 45.0 : 0.0, 1e-9) << "axis " << axis << " ch " << ch;
   }
 }
 
@@ -162,8 +164,8 @@ TEST(Reconstruct, SlerpKeepsCurvesOnTheFilesBranch) {
   motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 3);
   v(0, 0) = 170;
   v(2, 0) = -170;
-  motion::ChannelMatrix r = eval::reconstruct(single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v), {0, 2},
-                                              Interpolation::Slerp);
+  motion::ChannelMatrix r =
+      eval::reconstruct(single_joint({CK::Zrotation, CK::Xrotation, CK::Yrotation}, v), {0, 2}, Interpolation::Slerp);
   EXPECT_NEAR(r(1, 0), 180.0, 1e-9);
   EXPECT_NEAR(r(1, 1), 0.0, 1e-9);
   EXPECT_NEAR(r(1, 2), 0.0, 1e-9);
@@ -182,9 +184,10 @@ TEST(Reconstruct, SlerpLeavesPositionsAndPartialJointsLinear) {
   // Root: 3 positions; child: 2 rotations only (X, Y) → both linear.
   motion::ChannelMatrix v = motion::ChannelMatrix::Zero(3, 5);
   v.row(2) << 4, 8, -2, 90, 90;
-  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
-                               joint("a", 0, {0, 1, 0}, {CK::Xrotation, CK::Yrotation}), joint("tip", 1, {0, 1, 0}, {})},
-                              v);
+  const motion::Clip c =
+      clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
+            joint("a", 0, {0, 1, 0}, {CK::Xrotation, CK::Yrotation}), joint("tip", 1, {0, 1, 0}, {})},
+           v);
   const motion::ChannelMatrix r = eval::reconstruct(c, {0, 2}, Interpolation::Slerp);
   const double expected[5] = {2, 4, -1, 45, 45};
   for (int ch = 0; ch < 5; ++ch) EXPECT_NEAR(r(1, ch), expected[ch], 1e-12) << ch;
@@ -216,7 +219,8 @@ TEST(Metrics, RootPositionPerturbationMovesEveryJoint) {
   v(1, 0) = 2.0;
   v.col(6).setConstant(30.0);
   const std::vector<motion::Joint> joints{
-      joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+      joint("root", -1, {0, 0, 0},
+            {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
       joint("child", 0, {0, 10, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("tip", 1, {0, 5, 0}, {})};
   const motion::Clip c = clip(joints, v, 2.54);
   const double height = motion::skeleton_height(c.skeleton);
@@ -240,7 +244,8 @@ TEST(Metrics, RootPositionPerturbationMovesEveryJoint) {
     EXPECT_EQ(m.frames_within_1cm, 2);  // the keys; frame 1 is 5.08 cm off
   }
   const motion::Clip unknown = clip(joints, v, 0.0);
-  const eval::Metrics m = eval::measure(unknown, motion::forward_kinematics(unknown), {0, 2}, Interpolation::Linear, height);
+  const eval::Metrics m =
+      eval::measure(unknown, motion::forward_kinematics(unknown), {0, 2}, Interpolation::Linear, height);
   EXPECT_TRUE(std::isnan(m.pos_max_cm));
   EXPECT_TRUE(std::isnan(m.pos_mean_cm));
   EXPECT_NEAR(m.pos_max, 2.0, 1e-12);
@@ -266,9 +271,9 @@ TEST(Metrics, P99AndFramesWithin1cmOfKnownFrameErrors) {
   const int frames = 200;
   motion::ChannelMatrix v = motion::ChannelMatrix::Zero(frames, 3);
   for (int t = 1; t <= 198; ++t) v(t, 0) = ((t * 37) % 198 + 1) / 100.0 + 0.005;
-  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
-                               joint("tip", 0, {0, 10, 0}, {})},
-                              v, 1.0);
+  const motion::Clip c = clip(
+      {joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}), joint("tip", 0, {0, 10, 0}, {})}, v,
+      1.0);
   const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), {0, frames - 1}, Interpolation::Linear, 10.0);
   // Sorted errors: 0, 0 (the keys), 0.015, 0.025, ..., 1.985. Nearest rank 198 of 200 is index
   // 197: v = 196, 1.965 cm. Within 1 cm: the 2 keys and v = 1..99 (0.995 cm); v = 100 is 1.005.
@@ -279,7 +284,8 @@ TEST(Metrics, P99AndFramesWithin1cmOfKnownFrameErrors) {
   EXPECT_EQ(m.frames_within_1cm, 101);
   // The same clip in inches: the same frames, 2.54 × the centimetres, so only x ≤ 1/2.54 count.
   const motion::Clip inches = clip(c.skeleton.joints, v, 2.54);
-  const eval::Metrics in = eval::measure(inches, motion::forward_kinematics(inches), {0, frames - 1}, Interpolation::Linear, 10.0);
+  const eval::Metrics in =
+      eval::measure(inches, motion::forward_kinematics(inches), {0, frames - 1}, Interpolation::Linear, 10.0);
   EXPECT_NEAR(in.pos_p99, 1.965, 1e-12);
   EXPECT_NEAR(in.pos_p99_cm, 1.965 * 2.54, 1e-12);
   EXPECT_EQ(in.frames_within_1cm, 2 + 38);  // v/100 + 0.005 ≤ 0.3937: v ≤ 38

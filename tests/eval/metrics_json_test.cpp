@@ -39,9 +39,9 @@ TEST(MetricsJson, EveryKeyOnceWithItsUnit) {
   const nlohmann::json j = eval::metrics_json(known_unit());
   std::set<std::string> keys;
   for (const auto& [key, value] : j.items()) keys.insert(key);
-  EXPECT_EQ(keys, (std::set<std::string>{"k", "ratio_pct", "paper_error", "paper_rmse", "pos_mean", "pos_max", "pos_p99",
-                                         "pos_mean_cm", "pos_max_cm", "pos_p99_cm", "pos_mean_units", "pos_max_units",
-                                         "pos_p99_units", "frames_within_1cm"}));
+  EXPECT_EQ(keys, (std::set<std::string>{"k", "ratio_pct", "paper_error", "paper_rmse", "pos_mean", "pos_max",
+                                         "pos_p99", "pos_mean_cm", "pos_max_cm", "pos_p99_cm", "pos_mean_units",
+                                         "pos_max_units", "pos_p99_units", "frames_within_1cm"}));
   EXPECT_EQ(j["k"], 10);
   EXPECT_EQ(j["ratio_pct"], 5.0);
   EXPECT_EQ(j["paper_error"], 4.0);

@@ -84,10 +84,12 @@ TEST(MeasureWithSegmentErrors, UsesRecordedSegmentsOnlyAndOnlyForTheirInterpolat
   std::vector<FrameError> huge(static_cast<std::size_t>(f.clip.frames()), FrameError{1e6, 1e6});
   SegmentErrors other_segment(Interpolation::Linear);
   other_segment.record(0, 41, huge.data());
-  expect_same_metrics(plain, eval::measure(f.clip, f.positions, keys, Interpolation::Linear, f.height, nullptr, &other_segment));
+  expect_same_metrics(
+      plain, eval::measure(f.clip, f.positions, keys, Interpolation::Linear, f.height, nullptr, &other_segment));
   SegmentErrors other_interp(Interpolation::Slerp);
   other_interp.record(40, 90, huge.data());
-  expect_same_metrics(plain, eval::measure(f.clip, f.positions, keys, Interpolation::Linear, f.height, nullptr, &other_interp));
+  expect_same_metrics(
+      plain, eval::measure(f.clip, f.positions, keys, Interpolation::Linear, f.height, nullptr, &other_interp));
   // A record of one of its segments is used for exactly that segment's 49 frames.
   SegmentErrors used(Interpolation::Linear);
   used.record(40, 90, huge.data());

@@ -21,8 +21,8 @@
 using namespace mocapkf;
 using namespace mocapkf::features;
 using mocapkf::testing::JointSpec;
-using mocapkf::testing::make_skeleton;
 using mocapkf::testing::knee_bend_clip;
+using mocapkf::testing::make_skeleton;
 using mocapkf::testing::mb_rig;
 
 namespace {
@@ -62,8 +62,8 @@ TEST(Peaks, FlatTopCountsOnceAtItsFirstSample) {
 }
 
 TEST(Peaks, PlateausIntoAnEndOrIntoAFurtherRiseAreNotPeaks) {
-  EXPECT_TRUE(find_peaks(vec({0, 1, 2, 2, 2})).empty());           // plateau at the clip end
-  EXPECT_TRUE(find_peaks(vec({3, 3, 1, 0})).empty());              // plateau from the start: no rise
+  EXPECT_TRUE(find_peaks(vec({0, 1, 2, 2, 2})).empty());               // plateau at the clip end
+  EXPECT_TRUE(find_peaks(vec({3, 3, 1, 0})).empty());                  // plateau from the start: no rise
   EXPECT_EQ(find_peaks(vec({0, 2, 2, 3, 1})), (std::vector<int>{3}));  // shelf, then the real top
   EXPECT_EQ(find_peaks(vec({0, 1, 3, 3, 3, 1, 0, 2, 2})), (std::vector<int>{2}));
   EXPECT_EQ(find_valleys(vec({0, 1, 3, 3, 3, 1, 0, 2, 2})), (std::vector<int>{6}));
@@ -82,8 +82,8 @@ TEST(Peaks, EndpointsAreNeverPeaksButAlwaysCandidates) {
 TEST(Lowess, SpanIsAShareOfTheClipMadeOddAndNeverBelowTheMinimum) {
   EXPECT_EQ(lowess_span(1000, 0.05, 5), 49);  // round(50) = 50 → 49
   EXPECT_EQ(lowess_span(1100, 0.05, 5), 55);
-  EXPECT_EQ(lowess_span(60, 0.05, 5), 5);     // round(3) = 3 < 5
-  EXPECT_EQ(lowess_span(4, 0.05, 5), 3);      // no more than the frames, odd
+  EXPECT_EQ(lowess_span(60, 0.05, 5), 5);  // round(3) = 3 < 5
+  EXPECT_EQ(lowess_span(4, 0.05, 5), 3);   // no more than the frames, odd
   EXPECT_EQ(lowess_span(2, 0.05, 5), 1);
 }
 
@@ -107,9 +107,9 @@ TEST(Lowess, MatchesAnIndependentExactComputationOfMatlabsDefinition) {
   const Eigen::VectorXd y = vec({1, 4, 2, 8, 5, 7, 3});
   Eigen::VectorXd out;
   lowess(y, 5, out);
-  const Eigen::VectorXd expected = vec({161261065158.0 / 118167679459.0, 2478892864.0 / 918280137.0, 2570.0 / 599.0,
-                                        6497.0 / 1198.0, 7705.0 / 1198.0, 4717614035.0 / 918280137.0,
-                                        911611298951.0 / 236335358918.0});
+  const Eigen::VectorXd expected =
+      vec({161261065158.0 / 118167679459.0, 2478892864.0 / 918280137.0, 2570.0 / 599.0, 6497.0 / 1198.0,
+           7705.0 / 1198.0, 4717614035.0 / 918280137.0, 911611298951.0 / 236335358918.0});
   for (int i = 0; i < 7; ++i) EXPECT_NEAR(out[i], expected[i], 1e-12) << "sample " << i;
 }
 
@@ -215,13 +215,30 @@ TEST(Roles, CmuMotionBuilderNamesBindExactly) {
 }
 
 TEST(Roles, CmuAsfBoneNamesBindToTheBonesStartJoints) {
-  const motion::Skeleton s = make_skeleton({
-      {"root", ""}, {"lhipjoint", "root"}, {"lfemur", "lhipjoint"}, {"ltibia", "lfemur"}, {"lfoot", "ltibia"},
-      {"rhipjoint", "root"}, {"rfemur", "rhipjoint"}, {"rtibia", "rfemur"}, {"rfoot", "rtibia"},
-      {"lowerback", "root"}, {"upperback", "lowerback"}, {"thorax", "upperback"}, {"lowerneck", "thorax"},
-      {"upperneck", "lowerneck"}, {"head", "upperneck"}, {"head_End", "head", 0, 0, 0, true},
-      {"lclavicle", "thorax"}, {"lhumerus", "lclavicle"}, {"lradius", "lhumerus"}, {"lwrist", "lradius"},
-      {"rclavicle", "thorax"}, {"rhumerus", "rclavicle"}, {"rradius", "rhumerus"}, {"rwrist", "rradius"}});
+  const motion::Skeleton s = make_skeleton({{"root", ""},
+                                            {"lhipjoint", "root"},
+                                            {"lfemur", "lhipjoint"},
+                                            {"ltibia", "lfemur"},
+                                            {"lfoot", "ltibia"},
+                                            {"rhipjoint", "root"},
+                                            {"rfemur", "rhipjoint"},
+                                            {"rtibia", "rfemur"},
+                                            {"rfoot", "rtibia"},
+                                            {"lowerback", "root"},
+                                            {"upperback", "lowerback"},
+                                            {"thorax", "upperback"},
+                                            {"lowerneck", "thorax"},
+                                            {"upperneck", "lowerneck"},
+                                            {"head", "upperneck"},
+                                            {"head_End", "head", 0, 0, 0, true},
+                                            {"lclavicle", "thorax"},
+                                            {"lhumerus", "lclavicle"},
+                                            {"lradius", "lhumerus"},
+                                            {"lwrist", "lradius"},
+                                            {"rclavicle", "thorax"},
+                                            {"rhumerus", "rclavicle"},
+                                            {"rradius", "rhumerus"},
+                                            {"rwrist", "rradius"}});
   const RoleBinding b = bind_roles(s);
   EXPECT_EQ(b.scheme, "cmu_asf");
   EXPECT_TRUE(b.approximated.empty());
@@ -236,13 +253,30 @@ TEST(Roles, CmuAsfBoneNamesBindToTheBonesStartJoints) {
 
 TEST(Roles, DazNamesBindAndTheMissingHeadEndSiteFallsBackToTheHead) {
   // As in the cgspeed DAZ release: the head carries the eyes, no end site of its own.
-  const motion::Skeleton s = make_skeleton({
-      {"hip", ""}, {"abdomen", "hip"}, {"chest", "abdomen"}, {"neck", "chest"}, {"head", "neck"},
-      {"leftEye", "head"}, {"leftEye_End", "leftEye", 0, 0, 0, true}, {"rightEye", "head"},
-      {"rCollar", "chest"}, {"rShldr", "rCollar"}, {"rForeArm", "rShldr"}, {"rHand", "rForeArm"},
-      {"lCollar", "chest"}, {"lShldr", "lCollar"}, {"lForeArm", "lShldr"}, {"lHand", "lForeArm"},
-      {"rButtock", "hip"}, {"rThigh", "rButtock"}, {"rShin", "rThigh"}, {"rFoot", "rShin"},
-      {"lButtock", "hip"}, {"lThigh", "lButtock"}, {"lShin", "lThigh"}, {"lFoot", "lShin"}});
+  const motion::Skeleton s = make_skeleton({{"hip", ""},
+                                            {"abdomen", "hip"},
+                                            {"chest", "abdomen"},
+                                            {"neck", "chest"},
+                                            {"head", "neck"},
+                                            {"leftEye", "head"},
+                                            {"leftEye_End", "leftEye", 0, 0, 0, true},
+                                            {"rightEye", "head"},
+                                            {"rCollar", "chest"},
+                                            {"rShldr", "rCollar"},
+                                            {"rForeArm", "rShldr"},
+                                            {"rHand", "rForeArm"},
+                                            {"lCollar", "chest"},
+                                            {"lShldr", "lCollar"},
+                                            {"lForeArm", "lShldr"},
+                                            {"lHand", "lForeArm"},
+                                            {"rButtock", "hip"},
+                                            {"rThigh", "rButtock"},
+                                            {"rShin", "rThigh"},
+                                            {"rFoot", "rShin"},
+                                            {"lButtock", "hip"},
+                                            {"lThigh", "lButtock"},
+                                            {"lShin", "lThigh"},
+                                            {"lFoot", "lShin"}});
   const RoleBinding b = bind_roles(s);
   EXPECT_EQ(b.scheme, "daz");
   EXPECT_EQ(b.approximated, (std::vector<std::string>{"HeadTop=head"}));
@@ -254,13 +288,27 @@ TEST(Roles, DazNamesBindAndTheMissingHeadEndSiteFallsBackToTheHead) {
 }
 
 TEST(Roles, BandaiNamesBindAndAnyEndSiteUnderTheHeadIsTheHeadTop) {
-  const motion::Skeleton s = make_skeleton({
-      {"joint_Root", ""}, {"Hips", "joint_Root"}, {"Spine", "Hips"}, {"Chest", "Spine"}, {"Neck", "Chest"},
-      {"Head", "Neck"}, {"Site", "Head", 0, 0, 0, true},  // whatever the reader calls an end site
-      {"Shoulder_L", "Chest"}, {"UpperArm_L", "Shoulder_L"}, {"LowerArm_L", "UpperArm_L"}, {"Hand_L", "LowerArm_L"},
-      {"Shoulder_R", "Chest"}, {"UpperArm_R", "Shoulder_R"}, {"LowerArm_R", "UpperArm_R"}, {"Hand_R", "LowerArm_R"},
-      {"UpperLeg_L", "Hips"}, {"LowerLeg_L", "UpperLeg_L"}, {"Foot_L", "LowerLeg_L"},
-      {"UpperLeg_R", "Hips"}, {"LowerLeg_R", "UpperLeg_R"}, {"Foot_R", "LowerLeg_R"}});
+  const motion::Skeleton s = make_skeleton({{"joint_Root", ""},
+                                            {"Hips", "joint_Root"},
+                                            {"Spine", "Hips"},
+                                            {"Chest", "Spine"},
+                                            {"Neck", "Chest"},
+                                            {"Head", "Neck"},
+                                            {"Site", "Head", 0, 0, 0, true},  // whatever the reader calls an end site
+                                            {"Shoulder_L", "Chest"},
+                                            {"UpperArm_L", "Shoulder_L"},
+                                            {"LowerArm_L", "UpperArm_L"},
+                                            {"Hand_L", "LowerArm_L"},
+                                            {"Shoulder_R", "Chest"},
+                                            {"UpperArm_R", "Shoulder_R"},
+                                            {"LowerArm_R", "UpperArm_R"},
+                                            {"Hand_R", "LowerArm_R"},
+                                            {"UpperLeg_L", "Hips"},
+                                            {"LowerLeg_L", "UpperLeg_L"},
+                                            {"Foot_L", "LowerLeg_L"},
+                                            {"UpperLeg_R", "Hips"},
+                                            {"LowerLeg_R", "UpperLeg_R"},
+                                            {"Foot_R", "LowerLeg_R"}});
   const RoleBinding b = bind_roles(s);
   EXPECT_EQ(b.scheme, "bandai");
   EXPECT_TRUE(b.approximated.empty());
@@ -305,13 +353,27 @@ TEST(Roles, AHugeDeepSkeletonBindsLikeASmallOne) {
 
 TEST(Roles, MixamoPrefixIsIgnoredAndSpine2IsWhereTheArmsBranch) {
   std::vector<JointSpec> specs;
-  for (JointSpec j : std::vector<JointSpec>{
-           {"Hips", ""}, {"Spine", "Hips"}, {"Spine1", "Spine"}, {"Spine2", "Spine1"}, {"Neck", "Spine2"},
-           {"Head", "Neck"}, {"HeadTop_End", "Head"}, {"LeftShoulder", "Spine2"}, {"LeftArm", "LeftShoulder"},
-           {"LeftForeArm", "LeftArm"}, {"LeftHand", "LeftForeArm"}, {"RightShoulder", "Spine2"},
-           {"RightArm", "RightShoulder"}, {"RightForeArm", "RightArm"}, {"RightHand", "RightForeArm"},
-           {"RightUpLeg", "Hips"}, {"RightLeg", "RightUpLeg"}, {"RightFoot", "RightLeg"}, {"LeftUpLeg", "Hips"},
-           {"LeftLeg", "LeftUpLeg"}, {"LeftFoot", "LeftLeg"}}) {
+  for (JointSpec j : std::vector<JointSpec>{{"Hips", ""},
+                                            {"Spine", "Hips"},
+                                            {"Spine1", "Spine"},
+                                            {"Spine2", "Spine1"},
+                                            {"Neck", "Spine2"},
+                                            {"Head", "Neck"},
+                                            {"HeadTop_End", "Head"},
+                                            {"LeftShoulder", "Spine2"},
+                                            {"LeftArm", "LeftShoulder"},
+                                            {"LeftForeArm", "LeftArm"},
+                                            {"LeftHand", "LeftForeArm"},
+                                            {"RightShoulder", "Spine2"},
+                                            {"RightArm", "RightShoulder"},
+                                            {"RightForeArm", "RightArm"},
+                                            {"RightHand", "RightForeArm"},
+                                            {"RightUpLeg", "Hips"},
+                                            {"RightLeg", "RightUpLeg"},
+                                            {"RightFoot", "RightLeg"},
+                                            {"LeftUpLeg", "Hips"},
+                                            {"LeftLeg", "LeftUpLeg"},
+                                            {"LeftFoot", "LeftLeg"}}) {
     j.name = "mixamorig:" + j.name;
     if (!j.parent.empty()) j.parent = "mixamorig:" + j.parent;
     specs.push_back(j);
@@ -327,13 +389,26 @@ TEST(Roles, MixamoPrefixIsIgnoredAndSpine2IsWhereTheArmsBranch) {
 
 TEST(Roles, TheOtherFixturesNamingStylesBind) {
   // tests/data/other/test_mocapbank_crlf.bvh: LeftHip/LeftKnee/LeftAnkle, LeftShoulder/LeftWrist, Chest2.
-  const motion::Skeleton mocapbank = make_skeleton({
-      {"Hips", ""}, {"Chest", "Hips"}, {"Chest2", "Chest"}, {"LeftCollar", "Chest2"}, {"LeftShoulder", "LeftCollar"},
-      {"LeftElbow", "LeftShoulder"}, {"LeftWrist", "LeftElbow"}, {"RightCollar", "Chest2"},
-      {"RightShoulder", "RightCollar"}, {"RightElbow", "RightShoulder"}, {"RightWrist", "RightElbow"},
-      {"Neck", "Chest2"}, {"Head", "Neck"}, {"Head_End", "Head", 0, 0, 0, true}, {"LeftHip", "Hips"},
-      {"LeftKnee", "LeftHip"}, {"LeftAnkle", "LeftKnee"}, {"RightHip", "Hips"}, {"RightKnee", "RightHip"},
-      {"RightAnkle", "RightKnee"}});
+  const motion::Skeleton mocapbank = make_skeleton({{"Hips", ""},
+                                                    {"Chest", "Hips"},
+                                                    {"Chest2", "Chest"},
+                                                    {"LeftCollar", "Chest2"},
+                                                    {"LeftShoulder", "LeftCollar"},
+                                                    {"LeftElbow", "LeftShoulder"},
+                                                    {"LeftWrist", "LeftElbow"},
+                                                    {"RightCollar", "Chest2"},
+                                                    {"RightShoulder", "RightCollar"},
+                                                    {"RightElbow", "RightShoulder"},
+                                                    {"RightWrist", "RightElbow"},
+                                                    {"Neck", "Chest2"},
+                                                    {"Head", "Neck"},
+                                                    {"Head_End", "Head", 0, 0, 0, true},
+                                                    {"LeftHip", "Hips"},
+                                                    {"LeftKnee", "LeftHip"},
+                                                    {"LeftAnkle", "LeftKnee"},
+                                                    {"RightHip", "Hips"},
+                                                    {"RightKnee", "RightHip"},
+                                                    {"RightAnkle", "RightKnee"}});
   RoleBinding b = bind_roles(mocapbank);
   EXPECT_EQ(b.scheme, "anatomical");
   EXPECT_TRUE(b.approximated.empty());
@@ -342,12 +417,25 @@ TEST(Roles, TheOtherFixturesNamingStylesBind) {
   EXPECT_EQ(bound_name(mocapbank, b, Role::RightFoot), "RightAnkle");
 
   // tests/data/other/bvhio_example.bvh: Chest, LeftUpArm/LeftLowArm, LeftUpLeg/LeftLowLeg.
-  const motion::Skeleton bvhio = make_skeleton({
-      {"Hips", ""}, {"Chest", "Hips"}, {"Neck", "Chest"}, {"Head", "Neck"}, {"Head_End", "Head", 0, 0, 0, true},
-      {"LeftCollar", "Chest"}, {"LeftUpArm", "LeftCollar"}, {"LeftLowArm", "LeftUpArm"}, {"LeftHand", "LeftLowArm"},
-      {"RightCollar", "Chest"}, {"RightUpArm", "RightCollar"}, {"RightLowArm", "RightUpArm"},
-      {"RightHand", "RightLowArm"}, {"LeftUpLeg", "Hips"}, {"LeftLowLeg", "LeftUpLeg"}, {"LeftFoot", "LeftLowLeg"},
-      {"RightUpLeg", "Hips"}, {"RightLowLeg", "RightUpLeg"}, {"RightFoot", "RightLowLeg"}});
+  const motion::Skeleton bvhio = make_skeleton({{"Hips", ""},
+                                                {"Chest", "Hips"},
+                                                {"Neck", "Chest"},
+                                                {"Head", "Neck"},
+                                                {"Head_End", "Head", 0, 0, 0, true},
+                                                {"LeftCollar", "Chest"},
+                                                {"LeftUpArm", "LeftCollar"},
+                                                {"LeftLowArm", "LeftUpArm"},
+                                                {"LeftHand", "LeftLowArm"},
+                                                {"RightCollar", "Chest"},
+                                                {"RightUpArm", "RightCollar"},
+                                                {"RightLowArm", "RightUpArm"},
+                                                {"RightHand", "RightLowArm"},
+                                                {"LeftUpLeg", "Hips"},
+                                                {"LeftLowLeg", "LeftUpLeg"},
+                                                {"LeftFoot", "LeftLowLeg"},
+                                                {"RightUpLeg", "Hips"},
+                                                {"RightLowLeg", "RightUpLeg"},
+                                                {"RightFoot", "RightLowLeg"}});
   b = bind_roles(bvhio);
   EXPECT_EQ(b.scheme, "biovision");
   EXPECT_TRUE(b.approximated.empty());
@@ -391,17 +479,27 @@ TEST(Roles, MissingRolesFallBackAlongTheirChainAndSaySo) {
 TEST(Roles, NoHeadEndSiteAndNoSpine1FallBackToHeadAndToTheSpineBetweenHipsAndHead) {
   // Arms hang off the hips here, so their common ancestor is no spine joint: the middle joint
   // between Hips and Head (Spine, Chest, Neck → Chest) stands in.
-  const motion::Skeleton s = make_skeleton({
-      {"Hips", ""}, {"Spine", "Hips"}, {"Chest", "Spine"}, {"Neck", "Chest"}, {"Head", "Neck"},
-      {"LeftArm", "Hips"}, {"LeftHand", "LeftArm"}, {"RightArm", "Hips"}, {"RightHand", "RightArm"},
-      {"LeftUpLeg", "Hips"}, {"LeftFoot", "LeftUpLeg"}, {"RightUpLeg", "Hips"}, {"RightFoot", "RightUpLeg"}});
+  const motion::Skeleton s = make_skeleton({{"Hips", ""},
+                                            {"Spine", "Hips"},
+                                            {"Chest", "Spine"},
+                                            {"Neck", "Chest"},
+                                            {"Head", "Neck"},
+                                            {"LeftArm", "Hips"},
+                                            {"LeftHand", "LeftArm"},
+                                            {"RightArm", "Hips"},
+                                            {"RightHand", "RightArm"},
+                                            {"LeftUpLeg", "Hips"},
+                                            {"LeftFoot", "LeftUpLeg"},
+                                            {"RightUpLeg", "Hips"},
+                                            {"RightFoot", "RightUpLeg"}});
   const RoleBinding b = bind_roles(s);
   EXPECT_EQ(b.approximated, (std::vector<std::string>{"HeadTop=Head", "Spine1=Chest"}));
 }
 
 TEST(Roles, ASkeletonWithNoKnownNamesStillBindsEveryRole) {
   // tests/data/other/sinusoidal.bvh: base → child1 → child2 → child3.
-  const motion::Skeleton s = make_skeleton({{"base", ""}, {"child1", "base"}, {"child2", "child1"}, {"child3", "child2"}});
+  const motion::Skeleton s =
+      make_skeleton({{"base", ""}, {"child1", "base"}, {"child2", "child1"}, {"child3", "child2"}});
   const RoleBinding b = bind_roles(s);
   EXPECT_EQ(b.scheme, "");
   EXPECT_EQ(b.approximated.size(), static_cast<std::size_t>(kRoleCount));
@@ -423,13 +521,13 @@ TEST(Distances, RestPoseDistancesOfTheHandBuiltRig) {
   ASSERT_EQ(d.cols(), 1);
   // Hips (0,100,0); LeftUpLeg (10,100,0); LeftFoot (10,10,0); Head (0,150,0); Head_End (0,165,0);
   // Spine1 (0,130,0); LeftArm (15,140,0); LeftHand (65,140,0).
-  EXPECT_NEAR(d(0), 90 / height, 1e-12);                          // d1 hip–foot
-  EXPECT_NEAR(d(1), 90 / height, 1e-12);                          // d2
-  EXPECT_NEAR(d(2), 20 / height, 1e-12);                          // d3 feet apart
-  EXPECT_NEAR(d(3), 50 / height, 1e-12);                          // d4 shoulder–hand
-  EXPECT_NEAR(d(4), 50 / height, 1e-12);                          // d5
-  EXPECT_NEAR(d(5), 50 / height, 1e-12);                          // d6 head–hips
-  EXPECT_NEAR(d(6), 35 / height, 1e-12);                          // d7 head top–Spine1
+  EXPECT_NEAR(d(0), 90 / height, 1e-12);                              // d1 hip–foot
+  EXPECT_NEAR(d(1), 90 / height, 1e-12);                              // d2
+  EXPECT_NEAR(d(2), 20 / height, 1e-12);                              // d3 feet apart
+  EXPECT_NEAR(d(3), 50 / height, 1e-12);                              // d4 shoulder–hand
+  EXPECT_NEAR(d(4), 50 / height, 1e-12);                              // d5
+  EXPECT_NEAR(d(5), 50 / height, 1e-12);                              // d6 head–hips
+  EXPECT_NEAR(d(6), 35 / height, 1e-12);                              // d7 head top–Spine1
   EXPECT_NEAR(d(7), std::sqrt(55.0 * 55 + 40 * 40) / height, 1e-12);  // d8 hand–hip
   EXPECT_NEAR(d(8), std::sqrt(55.0 * 55 + 40 * 40) / height, 1e-12);  // d9
   EXPECT_THROW(joint_distances(positions, bind_roles(s), 0.0), std::invalid_argument);
@@ -452,7 +550,7 @@ TEST(Curve, KneeBendingPeriodicallyHasCandidatesAtTheBendExtremes) {
   // Nothing but d1 and d3 moves.
   for (int k : {1, 3, 4, 5, 6, 7, 8}) EXPECT_NEAR(curve.direction[k], 0.0, 1e-9) << "d" << k + 1;
   EXPECT_LT(curve.direction[0] * curve.direction[2], 0.0);  // d1 and d3 move against each other
-  EXPECT_GT(curve.explained_variance, 0.99);  // two near-collinear functions of one angle
+  EXPECT_GT(curve.explained_variance, 0.99);                // two near-collinear functions of one angle
   // The stages are wired as documented.
   Eigen::VectorXd smoothed;
   lowess(curve.projected, lowess_span(121, 0.05, 5), smoothed);
@@ -487,7 +585,8 @@ RealCurve real_curve(const std::string& relative) {
   int first = 0;
   r.clip = analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/" + relative), false, first);
   r.binding = bind_roles(r.clip.skeleton);
-  r.curve = compute_curve(r.clip.skeleton, motion::forward_kinematics(r.clip), motion::skeleton_height(r.clip.skeleton));
+  r.curve =
+      compute_curve(r.clip.skeleton, motion::forward_kinematics(r.clip), motion::skeleton_height(r.clip.skeleton));
   return r;
 }
 
@@ -605,8 +704,10 @@ TEST(RealFixtures, TheSameTrialAsAmcAndAsBvhGivesTheSameDistances) {
       analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/cmu_mb/01_01.bvh"), false, first);
   ASSERT_EQ(first, 1);
   ASSERT_EQ(amc.frames(), bvh.frames());
-  const FeatureCurve a = compute_curve(amc.skeleton, motion::forward_kinematics(amc), motion::skeleton_height(amc.skeleton));
-  const FeatureCurve b = compute_curve(bvh.skeleton, motion::forward_kinematics(bvh), motion::skeleton_height(bvh.skeleton));
+  const FeatureCurve a =
+      compute_curve(amc.skeleton, motion::forward_kinematics(amc), motion::skeleton_height(amc.skeleton));
+  const FeatureCurve b =
+      compute_curve(bvh.skeleton, motion::forward_kinematics(bvh), motion::skeleton_height(bvh.skeleton));
   for (int k = 0; k < 9; ++k) {
     const Eigen::ArrayXd x = a.distances.row(k).transpose().array() - a.distances.row(k).mean();
     const Eigen::ArrayXd y = b.distances.row(k).transpose().array() - b.distances.row(k).mean();

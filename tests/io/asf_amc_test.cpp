@@ -102,7 +102,8 @@ std::string with_crlf(std::string_view text) {
 }
 
 void expect_near(const Eigen::Vector3d& actual, const Eigen::Vector3d& expected, const std::string& what) {
-  EXPECT_LT((actual - expected).norm(), 1e-12) << what << ": " << actual.transpose() << " expected " << expected.transpose();
+  EXPECT_LT((actual - expected).norm(), 1e-12)
+      << what << ": " << actual.transpose() << " expected " << expected.transpose();
 }
 
 template <typename F>
@@ -133,7 +134,8 @@ TEST(AsfTest, TinySkeletonStructure) {
   expect_near(s.joints[3].offset, {3, 0, 0}, "end offset");
 
   using C = ChannelKind;
-  EXPECT_EQ(s.joints[0].channels, (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Xrotation, C::Yrotation, C::Zrotation}));
+  EXPECT_EQ(s.joints[0].channels,
+            (std::vector<C>{C::Xposition, C::Yposition, C::Zposition, C::Xrotation, C::Yrotation, C::Zrotation}));
   EXPECT_EQ(s.joints[1].channels, (std::vector<C>{C::Xrotation}));
   EXPECT_EQ(s.joints[2].channels, (std::vector<C>{C::Zrotation, C::Yrotation}));
   // Dofs apply in listed order about fixed axes: RX RY RZ composes Rz·Ry·Rx; rz ry composes Ry·Rz.
@@ -143,7 +145,8 @@ TEST(AsfTest, TinySkeletonStructure) {
   EXPECT_EQ(s.joints[2].first_channel, 7);
 
   // axis 0 0 90 → C = Rz(90°).
-  EXPECT_TRUE(s.joints[1].axis.isApprox(Eigen::Quaterniond(Eigen::AngleAxisd(motion::kPi / 2, Eigen::Vector3d::UnitZ())), 1e-12));
+  EXPECT_TRUE(s.joints[1].axis.isApprox(
+      Eigen::Quaterniond(Eigen::AngleAxisd(motion::kPi / 2, Eigen::Vector3d::UnitZ())), 1e-12));
   EXPECT_TRUE(s.joints[2].axis.isApprox(Eigen::Quaterniond::Identity()));
 
   EXPECT_EQ(s.unit, motion::LengthUnit::AsfInchOver045);
@@ -201,8 +204,10 @@ TEST(AmcTest, RadiansAreConvertedToDegrees) {
   asf.replace(asf.find("angle deg"), 9, "angle rad");
   asf.replace(asf.find("axis 0 0 90 XYZ"), 15, "axis 0 0 1.5707963267948966 XYZ");
   const motion::Skeleton s = io::parse_asf(asf, "rad.asf");
-  EXPECT_TRUE(s.joints[1].axis.isApprox(Eigen::Quaterniond(Eigen::AngleAxisd(motion::kPi / 2, Eigen::Vector3d::UnitZ())), 1e-12));
-  const motion::Clip clip = io::parse_amc(":RADIANS\n1\nroot 1 2 3 0 0 3.141592653589793\nup 1.5707963267948966\nside 0 0\n", "rad.amc", s);
+  EXPECT_TRUE(s.joints[1].axis.isApprox(
+      Eigen::Quaterniond(Eigen::AngleAxisd(motion::kPi / 2, Eigen::Vector3d::UnitZ())), 1e-12));
+  const motion::Clip clip =
+      io::parse_amc(":RADIANS\n1\nroot 1 2 3 0 0 3.141592653589793\nup 1.5707963267948966\nside 0 0\n", "rad.amc", s);
   EXPECT_NEAR(clip.values(0, 6), 90.0, 1e-12);
   EXPECT_NEAR(clip.values(0, 5), 180.0, 1e-12);
   EXPECT_EQ(clip.values(0, 0), 1.0);  // translations are not angles
@@ -232,7 +237,8 @@ TEST(AsfTest, Cmu01Skeleton) {
   EXPECT_TRUE(s.joints[1].channels.empty());
   // lfemur starts at the end of lhipjoint: direction 0.566809 -0.746272 0.349008 × 2.40479.
   expect_near(s.joints[2].offset / 2.40479, {0.566809, -0.746272, 0.349008}, "lfemur offset");
-  EXPECT_TRUE(s.joints[2].axis.isApprox(Eigen::Quaterniond(Eigen::AngleAxisd(motion::deg_to_rad(20), Eigen::Vector3d::UnitZ())), 1e-12));
+  EXPECT_TRUE(s.joints[2].axis.isApprox(
+      Eigen::Quaterniond(Eigen::AngleAxisd(motion::deg_to_rad(20), Eigen::Vector3d::UnitZ())), 1e-12));
   EXPECT_EQ(s.unit, motion::LengthUnit::AsfInchOver045);
   const int head_end = s.find("head_End");
   ASSERT_GE(head_end, 0);
@@ -266,7 +272,7 @@ TEST(AmcTest, Cmu09RunHas141Frames) {
 struct BadCase {
   const char* file;
   Kind kind;
-  int line;  // expected line, 0 = not checked
+  int line;          // expected line, 0 = not checked
   const char* text;  // must occur in the message
 };
 
@@ -354,14 +360,33 @@ TEST(AsfAmcCrossCheck, AgreesWithCgspeedBvhOfTheSameTrial) {
 
   const std::vector<Group> groups = {
       {{"", ""},
-       {{"Hips", "root"}, {"LeftUpLeg", "lfemur"}, {"LeftLeg", "ltibia"}, {"LeftFoot", "lfoot"}, {"LeftToeBase", "ltoes"},
-        {"LeftToeBase_End", "ltoes_End"}, {"RightUpLeg", "rfemur"}, {"RightLeg", "rtibia"}, {"RightFoot", "rfoot"},
-        {"RightToeBase", "rtoes"}, {"RightToeBase_End", "rtoes_End"}, {"Spine", "upperback"}, {"Spine1", "thorax"}}},
+       {{"Hips", "root"},
+        {"LeftUpLeg", "lfemur"},
+        {"LeftLeg", "ltibia"},
+        {"LeftFoot", "lfoot"},
+        {"LeftToeBase", "ltoes"},
+        {"LeftToeBase_End", "ltoes_End"},
+        {"RightUpLeg", "rfemur"},
+        {"RightLeg", "rtibia"},
+        {"RightFoot", "rfoot"},
+        {"RightToeBase", "rtoes"},
+        {"RightToeBase_End", "rtoes_End"},
+        {"Spine", "upperback"},
+        {"Spine1", "thorax"}}},
       {{"Neck", "lowerneck"},
-       {{"Neck1", "upperneck"}, {"Head", "head"}, {"Head_End", "head_End"}, {"LeftArm", "lhumerus"}, {"LeftForeArm", "lradius"},
-        {"LeftHand", "lwrist"}, {"RightArm", "rhumerus"}, {"RightForeArm", "rradius"}, {"RightHand", "rwrist"}}},
-      {{"LeftFingerBase", "lhand"}, {{"LFingers", "lfingers"}, {"LFingers_End", "lfingers_End"}, {"LThumb_End", "lthumb_End"}}},
-      {{"RightFingerBase", "rhand"}, {{"RFingers", "rfingers"}, {"RFingers_End", "rfingers_End"}, {"RThumb_End", "rthumb_End"}}},
+       {{"Neck1", "upperneck"},
+        {"Head", "head"},
+        {"Head_End", "head_End"},
+        {"LeftArm", "lhumerus"},
+        {"LeftForeArm", "lradius"},
+        {"LeftHand", "lwrist"},
+        {"RightArm", "rhumerus"},
+        {"RightForeArm", "rradius"},
+        {"RightHand", "rwrist"}}},
+      {{"LeftFingerBase", "lhand"},
+       {{"LFingers", "lfingers"}, {"LFingers_End", "lfingers_End"}, {"LThumb_End", "lthumb_End"}}},
+      {{"RightFingerBase", "rhand"},
+       {{"RFingers", "rfingers"}, {"RFingers_End", "rfingers_End"}, {"RThumb_End", "rthumb_End"}}},
   };
   const auto index = [](const motion::Skeleton& sk, const char* name) {
     const int j = sk.find(name);
@@ -377,10 +402,13 @@ TEST(AsfAmcCrossCheck, AgreesWithCgspeedBvhOfTheSameTrial) {
   for (int t = 0; t < amc.frames(); ++t) {
     for (const Group& g : groups) {
       const bool anchored = g.anchor.bvh[0] != '\0';
-      const Eigen::Vector3d ob = anchored ? position(pb, t + 1, index(bvh.skeleton, g.anchor.bvh)) : Eigen::Vector3d::Zero();
+      const Eigen::Vector3d ob =
+          anchored ? position(pb, t + 1, index(bvh.skeleton, g.anchor.bvh)) : Eigen::Vector3d::Zero();
       const Eigen::Vector3d oa = anchored ? position(pa, t, index(s, g.anchor.amc)) : Eigen::Vector3d::Zero();
       for (const Pair& pair : g.joints) {
-        const double d = ((position(pb, t + 1, index(bvh.skeleton, pair.bvh)) - ob) - (position(pa, t, index(s, pair.amc)) - oa)).norm();
+        const double d =
+            ((position(pb, t + 1, index(bvh.skeleton, pair.bvh)) - ob) - (position(pa, t, index(s, pair.amc)) - oa))
+                .norm();
         ++compared;
         if (d > worst) {
           worst = d;

@@ -112,8 +112,7 @@ TEST_P(BadFileTest, ReportsKindAndPosition) {
 INSTANTIATE_TEST_SUITE_P(
     BadFiles, BadFileTest,
     ::testing::Values(
-        BadFile{"bad_offset.bvh", Kind::BadNumber, 8, 12, "'five'"},
-        BadFile{"binary.bvh", Kind::Binary, 2, 10, "0x00"},
+        BadFile{"bad_offset.bvh", Kind::BadNumber, 8, 12, "'five'"}, BadFile{"binary.bvh", Kind::Binary, 2, 10, "0x00"},
         BadFile{"channel_count_mismatch.bvh", Kind::Syntax, 9, 12, "declares 3 channel(s) in joint Chest but lists 2"},
         BadFile{"duplicate_joint.bvh", Kind::DuplicateJoint, 11, 8, "'Chest' is used twice (first at line 6)"},
         BadFile{"empty.bvh", Kind::Empty, 0, 0, "empty"},
@@ -129,11 +128,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadFile{"not_bvh.bvh", Kind::Syntax, 1, 1, "expected HIERARCHY"},
         BadFile{"too_large.bvh", Kind::TooLarge, 17, 9, "'Frames: 999999999'"},
         BadFile{"truncated_frames.bvh", Kind::Truncated, 22, 1, "after 3 complete frame(s) of the 5 declared"},
-        BadFile{"truncated_mid_frame.bvh", Kind::Truncated, 21, 30, "middle of frame 3 of 3 (4 of 9 values) after 2 complete"},
+        BadFile{"truncated_mid_frame.bvh", Kind::Truncated, 21, 30,
+                "middle of frame 3 of 3 (4 of 9 values) after 2 complete"},
         BadFile{"unbalanced_braces.bvh", Kind::Syntax, 15, 1, "inside joint Hips (opened at line 2): missing '}'"},
         BadFile{"unknown_channel.bvh", Kind::UnknownChannel, 9, 34, "'Wrotation'"},
         BadFile{"whitespace_only.bvh", Kind::Empty, 0, 0, "only whitespace"},
-        BadFile{"word_value.bvh", Kind::BadNumber, 19, 51, "Chest.Xrotation (channel 8) in frame 1 of 3, found '2.5x'"}),
+        BadFile{"word_value.bvh", Kind::BadNumber, 19, 51,
+                "Chest.Xrotation (channel 8) in frame 1 of 3, found '2.5x'"}),
     [](const auto& info) {
       std::string name = info.param.name;
       return name.substr(0, name.find('.'));
@@ -175,7 +176,8 @@ TEST(BvhErrors, SizeBoundIsTight) {
   for (int k = 0; k < 4; ++k) data += "0 0 0 0 0 0 0 0 0\n";
   const std::string time = "Frame Time: 0.1\n";
   EXPECT_EQ(mocapkf::io::parse_bvh(head + "Frames: 4\n" + time + data, "mem.bvh").frames(), 4);
-  EXPECT_EQ(mocapkf::io::parse_bvh(head + "Frames: 4\n" + time + data.substr(0, data.size() - 1), "mem.bvh").frames(), 4);
+  EXPECT_EQ(mocapkf::io::parse_bvh(head + "Frames: 4\n" + time + data.substr(0, data.size() - 1), "mem.bvh").frames(),
+            4);
   EXPECT_EQ(parse_failure(head + "Frames: 5\n" + time + data).kind, Kind::TooLarge);
 }
 
@@ -207,7 +209,8 @@ std::string with_frame2_value(const std::string& value) {
 }
 
 TEST(BvhErrors, BadValuesInFrames) {
-  for (const char* value : {"1e999", "1,5", "NaN", "+inf", "Infinity", "-nan", "0x10", "-", ".", "5.0.0", "5e", "--5"}) {
+  for (const char* value :
+       {"1e999", "1,5", "NaN", "+inf", "Infinity", "-nan", "0x10", "-", ".", "5.0.0", "5e", "--5"}) {
     const Failure f = parse_failure(with_frame2_value(value));
     EXPECT_EQ(f.kind, Kind::BadNumber) << value << ": " << f.message;
     EXPECT_EQ(f.line, 20) << value;
@@ -271,7 +274,8 @@ TEST(BvhErrors, HierarchyMistakes) {
   f = parse_failure(replaced(kGood, "\tJOINT Chest", "\tJOINT"));
   EXPECT_EQ(f.kind, Kind::Syntax);
   EXPECT_NE(f.message.find("expected a joint name after JOINT"), std::string::npos) << f.message;
-  f = parse_failure(replaced(kGood, "Zrotation Xrotation Yrotation\n\t\tEnd", "Zrotation Xrotation Zrotation\n\t\tEnd"));
+  f = parse_failure(
+      replaced(kGood, "Zrotation Xrotation Yrotation\n\t\tEnd", "Zrotation Xrotation Zrotation\n\t\tEnd"));
   EXPECT_EQ(f.kind, Kind::Syntax);
   EXPECT_NE(f.message.find("listed twice"), std::string::npos) << f.message;
   f = parse_failure(replaced(kGood, "CHANNELS 6 ", "CHANNELS 7 "));
@@ -280,7 +284,7 @@ TEST(BvhErrors, HierarchyMistakes) {
   EXPECT_EQ(f.column, 11);
   EXPECT_EQ(parse_failure(replaced(kGood, "CHANNELS 6 ", "CHANNELS six ")).kind, Kind::Syntax);
   EXPECT_EQ(parse_failure(replaced(kGood, "\tOFFSET 0 0 0\n", "\tOFFSET 0 0 0\n\tOFFSET 0 0 0\n")).kind, Kind::Syntax);
-  EXPECT_EQ(parse_failure(replaced(kGood, "OFFSET 0 4 0", "OFFSET 0 4")).kind, Kind::Syntax);  // then '}' 
+  EXPECT_EQ(parse_failure(replaced(kGood, "OFFSET 0 4 0", "OFFSET 0 4")).kind, Kind::Syntax);  // then '}'
   EXPECT_EQ(parse_failure(replaced(kGood, "OFFSET 0 4 0", "OFFSET 0 nan 0")).kind, Kind::BadNumber);
   EXPECT_EQ(parse_failure(replaced(kGood, "\t}\n}\n", "\t}\n}\nfoo\n")).kind, Kind::Syntax);
   EXPECT_EQ(parse_failure("HIERARCHY\nMOTION\n").kind, Kind::Syntax);
@@ -292,7 +296,8 @@ TEST(BvhErrors, HierarchyMistakes) {
     if (kGood[cut - 1] == '}' && cut + 1 == motion) {
       EXPECT_EQ(g.kind, Kind::MissingMotion);
     } else {
-      EXPECT_TRUE(g.kind == Kind::Syntax || g.kind == Kind::BadNumber || g.kind == Kind::UnknownChannel) << cut << ": " << g.message;
+      EXPECT_TRUE(g.kind == Kind::Syntax || g.kind == Kind::BadNumber || g.kind == Kind::UnknownChannel)
+          << cut << ": " << g.message;
     }
   }
 }
@@ -320,7 +325,8 @@ TEST(BvhErrors, MessagesNameWhatWasExpected) {
   EXPECT_EQ(f.kind, Kind::Syntax);
   EXPECT_EQ(f.line, 6);
   EXPECT_EQ(f.column, 2);
-  EXPECT_NE(f.message.find("expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint Hips, found 'JOIN'"), std::string::npos)
+  EXPECT_NE(f.message.find("expected OFFSET, CHANNELS, JOINT, End Site or '}' in joint Hips, found 'JOIN'"),
+            std::string::npos)
       << f.message;
   f = parse_failure("");
   EXPECT_EQ(f.kind, Kind::Empty);

@@ -94,7 +94,7 @@ void expect_values_near(const motion::ChannelMatrix& a, const motion::ChannelMat
 struct Fixture {
   const char* path;
   const char* root;
-  int joints;     // not end sites
+  int joints;  // not end sites
   int end_sites;
   int channels;
   int frames;
@@ -112,7 +112,15 @@ const Fixture kFixtures[] = {
     {"cmu_asfnames/16_01.bvh", "hip", 31, 7, 96, 322, 0.033333, {1.0534, 17.8153, -16.2679}, 6.2147},
     {"other/bandai2_run_normal_001.bvh", "joint_Root", 22, 5, 132, 68, 0.0333333, {0, 0, 0}, -22.446},
     {"other/bandai1_kick_normal_001.bvh", "joint_Root", 22, 5, 132, 358, 0.0333333, {0, 0, 0}, -16.7771},
-    {"other/test_freebvh_mixamo.bvh", "mixamorig:Hips", 55, 15, 168, 69, 0.0333333, {-0.2399, 98.2948, -0.5224}, -3.8636},
+    {"other/test_freebvh_mixamo.bvh",
+     "mixamorig:Hips",
+     55,
+     15,
+     168,
+     69,
+     0.0333333,
+     {-0.2399, 98.2948, -0.5224},
+     -3.8636},
     {"other/test_mocapbank_crlf.bvh", "Hips", 19, 5, 60, 455, 0.033333, {-44.0003, 93.5663, 229.0256}, -7.44},
     {"other/bvhio_example.bvh", "Hips", 18, 5, 57, 2, 0.033333, {8.03, 35.01, 88.36}, 0},
     {"other/test_simple.bvh", "Base", 2, 1, 9, 2, 0.033333333, {0, 0, 0}, 1},
@@ -215,17 +223,17 @@ TEST_P(HumanoidTest, FirstFrameIsAPlausiblePose) {
   EXPECT_TRUE(name.find("foot") != std::string::npos || name.find("toe") != std::string::npos) << name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Cmu, HumanoidTest,
-                         ::testing::Values(Humanoid{"cmu_mb/01_01.bvh", "Head", "Hips"}, Humanoid{"cmu_mb/05_06.bvh", "Head", "Hips"},
-                                           Humanoid{"cmu_mb/rest_tpose.bvh", "Head", "Hips"},
-                                           Humanoid{"cmu_daz/09_06.bvh", "head", "hip"}, Humanoid{"cmu_daz/02_03.bvh", "head", "hip"},
-                                           Humanoid{"cmu_asfnames/16_01.bvh", "head", "hip"}),
-                         [](const auto& info) {
-                           std::string name = info.param.path;
-                           for (char& c : name)
-                             if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Cmu, HumanoidTest,
+    ::testing::Values(Humanoid{"cmu_mb/01_01.bvh", "Head", "Hips"}, Humanoid{"cmu_mb/05_06.bvh", "Head", "Hips"},
+                      Humanoid{"cmu_mb/rest_tpose.bvh", "Head", "Hips"}, Humanoid{"cmu_daz/09_06.bvh", "head", "hip"},
+                      Humanoid{"cmu_daz/02_03.bvh", "head", "hip"}, Humanoid{"cmu_asfnames/16_01.bvh", "head", "hip"}),
+    [](const auto& info) {
+      std::string name = info.param.path;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
 
 TEST(BvhReader, MixamoNamesKeepTheirColon) {
   const Clip clip = io::read_bvh(kData / "other/test_freebvh_mixamo.bvh");
@@ -285,7 +293,8 @@ TEST(BvhReader, OddButValidText) {
   ASSERT_EQ(s.joints.size(), 6u);
   EXPECT_EQ(s.joint_count(), 4);
   EXPECT_EQ(s.end_site_count(), 2);
-  const char* names[] = {"mixamorig:Hips", "mixamorig:Spine", "mixamorig:Spine_End", "Static Joint", "Static Joint_End", "NoChannelsLine"};
+  const char* names[] = {"mixamorig:Hips", "mixamorig:Spine",  "mixamorig:Spine_End",
+                         "Static Joint",   "Static Joint_End", "NoChannelsLine"};
   const int parents[] = {-1, 0, 1, 0, 3, 0};
   const int first_channels[] = {0, 6, 10, 10, 10, 10};
   for (int j = 0; j < 6; ++j) {
@@ -302,7 +311,7 @@ TEST(BvhReader, OddButValidText) {
   EXPECT_EQ(s.joints[0].rotation_order, (std::vector<std::uint8_t>{3, 4, 5}));
   EXPECT_EQ(s.joints[0].channels[3], ChannelKind::Yrotation);
   EXPECT_EQ(s.joints[1].channels, (std::vector<ChannelKind>{ChannelKind::Xrotation, ChannelKind::Yposition,
-                                                             ChannelKind::Zrotation, ChannelKind::Xposition}));
+                                                            ChannelKind::Zrotation, ChannelKind::Xposition}));
   EXPECT_EQ(s.joints[1].rotation_order, (std::vector<std::uint8_t>{0, 2}));
   EXPECT_TRUE(s.joints[3].channels.empty());
   EXPECT_TRUE(s.joints[5].channels.empty());
@@ -318,9 +327,9 @@ TEST(BvhReader, OddButValidText) {
   EXPECT_NEAR(p(0, 0), 15, 1e-12);
   EXPECT_NEAR(p(0, 1), -0.25, 1e-12);
   EXPECT_NEAR(p(0, 2), 0.5, 1e-12);
-  const Eigen::Matrix3d root = motion::euler_to_matrix(
-      Eigen::Vector3d(motion::deg_to_rad(3), 0, motion::deg_to_rad(100)),
-      motion::EulerOrder{{motion::Axis::Y, motion::Axis::X, motion::Axis::Z}});
+  const Eigen::Matrix3d root =
+      motion::euler_to_matrix(Eigen::Vector3d(motion::deg_to_rad(3), 0, motion::deg_to_rad(100)),
+                              motion::EulerOrder{{motion::Axis::Y, motion::Axis::X, motion::Axis::Z}});
   const Eigen::Vector3d spine = Eigen::Vector3d(15, -0.25, 0.5) + root * Eigen::Vector3d(10, 8, 0);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(p(0, 3 + i), spine[i], 1e-9);
 }
@@ -455,7 +464,8 @@ TEST(BvhWriter, FrameSubsetAndFrameTime) {
   const Clip subset = io::parse_bvh(write_to_string(clip, options), "subset.bvh");
   ASSERT_EQ(subset.frames(), 4);
   EXPECT_EQ(subset.frame_time, 0.25);
-  for (int i = 0; i < 4; ++i) EXPECT_TRUE(subset.values.row(i) == clip.values.row(frames[static_cast<std::size_t>(i)])) << i;
+  for (int i = 0; i < 4; ++i)
+    EXPECT_TRUE(subset.values.row(i) == clip.values.row(frames[static_cast<std::size_t>(i)])) << i;
 
   const std::vector<int> none;
   options.frames = &none;
@@ -475,9 +485,9 @@ TEST(BvhWriter, WritesAFile) {
   EXPECT_EQ(again.skeleton.joints[3].name, "Static_Joint");
   EXPECT_EQ(again.skeleton.joints[4].name, "Static_Joint_End");
   // Joints with fewer than 3 rotation channels are written with 3, holding the same rotation.
-  EXPECT_EQ(again.skeleton.joints[1].channels, (std::vector<ChannelKind>{ChannelKind::Yposition, ChannelKind::Xposition,
-                                                                         ChannelKind::Zrotation, ChannelKind::Yrotation,
-                                                                         ChannelKind::Xrotation}));
+  EXPECT_EQ(again.skeleton.joints[1].channels,
+            (std::vector<ChannelKind>{ChannelKind::Yposition, ChannelKind::Xposition, ChannelKind::Zrotation,
+                                      ChannelKind::Yrotation, ChannelKind::Xrotation}));
   const motion::ClipPositions a = motion::forward_kinematics(clip);
   const motion::ClipPositions b = motion::forward_kinematics(again);
   ASSERT_EQ(a.cols(), b.cols());
@@ -505,7 +515,8 @@ Clip asf_like_clip() {
   const Eigen::Quaterniond none = Eigen::Quaterniond::Identity();
   const Eigen::Quaterniond tilt(Eigen::AngleAxisd(0.6, Eigen::Vector3d(1, 1, 0).normalized()));
   const Eigen::Quaterniond twist(Eigen::AngleAxisd(-1.1, Eigen::Vector3d(0.2, 0.3, 1).normalized()));
-  add("root", -1, {0, 0, 0}, {C::Xposition, C::Yposition, C::Zposition, C::Xrotation, C::Yrotation, C::Zrotation}, {5, 4, 3}, none);
+  add("root", -1, {0, 0, 0}, {C::Xposition, C::Yposition, C::Zposition, C::Xrotation, C::Yrotation, C::Zrotation},
+      {5, 4, 3}, none);
   add("femur", 0, {1, -2, 0.5}, {C::Xrotation, C::Yrotation, C::Zrotation}, {0, 1, 2}, tilt);
   add("tibia", 1, {0, -4, 0}, {C::Xrotation}, {0}, none);
   add("foot", 2, {0, -4, 0.2}, {}, {}, twist);
@@ -517,12 +528,21 @@ Clip asf_like_clip() {
   clip.values.resize(frames, clip.skeleton.channel_count());
   for (int t = 0; t < frames; ++t) {
     const double s = 0.1 * t;
-    const double row[] = {s, 2 + s, -s,                                   // root position
-                          10 * std::sin(s), 20 * std::cos(s), 30 + 40 * s,  // root X, Y, Z
-                          15 * std::sin(2 * s), -30 + 5 * s, 25,             // femur
-                          150 + 1.5 * t,                                    // tibia X: crosses 180°
-                          5 * s, -10, 3 * s,                                 // spine
-                          70 * std::sin(s), 20 - s};                         // head X, Z
+    const double row[] = {s,
+                          2 + s,
+                          -s,  // root position
+                          10 * std::sin(s),
+                          20 * std::cos(s),
+                          30 + 40 * s,  // root X, Y, Z
+                          15 * std::sin(2 * s),
+                          -30 + 5 * s,
+                          25,             // femur
+                          150 + 1.5 * t,  // tibia X: crosses 180°
+                          5 * s,
+                          -10,
+                          3 * s,  // spine
+                          70 * std::sin(s),
+                          20 - s};  // head X, Z
     clip.values.row(t) = Eigen::Map<const Eigen::RowVectorXd>(row, 15);
   }
   clip.frame_time = 1.0 / 120;
@@ -538,7 +558,7 @@ TEST(BvhWriter, InexpressibleJointsKeepTheirForwardKinematics) {
   ASSERT_EQ(s.joints.size(), 7u);
   // Depth-first order: spine and head come after the leg.
   EXPECT_EQ(s.joints[0].channels, (std::vector<ChannelKind>{C::Xposition, C::Yposition, C::Zposition, C::Zrotation,
-                                                             C::Yrotation, C::Xrotation}));
+                                                            C::Yrotation, C::Xrotation}));
   for (int j : {1, 2, 3, 6}) EXPECT_EQ(s.joints[static_cast<std::size_t>(j)].channels, zyx) << j;
   EXPECT_EQ(s.joints[5].channels, clip.skeleton.joints[5].channels);  // spine is written as is
   EXPECT_EQ(s.joints[4].name, "foot_End");
@@ -565,7 +585,8 @@ TEST(BvhWriter, InexpressibleJointsKeepTheirForwardKinematics) {
   // Local rotations (quaternions) agree joint by joint.
   for (int t = 0; t < clip.frames(); ++t)
     for (int j : {0, 1, 2, 3, 5, 6}) {
-      const auto qa = motion::local_quaternion(clip.skeleton.joints[static_cast<std::size_t>(j)], clip.values.row(t).data());
+      const auto qa =
+          motion::local_quaternion(clip.skeleton.joints[static_cast<std::size_t>(j)], clip.values.row(t).data());
       const auto qb = motion::local_quaternion(s.joints[static_cast<std::size_t>(j)], again.values.row(t).data());
       EXPECT_LT(motion::quaternion_angle(qa, qb), 1e-7) << t << " " << j;
     }
@@ -574,7 +595,9 @@ TEST(BvhWriter, InexpressibleJointsKeepTheirForwardKinematics) {
 TEST(BvhWriter, GeneralSkeletonIsWrittenDepthFirst) {
   // Joints listed breadth-first (as an ASF hierarchy may be): the written file nests children.
   Clip clip;
-  auto add = [&](const char* name, int parent) { add_zxy_joint(clip, name, parent, Eigen::Vector3d(parent + 1.0, 1, 0)); };
+  auto add = [&](const char* name, int parent) {
+    add_zxy_joint(clip, name, parent, Eigen::Vector3d(parent + 1.0, 1, 0));
+  };
   add("root", -1);
   add("left", 0);
   add("right", 0);
@@ -604,7 +627,9 @@ TEST(BvhWriter, NamesThatCollideAsWordsGetUniqueSuffixesAndReadBack) {
   // `Left Arm` and `Left_Arm` are two joints to the reader but one BVH word: the file written
   // before the fix held `Left_Arm` twice and no reader (ours included) accepted it.
   Clip clip;
-  auto add = [&](const char* name, int parent) { add_zxy_joint(clip, name, parent, Eigen::Vector3d(0, parent + 2.0, 0)); };
+  auto add = [&](const char* name, int parent) {
+    add_zxy_joint(clip, name, parent, Eigen::Vector3d(0, parent + 2.0, 0));
+  };
   add("Hips", -1);
   add("Left Arm", 0);
   add("Left_Arm", 1);

@@ -114,7 +114,8 @@ TEST(SpecialFiles, AFifoSkeletonIsAMissingSkeletonNotAHang) {
   fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", dir / "01_01.amc");
   const ParseError e = mocapkf::testing::error_of<ParseError>([&] { io::find_asf_for(dir / "01_01.amc"); });
   EXPECT_EQ(e.kind(), Kind::MissingSkeleton);
-  EXPECT_NE(std::string(e.what()).find("its skeleton 01.asf cannot be used: it is a FIFO"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("its skeleton 01.asf cannot be used: it is a FIFO"), std::string::npos)
+      << e.what();
   EXPECT_EQ(load_error(dir / "01_01.amc").kind(), Kind::MissingSkeleton);
 }
 
@@ -122,9 +123,11 @@ TEST(SpecialFiles, AFifoSkeletonIsAMissingSkeletonNotAHang) {
 
 TEST(FrameTime, OutsideThePlausibleRangeIsABadNumber) {
   for (const char* bad : {"1e-12", "1e-7", "0.00009", "1001", "1e300"}) {
-    const ParseError e = mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(bvh_with_frame_time(bad), "t.bvh"); });
+    const ParseError e =
+        mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(bvh_with_frame_time(bad), "t.bvh"); });
     EXPECT_EQ(e.kind(), Kind::BadNumber) << bad;
-    EXPECT_NE(std::string(e.what()).find("outside the plausible range [0.0001, 1000] s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("outside the plausible range [0.0001, 1000] s"), std::string::npos)
+        << e.what();
   }
   EXPECT_DOUBLE_EQ(io::parse_bvh(bvh_with_frame_time("0.0001"), "t.bvh").frame_time, 1e-4);
   EXPECT_DOUBLE_EQ(io::parse_bvh(bvh_with_frame_time("1000"), "t.bvh").frame_time, 1000.0);
@@ -162,7 +165,8 @@ TEST(Limits, AFileLargerThanTheLimitIsRefusedBeforeItIsRead) {
   fs::resize_file(big, std::uint64_t{3} << 30);  // 3 GB, sparse: costs nothing on disk
   const ParseError e = load_error(big);
   EXPECT_EQ(e.kind(), Kind::TooLarge);
-  EXPECT_NE(std::string(e.what()).find("limit of 64 MiB for a motion file (raise it with --max-file-mb)"), std::string::npos)
+  EXPECT_NE(std::string(e.what()).find("limit of 64 MiB for a motion file (raise it with --max-file-mb)"),
+            std::string::npos)
       << e.what();
   // Raised limit: the sniff of the first 4 KiB finds the NULs of the sparse tail, nothing more is read.
   io::LoadOptions raised;
@@ -171,20 +175,25 @@ TEST(Limits, AFileLargerThanTheLimitIsRefusedBeforeItIsRead) {
 }
 
 TEST(Limits, JointsChannelsAndNamesAreCappedNamingTheLimit) {
-  std::string many = "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
-  for (int i = 0; i < 1200; ++i) many += " JOINT j" + std::to_string(i) + "\n {\n  OFFSET 0 1 0\n  CHANNELS 1 Xrotation\n }\n";
+  std::string many =
+      "HIERARCHY\nROOT r\n{\n OFFSET 0 0 0\n CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n";
+  for (int i = 0; i < 1200; ++i)
+    many += " JOINT j" + std::to_string(i) + "\n {\n  OFFSET 0 1 0\n  CHANNELS 1 Xrotation\n }\n";
   many += "}\nMOTION\nFrames: 1\nFrame Time: 0.01\n";
   ParseError e = mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(many, "many.bvh"); });
   EXPECT_EQ(e.kind(), Kind::TooLarge);
-  EXPECT_NE(std::string(e.what()).find("more than 1000 joints (End Sites included): over the limit (raise it with --max-joints)"),
-            std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find(
+                "more than 1000 joints (End Sites included): over the limit (raise it with --max-joints)"),
+            std::string::npos)
+      << e.what();
 
   io::ReadLimits few;
   few.max_channels = 100;
   e = mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(many, "many.bvh", few); });
   EXPECT_NE(std::string(e.what()).find("more than 100 channels"), std::string::npos) << e.what();
 
-  const std::string long_name = "HIERARCHY\nROOT " + std::string(300, 'n') + "\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 0\nFrame Time: 0.01\n";
+  const std::string long_name =
+      "HIERARCHY\nROOT " + std::string(300, 'n') + "\n{\n OFFSET 0 0 0\n}\nMOTION\nFrames: 0\nFrame Time: 0.01\n";
   e = mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(long_name, "name.bvh"); });
   EXPECT_NE(std::string(e.what()).find("joint name of 300 bytes"), std::string::npos) << e.what();
   EXPECT_NE(std::string(e.what()).find("limit of 256 bytes (raise it with --max-name-bytes)"), std::string::npos);
@@ -198,13 +207,15 @@ TEST(Limits, FramesTimesJointsIsCapped) {
   for (int f = 0; f < 9000; ++f) text += "0\n";
   const ParseError e = mocapkf::testing::error_of<ParseError>([&] { io::parse_bvh(text, "tips.bvh"); });
   EXPECT_EQ(e.kind(), Kind::TooLarge);
-  EXPECT_NE(std::string(e.what()).find("9000 frames × 1000 joints is more than the limit of 8388608"), std::string::npos)
+  EXPECT_NE(std::string(e.what()).find("9000 frames × 1000 joints is more than the limit of 8388608"),
+            std::string::npos)
       << e.what();
 }
 
 TEST(Limits, AsfBonesAndNamesAreCapped) {
-  std::string asf = ":version 1.10\n:name t\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n"
-                    "  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
+  std::string asf =
+      ":version 1.10\n:name t\n:units\n  length 1\n  angle deg\n:root\n  order TX TY TZ RX RY RZ\n  axis XYZ\n"
+      "  position 0 0 0\n  orientation 0 0 0\n:bonedata\n";
   for (int i = 0; i < 600; ++i)
     asf += "  begin\n    id " + std::to_string(i) + "\n    name b" + std::to_string(i) +
            "\n    direction 0 1 0\n    length 1\n    axis 0 0 0 XYZ\n  end\n";
@@ -239,7 +250,8 @@ TEST(Walk, DeepNestingCostsOneDescriptorAtATime) {
   rlimit saved{};
   ASSERT_EQ(::getrlimit(RLIMIT_NOFILE, &saved), 0);
   int highest = 0;
-  for (const auto& e : fs::directory_iterator("/proc/self/fd")) highest = std::max(highest, std::stoi(e.path().filename().string()));
+  for (const auto& e : fs::directory_iterator("/proc/self/fd"))
+    highest = std::max(highest, std::stoi(e.path().filename().string()));
   rlimit low = saved;
   low.rlim_cur = static_cast<rlim_t>(highest + 4);
   ASSERT_EQ(::setrlimit(RLIMIT_NOFILE, &low), 0);

@@ -129,7 +129,8 @@ TEST(LoadTest, UppercaseAmcExtension) {
 
 TEST(LoadTest, ExplicitAsfOverridesPairing) {
   TempDir dir;  // no .asf here: pairing alone would fail
-  const fs::path amc = dir.touch("motion.amc", ":DEGREES\n1\nroot 0 0 0 0 0 0\nup 5\nside 1 2\n2\nroot 0 0 0 0 0 0\nup 6\nside 1 2\n");
+  const fs::path amc =
+      dir.touch("motion.amc", ":DEGREES\n1\nroot 0 0 0 0 0 0\nup 5\nside 1 2\n2\nroot 0 0 0 0 0 0\nup 6\nside 1 2\n");
   EXPECT_EQ(error_of([&] { io::load_clip(amc); }).kind(), Kind::MissingSkeleton);
   io::LoadOptions options;
   options.asf = fs::path(MOCAPKF_ERROR_CORPUS) / "asfamc" / "tiny.asf";
@@ -191,7 +192,8 @@ TEST(InsertedPose, CgspeedConversionsAndCleanClips) {
     EXPECT_EQ(p.blend_frames, 4) << daz;
   }
   // MB: a T-pose, then straight into the motion.
-  const mocapkf::motion::InsertedPose mb = mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + "/cmu_mb/01_01.bvh"));
+  const mocapkf::motion::InsertedPose mb =
+      mocapkf::motion::detect_inserted_pose(mocapkf::io::load_clip(data + "/cmu_mb/01_01.bvh"));
   EXPECT_EQ(mb.tpose_frames, 1);
   EXPECT_EQ(mb.blend_frames, 0);
   // No inserted pose: a re-saved MB file, an ASF-named BVH, the AMC, other rigs.

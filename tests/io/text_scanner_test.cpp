@@ -31,9 +31,27 @@ void expect_same(const std::string& text) {
 }  // namespace
 
 TEST(NumberParser, PlainDecimalsMatchFromCharsBitForBit) {
-  for (const char* t : {"0", "-0", "-0.0", "0.0083333", ".0083333", "5.", "+5.25", "-17", "9.3722", "123456789012345",
-                        "1234567890.12345", "0.1", "0.3", "2.675", "-179.99999", "1e3", "-2.5E-1", "1234567890123456",
-                        "0.12345678901234567", "7 ", "3.14 rest"})
+  for (const char* t : {"0",
+                        "-0",
+                        "-0.0",
+                        "0.0083333",
+                        ".0083333",
+                        "5.",
+                        "+5.25",
+                        "-17",
+                        "9.3722",
+                        "123456789012345",
+                        "1234567890.12345",
+                        "0.1",
+                        "0.3",
+                        "2.675",
+                        "-179.99999",
+                        "1e3",
+                        "-2.5E-1",
+                        "1234567890123456",
+                        "0.12345678901234567",
+                        "7 ",
+                        "3.14 rest"})
     expect_same(t);
   std::mt19937_64 rng(7);
   std::uniform_int_distribution<int> int_digits(0, 9), frac_digits(0, 9), digit(0, 9), sign(0, 2);
@@ -51,7 +69,8 @@ TEST(NumberParser, PlainDecimalsMatchFromCharsBitForBit) {
 }
 
 TEST(NumberParser, RejectsWhatIsNotAFiniteNumber) {
-  for (const char* t : {"nan", "inf", "-inf", "infinity", ".", "-", "+", "1.5abc", "1,5", "0x10", "--1", "1e999", "abc"}) {
+  for (const char* t :
+       {"nan", "inf", "-inf", "infinity", ".", "-", "+", "1.5abc", "1,5", "0x10", "--1", "1e999", "abc"}) {
     const char* p = t;
     double v = 0;
     EXPECT_FALSE(parse_finite_number(p, t + std::strlen(t), v)) << t;

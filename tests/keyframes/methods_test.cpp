@@ -29,10 +29,14 @@ constexpr bool is_optional<std::optional<T>> = true;
 // A different valid value of the same type.
 template <class T>
 void perturb(T& value) {
-  if constexpr (std::is_same_v<T, bool>) value = !value;
-  else if constexpr (std::is_arithmetic_v<T>) value = value + 1;
-  else if constexpr (is_optional<T>) value = value ? *value + 1 : 1;
-  else value.push_back(value.empty() ? 1.0 : value.back() + 1.0);  // a list of values
+  if constexpr (std::is_same_v<T, bool>)
+    value = !value;
+  else if constexpr (std::is_arithmetic_v<T>)
+    value = value + 1;
+  else if constexpr (is_optional<T>)
+    value = value ? *value + 1 : 1;
+  else
+    value.push_back(value.empty() ? 1.0 : value.back() + 1.0);  // a list of values
 }
 
 // Perturbs field number `index` of method `M`'s settings; false when it has no such field.
@@ -55,7 +59,8 @@ struct Swing {
   motion::ClipPositions positions;
   features::FeatureCurve curve;
   Swing() {
-    clip.skeleton = mocapkf::testing::make_skeleton({{"Hips", ""}, {"Arm", "Hips", 10, 0, 0}, {"Arm_End", "Arm", 10, 0, 0, true}});
+    clip.skeleton =
+        mocapkf::testing::make_skeleton({{"Hips", ""}, {"Arm", "Hips", 10, 0, 0}, {"Arm_End", "Arm", 10, 0, 0, true}});
     clip.values = motion::ChannelMatrix::Zero(40, clip.skeleton.channel_count());
     clip.frame_time = 1.0 / 30.0;
     for (int t = 0; t < 40; ++t) clip.values(t, clip.skeleton.channel_count() - 1) = 60.0 * std::sin(t / 5.0);
@@ -90,7 +95,8 @@ TEST(MethodTable, IdsAreUniqueAndLookedUpByName) {
     find_method("amplitud");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'amplitud' (known: amplitude, budget, uniform"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'amplitud' (known: amplitude, budget, uniform"), std::string::npos)
+        << e.what();
   }
 }
 
@@ -150,7 +156,9 @@ TEST(ParamsKey, HoldsTheSettingsOfTheMethodsThatDecide) {
   b = a;
   b.params.of<Optimal>().max_segment = 7;
   EXPECT_EQ(analysis::params_key(b), analysis::params_key(a));
-  for (auto change : {+[](analysis::AnalysisOptions& o) { o.methods = {"uniform", "chord"}; },
+  for (auto change : {+[](analysis::AnalysisOptions& o) {
+                        o.methods = {"uniform", "chord"};
+                      },
                       +[](analysis::AnalysisOptions& o) { o.params.k = 11; },
                       +[](analysis::AnalysisOptions& o) { o.params.interpolation = eval::Interpolation::Slerp; },
                       +[](analysis::AnalysisOptions& o) { o.curve.lowess_span_fraction = 0.1; },
@@ -229,7 +237,8 @@ TEST(Docs, KeyframesMdListsEveryMethodWithItsParameters) {
     Params p;
     if (m.k == KUse::Required) p.k = 33;
     const char* needs_k = m.k == KUse::Required ? "yes" : m.k == KUse::Optional ? "no (optional)" : "no (ignored)";
-    const std::string row = "| `" + std::string(m.id) + "` | " + needs_k + " | `" + parameters_json(m.id, p).dump() + "` |";
+    const std::string row =
+        "| `" + std::string(m.id) + "` | " + needs_k + " | `" + parameters_json(m.id, p).dump() + "` |";
     EXPECT_NE(text.str().find(row), std::string::npos) << "docs/keyframes.md lacks the row\n" << row;
   }
 }

@@ -10,13 +10,13 @@
 #include "analysis/analyse.hpp"
 #include "eval/angles.hpp"
 #include "eval/metrics.hpp"
-#include "support/eval_clips.hpp"
 #include "io/bvh.hpp"
 #include "io/load.hpp"
 #include "keyframes/exact.hpp"
 #include "keyframes/methods.hpp"
 #include "keyframes/nearopt.hpp"
 #include "motion/fk.hpp"
+#include "support/eval_clips.hpp"
 
 using namespace mocapkf;
 using eval::Interpolation;
@@ -34,7 +34,9 @@ struct Prepared {
   features::FeatureCurve curve;  // unused by optimal and budget
   double height;
   explicit Prepared(motion::Clip c)
-      : clip(std::move(c)), positions(motion::forward_kinematics(clip)), height(motion::skeleton_height(clip.skeleton)) {}
+      : clip(std::move(c)),
+        positions(motion::forward_kinematics(clip)),
+        height(motion::skeleton_height(clip.skeleton)) {}
   keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
   eval::Metrics measure(const std::vector<int>& keys, Interpolation interp = Interpolation::Linear) const {
     return eval::measure(clip, positions, keys, interp, height);
@@ -80,9 +82,10 @@ motion::Clip random_small_clip(int frames, unsigned seed) {
       if (!position) x -= 360.0 * std::ceil((x - 180.0) / 360.0);
       v(t, c) = x;
     }
-  return clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
-               joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
-              v, 1.0);
+  return clip(
+      {joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+       joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+      v, 1.0);
 }
 
 // Every sorted subset of k frames of [0, frames) holding 0 and frames − 1 whose gaps are ≤ max_gap.
@@ -110,7 +113,8 @@ void for_each_key_set(int frames, int k, int max_gap, const std::function<void(c
 
 std::vector<int> uniform_keys(int frames, int k) {
   std::vector<int> keys;
-  for (int i = 0; i < k; ++i) keys.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (k - 1))));
+  for (int i = 0; i < k; ++i)
+    keys.push_back(static_cast<int>(std::lround(static_cast<double>(i) * (frames - 1) / (k - 1))));
   return keys;
 }
 
@@ -118,7 +122,8 @@ std::vector<int> uniform_keys(int frames, int k) {
 // and b alone, measured by eval::measure on the sliced clip: the feasibility graph of any budget.
 std::vector<std::vector<double>> segment_errors(const Prepared& p, Interpolation interp) {
   const int frames = p.clip.frames();
-  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames), std::vector<double>(static_cast<std::size_t>(frames), 0.0));
+  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames),
+                                         std::vector<double>(static_cast<std::size_t>(frames), 0.0));
   for (int a = 0; a < frames; ++a)
     for (int b = a + 2; b < frames; ++b) {
       std::vector<int> span;
@@ -151,11 +156,13 @@ TEST(Optimal, EqualsBruteForceOnSmallClips) {
       for (int k : {2, 3, 4, 5, 7}) {
         if (k > frames) continue;
         double best = std::numeric_limits<double>::infinity();
-        for_each_key_set(frames, k, frames, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        for_each_key_set(frames, k, frames,
+                         [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
         const std::vector<int> keys = select("optimal", p, with_k(k));
         ASSERT_EQ(static_cast<int>(keys.size()), k);
         expect_valid_keys(keys, frames);
-        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best)) << "seed " << seed << " T " << frames << " K " << k;
+        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best))
+            << "seed " << seed << " T " << frames << " K " << k;
       }
     }
   }
@@ -168,10 +175,12 @@ TEST(Optimal, ExactWithinTheMaximumSegmentLength) {
       for (int k : {5, 6}) {
         if ((k - 1) * max_segment < 13) continue;
         double best = std::numeric_limits<double>::infinity();
-        for_each_key_set(14, k, max_segment, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        for_each_key_set(14, k, max_segment,
+                         [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
         const std::vector<int> keys = select("optimal", p, with_k(k, max_segment));
         for (std::size_t i = 1; i < keys.size(); ++i) EXPECT_LE(keys[i] - keys[i - 1], max_segment);
-        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best)) << "seed " << seed << " Lmax " << max_segment;
+        EXPECT_NEAR(p.measure(keys).paper_error, best, 1e-9 * (1.0 + best))
+            << "seed " << seed << " Lmax " << max_segment;
       }
     }
   }
@@ -207,9 +216,11 @@ TEST(Optimal, LinearMotionNeedsNothingBetweenTheEnds) {
   motion::ChannelMatrix v(50, 6);
   for (int t = 0; t < 50; ++t) v.row(t) << 0.5 * t, 17.0, -0.2 * t, 170.0 + 1.5 * t, 2.0 * t - 40.0, 0.0;
   for (int t = 0; t < 50; ++t) v(t, 3) -= 360.0 * std::ceil((v(t, 3) - 180.0) / 360.0);  // crosses ±180°
-  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
-                         joint("tip", 0, {0, 10, 0}, {})},
-                        v, 1.0));
+  const Prepared p(
+      clip({joint("root", -1, {0, 0, 0},
+                  {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+            joint("tip", 0, {0, 10, 0}, {})},
+           v, 1.0));
   const std::vector<int> keys = select("optimal", p, with_k(2));
   EXPECT_NEAR(p.measure(keys).paper_error, 0.0, 1e-18);
   const std::vector<int> budget_keys = select("budget", p, with_budget(1e-6));
@@ -273,9 +284,9 @@ TEST(Budget, StepsOverAnInfeasibleLengthToAFeasibleOneBeyond) {
   motion::ChannelMatrix v = motion::ChannelMatrix::Zero(4, 3);
   v(2, 0) = 2.5;
   v(3, 0) = 3.0;
-  const Prepared p(clip({joint("Hips", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}),
-                         joint("Head", 0, {0, 100, 0}, {})},
-                        v, 1.0));
+  const Prepared p(clip(
+      {joint("Hips", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zposition}), joint("Head", 0, {0, 100, 0}, {})},
+      v, 1.0));
   EXPECT_EQ(select("budget", p, with_budget(1.1)), (std::vector<int>{0, 3}));
   EXPECT_EQ(select("budget-exact", p, with_budget(1.1)), (std::vector<int>{0, 3}));
   EXPECT_NEAR(p.measure({0, 3}).pos_max_cm, 1.0, 1e-12);
@@ -302,7 +313,8 @@ TEST(Budget, CloseToTheExactMinimum) {
   }
   RecordProperty("exact_total", exact_total);
   RecordProperty("budget_total", budget_total);
-  std::cout << "budget vs exact minimum: " << budget_total << " vs " << exact_total << " keys, worst gap " << worst_gap << "\n";
+  std::cout << "budget vs exact minimum: " << budget_total << " vs " << exact_total << " keys, worst gap " << worst_gap
+            << "\n";
 }
 
 // ---- Real fixtures (tests/data, provenance in tests/data/README.md) ----
@@ -360,14 +372,16 @@ TEST(RealClips, BudgetCloseToTheExactMinimumOnASlice) {
   const Prepared p(motion::select_frames(full, span));
   // segment_errors reports cm; this clip's unit is unknown, so measure in % of height instead.
   const int frames = p.clip.frames();
-  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames), std::vector<double>(static_cast<std::size_t>(frames), 0.0));
+  std::vector<std::vector<double>> error(static_cast<std::size_t>(frames),
+                                         std::vector<double>(static_cast<std::size_t>(frames), 0.0));
   for (int a = 0; a < frames; ++a)
     for (int b = a + 2; b < frames; ++b) {
       std::vector<int> inner;
       for (int t = a; t <= b; ++t) inner.push_back(t);
       const motion::Clip slice = motion::select_frames(p.clip, inner);
       error[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)] =
-          eval::measure(slice, p.positions.middleRows(a, b - a + 1), {0, b - a}, Interpolation::Linear, p.height).pos_max_pct;
+          eval::measure(slice, p.positions.middleRows(a, b - a + 1), {0, b - a}, Interpolation::Linear, p.height)
+              .pos_max_pct;
     }
   for (double pct : {0.25, 0.5, 1.0, 2.0}) {
     const int exact = exact_budget_count(error, pct);
@@ -393,7 +407,8 @@ TEST(RealClips, AsfAmcBudgetInCentimetres) {
     EXPECT_GT(previous, 2);
   }
   const int k = 8;
-  EXPECT_LE(p.measure(select("optimal", p, with_k(k))).paper_error, p.measure(uniform_keys(p.clip.frames(), k)).paper_error);
+  EXPECT_LE(p.measure(select("optimal", p, with_k(k))).paper_error,
+            p.measure(uniform_keys(p.clip.frames(), k)).paper_error);
 }
 
 // ---- nearopt: the near-optimal selector ----
@@ -432,9 +447,10 @@ TEST(Nearopt, FindsTheBreakpointsOfPiecewiseLinearMotion) {
       for (int t = breaks[i - 1]; t <= breaks[i]; ++t)
         v(t, c) = at[i - 1] + (at[i] - at[i - 1]) * (t - breaks[i - 1]) / (breaks[i] - breaks[i - 1]);
   }
-  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
-                         joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
-                        v, 1.0));
+  const Prepared p(
+      clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+            joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+           v, 1.0));
   EXPECT_EQ(select("nearopt", p, with_k(7)), breaks);
   EXPECT_NEAR(p.measure(select("optimal", p, with_k(7, 299))).paper_error, 0.0, 1e-18);
 }
@@ -445,7 +461,8 @@ TEST(Nearopt, WithinTenPercentOfTheBruteForceOptimumOnSmallClips) {
       const Prepared p(random_small_clip(frames, seed));
       for (int k : {3, 4, 5, 7}) {
         double best = std::numeric_limits<double>::infinity();
-        for_each_key_set(frames, k, frames, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
+        for_each_key_set(frames, k, frames,
+                         [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).paper_error); });
         const std::vector<int> keys = select("nearopt", p, with_k(k));
         ASSERT_EQ(static_cast<int>(keys.size()), k);
         EXPECT_LE(p.measure(keys).paper_error, 1.10 * best + 1e-12) << "seed " << seed << " T " << frames << " K " << k;
@@ -468,9 +485,10 @@ TEST(Nearopt, WithinTenPercentOfOptimalOnLongerClips) {
 TEST(Nearopt, PositionWeightsAreTheLeverArms) {
   // Rest pose (all rotations 0): root → arm 5, root → hand √34, arm → hand 3; three joints.
   motion::ChannelMatrix v = motion::ChannelMatrix::Zero(4, 7);
-  const Prepared p(clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
-                         joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
-                        v, 1.0));
+  const Prepared p(
+      clip({joint("root", -1, {0, 0, 0}, {CK::Xposition, CK::Yposition, CK::Zrotation, CK::Xrotation}),
+            joint("arm", 0, {0, 5, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("hand", 1, {3, 0, 0}, {})},
+           v, 1.0));
   const std::vector<double> w = keyframes::nearopt::position_weights(p.clip.skeleton, p.positions);
   const double unit = (M_PI / 180.0) * (M_PI / 180.0) * (2.0 / 3.0) / 3.0;
   ASSERT_EQ(w.size(), 7u);
@@ -486,8 +504,10 @@ TEST(Nearopt, PositionCostTracksTheExactLeastPositionError) {
     const Prepared p(random_small_clip(14, seed));
     for (int k : {4, 6}) {
       double best = std::numeric_limits<double>::infinity();
-      for_each_key_set(14, k, 14, [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).pos_mean); });
-      const std::vector<int> exact = keyframes::exact::least_position_error_keys(p.input(), Interpolation::Linear, k, 13);
+      for_each_key_set(14, k, 14,
+                       [&](const std::vector<int>& keys) { best = std::min(best, p.measure(keys).pos_mean); });
+      const std::vector<int> exact =
+          keyframes::exact::least_position_error_keys(p.input(), Interpolation::Linear, k, 13);
       EXPECT_NEAR(p.measure(exact).pos_mean, best, 1e-9 * (1.0 + best)) << seed << " " << k;
       keyframes::Params params = with_k(k);
       params.of<keyframes::Nearopt>().position_cost = true;

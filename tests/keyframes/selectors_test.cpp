@@ -14,9 +14,9 @@
 #include "keyframes/amplitude.hpp"
 #include "keyframes/chord.hpp"
 #include "keyframes/frame_sets.hpp"
+#include "keyframes/methods.hpp"
 #include "keyframes/quaternion.hpp"
 #include "keyframes/saliency.hpp"
-#include "keyframes/methods.hpp"
 #include "motion/fk.hpp"
 #include "support/rigs.hpp"
 
@@ -75,14 +75,14 @@ TEST(AmplitudeSteps, SplitCountsFollowThePapersExamples) {
   // σ = 1, τ = 0.5, s = 1: the paper's "0.4 → none, 10 → 10".
   EXPECT_EQ(split_count(0.4, 1.0, 0.5, 1.0, 100), 0);
   EXPECT_EQ(split_count(10.0, 1.0, 0.5, 1.0, 100), 10);
-  EXPECT_EQ(split_count(0.5, 1.0, 0.5, 1.0, 100), 0);    // A ≤ τσ: nothing
-  EXPECT_EQ(split_count(0.75, 1.0, 0.5, 1.0, 100), 0);   // floor(0.75) = 0
-  EXPECT_EQ(split_count(2.75, 1.0, 0.5, 0.5, 100), 5);   // floor(5.5)
-  EXPECT_EQ(split_count(5.0, 2.0, 0.5, 1.0, 100), 2);    // in units of σ = 2: floor(2.5)
-  EXPECT_EQ(split_count(0.9, 2.0, 0.5, 1.0, 100), 0);    // 0.9 ≤ τσ = 1
-  EXPECT_EQ(split_count(10.0, 1.0, 0.5, 1.0, 5), 4);     // only 4 frames lie strictly between
-  EXPECT_EQ(split_count(10.0, 1.0, 0.5, 1.0, 1), 0);     // neighbours: none
-  EXPECT_EQ(split_count(10.0, 0.0, 0.5, 1.0, 100), 0);   // a flat curve never splits
+  EXPECT_EQ(split_count(0.5, 1.0, 0.5, 1.0, 100), 0);   // A ≤ τσ: nothing
+  EXPECT_EQ(split_count(0.75, 1.0, 0.5, 1.0, 100), 0);  // floor(0.75) = 0
+  EXPECT_EQ(split_count(2.75, 1.0, 0.5, 0.5, 100), 5);  // floor(5.5)
+  EXPECT_EQ(split_count(5.0, 2.0, 0.5, 1.0, 100), 2);   // in units of σ = 2: floor(2.5)
+  EXPECT_EQ(split_count(0.9, 2.0, 0.5, 1.0, 100), 0);   // 0.9 ≤ τσ = 1
+  EXPECT_EQ(split_count(10.0, 1.0, 0.5, 1.0, 5), 4);    // only 4 frames lie strictly between
+  EXPECT_EQ(split_count(10.0, 1.0, 0.5, 1.0, 1), 0);    // neighbours: none
+  EXPECT_EQ(split_count(10.0, 0.0, 0.5, 1.0, 100), 0);  // a flat curve never splits
 }
 
 TEST(AmplitudeSteps, SplitInsertsUniformlySpacedFramesBetweenCandidates) {
@@ -215,7 +215,8 @@ TEST(AmplitudeSelector, RejectsUnusableParametersAndMismatchedCurves) {
 
 TEST(AmplitudeSelector, ReportsTheParametersItUsed) {
   EXPECT_EQ(find_method("amplitude").k, KUse::Optional);
-  EXPECT_EQ(parameters_json("amplitude", {}), nlohmann::json::parse(R"({"tau":0.5,"s":1.0,"min_gap_s":0.05,"k":null})"));
+  EXPECT_EQ(parameters_json("amplitude", {}),
+            nlohmann::json::parse(R"({"tau":0.5,"s":1.0,"min_gap_s":0.05,"k":null})"));
   Params p;
   p.k = 12;
   EXPECT_EQ(parameters_json("amplitude", p)["k"], 12);
@@ -419,8 +420,6 @@ TEST(Saliency, ReportsItsScales) {
 
 namespace {
 
-
-
 // A reproducible random walk: `frames` × `columns`, steps uniform in [−1, 1].
 Trajectory random_walk(int frames, int columns, unsigned seed) {
   Trajectory u(frames, columns);
@@ -496,9 +495,7 @@ TEST(Chord, OneInnerKeyLandsOnTheBruteForceMinimum) {
   const Trajectory u = random_walk(80, 5, 3);
   int best = 1;
   for (int m = 2; m < 79; ++m)
-    if (segment_cost(u, 0, m) + segment_cost(u, m, 79) <
-        segment_cost(u, 0, best) + segment_cost(u, best, 79))
-      best = m;
+    if (segment_cost(u, 0, m) + segment_cost(u, m, 79) < segment_cost(u, 0, best) + segment_cost(u, best, 79)) best = m;
   Frames keys{0, 40, 79};
   chord::refine(u, keys, 50);
   EXPECT_EQ(keys, (Frames{0, best, 79}));

@@ -77,7 +77,7 @@ TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
   EXPECT_EQ(b.description, "run");
   EXPECT_EQ(b.motion_type, "run");
 
-  EXPECT_EQ(labeler.label("cmu_daz/02_03.bvh").motion_type, "run");  // "run/jog"
+  EXPECT_EQ(labeler.label("cmu_daz/02_03.bvh").motion_type, "run");   // "run/jog"
   EXPECT_EQ(labeler.label("cmu_mb/05_06.bvh").motion_type, "dance");  // "dance - cartwheel-like start, ..."
   EXPECT_EQ(labeler.label("cmu_asfnames/16_01.bvh").motion_type, "jump");
   // 106_01 is described only as "clean"; its subject ("Female General Subject") names no type either.
@@ -159,7 +159,9 @@ TEST(Rules, MalformedRulesNameTheLine) {
             "r.tsv:2: expected 2 tab-separated columns (pattern, type), found 1");
   EXPECT_EQ(error_of([] { labels::MotionTypeRules::parse("walk\tslow walk\n", "r.tsv"); }),
             "r.tsv:1: motion type 'slow walk' must be one word (letters, digits, '_', '-')");
-  EXPECT_EQ(error_of([] { labels::MotionTypeRules::parse("\nwalk(\twalk\n", "r.tsv"); }).rfind("r.tsv:2: invalid pattern 'walk(': ", 0),
+  EXPECT_EQ(error_of([] {
+              labels::MotionTypeRules::parse("\nwalk(\twalk\n", "r.tsv");
+            }).rfind("r.tsv:2: invalid pattern 'walk(': ", 0),
             0u);
   const auto rules = labels::MotionTypeRules::parse("run\trun\nwalk|run\twalk\n", "r.tsv");
   EXPECT_EQ(rules.size(), 2u);
@@ -170,9 +172,9 @@ TEST(Rules, MalformedRulesNameTheLine) {
 // The measured distribution of the rules over all CMU descriptions (docs/index.md quotes it).
 TEST(Rules, CoverTheCmuIndex) {
   const auto labeler = labels::Labeler::builtin();
-  const std::set<std::string> known{"walk", "run", "jump", "kick", "dance", "box", "sports", "climb",
-                                    "sit_stand", "gesture", "everyday", "martial_arts", "acrobatics",
-                                    "swim", "animal", "exercise", "calibration", "unknown"};
+  const std::set<std::string> known{"walk",       "run",   "jump",      "kick",     "dance",       "box",
+                                    "sports",     "climb", "sit_stand", "gesture",  "everyday",    "martial_arts",
+                                    "acrobatics", "swim",  "animal",    "exercise", "calibration", "unknown"};
   std::map<std::string, int> counts;
   for (const auto& [trial, info] : labeler.cmu_index().trials()) {
     const labels::Label label = labeler.label(trial + ".bvh");
@@ -183,22 +185,23 @@ TEST(Rules, CoverTheCmuIndex) {
   const int total = static_cast<int>(labeler.cmu_index().size());
   std::cout << "motion types over " << total << " CMU trials:\n";
   for (const auto& [type, n] : counts)
-    std::cout << "  " << std::left << std::setw(13) << type << std::right << std::setw(5) << n << "  "
-              << std::fixed << std::setprecision(1) << 100.0 * n / total << "%\n";
+    std::cout << "  " << std::left << std::setw(13) << type << std::right << std::setw(5) << n << "  " << std::fixed
+              << std::setprecision(1) << 100.0 * n / total << "%\n";
   EXPECT_LT(counts["unknown"], total * 15 / 100);
   EXPECT_GE(counts.size(), 15u);  // the rules spread the trials over the types, not into one
 }
 
 TEST(UserLabels, OverrideByPathThenTrial) {
   auto labeler = labels::Labeler::builtin();
-  labeler.add_labels("path\tdescription\ttype\n"
-                     "# a comment\n"
-                     "\n"
-                     "cmu_mb/01_01.bvh\tmy own words\tdance\n"
-                     "09_06\t\twalk\r\n"
-                     "bandai1_kick_normal_001\tslow spinning\t\n"
-                     "./other/x.bvh\ta tango\t\n",
-                     "labels.tsv");
+  labeler.add_labels(
+      "path\tdescription\ttype\n"
+      "# a comment\n"
+      "\n"
+      "cmu_mb/01_01.bvh\tmy own words\tdance\n"
+      "09_06\t\twalk\r\n"
+      "bandai1_kick_normal_001\tslow spinning\t\n"
+      "./other/x.bvh\ta tango\t\n",
+      "labels.tsv");
   EXPECT_EQ(labeler.user_labels(), 4u);
   const labels::Label a = labeler.label("cmu_mb/01_01.bvh");
   EXPECT_EQ(a.description, "my own words");
@@ -222,12 +225,12 @@ TEST(UserLabels, OverrideByPathThenTrial) {
 }
 
 TEST(UserLabels, ErrorsNameFileAndLine) {
-  auto add = [](std::string text) {
-    return error_of([&] { labels::Labeler::builtin().add_labels(text, "my.tsv"); });
-  };
-  EXPECT_EQ(add("a.bvh\twalk\n"), "my.tsv:1: expected 3 tab-separated columns (path-or-trial, description, type), found 2");
+  auto add = [](std::string text) { return error_of([&] { labels::Labeler::builtin().add_labels(text, "my.tsv"); }); };
+  EXPECT_EQ(add("a.bvh\twalk\n"),
+            "my.tsv:1: expected 3 tab-separated columns (path-or-trial, description, type), found 2");
   EXPECT_EQ(add("# x\na.bvh\t\t\n"), "my.tsv:2: 'a.bvh' has neither a description nor a type");
-  EXPECT_EQ(add("a.bvh\td\tslow walk\n"), "my.tsv:1: motion type 'slow walk' must be one word (letters, digits, '_', '-')");
+  EXPECT_EQ(add("a.bvh\td\tslow walk\n"),
+            "my.tsv:1: motion type 'slow walk' must be one word (letters, digits, '_', '-')");
   EXPECT_EQ(add("\td\twalk\n"), "my.tsv:1: empty path-or-trial");
   EXPECT_EQ(add("a.bvh\td\twalk\nb.bvh\t\trun\na.bvh\t\tjump\n"), "my.tsv:3: 'a.bvh' is already labelled on line 1");
 }

@@ -48,7 +48,8 @@ TEST(Rotation, EveryOrderMatchesAxisByAxisQuaternionProduct) {
     for (int i = 0; i < 3; ++i)
       q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angles[i], Eigen::Vector3d::Unit(static_cast<int>(order.axes[i]))));
     EXPECT_TRUE(euler_to_matrix(angles, order).isApprox(q.toRotationMatrix(), 1e-12)) << to_string(order);
-    EXPECT_TRUE(euler_to_quaternion(angles, order).toRotationMatrix().isApprox(q.toRotationMatrix(), 1e-12)) << to_string(order);
+    EXPECT_TRUE(euler_to_quaternion(angles, order).toRotationMatrix().isApprox(q.toRotationMatrix(), 1e-12))
+        << to_string(order);
   }
 }
 
@@ -87,7 +88,9 @@ TEST(Rotation, ParseOrderAndQuaternionAngle) {
 
 TEST(Skeleton, ChannelColumnsCountsAndLookup) {
   Skeleton s;
-  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(
+      make_joint("Hips", -1, v(0, 0, 0),
+                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   s.joints.push_back(make_joint("Spine", 0, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   Joint end = make_joint("Spine_End", 1, v(0, 1, 0), {});
   end.end_site = true;
@@ -109,7 +112,9 @@ TEST(Skeleton, ChannelColumnsCountsAndLookup) {
 class ArmChain : public ::testing::Test {
  protected:
   void SetUp() override {
-    s.joints.push_back(make_joint("Root", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}));
+    s.joints.push_back(
+        make_joint("Root", -1, v(0, 0, 0),
+                   {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}));
     s.joints.push_back(make_joint("Elbow", 0, v(2, 0, 0), {CK::Zrotation, CK::Yrotation, CK::Xrotation}));
     s.joints.push_back(make_joint("Wrist", 1, v(1.5, 0, 0), {CK::Zrotation, CK::Yrotation, CK::Xrotation}));
     Joint tip = make_joint("Wrist_End", 2, v(0.5, 0, 0), {});
@@ -207,7 +212,9 @@ TEST_F(ArmChain, HeightIsTheVerticalExtentOfTheRestPose) {
 TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
   Clip clip;
   Skeleton& s = clip.skeleton;
-  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(
+      make_joint("Hips", -1, v(0, 0, 0),
+                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   for (int j = 1; j <= 4; ++j) {
     std::string name = "J";
     name += std::to_string(j);  // (not "J" + ...: GCC 12 raises a false -Wrestrict there)
@@ -229,9 +236,9 @@ TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
 
 TEST(FastTrig, MatchesLibmToRoundingOverAWideRange) {
   std::vector<double> angles;
-  for (int i = -1000; i <= 1000; ++i) angles.push_back(i * 0.37);         // dense near 0
-  for (int i = -40; i <= 40; ++i) angles.push_back(i * 45.0);             // octant boundaries
-  for (int i = 0; i < 2000; ++i) angles.push_back(-1e5 + i * 100.0123);   // large angles
+  for (int i = -1000; i <= 1000; ++i) angles.push_back(i * 0.37);        // dense near 0
+  for (int i = -40; i <= 40; ++i) angles.push_back(i * 45.0);            // octant boundaries
+  for (int i = 0; i < 2000; ++i) angles.push_back(-1e5 + i * 100.0123);  // large angles
   std::vector<double> s(angles.size()), c(angles.size());
   for (std::size_t i = 0; i < angles.size(); ++i) sincos_degrees(angles[i], s[i], c[i]);
   for (std::size_t i = 0; i < angles.size(); ++i) {
@@ -251,7 +258,9 @@ namespace {
 // block, and a partial last block).
 Clip general_clip() {
   Skeleton s;
-  s.joints.push_back(make_joint("Root", -1, v(0.5, 1, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(
+      make_joint("Root", -1, v(0.5, 1, 0),
+                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   s.joints.push_back(make_joint("A", 0, v(0, 2, 0.5), {CK::Xrotation}));
   s.joints.back().axis = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
   s.joints.push_back(make_joint("B", 1, v(1, 0, 0), {CK::Yposition, CK::Zrotation, CK::Yrotation}));
@@ -265,7 +274,8 @@ Clip general_clip() {
   clip.skeleton = s;
   clip.values.resize(300, s.channel_count());
   for (int t = 0; t < 300; ++t)
-    for (int c = 0; c < s.channel_count(); ++c) clip.values(t, c) = 170.0 * std::sin(0.37 * t + 1.3 * c) + (c == 6 ? 400.0 : 0.0);
+    for (int c = 0; c < s.channel_count(); ++c)
+      clip.values(t, c) = 170.0 * std::sin(0.37 * t + 1.3 * c) + (c == 6 ? 400.0 : 0.0);
   return clip;
 }
 
@@ -298,7 +308,8 @@ TEST(ForwardKinematicsClip, LanesGiveTheBitsOfTheWholeClipPass) {
     std::vector<double> rows(lanes * channels), out(static_cast<std::size_t>(lanes) * all.cols());
     for (int first : {0, 7, 133, length - lanes}) {
       for (int i = 0; i < lanes; ++i)
-        for (std::size_t c = 0; c < channels; ++c) rows[i * channels + c] = clip.values(first + i, static_cast<Eigen::Index>(c));
+        for (std::size_t c = 0; c < channels; ++c)
+          rows[i * channels + c] = clip.values(first + i, static_cast<Eigen::Index>(c));
       fk.lanes(rows.data(), out.data());
       for (int i = 0; i < lanes; ++i)
         for (Eigen::Index c = 0; c < all.cols(); ++c)
@@ -321,9 +332,9 @@ TEST(ForwardKinematicsClip, LanesOfASkeletonWithoutRotationChannels) {
   for (int i = 0; i < lanes; ++i) rows[static_cast<std::size_t>(3 * i)] = i;  // x = i
   fk.lanes(rows.data(), out.data());
   for (int i = 0; i < lanes; ++i) {
-    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 0)], i);        // Hips x
-    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 3)], i);        // Head x
-    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 4)], 10.0);     // Head y
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 0)], i);     // Hips x
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 3)], i);     // Head x
+    EXPECT_EQ(out[static_cast<std::size_t>(6 * i + 4)], 10.0);  // Head y
   }
 }
 
@@ -331,8 +342,10 @@ TEST(ForwardKinematicsClip, AHugeSkeletonGoesFourFramesAtATimeWithTheSameResults
   // 4,000 chained joints: a 64-frame workspace would take 40 MB, so clip() takes the narrow path.
   Skeleton s;
   for (int j = 0; j < 4000; ++j) {
-    Joint joint = j == 0 ? make_joint("J", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation})
-                         : make_joint("J", j - 1, v(0.1, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation});
+    Joint joint =
+        j == 0 ? make_joint("J", -1, v(0, 0, 0),
+                            {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation})
+               : make_joint("J", j - 1, v(0.1, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation});
     s.joints.push_back(joint);
   }
   s.assign_channel_columns();
@@ -357,7 +370,8 @@ TEST(ForwardKinematicsClip, OneJointsChainGivesItsPosition) {
   ForwardKinematics fk(clip.skeleton);
   for (int t : {0, 1, 150, 299})
     for (int j = 0; j < 5; ++j)
-      EXPECT_TRUE(fk.joint_position(clip.values.row(t).data(), j).isApprox(all.block(t, 3 * j, 1, 3).transpose(), 1e-12))
+      EXPECT_TRUE(
+          fk.joint_position(clip.values.row(t).data(), j).isApprox(all.block(t, 3 * j, 1, 3).transpose(), 1e-12))
           << "frame " << t << " joint " << j;
 }
 
@@ -367,7 +381,9 @@ namespace {
 Clip chain_clip(int frames, const std::function<double(int, int)>& value) {
   Clip clip;
   Skeleton& s = clip.skeleton;
-  s.joints.push_back(make_joint("Hips", -1, v(0, 0, 0), {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(
+      make_joint("Hips", -1, v(0, 0, 0),
+                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   for (int j = 1; j <= 4; ++j) {
     std::string name = "J";
     name += std::to_string(j);
@@ -395,7 +411,8 @@ TEST(Clip, InsertedPoseJumpBlendHeldAndSlowStarts) {
   EXPECT_EQ(detect_inserted_pose(blend).blend_frames, 4);
   EXPECT_EQ(detect_inserted_pose(blend).skipped(), 5);
   // A real T-pose held for 30 frames, then the motion blends in: nothing is inserted.
-  const Clip held = chain_clip(200, [](int t, int c) { return t < 30 ? 0.0 : std::min(1.0, (t - 30) / 5.0) * motion_value(t, c); });
+  const Clip held =
+      chain_clip(200, [](int t, int c) { return t < 30 ? 0.0 : std::min(1.0, (t - 30) / 5.0) * motion_value(t, c); });
   EXPECT_EQ(detect_inserted_pose(held).skipped(), 0);
   EXPECT_FALSE(has_inserted_tpose(held));
   // Leaving rest at the clip's own pace (0.3° a frame, as it moves later): nothing is inserted.

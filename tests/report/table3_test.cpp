@@ -40,15 +40,14 @@ const double nan = std::nan("");
 const std::vector<std::string> kMethods{"amplitude", "uniform", "optimal"};
 
 // A and B have a known unit, C does not; D was analysed with other methods and is left out.
-const analysis::ClipAnalysis A = clip(100, 10, {{"amplitude", 4, 2, 6, 3, 2, 80},
-                                                {"uniform", 5, 1, 6, 3.5, 2.5, 70},
-                                                {"optimal", 3, 3, 7, 4, 1, 90}});
-const analysis::ClipAnalysis B = clip(300, 20, {{"amplitude", 2, 3, 5, 10, 4, 150},
-                                                {"uniform", 1, 3, 4, 8, 5, 200},
-                                                {"optimal", 0.5, 2, 4, 8, 3, 250}});
-const analysis::ClipAnalysis C = clip(50, 5, {{"amplitude", 6, 1, 2, nan, nan, std::nullopt},
-                                              {"uniform", 6, 2, 3, nan, nan, std::nullopt},
-                                              {"optimal", 5, 1, 1, nan, nan, std::nullopt}});
+const analysis::ClipAnalysis A = clip(
+    100, 10, {{"amplitude", 4, 2, 6, 3, 2, 80}, {"uniform", 5, 1, 6, 3.5, 2.5, 70}, {"optimal", 3, 3, 7, 4, 1, 90}});
+const analysis::ClipAnalysis B = clip(
+    300, 20, {{"amplitude", 2, 3, 5, 10, 4, 150}, {"uniform", 1, 3, 4, 8, 5, 200}, {"optimal", 0.5, 2, 4, 8, 3, 250}});
+const analysis::ClipAnalysis C = clip(50, 5,
+                                      {{"amplitude", 6, 1, 2, nan, nan, std::nullopt},
+                                       {"uniform", 6, 2, 3, nan, nan, std::nullopt},
+                                       {"optimal", 5, 1, 1, nan, nan, std::nullopt}});
 const analysis::ClipAnalysis D = clip(10, 2, {{"amplitude", 1, 1, 1, 1, 1, 10}});
 const std::vector<const analysis::ClipAnalysis*> kClips{&A, &B, &C, &D};
 
@@ -73,17 +72,17 @@ TEST(Table3, SummaryCountsMeansBestsAndNoWorseThanUniform) {
   const report::MethodTotals& amp = s.methods[0];
   EXPECT_EQ(amp.method, "amplitude");
   EXPECT_FALSE(amp.bound);
-  EXPECT_DOUBLE_EQ(amp.mean_paper_error, 4.0);        // (4 + 2 + 6) / 3
-  EXPECT_DOUBLE_EQ(amp.mean_pos_mean_pct, 2.0);       // (2 + 3 + 1) / 3
-  EXPECT_DOUBLE_EQ(amp.mean_pos_max_pct, 13.0 / 3);   // (6 + 5 + 2) / 3
-  EXPECT_EQ(amp.best_paper_error, 2);                 // A, and C in a tie
-  EXPECT_EQ(amp.best_pos_mean, 2);                    // B in a tie, C
-  EXPECT_EQ(amp.le_uniform_paper, 2);                 // A, C
-  EXPECT_EQ(amp.le_uniform_mean, 2);                  // B, C
-  EXPECT_EQ(amp.le_uniform_max, 2);                   // A, C
+  EXPECT_DOUBLE_EQ(amp.mean_paper_error, 4.0);       // (4 + 2 + 6) / 3
+  EXPECT_DOUBLE_EQ(amp.mean_pos_mean_pct, 2.0);      // (2 + 3 + 1) / 3
+  EXPECT_DOUBLE_EQ(amp.mean_pos_max_pct, 13.0 / 3);  // (6 + 5 + 2) / 3
+  EXPECT_EQ(amp.best_paper_error, 2);                // A, and C in a tie
+  EXPECT_EQ(amp.best_pos_mean, 2);                   // B in a tie, C
+  EXPECT_EQ(amp.le_uniform_paper, 2);                // A, C
+  EXPECT_EQ(amp.le_uniform_mean, 2);                 // B, C
+  EXPECT_EQ(amp.le_uniform_max, 2);                  // A, C
   const report::MethodTotals& uni = s.methods[1];
-  EXPECT_EQ(uni.best_paper_error, 2);                 // B, C
-  EXPECT_EQ(uni.best_pos_mean, 2);                    // A, B
+  EXPECT_EQ(uni.best_paper_error, 2);  // B, C
+  EXPECT_EQ(uni.best_pos_mean, 2);     // A, B
   EXPECT_EQ(uni.le_uniform_paper, 3);
   EXPECT_EQ(uni.le_uniform_max, 3);
   const report::MethodTotals& opt = s.methods[2];

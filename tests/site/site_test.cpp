@@ -80,7 +80,7 @@ TEST(Playback, PackedPositionsMatchHandEncodedBits) {
   EXPECT_EQ(site::pack_positions({10}, 1, &reference), "ww==");
   EXPECT_EQ(site::unpack_positions("ww==", 1, 1, &reference), std::vector<std::int16_t>{10});
   EXPECT_THROW(site::unpack_positions("ww==", 3, 1), std::invalid_argument);  // ends early
-  EXPECT_THROW(site::pack_positions({1, 2, 3}, 2), std::invalid_argument);     // not whole rows
+  EXPECT_THROW(site::pack_positions({1, 2, 3}, 2), std::invalid_argument);    // not whole rows
   // Width 20 and residual 2^19 − 1 for each of 16 values: they run past int16, and are refused.
   std::string bytes(1 + 16 * 20 / 8, '\xff');
   bytes[0] = static_cast<char>(0xf4);  // 5-bit width 20 (10100), then ones
@@ -102,7 +102,8 @@ TEST(Playback, PackingIsLosslessOverTheWholeInt16Range) {
   // Smooth motion packs far below int16's 16 bits a value.
   std::vector<std::int16_t> walk;
   for (int t = 0; t < 300; ++t)
-    for (int c = 0; c < 60; ++c) walk.push_back(static_cast<std::int16_t>(std::lround(800 * std::sin(0.05 * t + c) + 3 * t)));
+    for (int c = 0; c < 60; ++c)
+      walk.push_back(static_cast<std::int16_t>(std::lround(800 * std::sin(0.05 * t + c) + 3 * t)));
   EXPECT_LT(site::pack_positions(walk, 60).size(), analysis::encode_int16(walk).size() / 3);
 }
 
@@ -190,7 +191,8 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_EQ(first.playable, 1);
   const std::string html = read_text(out / "clips" / (model.clips[0].slug + ".html"));
   for (const auto& m : model.clips[0].detail.clip.methods)
-    EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) + "\""), std::string::npos);
+    EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) + "\""),
+              std::string::npos);
   std::size_t poses = 0;  // one strip per method, one figure per key
   for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.metrics.k);
   EXPECT_EQ(count_of(html, "class=\"pose\""), poses);
@@ -219,7 +221,8 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   const site::WriteReport third = site::write_site(changed, out, {});
   EXPECT_EQ(third.written, 1);
   EXPECT_EQ(third.playable, 0);
-  EXPECT_NE(read_text(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""), std::string::npos);
+  EXPECT_NE(read_text(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""),
+            std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out / "play" / (changed.clips[0].slug + ".js")));
 }
 

@@ -89,8 +89,8 @@ inline analysis::ClipRecord make_record(const ClipSpec& spec) {
   return r;
 }
 
-inline analysis::ClipRecord make_failure(const std::string& path, const std::string& error,
-                                   std::int64_t size = 500, std::int64_t mtime_ns = 42) {
+inline analysis::ClipRecord make_failure(const std::string& path, const std::string& error, std::int64_t size = 500,
+                                         std::int64_t mtime_ns = 42) {
   analysis::ClipRecord r;
   r.meta.path = path;
   r.meta.size = size;
@@ -100,6 +100,5 @@ inline analysis::ClipRecord make_failure(const std::string& path, const std::str
   r.params_key = R"({"methods":["amplitude","uniform"]})";
   return r;
 }
-
 
 }  // namespace mocapkf::testing

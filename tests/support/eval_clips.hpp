@@ -97,8 +97,8 @@ inline Clip cmu_like_clip(int frames, unsigned seed, double unit_to_cm = 2.54 / 
     for (int t = 0; t < frames; ++t) {
       const double s = t / 120.0;
       double x = base + a1 * std::sin(6.283185307179586 * f1 * s + p1) + a2 * std::sin(6.283185307179586 * f2 * s + p2);
-      if (c == 0) x = 20.0 * s;                 // walking forward, file units
-      if (c == 1) x = 17.0 + 0.2 * x / 30.0;    // hip height with a small bob
+      if (c == 0) x = 20.0 * s;               // walking forward, file units
+      if (c == 1) x = 17.0 + 0.2 * x / 30.0;  // hip height with a small bob
       if (c == 2) x = 0.1 * x;
       if (c >= 3) x = x - 360.0 * std::ceil((x - 180.0) / 360.0);
       v(t, c) = x;

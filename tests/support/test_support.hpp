@@ -27,8 +27,10 @@ class TempDir {
     for (auto it = std::filesystem::recursive_directory_iterator(path_, ec);
          !ec && it != std::filesystem::recursive_directory_iterator(); it.increment(ec)) {
       std::error_code link_ec;
-      if (it->is_symlink(link_ec)) continue;  // chmod follows links: never touch what a test linked to (/dev/zero, fixtures)
-      std::filesystem::permissions(it->path(), std::filesystem::perms::owner_all, std::filesystem::perm_options::add, ec);
+      if (it->is_symlink(link_ec))
+        continue;  // chmod follows links: never touch what a test linked to (/dev/zero, fixtures)
+      std::filesystem::permissions(it->path(), std::filesystem::perms::owner_all, std::filesystem::perm_options::add,
+                                   ec);
     }
     std::filesystem::permissions(path_, std::filesystem::perms::owner_all, std::filesystem::perm_options::add, ec);
     std::filesystem::remove_all(path_, ec);

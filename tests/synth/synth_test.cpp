@@ -14,13 +14,13 @@
 
 #include "analysis/analyse.hpp"
 #include "batch/synth_library.hpp"
-#include "labels/labels.hpp"
-#include "support/db_fixtures.hpp"
 #include "io/amc_writer.hpp"
 #include "io/asf_amc.hpp"
 #include "io/bvh.hpp"
 #include "io/load.hpp"
+#include "labels/labels.hpp"
 #include "motion/fk.hpp"
+#include "support/db_fixtures.hpp"
 #include "synth/synth.hpp"
 
 namespace {
@@ -29,7 +29,6 @@ namespace fs = std::filesystem;
 using namespace mocapkf;
 
 const std::string kData = MOCAPKF_TEST_DATA;
-
 
 const synth::SourceSet& cmu_mb_sources() {
   static const synth::SourceSet set = batch::load_largest_source_set(kData + "/cmu_mb");
@@ -263,7 +262,8 @@ TEST(SynthClip, KeyFrameExtractionDoesRealWork) {
   const analysis::ClipAnalysis a = analysis::analyse_clip(clip, options);
   EXPECT_EQ(a.first_frame, 1);
   EXPECT_EQ(a.frames, 1800);
-  const auto amplitude = std::find_if(a.methods.begin(), a.methods.end(), [](const auto& m) { return m.method == "amplitude"; });
+  const auto amplitude =
+      std::find_if(a.methods.begin(), a.methods.end(), [](const auto& m) { return m.method == "amplitude"; });
   ASSERT_NE(amplitude, a.methods.end());
   EXPECT_GT(amplitude->metrics.ratio_pct, 1.0);
   EXPECT_LT(amplitude->metrics.ratio_pct, 15.0);
@@ -379,7 +379,8 @@ std::map<std::string, std::string> library_files(const fs::path& root) {
 batch::SynthSources mixed_sources() {
   batch::SynthSources s;
   s.bvh.push_back({"cmu_mb", cmu_mb_sources(), 0.0});
-  s.bvh.push_back({"cmu_daz", batch::load_source_set(batch::source_files(kData + "/cmu_daz", motion::Format::Bvh)), 0.2});
+  s.bvh.push_back(
+      {"cmu_daz", batch::load_source_set(batch::source_files(kData + "/cmu_daz", motion::Format::Bvh)), 0.2});
   s.bvh.push_back(
       {"bandai", batch::load_source_set(batch::source_files(kData + "/other", motion::Format::Bvh, "bandai")), 0.2});
   s.amc = amc_sources();
@@ -450,8 +451,9 @@ TEST(SynthLibrary, SameSeedSameBytesWhateverTheThreads) {
 TEST(SynthLibrary, CliWritesTheDefaultCmuLibrary) {
   mocapkf::testing::TempDir dir("mocapkf_synth_cli");
   const std::string json = (dir / "out.json").string();
-  const std::string command = std::string(MOCAPKF_BINARY) + " synth --data " + kData + " --out " + (dir / "lib").string() +
-                              " --clips 6 --frames-total 3000 --seed 4 --threads 2 --json > " + json;
+  const std::string command = std::string(MOCAPKF_BINARY) + " synth --data " + kData + " --out " +
+                              (dir / "lib").string() + " --clips 6 --frames-total 3000 --seed 4 --threads 2 --json > " +
+                              json;
   ASSERT_EQ(std::system(command.c_str()), 0);
   const std::string summary = file_bytes(json);
   EXPECT_NE(summary.find("\"clips\":6"), std::string::npos) << summary;
