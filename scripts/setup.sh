@@ -12,6 +12,7 @@ packages=(
   curl unzip  # scripts/fetch-cmu.sh
   python3     # the local HTTP server of tests/scripts/fetch_cmu_test.sh
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
+  clang-format              # the house style, checked by scripts/check-format.sh
   chromium nodejs           # browser tests of the browse site (headless; tests/browser)
   slurm-wlm munge           # a real local Slurm for the scale-out test
 )

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Checks that every tracked C++ source follows .clang-format (the house style); names the files
+# that do not. Exit 0: all formatted; 1: some differ (run `clang-format -i` on them); 2: no
+# clang-format or not a git checkout.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+command -v clang-format >/dev/null 2>&1 || { echo "check-format: clang-format not found (scripts/setup.sh installs it)" >&2; exit 2; }
+git rev-parse --git-dir >/dev/null 2>&1 || { echo "check-format: not a git checkout" >&2; exit 2; }
+bad=()
+while IFS= read -r -d '' f; do
+  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
+done < <(git ls-files -z -- '*.cpp' '*.hpp')
+if [ ${#bad[@]} -gt 0 ]; then
+  echo "check-format: ${#bad[@]} file(s) differ from .clang-format (fix with: clang-format -i FILE):" >&2
+  printf '  %s\n' "${bad[@]}" >&2
+  exit 1
+fi
+echo "check-format: $(git ls-files -- '*.cpp' '*.hpp' | wc -l) C++ files follow .clang-format"
