@@ -6,10 +6,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v clang-format >/dev/null 2>&1 || { echo "check-format: clang-format not found (scripts/setup.sh installs it)" >&2; exit 2; }
 git rev-parse --git-dir >/dev/null 2>&1 || { echo "check-format: not a git checkout" >&2; exit 2; }
-bad=()
-while IFS= read -r -d '' f; do
-  clang-format --dry-run --Werror "$f" >/dev/null 2>&1 || bad+=("$f")
-done < <(git ls-files -z -- '*.cpp' '*.hpp')
+# One clang-format process for all files (a process per file is slow on a loaded machine); it names
+# each file that differs in its "file:line:col: error: code should be clang-formatted" lines.
+mapfile -t bad < <(git ls-files -z -- '*.cpp' '*.hpp' | xargs -0 -r clang-format --dry-run --Werror 2>&1 |
+  sed -n 's/^\(.*\):[0-9]*:[0-9]*: error: code should be clang-formatted.*/\1/p' | sort -u)
 if [ ${#bad[@]} -gt 0 ]; then
   echo "check-format: ${#bad[@]} file(s) differ from .clang-format (fix with: clang-format -i FILE):" >&2
   printf '  %s\n' "${bad[@]}" >&2
