@@ -53,6 +53,7 @@ include(cmake/Embed.cmake)
 add_subdirectory(src)      # libmocapkf_core: one clip, no threads, no SQL, no printing
 add_subdirectory(db)       # libmocapkf_db: the SQLite index
 add_subdirectory(batch)    # libmocapkf_batch: the oneTBB flow graph
+add_subdirectory(src/source) # libmocapkf_source: reopening an indexed clip's source file
 add_subdirectory(src/site) # libmocapkf_site: the static web site of an index (browse)
 add_subdirectory(src/cli)  # the mocapkf executable
 

@@ -37,6 +37,23 @@ bool file_fingerprint(const fs::path& file, std::int64_t& size, std::int64_t& mt
 
 namespace {
 
+// An AMC's fingerprint takes the later of its own and its skeleton's mtime.
+void fold_skeleton_mtime(const fs::path& asf, std::int64_t& mtime_ns) {
+  std::int64_t asf_size = 0;
+  std::int64_t asf_mtime = 0;
+  if (file_fingerprint(asf, asf_size, asf_mtime)) mtime_ns = std::max(mtime_ns, asf_mtime);
+}
+
+}  // namespace
+
+bool source_fingerprint(const fs::path& file, const fs::path& asf, std::int64_t& size, std::int64_t& mtime_ns) {
+  if (!file_fingerprint(file, size, mtime_ns)) return false;
+  if (!asf.empty()) fold_skeleton_mtime(asf, mtime_ns);
+  return true;
+}
+
+namespace {
+
 std::string relative_of(const fs::path& file, const fs::path& root) {
   return file.lexically_relative(root).generic_string();
 }
@@ -54,9 +71,7 @@ Job make_job(const fs::path& file, const fs::path& root) {
   try {
     job.asf = io::find_asf_for(file);
     job.asf_relative = relative_of(*job.asf, root);
-    std::int64_t asf_size = 0;
-    std::int64_t asf_mtime = 0;
-    if (file_fingerprint(*job.asf, asf_size, asf_mtime)) job.mtime_ns = std::max(job.mtime_ns, asf_mtime);
+    fold_skeleton_mtime(*job.asf, job.mtime_ns);
   } catch (const io::ParseError& e) {
     job.error = e.what();
     // Adding an .asf to the folder changes the folder's mtime: folding it in makes an

@@ -48,5 +48,11 @@ ScanReport scan_library(const std::filesystem::path& root);
 std::int64_t unix_ns(std::filesystem::file_time_type time);
 // Size and modification time of a file (unix_ns); false if it cannot be stat'ed.
 bool file_fingerprint(const std::filesystem::path& file, std::int64_t& size, std::int64_t& mtime_ns);
+// What the index stores as a motion file's size and mtime (Job::size, Job::mtime_ns): the file's
+// size, and its mtime or, for an AMC (`asf` not empty), the later of its own and its skeleton's,
+// so a new skeleton re-indexes the clip (a skeleton that cannot be stat'ed adds nothing). False
+// if `file` cannot be stat'ed.
+bool source_fingerprint(const std::filesystem::path& file, const std::filesystem::path& asf, std::int64_t& size,
+                        std::int64_t& mtime_ns);
 
 }  // namespace mocapkf::batch

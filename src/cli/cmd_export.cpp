@@ -8,8 +8,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "analysis/analyse.hpp"
-#include "batch/scan.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/text_output.hpp"
@@ -18,7 +16,7 @@
 #include "eval/reconstruct.hpp"
 #include "io/bvh.hpp"
 #include "io/bvh_names.hpp"
-#include "io/load.hpp"
+#include "source/reopen.hpp"
 
 namespace mocapkf::cli {
 
@@ -77,42 +75,30 @@ int run_export(const ExportOptions& o) {
   }
 
   // The library folder: --root, else the folder the clip's run indexed.
-  fs::path root;
-  if (o.root) {
-    root = *o.root;
-  } else if (d.run_id) {
-    const nlohmann::json params = reader.run_params(*d.run_id);
-    if (params.is_object() && params.contains("dir") && params["dir"].is_string())
-      root = params["dir"].get<std::string>();
-  }
-  if (root.empty()) {
+  const std::optional<fs::path> library = o.root ? std::optional<fs::path>(*o.root) : std::nullopt;
+  const source::Source where = source::locate(d, d.run_id ? reader.run_params(*d.run_id) : nlohmann::json(), library);
+  if (where.root.empty()) {
     std::cerr << "mocapkf export: the index does not record where " << d.clip.path << " lives; pass --root DIR\n";
     return kExitInputFailed;
   }
-  const fs::path file = root / d.clip.path;
+  const fs::path& file = where.file;
   for (const auto& out : {o.keyframes_out, o.reconstructed_out}) {
     if (!out) continue;
-    if (const std::string why = refusal(*out, root, o.force); !why.empty()) {
+    if (const std::string why = refusal(*out, where.root, o.force); !why.empty()) {
       std::cerr << "mocapkf export: " << why << '\n';
       return kExitInputFailed;
     }
   }
-  io::LoadOptions load;
-  if (!d.asf_path.empty()) load.asf = root / d.asf_path;
-  std::int64_t size = 0, mtime = 0;
-  if (batch::file_fingerprint(file, size, mtime) && (size != d.size || mtime < d.mtime_ns))
+  if (where.state == source::SourceState::Changed)
     std::cerr << "mocapkf export: warning: " << file.string()
+              << (where.asf.empty() ? "" : " or its skeleton " + where.asf.string())
               << " changed since it was indexed; key frames may not fit\n";
-  const motion::Clip clip = io::load_clip(file, load);
+  const source::Reopened reopened = source::reopen(d, where);
+  const motion::Clip& clip = reopened.file;
+  const motion::Clip& analysed = reopened.analysed;
 
   // Stored key frames index the analysed frames; the file's frame is index + first_frame.
-  int first_frame = 0;
-  const motion::Clip analysed = analysis::analysed_frames(clip, /*keep_tpose=*/d.clip.first_frame == 0, first_frame);
-  if (first_frame != d.clip.first_frame) {
-    std::cerr << "mocapkf export: " << file.string() << " no longer starts the way it did when indexed; re-index it\n";
-    return kExitInputFailed;
-  }
-  const int offset = d.clip.first_frame;
+  const int offset = reopened.first_frame;
   std::vector<int> file_frames;
   for (int f : method->frames) {
     if (f < 0 || f + offset >= clip.frames()) {
@@ -143,9 +129,11 @@ int run_export(const ExportOptions& o) {
   }
   if (o.reconstructed_out) {
     eval::Interpolation interpolation = eval::Interpolation::Linear;
-    const std::string interp = o.interp ? *o.interp : method->params.value("interp", std::string("linear"));
-    if (!eval::parse_interpolation(interp, interpolation))
+    if (!o.interp)
+      interpolation = source::stored_interpolation(*method);
+    else if (!eval::parse_interpolation(*o.interp, interpolation))
       throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
+    const std::string interp(eval::to_string(interpolation));
     motion::Clip rebuilt = analysed;
     rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
     io::write_bvh_file(rebuilt, *o.reconstructed_out);

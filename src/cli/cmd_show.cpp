@@ -63,7 +63,9 @@ void print_detail(const db::ClipDetail& d) {
   for (const auto& r : d.approximated_roles) roles += (roles.empty() ? "" : ", ") + r;
   field("curve", "explained variance " + format_number(d.explained_variance, 3) +
                      "; approximated roles: " + (roles.empty() ? "none" : roles));
-  field("file", format_int(d.size) + " bytes, mtime_ns " + format_int(d.mtime_ns));
+  // An AMC's fingerprint (batch::source_fingerprint) takes its skeleton's mtime when that is later.
+  field("file", format_int(d.size) + " bytes, mtime_ns " + format_int(d.mtime_ns) +
+                    (d.asf_path.empty() ? "" : " (the later of the AMC's and its skeleton's)"));
   field("indexed", d.indexed_at + (d.run_id ? " (run " + format_int(*d.run_id) + ")" : ""));
   field("params", d.params_key);
   std::cout << '\n';

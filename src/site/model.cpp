@@ -3,20 +3,10 @@
 #include <cstdio>
 #include <set>
 
-#include "batch/scan.hpp"
 #include "keyframes/methods.hpp"
 #include "site/site.hpp"
 
 namespace mocapkf::site {
-
-std::string_view to_string(SourceState state) {
-  switch (state) {
-    case SourceState::Available: return "available";
-    case SourceState::Missing: return "missing";
-    case SourceState::Changed: return "changed";
-  }
-  return "missing";
-}
 
 std::string slug_of(const std::string& path) {
   std::string stem;
@@ -32,22 +22,6 @@ std::string slug_of(const std::string& path) {
   std::snprintf(hex, sizeof hex, "%08x", h);
   return stem + "-" + hex;
 }
-
-namespace {
-
-SourceState source_state(const ClipPage& page) {
-  if (page.source.empty()) return SourceState::Missing;
-  std::int64_t size = 0, mtime = 0;
-  if (!batch::file_fingerprint(page.source, size, mtime)) return SourceState::Missing;
-  if (!page.asf.empty()) {  // an AMC's fingerprint takes the later of AMC and ASF
-    std::int64_t asf_size = 0, asf_mtime = 0;
-    if (!batch::file_fingerprint(page.asf, asf_size, asf_mtime)) return SourceState::Missing;
-    mtime = std::max(mtime, asf_mtime);
-  }
-  return size == page.detail.size && mtime == page.detail.mtime_ns ? SourceState::Available : SourceState::Changed;
-}
-
-}  // namespace
 
 SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_path, const ModelOptions& options) {
   SiteModel model;
@@ -65,15 +39,10 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
       if (it == runs.end()) it = runs.emplace(*d.run_id, reader.run_params(*d.run_id)).first;
       page.run_params = it->second;
     }
-    std::filesystem::path root;
-    if (options.library)
-      root = *options.library;
-    else if (page.run_params.is_object() && page.run_params.contains("dir") && page.run_params["dir"].is_string())
-      root = page.run_params["dir"].get<std::string>();
-    if (!root.empty()) {
-      page.source = root / d.clip.path;
-      if (!d.asf_path.empty()) page.asf = root / d.asf_path;
-    }
+    const source::Source found = source::locate(d, page.run_params, options.library);
+    page.source = found.file;
+    page.asf = found.asf;
+    page.source_state = found.state;
     for (const db::MethodStats& m : d.clip.methods) {
       methods.insert(m.method);
       const eval::Metrics& x = m.metrics;
@@ -83,7 +52,6 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
     const auto a = model.assets.find(d.clip.id);
     page.assets = a == model.assets.end() ? nullptr : &a->second;
     page.detail = std::move(d);
-    page.source_state = source_state(page);
     model.clips.push_back(std::move(page));
   }
   model.methods.assign(methods.begin(), methods.end());

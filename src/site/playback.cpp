@@ -6,8 +6,8 @@
 
 #include "analysis/analyse.hpp"
 #include "eval/reconstruct.hpp"
-#include "io/load.hpp"
 #include "motion/fk.hpp"
+#include "source/reopen.hpp"
 
 namespace mocapkf::site {
 
@@ -123,14 +123,9 @@ std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t co
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera) {
   using nlohmann::json;
   const db::ClipDetail& d = page.detail;
-  io::LoadOptions load;
-  if (!page.asf.empty()) load.asf = page.asf;
-  const motion::Clip file = io::load_clip(page.source, load);
-  int first_frame = 0;
-  const motion::Clip clip = analysis::analysed_frames(file, d.clip.first_frame == 0, first_frame);
-  if (first_frame != d.clip.first_frame || clip.frames() != d.analysed_frames)
-    throw std::runtime_error(page.source.string() + ": has " + std::to_string(clip.frames()) +
-                             " frames to analyse, the index has " + std::to_string(d.analysed_frames));
+  const source::Reopened reopened = source::reopen(d, {{}, page.source, page.asf, page.source_state});
+  const motion::Clip& clip = reopened.analysed;
+  const int first_frame = reopened.first_frame;
   const double fps = clip.fps() > 0 ? clip.fps() : 1.0;
   const int step = std::max(1, static_cast<int>(std::ceil(fps / std::max(1.0, max_fps) - 1e-9)));
   const double height = motion::skeleton_height(clip.skeleton);
@@ -162,9 +157,7 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   std::vector<std::int16_t> positions;
   bool first_method = true;
   for (const db::MethodStats& m : d.clip.methods) {
-    eval::Interpolation interp = eval::Interpolation::Linear;
-    if (m.params.is_object() && m.params.contains("interp") && m.params["interp"].is_string())
-      eval::parse_interpolation(m.params["interp"].get<std::string>(), interp);
+    const eval::Interpolation interp = source::stored_interpolation(m);
     positions.clear();
     sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, interp), step, unit, ox, oz, positions);
     if (!first_method) text += ',';

@@ -15,22 +15,23 @@
 
 #include "analysis/assets.hpp"
 #include "db/queries.hpp"
+#include "source/reopen.hpp"
 
 namespace mocapkf::site {
 
-// What `browse` found of a clip's source file.
-enum class SourceState { Available, Missing, Changed };
-std::string_view to_string(SourceState state);  // "available", "missing", "changed"
+// What `browse` found of a clip's source file (source::locate, as `export` finds it).
+using source::SourceState;
+using source::to_string;
 
 struct ClipPage {
   db::ClipDetail detail;
-  const analysis::ClipAssets* assets = nullptr;  // null: indexed before schema 2
-  std::string slug;                              // file name stem of its page, from the path (stable across merges)
-  std::filesystem::path source;                  // the library file (absolute), empty when no root is known
-  std::filesystem::path asf;                     // its ASF, for AMC
-  SourceState source_state = SourceState::Missing;
-  nlohmann::json run_params;  // the parameters of the run that indexed it
-  double cm_per_unit = 0.0;   // from the stored metrics; 0 when the unit is unknown
+  const analysis::ClipAssets* assets = nullptr;     // null: indexed before schema 2
+  std::string slug;                                 // file name stem of its page, from the path (stable across merges)
+  std::filesystem::path source;                     // the library file (absolute), empty when no root is known
+  std::filesystem::path asf;                        // its ASF, for AMC
+  SourceState source_state = SourceState::Missing;  // source::locate's verdict
+  nlohmann::json run_params;                        // the parameters of the run that indexed it
+  double cm_per_unit = 0.0;                         // from the stored metrics; 0 when the unit is unknown
 };
 
 struct SiteModel {

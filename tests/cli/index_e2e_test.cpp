@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "batch/scan.hpp"
 #include "db/run_lock.hpp"
 #include "db/shards.hpp"
 #include "db/sqlite.hpp"
@@ -272,6 +273,45 @@ TEST_F(Library, QueryShowAndExportTheResult) {
 
   EXPECT_EQ(run("show nothing_like_this --db '" + db_.string() + "'").code, 1);
   EXPECT_EQ(run("export 05_06 --db '" + db_.string() + "' --method optimal --keyframes '" + kf.string() + "'").code, 1);
+}
+
+// One verdict on "changed", the scan's: an AMC's fingerprint takes the later of its own and its
+// skeleton's mtime, so touching the ASF is a change for `export` (a warning) and `browse` (a
+// flag) alike, and the re-index that records the new fingerprint silences both.
+TEST_F(Library, ATouchedSkeletonIsAChangeForExportAndBrowseUntilReIndexed) {
+  ASSERT_EQ(index().code, 3);
+  const std::string db = " --db '" + db_.string() + "'";
+  const std::string clip = "asfamc/09_06-run.amc";
+  const fs::path kf = root_ / "kf.bvh";
+  auto export_warns = [&] {
+    const CommandResult r = run("export " + clip + db + " --force --keyframes '" + kf.string() + "'");
+    EXPECT_EQ(r.code, 0) << r.err;
+    return r.err.find("changed since it was indexed") != std::string::npos;
+  };
+  auto browse_changed = [&] {
+    const CommandResult r = run("browse" + db + " --threads 1 --json --out '" + (root_ / "site").string() + "'");
+    EXPECT_EQ(r.code, 0) << r.err;
+    return json::parse(r.out).at("changed").get<int>();
+  };
+  EXPECT_FALSE(export_warns());
+  EXPECT_EQ(browse_changed(), 0);
+
+  const fs::path asf = lib_ / "asfamc/09-run.asf";
+  fs::last_write_time(asf, fs::last_write_time(asf) + std::chrono::seconds(5));
+  EXPECT_TRUE(export_warns());
+  EXPECT_EQ(browse_changed(), 1);
+
+  const CommandResult reindexed = index();  // the recorded failures are skipped: exit 0
+  ASSERT_EQ(reindexed.code, 0) << reindexed.err;
+  EXPECT_EQ(json::parse(reindexed.out).at("indexed"), 1);  // the AMC, and only it
+  EXPECT_FALSE(export_warns());
+  EXPECT_EQ(browse_changed(), 0);
+  ASSERT_EQ(index("--force").code, 3);
+  EXPECT_FALSE(export_warns());
+  // What the index (and show) holds is that fingerprint: the skeleton's mtime, now the later one.
+  const json shown = json::parse(run("show " + clip + db + " --json").out);
+  EXPECT_EQ(shown.at("mtime_ns").get<std::int64_t>(), mocapkf::batch::unix_ns(fs::last_write_time(asf)));
+  EXPECT_NE(run("show " + clip + db).out.find(" (the later of the AMC's and its skeleton's)"), std::string::npos);
 }
 
 TEST_F(Library, KillNineMidwayThenResumeEqualsAnUninterruptedRun) {
