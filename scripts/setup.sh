@@ -7,6 +7,7 @@ packages=(
   cmake g++ make pkg-config
   libtbb-dev libeigen3-dev libsqlite3-dev sqlite3 libcli11-dev
   nlohmann-json3-dev
+  libtinygltf-dev           # the glTF container of export --gltf
   libgtest-dev libbenchmark-dev
   time   # /usr/bin/time -v, for peak RSS in scripts/bench.sh
   curl unzip  # scripts/fetch-cmu.sh
@@ -14,6 +15,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
   clang-format              # the house style, checked by scripts/check-format.sh
   chromium nodejs           # browser tests of the browse site (headless; tests/browser)
+  blender                   # re-import test of export --gltf (headless; tests/gltf)
   slurm-wlm munge           # a real local Slurm for the scale-out test
 )
 
@@ -39,4 +41,11 @@ browser="$(dirname "$0")/../tests/browser"
 if [ ! -f "$browser/node_modules/.package-lock.json" ] || [ "$browser/package-lock.json" -nt "$browser/node_modules/.package-lock.json" ]; then
   echo "setup: npm ci in tests/browser" >&2
   (cd "$browser" && PUPPETEER_SKIP_DOWNLOAD=1 npm ci --no-audit --no-fund --ignore-scripts --loglevel=error >/dev/null)
+fi
+
+# The glTF re-import tests' validator and three.js (pinned by tests/gltf/package-lock.json).
+gltf_tests="$(dirname "$0")/../tests/gltf"
+if [ ! -f "$gltf_tests/node_modules/.package-lock.json" ] || [ "$gltf_tests/package-lock.json" -nt "$gltf_tests/node_modules/.package-lock.json" ]; then
+  echo "setup: npm ci in tests/gltf" >&2
+  (cd "$gltf_tests" && npm ci --no-audit --no-fund --ignore-scripts --loglevel=error >/dev/null)
 fi

@@ -8,7 +8,8 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/analysis/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/labels/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
 mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
 # The labelling tables (see src/labels/data/README.md).
@@ -16,3 +17,5 @@ mocapkf_embed(mocapkf_core cmu_index ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/cmu
 mocapkf_embed(mocapkf_core motion_types ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/motion_types.tsv)
 target_include_directories(mocapkf_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mocapkf_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE mocapkf_options)
+# The glTF container (Debian's libtinygltf-dev, a shared library there): gltf/writer.cpp only.
+target_link_libraries(mocapkf_core PUBLIC TinyGLTF::TinyGLTF)

@@ -4,7 +4,7 @@ include(GoogleTest)
 # src/<module>), so a module's tests build and fail on their own. The binary is named after the
 # file, so file names must be unique across the tree; shared helpers live in tests/support/.
 file(GLOB_RECURSE MOCAPKF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-list(FILTER MOCAPKF_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/(data|browser/node_modules)/")
+list(FILTER MOCAPKF_TEST_SOURCES EXCLUDE REGEX "^${CMAKE_CURRENT_SOURCE_DIR}/(data|browser/node_modules|gltf/node_modules)/")
 set(MOCAPKF_TEST_NAMES "")
 foreach(src ${MOCAPKF_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
@@ -33,7 +33,7 @@ endforeach()
 # `bash FILE SOURCE_DIR MOCAPKF_BINARY`.
 file(GLOB_RECURSE MOCAPKF_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.sh)
 # The Slurm test takes other arguments and runs serially; it is registered below.
-list(FILTER MOCAPKF_SCRIPT_TESTS EXCLUDE REGEX "/slurm/")
+list(FILTER MOCAPKF_SCRIPT_TESTS EXCLUDE REGEX "/slurm/|/node_modules/")
 foreach(script ${MOCAPKF_SCRIPT_TESTS})
   get_filename_component(name ${script} NAME_WE)
   add_test(NAME script.${name} COMMAND bash ${script} ${PROJECT_SOURCE_DIR} $<TARGET_FILE:mocapkf>)
@@ -50,6 +50,12 @@ set_tests_properties(browser.browse PROPERTIES TIMEOUT 300)
 add_test(NAME browser.library_25k
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/browser/library_scale.js $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(browser.library_25k PROPERTIES TIMEOUT 120)
+
+# The .glb files of `extract --gltf` re-imported: Khronos's glTF-Validator and three.js's
+# GLTFLoader + AnimationMixer in node (tests/gltf/node_modules, installed by scripts/setup.sh).
+add_test(NAME gltf.reimport_threejs
+         COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gltf/reimport.test.mjs $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(gltf.reimport_threejs PROPERTIES TIMEOUT 300)
 
 # The Slurm array job on a real local Slurm (munged, slurmctld, slurmd started by the script);
 # root only, skipped (exit 77) elsewhere. `ctest -L slurm` runs it alone.

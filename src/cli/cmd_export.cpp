@@ -10,6 +10,8 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/gltf_export.hpp"
+#include "cli/output_guard.hpp"
 #include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
@@ -30,25 +32,12 @@ struct ExportOptions {
   std::string method = "amplitude";
   std::optional<std::string> keyframes_out;
   std::optional<std::string> reconstructed_out;
+  std::optional<std::string> gltf_out;
   std::optional<std::string> root;
   std::optional<std::string> interp;  // default: the one the index used
   bool json = false;
   bool force = false;
 };
-
-// Why `out` may not be written, or "" when it may: an existing file needs --force, and a file of
-// the indexed library (the source clip above all) is never overwritten, not even with --force.
-std::string refusal(const fs::path& out, const fs::path& root, bool force) {
-  std::error_code ec;
-  if (!fs::exists(fs::symlink_status(out, ec))) return "";
-  const fs::path target = fs::weakly_canonical(out, ec);
-  const fs::path library = fs::weakly_canonical(root, ec);
-  const std::string relative = target.lexically_relative(library).generic_string();
-  if (!relative.empty() && relative.rfind("..", 0) != 0)
-    return out.string() + " is a file of the indexed library (" + library.string() + "); export never overwrites it";
-  if (!force) return out.string() + " exists; pass --force to overwrite it";
-  return "";
-}
 
 int run_export(const ExportOptions& o) {
   db::IndexReader reader(o.db);
@@ -82,9 +71,9 @@ int run_export(const ExportOptions& o) {
     return kExitInputFailed;
   }
   const fs::path& file = where.file;
-  for (const auto& out : {o.keyframes_out, o.reconstructed_out}) {
+  for (const auto& out : {o.keyframes_out, o.reconstructed_out, o.gltf_out}) {
     if (!out) continue;
-    if (const std::string why = refusal(*out, where.root, o.force); !why.empty()) {
+    if (const std::string why = output_refusal(*out, where.root, o.force, "the indexed library"); !why.empty()) {
       std::cerr << "mocapkf export: " << why << '\n';
       return kExitInputFailed;
     }
@@ -112,11 +101,12 @@ int run_export(const ExportOptions& o) {
   nlohmann::json report{{"clip", d.clip.path}, {"method", o.method}, {"k", method->frames.size()}};
   // A BVH name is one unique word: say which joints the written files call differently.
   nlohmann::json renamed = nlohmann::json::array();
-  for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
-    renamed.push_back({{"joint", r.name}, {"written", r.written}});
-    std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
-              << "' (BVH joint names are single unique words)\n";
-  }
+  if (o.keyframes_out || o.reconstructed_out)
+    for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
+      renamed.push_back({{"joint", r.name}, {"written", r.written}});
+      std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
+                << "' (BVH joint names are single unique words)\n";
+    }
   report["renamed_joints"] = renamed;
   if (o.keyframes_out) {
     io::BvhWriteOptions write;
@@ -143,6 +133,11 @@ int run_export(const ExportOptions& o) {
       std::cerr << "wrote " << *o.reconstructed_out << ": " << rebuilt.frames() << " frames rebuilt by " << interp
                 << " interpolation from " << method->frames.size() << " key frames\n";
   }
+  if (o.gltf_out) {
+    const std::string interp =
+        o.interp ? *o.interp : std::string(eval::to_string(source::stored_interpolation(*method)));
+    report["gltf"] = write_gltf(analysed, method->frames, offset, interp, *o.gltf_out, o.json, "export");
+  }
   if (o.json) std::cout << json_text(report) << '\n';
   return kExitOk;
 }
@@ -158,14 +153,18 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--keyframes", o->keyframes_out, "BVH of the K key poses only (in order; the file's frame time)");
   cmd->add_option("--reconstructed", o->reconstructed_out,
                   "BVH of every analysed frame rebuilt from the key frames by interpolation");
-  cmd->add_option("--interp", o->interp, "linear or slerp for --reconstructed (default: what the index used)")
+  cmd->add_option("--gltf", o->gltf_out,
+                  "Binary glTF 2.0 (.glb): skeleton, skin and one animation holding only the key frames, timed on "
+                  "the file's timeline (LINEAR samplers: slerp)");
+  cmd->add_option("--interp", o->interp,
+                  "linear or slerp for --reconstructed and --gltf (default: what the index used)")
       ->check(CLI::IsMember({"linear", "slerp", "raw"}));
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->add_flag("--force", o->force, "Overwrite existing output files (never a file of the indexed library)");
   set_command(cmd, exit_code, OnError::InputFailed, [o] {
-    if (!o->keyframes_out && !o->reconstructed_out)
-      throw CLI::ValidationError("export", "give --keyframes OUT.bvh and/or --reconstructed OUT.bvh");
+    if (!o->keyframes_out && !o->reconstructed_out && !o->gltf_out)
+      throw CLI::ValidationError("export", "give --keyframes OUT.bvh, --reconstructed OUT.bvh and/or --gltf OUT.glb");
     return run_export(*o);
   });
 }

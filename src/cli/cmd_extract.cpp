@@ -4,11 +4,14 @@
 #include <iostream>
 #include <optional>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/gltf_export.hpp"
+#include "cli/output_guard.hpp"
 #include "cli/text_output.hpp"
 #include "eval/metrics_json.hpp"
 #include "io/load.hpp"
@@ -22,7 +25,9 @@ struct ExtractArgs {
   std::string file;
   std::string method = "amplitude";
   std::optional<std::string> asf;
+  std::optional<std::string> gltf_out;
   bool json = false;
+  bool force = false;
   AnalysisCli analysis;
 };
 
@@ -34,12 +39,25 @@ std::string join(const std::vector<int>& v) {
 
 int run_extract(ExtractArgs& args) {
   finish_analysis_options(args.analysis, {args.method});
+  if (args.gltf_out)
+    for (const auto& input : {std::optional<std::string>(args.file), args.asf}) {
+      if (!input) continue;
+      if (const std::string why = output_refusal(*args.gltf_out, *input, args.force, "the input file"); !why.empty())
+        throw std::runtime_error(why);
+    }
   io::LoadOptions load;
   load.limits = args.analysis.limits;
   if (args.asf) load.asf = *args.asf;
   const motion::Clip clip = io::load_clip(args.file, load);
   const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args.analysis.options);
   const analysis::MethodResult& m = result.methods.front();
+  nlohmann::json gltf_report;
+  if (args.gltf_out) {
+    int first_frame = 0;
+    const motion::Clip analysed = analysis::analysed_frames(clip, args.analysis.options.keep_tpose, first_frame);
+    gltf_report = write_gltf(analysed, m.keyframes, first_frame, m.params.value("interp", std::string("linear")),
+                             *args.gltf_out, args.json, "extract");
+  }
 
   if (args.json) {
     nlohmann::json j = eval::metrics_json(m.metrics);
@@ -53,6 +71,7 @@ int run_extract(ExtractArgs& args) {
     j["explained_variance"] = json_number(result.explained_variance);
     j["approximated_roles"] = result.approximated_roles;
     j["params"] = m.params;
+    if (args.gltf_out) j["gltf"] = gltf_report;
     std::cout << json_text(j) << '\n';
     return kExitOk;
   }
@@ -90,6 +109,10 @@ void add_extract_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", args->json,
                 "One JSON object: file, frames, method, k, ratio_pct, keyframes, paper_error, pos_mean, pos_max "
                 "(pos_* in % of height), plus paper_rmse, pos_*_cm, first_frame, params, ...");
+  cmd->add_option("--gltf", args->gltf_out,
+                  "Also write the key frames as binary glTF 2.0 (.glb), timed on the file's timeline (LINEAR "
+                  "samplers: slerp)");
+  cmd->add_flag("--force", args->force, "Overwrite an existing --gltf file (never the input file)");
   add_analysis_options(cmd, args->analysis);
   set_command(cmd, exit_code, OnError::InputFailed, [args] {
     try {
