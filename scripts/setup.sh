@@ -15,7 +15,7 @@ packages=(
   clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
   clang-format              # the house style, checked by scripts/check-format.sh
   chromium nodejs           # browser tests of the browse site (headless; tests/browser)
-  blender                   # re-import test of export --gltf (headless; tests/gltf)
+  blender python3-numpy     # re-import test of export --gltf (headless; tests/gltf); numpy: its glTF importer
   slurm-wlm munge           # a real local Slurm for the scale-out test
 )
 

@@ -57,6 +57,11 @@ add_test(NAME gltf.reimport_threejs
          COMMAND node ${CMAKE_CURRENT_SOURCE_DIR}/gltf/reimport.test.mjs $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(gltf.reimport_threejs PROPERTIES TIMEOUT 300)
 
+# The same files re-imported by Debian's Blender, headless, through scripts/blender/import_mocapkf.py.
+add_test(NAME gltf.reimport_blender
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gltf/blender_reimport.sh $<TARGET_FILE:mocapkf> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(gltf.reimport_blender PROPERTIES TIMEOUT 900)
+
 # The Slurm array job on a real local Slurm (munged, slurmctld, slurmd started by the script);
 # root only, skipped (exit 77) elsewhere. `ctest -L slurm` runs it alone.
 add_test(NAME slurm_array_job COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_test.sh $<TARGET_FILE:mocapkf>)

@@ -45,7 +45,9 @@ def import_clip(path):
     scene = bpy.context.scene
     if info:
         set_frame_rate(scene, info["frame_time"])
-    bpy.ops.import_scene.gltf(filepath=path)
+    # FLAT: the default (NORMALS) path of Debian's Blender 3.4 importer uses numpy.bool, which numpy
+    # 1.24 removed; the mesh is only a stand-in for the bones anyway.
+    bpy.ops.import_scene.gltf(filepath=path, import_shading="FLAT")
     armatures = [o for o in bpy.context.scene.objects if o.type == "ARMATURE"]
     if info:
         scene.frame_start = info["first_frame"]

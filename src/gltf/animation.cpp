@@ -67,6 +67,12 @@ Animation key_animation(const motion::Clip& analysed, const std::vector<int>& ke
       }
       if (moves) track.translations.push_back(joint_translation(joint, row));
     }
+    if (sampling == Sampling::CubicSpline) {
+      track.rotation_in.assign(track.rotations.size(), Eigen::Vector4d::Zero());
+      track.rotation_out = track.rotation_in;
+      track.translation_in.assign(track.translations.size(), Eigen::Vector3d::Zero());
+      track.translation_out = track.translation_in;
+    }
     a.tracks.push_back(std::move(track));
   }
   if (a.tracks.empty())
@@ -86,10 +92,35 @@ void play(const motion::Skeleton& skeleton, const Animation& animation, int t,
   const std::size_t i = upper == keys.begin() ? 0 : std::min<std::size_t>(upper - keys.begin() - 1, keys.size() - 1);
   const std::size_t next = std::min(i + 1, keys.size() - 1);
   const double w = next == i ? 0.0 : static_cast<double>(t - keys[i]) / static_cast<double>(keys[next] - keys[i]);
+  const double span = animation.times[next] - animation.times[i];
+  const bool cubic = animation.sampling == Sampling::CubicSpline;
   for (const JointTrack& track : animation.tracks) {
     const auto j = static_cast<std::size_t>(track.joint);
-    if (!track.rotations.empty()) rotations[j] = slerp(track.rotations[i], track.rotations[next], w);
-    if (!track.translations.empty()) translations[j] = (1.0 - w) * track.translations[i] + w * track.translations[next];
+    if (!track.rotations.empty()) {
+      if (cubic) {
+        rotations[j].coeffs() =
+            hermite<Eigen::Vector4d>(track.rotations[i].coeffs(), track.rotation_out[i], track.rotations[next].coeffs(),
+                                     track.rotation_in[next], span, w);
+        rotations[j].normalize();
+      } else {
+        rotations[j] = slerp(track.rotations[i], track.rotations[next], w);
+      }
+    }
+    if (!track.translations.empty())
+      translations[j] = cubic ? hermite<Eigen::Vector3d>(track.translations[i], track.translation_out[i],
+                                                         track.translations[next], track.translation_in[next], span, w)
+                              : Eigen::Vector3d((1.0 - w) * track.translations[i] + w * track.translations[next]);
+  }
+}
+
+void check_tangents(const Animation& animation) {
+  if (animation.sampling != Sampling::CubicSpline) return;
+  for (const JointTrack& track : animation.tracks) {
+    const std::size_t r = track.rotations.size(), t = track.translations.size();
+    if (track.rotation_in.size() != r || track.rotation_out.size() != r || track.translation_in.size() != t ||
+        track.translation_out.size() != t)
+      throw std::invalid_argument("joint " + std::to_string(track.joint) +
+                                  ": a CUBICSPLINE track needs one in- and one out-tangent per key");
   }
 }
 

@@ -247,12 +247,14 @@ std::string glb_bytes(const motion::Skeleton& skeleton, const Animation& animati
                                {static_cast<double>(times.front())}, {static_cast<double>(times.back())});
   tinygltf::Animation anim;
   anim.name = "keys";
-  const std::string interpolation = "LINEAR";
+  check_tangents(animation);
+  const bool cubic = animation.sampling == Sampling::CubicSpline;
+  const std::string interpolation = cubic ? "CUBICSPLINE" : "LINEAR";
   const auto add_channel = [&](int node, const char* path, const std::vector<float>& values, int type,
                                std::size_t count) {
     tinygltf::AnimationSampler sampler;
     sampler.input = input;
-    sampler.output = buffer.add(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, count);
+    sampler.output = buffer.add(values, TINYGLTF_COMPONENT_TYPE_FLOAT, type, cubic ? 3 * count : count);
     sampler.interpolation = interpolation;
     anim.samplers.push_back(sampler);
     tinygltf::AnimationChannel channel;
@@ -261,17 +263,27 @@ std::string glb_bytes(const motion::Skeleton& skeleton, const Animation& animati
     channel.target_path = path;
     anim.channels.push_back(channel);
   };
+  // CUBICSPLINE stores each key as (in-tangent, value, out-tangent); LINEAR the value alone.
+  const auto push = [](std::vector<float>& out, const auto& v, double factor) {
+    for (Eigen::Index c = 0; c < v.size(); ++c) out.push_back(static_cast<float>(v[c] * factor));
+  };
   for (const JointTrack& track : animation.tracks) {
     if (!track.rotations.empty()) {
       std::vector<float> values;
-      for (const Eigen::Quaterniond& q : track.rotations)
-        for (int c = 0; c < 4; ++c) values.push_back(static_cast<float>(q.coeffs()[c]));  // x, y, z, w
+      for (std::size_t k = 0; k < track.rotations.size(); ++k) {
+        if (cubic) push(values, track.rotation_in[k], 1.0);
+        push(values, track.rotations[k].coeffs(), 1.0);  // x, y, z, w
+        if (cubic) push(values, track.rotation_out[k], 1.0);
+      }
       add_channel(track.joint, "rotation", values, TINYGLTF_TYPE_VEC4, track.rotations.size());
     }
     if (!track.translations.empty()) {
       std::vector<float> values;
-      for (const Eigen::Vector3d& t : track.translations)
-        for (int c = 0; c < 3; ++c) values.push_back(static_cast<float>(t[c] * scale));
+      for (std::size_t k = 0; k < track.translations.size(); ++k) {
+        if (cubic) push(values, track.translation_in[k], scale);
+        push(values, track.translations[k], scale);
+        if (cubic) push(values, track.translation_out[k], scale);
+      }
       add_channel(track.joint, "translation", values, TINYGLTF_TYPE_VEC3, track.translations.size());
     }
   }

@@ -188,6 +188,42 @@ TEST(GltfWriter, NamesAreMadeUniqueAndValidUtf8) {
   EXPECT_EQ(model.nodes[3].name, names[3]);
 }
 
+// CUBICSPLINE: glTF's Hermite between keys, hand-computed, and the (in, value, out) triplets.
+TEST(GltfAnimation, CubicSplinePlaysGltfsHermiteAndStoresTriplets) {
+  motion::Clip clip;
+  clip.skeleton = testing::make_skeleton({{"root", ""}, {"tip", "root", 0, 1, 0, true}});
+  clip.frame_time = 0.1;
+  clip.values = motion::ChannelMatrix::Zero(11, clip.skeleton.channel_count());
+  clip.values(10, 0) = 1.0;  // x goes 0 → 1 over 1 s
+  gltf::Animation a = gltf::key_animation(clip, {0, 10}, 0, gltf::Sampling::CubicSpline);
+  ASSERT_EQ(a.tracks.size(), 1u);
+  gltf::JointTrack& root = a.tracks.front();
+  root.translation_out[0] = {2.0, 0.0, 0.0};  // leaves key 0 at 2 units/s
+  root.translation_in[1] = {0.0, -4.0, 0.0};  // arrives at key 1 moving down at 4 units/s
+  std::vector<Eigen::Quaterniond> r;
+  std::vector<Eigen::Vector3d> t;
+  gltf::play(clip.skeleton, a, 5, r, t);
+  // s = 0.5, span 1 s: h00 = 0.5, h10 = 0.125, h01 = 0.5, h11 = -0.125.
+  EXPECT_NEAR(t[0].x(), 0.125 * 2.0 + 0.5 * 1.0, 1e-12);
+  EXPECT_NEAR(t[0].y(), -0.125 * -4.0, 1e-12);
+  gltf::play(clip.skeleton, a, 2, r, t);  // s = 0.2: h10 = 0.128, h01 = 0.104, h11 = -0.032
+  EXPECT_NEAR(t[0].x(), 0.128 * 2.0 + 0.104, 1e-12);
+  EXPECT_NEAR(t[0].y(), -0.032 * -4.0, 1e-12);
+  EXPECT_NEAR(r[0].norm(), 1.0, 1e-12);
+
+  const tinygltf::Model model = load_glb(gltf::glb_bytes(clip.skeleton, a));
+  for (const tinygltf::AnimationSampler& s : model.animations.at(0).samplers) {
+    EXPECT_EQ(s.interpolation, "CUBICSPLINE");
+    EXPECT_EQ(model.accessors[static_cast<std::size_t>(s.output)].count, 6u);  // 2 keys × (in, value, out)
+  }
+  const std::vector<float> translation = floats(model, model.animations[0].samplers.back().output);
+  const std::vector<float> expected{0, 0, 0, 0, 0, 0, 2, 0, 0, 0, -4, 0, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(translation, expected);
+
+  root.translation_in.pop_back();  // a missing tangent is an error, not a guess
+  EXPECT_THROW(gltf::glb_bytes(clip.skeleton, a), std::invalid_argument);
+}
+
 TEST(GltfAnimation, ASkeletonWithNoChannelIsAnError) {
   motion::Clip clip;
   motion::Joint root;
