@@ -269,7 +269,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   for (const std::string& name_m : model.methods)
     if (find_method(page, name_m))
       h << html_escape("mocapkf export '" + c.path + "' --db '" + db + "' --method " + name_m + " --keyframes " + stem +
-                       "-" + name_m + "-keys.bvh --reconstructed " + stem + "-" + name_m + "-rebuilt.bvh")
+                       "-" + name_m + "-keys.bvh --reconstructed " + stem + "-" + name_m + "-rebuilt.bvh --gltf " +
+                       stem + "-" + name_m + ".glb")
         << '\n';
   h << "</pre></section>\n</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
   return h.str();
