@@ -8,6 +8,7 @@
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 #include "db/transaction.hpp"
+#include "text/json_text.hpp"
 
 namespace mocapkf::db {
 
@@ -106,7 +107,7 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
       .bind(kClips.param("first_frame"), a.first_frame)
       .bind(kClips.param("analysed_frames"), a.frames)
       .bind(kClips.param("explained_variance"), a.explained_variance)
-      .bind(kClips.param("approximated_roles"), roles.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+      .bind(kClips.param("approximated_roles"), text::json_text(roles))
       .bind(kClips.param("params_key"), record.params_key)
       .bind(kClips.param("run_id"), run)
       .bind(kClips.param("blend_frames"), a.blend_frames)
@@ -118,7 +119,7 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
     append_int_array(frames_json, method.keyframes);
     insert_keyframes.bind(kKeyframes.param("clip_id"), clip_id)
         .bind(kKeyframes.param("method"), method.method)
-        .bind(kKeyframes.param("params"), method.params.dump())
+        .bind(kKeyframes.param("params"), text::json_text(method.params))
         .bind(kKeyframes.param("k"), x.k)
         .bind(kKeyframes.param("ratio_pct"), x.ratio_pct)
         .bind(kKeyframes.param("paper_error"), x.paper_error)
@@ -193,7 +194,7 @@ RunId IndexWriter::begin_run(const nlohmann::json& params, int threads) {
   impl_->commit_open();
   Statement insert(impl_->connection, insert_sql(kRuns, {{"started_at", kNow}}));
   insert.bind(kRuns.param("tool_version"), MOCAPKF_VERSION)
-      .bind(kRuns.param("params"), params.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace))
+      .bind(kRuns.param("params"), text::json_text(params))
       .bind(kRuns.param("threads"), threads)
       .run();
   impl_->run = impl_->connection.last_insert_rowid();

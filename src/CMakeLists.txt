@@ -9,7 +9,8 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/labels/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/report/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/synth/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
 mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
 # The labelling tables (see src/labels/data/README.md).

@@ -6,6 +6,7 @@
 
 #include "eval/interpolator.hpp"
 #include "motion/fk.hpp"
+#include "text/json_text.hpp"
 
 namespace mocapkf::analysis {
 
@@ -53,7 +54,7 @@ std::string params_key(const AnalysisOptions& options) {
     // methods that have not changed since.
     if (const int revision = keyframes::find_method(m).revision; revision > 1) key["revisions"][m] = revision;
   }
-  return key.dump();  // nlohmann::json objects keep keys sorted: the dump is canonical
+  return text::json_text(key);  // nlohmann::json objects keep keys sorted: the dump is canonical
 }
 
 ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& options) {

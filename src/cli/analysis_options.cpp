@@ -6,13 +6,15 @@
 #include <memory>
 #include <sstream>
 
+#include "text/json_text.hpp"
+
 namespace mocapkf::cli {
 
 namespace {
 
 template <class T>
 std::string default_text(const T& value) {
-  return nlohmann::json(value).dump();
+  return text::json_text(nlohmann::json(value));
 }
 template <class T>
 std::string default_text(const std::optional<T>&) {

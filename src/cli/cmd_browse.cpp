@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "site/site.hpp"
@@ -45,21 +46,21 @@ int run_browse(const BrowseOptions& o) {
     if (p.source_state == site::SourceState::Missing) ++missing;
     if (p.source_state == site::SourceState::Changed) ++changed;
   }
-  for (const std::string& e : r.playback_errors) std::cerr << "mocapkf browse: no playback for " << e << '\n';
+  for (const std::string& e : r.playback_errors)
+    std::cerr << "mocapkf browse: no playback for " << printable(e) << '\n';
   if (o.json) {
-    std::cout << nlohmann::json{{"out", o.out},
-                                {"pages", r.pages},
-                                {"rendered", r.rendered},
-                                {"written", r.written},
-                                {"unchanged", r.unchanged},
-                                {"removed", r.removed},
-                                {"playable", r.playable},
-                                {"missing", missing},
-                                {"changed", changed},
-                                {"failures", model.failures.size()},
-                                {"bytes", r.bytes},
-                                {"seconds", seconds}}
-                     .dump()
+    std::cout << json_text(nlohmann::json{{"out", o.out},
+                                          {"pages", r.pages},
+                                          {"rendered", r.rendered},
+                                          {"written", r.written},
+                                          {"unchanged", r.unchanged},
+                                          {"removed", r.removed},
+                                          {"playable", r.playable},
+                                          {"missing", missing},
+                                          {"changed", changed},
+                                          {"failures", model.failures.size()},
+                                          {"bytes", r.bytes},
+                                          {"seconds", seconds}})
               << '\n';
   } else {
     std::cerr << "wrote " << o.out << "/index.html: " << r.pages << " clip pages (" << r.written << " written, "

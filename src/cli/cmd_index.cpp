@@ -128,7 +128,7 @@ void print_report(const IndexArgs& a, const batch::IndexRequest& request, const 
       j["cancelled"] = r.cancelled;
       j["skipped_failed"] = r.skipped_failed;
     }
-    std::cout << j.dump() << '\n';
+    std::cout << json_text(j) << '\n';
   } else {
     std::cout << "indexed " << r.indexed << ", skipped " << r.skipped << " unchanged, failed " << r.failed << " of "
               << r.seen << " files (" << r.frames << " frames) in " << human_duration(r.seconds);

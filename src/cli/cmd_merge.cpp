@@ -7,6 +7,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/progress.hpp"
+#include "cli/text_output.hpp"
 #include "db/merge.hpp"
 
 namespace mocapkf::cli {
@@ -33,9 +34,12 @@ int run_merge_command(const MergeArgs& a) {
                         {"clips", s.clips},
                         {"failures", s.failures},
                         {"host", s.host}});
-    std::cout << nlohmann::json{{"shards", report.count},      {"copied", copied},          {"clips", report.clips},
-                                {"failures", report.failures}, {"seconds", report.seconds}, {"per_shard", shards}}
-                     .dump()
+    std::cout << json_text(nlohmann::json{{"shards", report.count},
+                                          {"copied", copied},
+                                          {"clips", report.clips},
+                                          {"failures", report.failures},
+                                          {"seconds", report.seconds},
+                                          {"per_shard", shards}})
               << '\n';
   } else {
     std::cout << "merged " << report.count << " shard" << (report.count == 1 ? "" : "s") << " (" << copied

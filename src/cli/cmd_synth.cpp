@@ -12,6 +12,7 @@
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/progress.hpp"
+#include "cli/text_output.hpp"
 #include "labels/labels.hpp"
 
 namespace mocapkf::cli {
@@ -110,14 +111,13 @@ void add_synth_command(CLI::App& app, int& exit_code) {
         });
     bar.finish();
     if (args->json) {
-      std::cout << nlohmann::json{{"clips", s.clips},
-                                  {"amc_clips", s.amc_clips},
-                                  {"asf_files", s.asf_files},
-                                  {"frames", s.frames},
-                                  {"bytes", s.bytes},
-                                  {"seconds", s.seconds},
-                                  {"clips_by_source", s.clips_by_source}}
-                       .dump()
+      std::cout << json_text(nlohmann::json{{"clips", s.clips},
+                                            {"amc_clips", s.amc_clips},
+                                            {"asf_files", s.asf_files},
+                                            {"frames", s.frames},
+                                            {"bytes", s.bytes},
+                                            {"seconds", s.seconds},
+                                            {"clips_by_source", s.clips_by_source}})
                 << '\n';
     } else {
       std::cout << "wrote " << s.clips << " clips";

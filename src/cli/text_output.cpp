@@ -4,14 +4,6 @@
 
 namespace mocapkf::cli {
 
-std::string json_text(const nlohmann::json& value, int indent) {
-  return value.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-std::string json_text(const nlohmann::ordered_json& value, int indent) {
-  return value.dump(indent, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-}
-
 namespace {
 
 // Length of the valid UTF-8 sequence at text[i] (1-4), or 0 when it is not one.

@@ -5,14 +5,11 @@
 #include <string>
 #include <string_view>
 
-#include <nlohmann/json.hpp>
+#include "text/json_text.hpp"
 
 namespace mocapkf::cli {
 
-// `value.dump(indent)`, but invalid UTF-8 in any string becomes U+FFFD instead of throwing
-// (nlohmann's type_error 316 failed `query --json` for a whole index over one bad name).
-std::string json_text(const nlohmann::json& value, int indent = -1);
-std::string json_text(const nlohmann::ordered_json& value, int indent = -1);
+using text::json_text;  // every JSON the CLI prints (invalid UTF-8 becomes U+FFFD)
 
 // `text` for a terminal: C0 and C1 control characters (ESC, CR, BEL, ...; tab and newline
 // too) and bytes that are not UTF-8 become \xNN; valid UTF-8 is kept.

@@ -3,6 +3,7 @@
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
 #include "report/left_out.hpp"
+#include "text/json_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -156,8 +157,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   row("unit", d.length_unit.empty() ? "unknown" : d.length_unit);
   row("indexed", d.indexed_at + (d.run_id ? " (run " + std::to_string(*d.run_id) + ")" : ""));
   h << "</dl>\n<details><summary>parameters</summary><pre>"
-    << html_escape(nlohmann::json::parse(d.params_key, nullptr, false).dump(1)) << "</pre><p>run:</p><pre>"
-    << html_escape(page.run_params.dump(1)) << "</pre></details></section>\n";
+    << html_escape(text::json_text(nlohmann::json::parse(d.params_key, nullptr, false), 1)) << "</pre><p>run:</p><pre>"
+    << html_escape(text::json_text(page.run_params, 1)) << "</pre></details></section>\n";
 
   // Metrics per method, best value per column marked.
   h << "<section><h2>Methods</h2>\n<table class=\"methods\"><thead><tr><th>method</th><th>K</th><th>ratio %</th>"
@@ -326,7 +327,7 @@ std::string library_data_js(const SiteModel& model) {
   json failures = json::array();
   for (const db::FailureRow& f : model.failures) failures.push_back({{"path", f.path}, {"error", f.error}});
   lib["failures"] = failures;
-  return "window.MKF_LIBRARY = " + lib.dump() + ";\n";
+  return "window.MKF_LIBRARY = " + text::json_text(lib) + ";\n";
 }
 
 std::string library_page_html(const SiteModel& model) {

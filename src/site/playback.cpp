@@ -8,6 +8,7 @@
 #include "eval/reconstruct.hpp"
 #include "motion/fk.hpp"
 #include "source/reopen.hpp"
+#include "text/json_text.hpp"
 
 namespace mocapkf::site {
 
@@ -151,7 +152,7 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   json keys = json::object();
   // The packed streams are base64 (nothing to escape), so they are written as they are rather
   // than through the JSON serialiser, which escaped every character of them.
-  std::string text = "window.MKF_PLAY = " + play.dump();
+  std::string text = "window.MKF_PLAY = " + text::json_text(play);
   text.pop_back();  // the closing brace: the streams follow
   text.append(",\"original\":\"").append(pack_positions(original, width)).append("\",\"rebuilt\":{");
   std::vector<std::int16_t> positions;
@@ -161,12 +162,15 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
     positions.clear();
     sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, interp), step, unit, ox, oz, positions);
     if (!first_method) text += ',';
-    text.append(json(m.method).dump()).append(":\"").append(pack_positions(positions, width, &original)).append("\"");
+    text.append(text::json_text(json(m.method)))
+        .append(":\"")
+        .append(pack_positions(positions, width, &original))
+        .append("\"");
     first_method = false;
     keys[m.method] = m.frames;
   }
   text.append("},\"keys\":")
-      .append(keys.dump())
+      .append(text::json_text(keys))
       .append("};\n");  // analysed frames; sample i shows analysed frame i·step
   return text;
 }

@@ -12,6 +12,7 @@
 #include "site/pages.hpp"
 #include "site/playback.hpp"
 #include "site/site.hpp"
+#include "text/json_text.hpp"
 
 namespace mocapkf::embedded {
 std::string_view site_css();
@@ -74,7 +75,7 @@ std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::s
   h.add_int(d.clip.blend_frames.value_or(-1));
   h.add_double(d.explained_variance).add(d.params_key).add(d.indexed_at).add_int(d.run_id.value_or(-1));
   for (const std::string& r : d.approximated_roles) h.add(r);
-  h.add(page.run_params.dump()).add(to_string(page.source_state)).add_double(page.cm_per_unit);
+  h.add(text::json_text(page.run_params)).add(to_string(page.source_state)).add_double(page.cm_per_unit);
   for (const db::MethodStats& m : c.methods) {
     const eval::Metrics& x = m.metrics;
     h.add(m.method)
@@ -85,7 +86,7 @@ std::string page_inputs_key(const ClipPage& page, const SiteModel& model, std::s
     for (const double v : {x.pos_mean, x.pos_max, x.pos_mean_pct, x.pos_max_pct, x.pos_mean_cm, x.pos_max_cm, x.pos_p99,
                            x.pos_p99_pct, x.pos_p99_cm})
       h.add_opt(eval::known(v));
-    h.add_int(x.frames_within_1cm.value_or(-1)).add(m.params.dump()).add_vector(m.frames);
+    h.add_int(x.frames_within_1cm.value_or(-1)).add(text::json_text(m.params)).add_vector(m.frames);
   }
   if (const analysis::ClipAssets* a = page.assets) {
     h.add_int(1).add_vector(a->parents).add_vector(a->pose_frames).add_vector(a->poses).add_vector(a->curve_frames);
@@ -271,7 +272,7 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   }
   write_if_changed(out / "data" / "library.js", library_data_js(model));
   write_if_changed(out / "index.html", library_page_html(model));
-  write_file(state_file, state.dump());
+  write_file(state_file, text::json_text(state));
   report.bytes = folder_bytes(out);
   return report;
 }

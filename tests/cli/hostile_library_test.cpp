@@ -206,6 +206,51 @@ TEST_F(Hostile, NamesThatAreNotUtf8OrHoldEscapeCodesBreakNoReaderAndReachNoTermi
   EXPECT_EQ(text.out.find('\x1b'), std::string::npos);
 }
 
+// The site of the same library: its data files are JSON too, and `browse` used to exit 4 with
+// nlohmann's type_error 316 on the first name that is not UTF-8.
+TEST_F(Hostile, BrowseWritesTheSiteOfNamesThatAreNotUtf8OrHoldEscapeCodes) {
+  copy("cmu_mb/05_06.bvh", "good.bvh");
+  copy("cmu_mb/05_06.bvh", std::string("bad\xff\xfe.bvh"));
+  copy("cmu_mb/05_06.bvh", std::string("esc\x1b[31mred.bvh"));
+  ASSERT_EQ(index().exit_code, 0);
+
+  const fs::path out = dir_ / "site";
+  const Result r = run("browse --db '" + db_.string() + "' --out '" + out.string() + "' --threads 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json report = json::parse(r.out);
+  EXPECT_EQ(report["pages"], 3);
+  EXPECT_EQ(report["playable"], 3);  // every source was found and read, whatever its name
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos);
+
+  // The library data is a script holding one JSON value: valid, with each invalid byte as
+  // U+FFFD (as `query --json` prints it) and ESC escaped by JSON itself.
+  const std::string prefix = "window.MKF_LIBRARY = ";
+  std::string lib = slurp(out / "data/library.js");
+  ASSERT_EQ(lib.rfind(prefix, 0), 0u);
+  EXPECT_EQ(lib.find('\x1b'), std::string::npos);
+  lib = lib.substr(prefix.size(), lib.rfind(';') - prefix.size());
+  const json data = json::parse(lib);
+  std::set<std::string> paths;
+  std::set<std::string> slugs;
+  for (const auto& row : data["clips"]) {
+    slugs.insert(row[0].get<std::string>());
+    paths.insert(row[6].get<std::string>());
+  }
+  EXPECT_EQ(paths, (std::set<std::string>{"bad\xEF\xBF\xBD\xEF\xBF\xBD.bvh", "esc\x1b[31mred.bvh", "good.bvh"}));
+  // Every clip has its page and its playback data, which is JSON after its prefix too.
+  for (const std::string& slug : slugs) {
+    EXPECT_TRUE(fs::exists(out / "clips" / (slug + ".html"))) << slug;
+    std::string play = slurp(out / "play" / (slug + ".js"));
+    ASSERT_EQ(play.rfind("window.MKF_PLAY = ", 0), 0u) << slug;
+    play = play.substr(std::string("window.MKF_PLAY = ").size());
+    EXPECT_EQ(json::parse(play.substr(0, play.rfind(';')))["slug"], slug);
+  }
+  // A second run reads its own state file back and rewrites nothing.
+  const Result again = run("browse --db '" + db_.string() + "' --out '" + out.string() + "' --threads 1 --json");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_EQ(json::parse(again.out)["unchanged"], 3);
+}
+
 TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibrary) {
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
   ASSERT_EQ(index().exit_code, 0);
