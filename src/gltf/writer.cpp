@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/text_file.hpp"
+#include "text/json_text.hpp"
 
 namespace mocapkf::gltf {
 
@@ -23,7 +24,7 @@ namespace {
 // `text` with every byte that is not part of a valid UTF-8 sequence replaced by U+FFFD
 // (nlohmann's decoder, the one the CLI's JSON output uses).
 std::string valid_utf8(const std::string& text) {
-  const std::string quoted = nlohmann::json(text).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string quoted = mocapkf::text::json_text(nlohmann::json(text));
   return nlohmann::json::parse(quoted).get<std::string>();
 }
 
