@@ -58,6 +58,16 @@ inline constexpr Columns kFailures{"failures", std::to_array<std::string_view>({
 inline constexpr Columns kClipAssets{"clip_assets", std::to_array<std::string_view>({
     "clip_id", "parents", "pose_frames", "poses", "curve_frames", "curve", "candidates"})};
 
+// The shard bookkeeping (db/shards.hpp): a shard file's one row, its runs, a merged index's shards.
+inline constexpr Columns kShard{"shard", std::to_array<std::string_view>({
+    "id", "shard_index", "shard_count", "params_key", "tool_version"})};
+
+inline constexpr Columns kShardRuns{"shard_runs", std::to_array<std::string_view>({
+    "run_id", "shard_index", "shard_count", "host", "complete"})};
+
+inline constexpr Columns kMergedShards{"merged_shards", std::to_array<std::string_view>({
+    "shard_index", "shard_count", "params_key", "tool_version", "host", "source", "signature", "merged_at"})};
+
 // The aggregates of the summary views, after their grouping columns (type_summary: motion_type,
 // method; method_summary: method). The table name is empty: two views share the list.
 inline constexpr Columns kSummaryAggregates{"", std::to_array<std::string_view>({

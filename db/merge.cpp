@@ -12,6 +12,7 @@
 
 #include "db/schema.hpp"
 #include "db/shards.hpp"
+#include "db/transaction.hpp"
 
 namespace mocapkf::db {
 
@@ -309,9 +310,8 @@ MergeReport merge_shards(const fs::path& out, const std::vector<fs::path>& files
     Connection connection(out, Connection::Mode::ReadWriteCreate);
     configure(connection, true);
     migrate(connection);
-    connection.exec("BEGIN IMMEDIATE");
-    try {
-      ensure_merge_tables(connection);
+    Transaction transaction(connection);
+    {
       // Rows arrive table by table, children possibly before parents: check references at COMMIT.
       connection.exec("PRAGMA defer_foreign_keys = ON");
       std::map<std::uint32_t, std::string> merged_signature;
@@ -351,11 +351,8 @@ MergeReport merge_shards(const fs::path& out, const std::vector<fs::path>& files
       }
       report.clips = count_rows(connection, "clips");
       report.failures = count_rows(connection, "failures");
-      connection.exec("COMMIT");
-    } catch (...) {
-      connection.exec("ROLLBACK");
-      throw;
     }
+    transaction.commit();
   } catch (...) {
     if (!before.exists) remove_database(out);
     throw;

@@ -96,7 +96,7 @@ struct IndexReader::Impl {
     if (version > latest)
       throw DbError(path.string() + ": index schema version " + std::to_string(version) +
                     " is newer than this mocapkf supports (" + std::to_string(latest) + ")");
-    if (version < latest)
+    if (version < oldest_readable_schema_version())
       throw DbError(path.string() + ": index schema version " + std::to_string(version) +
                     " is older than this mocapkf's (" + std::to_string(latest) +
                     "); run 'mocapkf index' on it once to upgrade");

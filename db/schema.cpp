@@ -211,15 +211,51 @@ ALTER TABLE clips ADD COLUMN blend_frames INTEGER;
 )sql";
 }
 
+// The shard bookkeeping (db/shards.hpp): which shard a shard file is, where each of its runs ran
+// and whether it completed, and which shards a merged index holds. Builds before this migration
+// created these tables outside the migrations, only in shard files and merged indexes, with the
+// same definitions: hence IF NOT EXISTS, so such an index migrates with its rows as they are.
+std::string migration_5() {
+  return R"sql(
+CREATE TABLE IF NOT EXISTS shard (
+  id           INTEGER PRIMARY KEY CHECK (id = 1),
+  shard_index  INTEGER NOT NULL,
+  shard_count  INTEGER NOT NULL,
+  params_key   TEXT NOT NULL,
+  tool_version TEXT NOT NULL
+);
+CREATE TABLE IF NOT EXISTS shard_runs (
+  run_id      INTEGER PRIMARY KEY REFERENCES runs(id),
+  shard_index INTEGER NOT NULL,
+  shard_count INTEGER NOT NULL,
+  host        TEXT NOT NULL,
+  complete    INTEGER NOT NULL DEFAULT 0
+);
+CREATE TABLE IF NOT EXISTS merged_shards (
+  shard_index  INTEGER PRIMARY KEY,
+  shard_count  INTEGER NOT NULL,
+  params_key   TEXT NOT NULL,
+  tool_version TEXT NOT NULL,
+  host         TEXT NOT NULL,
+  source       TEXT NOT NULL,
+  signature    TEXT NOT NULL,
+  merged_at    TEXT NOT NULL
+);
+)sql";
+}
+
 // Append migration N+1 here; never edit a migration that has shipped.
 const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3(), migration_4()};
+  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3(), migration_4(), migration_5()};
   return all;
 }
 
 }  // namespace
 
 int latest_schema_version() { return static_cast<int>(migrations().size()); }
+
+// Migration 5 adds only the shard bookkeeping, which no reader reads.
+int oldest_readable_schema_version() { return 4; }
 
 int schema_version(Connection& connection) {
   Statement stmt(connection, "PRAGMA user_version");

@@ -7,6 +7,9 @@ namespace mocapkf::db {
 
 // The version this build's migrations produce.
 int latest_schema_version();
+// The oldest version IndexReader reads as it is: the later migrations add nothing it reads, so an
+// index a previous build wrote opens without being upgraded first.
+int oldest_readable_schema_version();
 
 // The database's PRAGMA user_version (0 for a new or foreign file).
 int schema_version(Connection& connection);

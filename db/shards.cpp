@@ -4,7 +4,9 @@
 
 #include <unistd.h>
 
+#include "db/columns.hpp"
 #include "db/schema.hpp"
+#include "db/transaction.hpp"
 
 namespace mocapkf::db {
 
@@ -24,27 +26,17 @@ bool table_has_rows(Connection& connection, std::string_view table) {
   return stmt.step() && stmt.integer(0) != 0;
 }
 
-constexpr const char* kShardRunsSql = R"sql(
-CREATE TABLE IF NOT EXISTS shard_runs (
-  run_id      INTEGER PRIMARY KEY REFERENCES runs(id),
-  shard_index INTEGER NOT NULL,
-  shard_count INTEGER NOT NULL,
-  host        TEXT NOT NULL,
-  complete    INTEGER NOT NULL DEFAULT 0
-);
-)sql";
-
 }  // namespace
 
 std::optional<ShardInfo> read_shard_info(Connection& connection) {
   if (!has_table(connection, "shard")) return std::nullopt;
-  Statement stmt(connection, "SELECT shard_index, shard_count, params_key, tool_version FROM shard WHERE id = 1");
+  Statement stmt(connection, "SELECT " + select_list(kShard) + " FROM shard WHERE id = 1");
   if (!stmt.step()) return std::nullopt;
   ShardInfo info;
-  info.index = static_cast<std::uint32_t>(stmt.int64(0));
-  info.count = static_cast<std::uint32_t>(stmt.int64(1));
-  info.params_key = stmt.text(2);
-  info.tool_version = stmt.text(3);
+  info.index = static_cast<std::uint32_t>(stmt.int64(kShard["shard_index"]));
+  info.count = static_cast<std::uint32_t>(stmt.int64(kShard["shard_count"]));
+  info.params_key = stmt.text(kShard["params_key"]);
+  info.tool_version = stmt.text(kShard["tool_version"]);
   return info;
 }
 
@@ -58,7 +50,7 @@ IndexFileState inspect_index_file(const fs::path& path) {
   state.has_rows = table_has_rows(connection, "clips") || table_has_rows(connection, "failures") ||
                    table_has_rows(connection, "runs");
   state.shard = read_shard_info(connection);
-  state.merged = has_table(connection, "merged_shards");
+  state.merged = table_has_rows(connection, "merged_shards");  // every index has the table (migration 5)
   return state;
 }
 
@@ -88,41 +80,11 @@ std::optional<std::string> index_target_problem(const fs::path& path, const Inde
   return std::nullopt;
 }
 
-void ensure_shard_tables(Connection& connection) {
-  connection.exec(R"sql(
-CREATE TABLE IF NOT EXISTS shard (
-  id           INTEGER PRIMARY KEY CHECK (id = 1),
-  shard_index  INTEGER NOT NULL,
-  shard_count  INTEGER NOT NULL,
-  params_key   TEXT NOT NULL,
-  tool_version TEXT NOT NULL
-);
-)sql");
-  connection.exec(kShardRunsSql);
-}
-
-void ensure_merge_tables(Connection& connection) {
-  connection.exec(kShardRunsSql);
-  connection.exec(R"sql(
-CREATE TABLE IF NOT EXISTS merged_shards (
-  shard_index  INTEGER PRIMARY KEY,
-  shard_count  INTEGER NOT NULL,
-  params_key   TEXT NOT NULL,
-  tool_version TEXT NOT NULL,
-  host         TEXT NOT NULL,
-  source       TEXT NOT NULL,
-  signature    TEXT NOT NULL,
-  merged_at    TEXT NOT NULL
-);
-)sql");
-}
-
 void begin_shard_run(const fs::path& path, const ShardInfo& info, std::int64_t run_id, const std::string& host) {
   Connection connection(path, Connection::Mode::ReadWriteCreate);
   configure(connection, true);
-  connection.exec("BEGIN IMMEDIATE");
-  try {
-    ensure_shard_tables(connection);
+  Transaction transaction(connection);
+  {
     Statement shard(
         connection,
         "INSERT INTO shard(id, shard_index, shard_count, params_key, tool_version) VALUES (1, ?1, ?2, ?3, ?4) "
@@ -133,11 +95,8 @@ void begin_shard_run(const fs::path& path, const ShardInfo& info, std::int64_t r
     Statement run(connection, "INSERT INTO shard_runs(run_id, shard_index, shard_count, host) VALUES (?1, ?2, ?3, ?4)");
     run.bind(1, run_id).bind(2, static_cast<std::int64_t>(info.index)).bind(3, static_cast<std::int64_t>(info.count));
     run.bind(4, host).run();
-    connection.exec("COMMIT");
-  } catch (...) {
-    connection.exec("ROLLBACK");
-    throw;
   }
+  transaction.commit();
 }
 
 void complete_shard_run(const fs::path& path, std::int64_t run_id) {

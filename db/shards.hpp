@@ -7,7 +7,8 @@
 //                                                                 whether it ran to the end
 // A merged index keeps shard_runs (its run ids remapped) and adds
 //   merged_shards(shard_index, shard_count, params_key, tool_version, host, source, signature, merged_at)
-// These tables live outside the numbered migrations: only sharded runs and merges create them.
+// Every index has the three tables (db/schema.cpp, migration 5); only shards and merged indexes
+// fill them.
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -43,11 +44,6 @@ std::optional<std::string> index_target_problem(const std::filesystem::path& pat
 
 // The shard's one row, or nullopt when the connection's database is not a shard.
 std::optional<ShardInfo> read_shard_info(Connection& connection);
-
-// Creates shard and shard_runs when missing (no-op otherwise).
-void ensure_shard_tables(Connection& connection);
-// Creates shard_runs and merged_shards when missing.
-void ensure_merge_tables(Connection& connection);
 
 // Records that `run_id` of the index at `path` is shard `info` running on `host` (complete = 0),
 // and sets the shard row to `info`. One transaction.

@@ -49,9 +49,6 @@ struct IndexWriter::Impl {
         migrated((configure(connection, true), migrate(connection), true)),
         begin(connection, "BEGIN IMMEDIATE"),
         commit(connection, "COMMIT"),
-        savepoint(connection, "SAVEPOINT clip"),
-        release(connection, "RELEASE clip"),
-        rollback_to(connection, "ROLLBACK TO clip"),
         delete_clip(connection, "DELETE FROM clips WHERE path = ?1"),
         delete_failure(connection, "DELETE FROM failures WHERE path = ?1"),
         insert_clip(connection, insert_sql(kClips, {{"indexed_at", kNow}})),
@@ -75,7 +72,7 @@ struct IndexWriter::Impl {
 
   Connection connection;
   bool migrated;
-  Statement begin, commit, savepoint, release, rollback_to;
+  Statement begin, commit;
   Statement delete_clip, delete_failure, insert_clip, insert_keyframes, insert_assets, insert_failure;
   std::optional<RunId> run;
   std::size_t pending = 0;
@@ -207,27 +204,14 @@ void IndexWriter::write(const analysis::ClipRecord& record) {
                                 "' must carry either an analysis or an error");
   if (record.meta.path.empty()) throw std::invalid_argument("index record without a path");
   impl_->ensure_transaction();
-  impl_->savepoint.run();
-  try {
-    if (record.error)
-      impl_->write_failure(record);
-    else
-      impl_->write_clip(record);
-    impl_->release.run();
-  } catch (...) {
-    // Undo this record only. After a full disk or an I/O error SQLite may have rolled back the
-    // whole batch already; then there is no savepoint left, and the record's own error (not
-    // "no such savepoint") is what the caller must see.
-    if (impl_->connection.in_transaction()) {
-      try {
-        impl_->rollback_to.run();
-        impl_->release.run();
-      } catch (const DbError&) {
-        rollback_quietly(impl_->connection);
-      }
-    }
-    throw;
-  }
+  // A failing record undoes only itself (or, after a full disk, SQLite has undone the batch);
+  // either way its own error is what the caller sees.
+  Savepoint this_record(impl_->connection, "clip");
+  if (record.error)
+    impl_->write_failure(record);
+  else
+    impl_->write_clip(record);
+  this_record.release();
   ++impl_->pending;
 }
 

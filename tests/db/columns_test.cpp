@@ -47,17 +47,28 @@ TEST_F(Columns, EachListIsItsTableInSchemaOrder) {
   EXPECT_EQ(listed(db::kKeyframes), table_info(connection, "keyframes"));
   EXPECT_EQ(listed(db::kFailures), table_info(connection, "failures"));
   EXPECT_EQ(listed(db::kClipAssets), table_info(connection, "clip_assets"));
+  EXPECT_EQ(listed(db::kShard), table_info(connection, "shard"));
+  EXPECT_EQ(listed(db::kShardRuns), table_info(connection, "shard_runs"));
+  EXPECT_EQ(listed(db::kMergedShards), table_info(connection, "merged_shards"));
   EXPECT_EQ(listed(db::kSummaryAggregates, {"motion_type", "method"}), table_info(connection, "type_summary"));
   EXPECT_EQ(listed(db::kSummaryAggregates, {"method"}), table_info(connection, "method_summary"));
 }
 
 TEST_F(Columns, EveryTableOfTheIndexHasAList) {
-  // The tables a merge copies are every table of the index but the FTS index (db/merge.hpp).
+  // The tables a merge copies are every table of the index but the FTS index and a shard's and a
+  // merged index's own bookkeeping (db/merge.hpp).
   const std::vector<std::string> tables = db::merged_tables(connection);
-  const std::set<std::string> with_list{std::string(db::kRuns.table), std::string(db::kClips.table),
-                                        std::string(db::kKeyframes.table), std::string(db::kFailures.table),
-                                        std::string(db::kClipAssets.table)};
+  std::set<std::string> with_list{std::string(db::kRuns.table),       std::string(db::kClips.table),
+                                  std::string(db::kKeyframes.table),  std::string(db::kFailures.table),
+                                  std::string(db::kClipAssets.table), std::string(db::kShardRuns.table)};
   EXPECT_EQ(std::set<std::string>(tables.begin(), tables.end()), with_list);
+  with_list.insert({std::string(db::kShard.table), std::string(db::kMergedShards.table)});
+  std::set<std::string> all;  // every table but the FTS index and its shadow tables
+  db::Statement s(connection,
+                  "SELECT name FROM sqlite_master WHERE type = 'table' AND name NOT LIKE 'clips_fts%'"
+                  " AND name NOT LIKE 'sqlite_%'");
+  while (s.step()) all.insert(s.text(0));
+  EXPECT_EQ(all, with_list);
 }
 
 TEST_F(Columns, NamesArePositionsAndParametersFollowThem) {

@@ -13,6 +13,7 @@
 
 #include "db/queries.hpp"
 #include "db/schema.hpp"
+#include "db/shards.hpp"
 #include "db/sqlite.hpp"
 #include "db/transaction.hpp"
 #include "db/writer.hpp"
@@ -71,6 +72,21 @@ void old_index(const std::filesystem::path& file, int version, const std::string
   c.exec(rows);
 }
 
+// Every row of `sql`, columns joined by '|', one line each.
+std::string text_rows(const std::filesystem::path& file, const std::string& sql) {
+  db::Connection c(file, db::Connection::Mode::ReadOnly);
+  db::Statement s(c, sql);
+  std::string out;
+  while (s.step()) {
+    for (int i = 0; i < s.columns(); ++i) {
+      if (i > 0) out += '|';  // not `"|" + text`: GCC 12 reports a false -Wrestrict on that
+      out += s.text(i);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
 template <typename Fn>
 std::string db_error(Fn&& fn) {
   try {
@@ -88,8 +104,9 @@ TEST(Schema, MigrationsAreIdempotent) {
   const auto file = dir / "index.sqlite";
   { db::IndexWriter w(file); }
   EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
-  // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm; 4: the blend-in count
-  EXPECT_EQ(db::latest_schema_version(), 4);
+  // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm; 4: the blend-in count; 5: the
+  // shard bookkeeping
+  EXPECT_EQ(db::latest_schema_version(), 5);
   const std::int64_t objects = scalar(file, "SELECT COUNT(*) FROM sqlite_master");
   EXPECT_GE(objects, 10);  // 4 tables, the FTS table and its shadows, 3 triggers, 2 views, indexes
   {
@@ -103,7 +120,7 @@ TEST(Schema, MigrationsAreIdempotent) {
     db::migrate(c);
   }
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM sqlite_master"), objects);
-  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 5);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM clips"), 1);
   EXPECT_EQ(text_scalar(file, "PRAGMA journal_mode"), "wal");
 }
@@ -180,7 +197,7 @@ TEST(Schema, Migration4KeepsASchema3IndexsRowsAndAddsTheBlendInCount) {
             std::string::npos);
   {
     db::IndexWriter w(file);
-    EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
+    EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
     EXPECT_EQ(w.fingerprints().find("daz.bvh")->params_key, "");  // never matches: the next run re-analyses it
   }
   {
@@ -212,6 +229,59 @@ TEST(Schema, Migration4KeepsASchema3IndexsRowsAndAddsTheBlendInCount) {
   EXPECT_EQ(r.list_clips({}).at(0).blend_frames, 4);
 }
 
+// A shard file as the schema-4 build wrote it: its bookkeeping tables made outside the
+// migrations (the SQL below is that build's db/shards.cpp). A reader opens it as it is (migration
+// 5 adds nothing a reader reads); opening it for writing migrates it to 5 with its rows kept and
+// its tables as a fresh index has them, and it is still the same shard.
+TEST(Schema, Migration5AdoptsTheShardTablesOfASchema4Shard) {
+  TempDir dir("db_test_migrate5");
+  const auto file = dir / "shard-1.sqlite";
+  old_index(file, 4,
+            "INSERT INTO runs (id, started_at, tool_version, params, threads) VALUES (1, 'then', '0.1.0', '{}', 2);"
+            "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+            " first_frame, analysed_frames, approximated_roles, params_key, indexed_at, run_id, blend_frames)"
+            " VALUES (1, 'a.bvh', 10, 20, 'bvh', 'walk', 100, 100.0, 70.0, 'cm', 0, 100, '[]', 'key', 'then', 1, 0);"
+            "CREATE TABLE IF NOT EXISTS shard (\n  id           INTEGER PRIMARY KEY CHECK (id = 1),\n"
+            "  shard_index  INTEGER NOT NULL,\n  shard_count  INTEGER NOT NULL,\n  params_key   TEXT NOT NULL,\n"
+            "  tool_version TEXT NOT NULL\n);"
+            "CREATE TABLE IF NOT EXISTS shard_runs (\n  run_id      INTEGER PRIMARY KEY REFERENCES runs(id),\n"
+            "  shard_index INTEGER NOT NULL,\n  shard_count INTEGER NOT NULL,\n  host        TEXT NOT NULL,\n"
+            "  complete    INTEGER NOT NULL DEFAULT 0\n);"
+            "INSERT INTO shard VALUES (1, 1, 3, 'key', '0.1.0');"
+            "INSERT INTO shard_runs VALUES (1, 1, 3, 'node7', 1);");
+  {
+    db::IndexReader r(file);  // no upgrade needed to read it
+    EXPECT_EQ(r.find_clips("a.bvh").size(), 1u);
+  }
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
+  { db::IndexWriter w(file); }
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 5);
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM shard_runs WHERE host = 'node7' AND complete = 1"), 1);
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM merged_shards"), 0);
+  const db::IndexFileState state = db::inspect_index_file(file);
+  ASSERT_TRUE(state.shard.has_value());
+  EXPECT_EQ(state.shard->index, 1u);
+  EXPECT_EQ(state.shard->count, 3u);
+  EXPECT_FALSE(state.merged);
+  // The same tables, column for column, as an index that was made at schema 5.
+  const auto fresh = dir / "fresh.sqlite";
+  { db::IndexWriter w(fresh); }
+  const std::string tables =
+      "SELECT m.name, p.cid, p.name, p.type, p.\"notnull\", coalesce(p.dflt_value, ''), p.pk FROM sqlite_master m,"
+      " pragma_table_info(m.name) p WHERE m.name IN ('shard', 'shard_runs', 'merged_shards') ORDER BY 1, 2";
+  EXPECT_EQ(text_rows(file, tables), text_rows(fresh, tables));
+  EXPECT_EQ(
+      text_rows(fresh, "SELECT COUNT(*) FROM sqlite_master WHERE name IN ('shard', 'shard_runs', 'merged_shards')"),
+      "3\n");
+  // A plain index of schema 4 gains the tables empty, and is neither a shard nor merged.
+  const auto plain = dir / "plain.sqlite";
+  old_index(plain, 4, "");
+  { db::IndexWriter w(plain); }
+  const db::IndexFileState plain_state = db::inspect_index_file(plain);
+  EXPECT_FALSE(plain_state.shard.has_value());
+  EXPECT_FALSE(plain_state.merged);
+}
+
 TEST(Schema, RefusesNewerAndForeignDatabases) {
   TempDir dir("db_test_versions");
   const auto newer = dir / "newer.sqlite";
@@ -220,9 +290,9 @@ TEST(Schema, RefusesNewerAndForeignDatabases) {
     c.exec("CREATE TABLE t(x); PRAGMA user_version = 7");
   }
   EXPECT_EQ(db_error([&] { db::IndexWriter w(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (4)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (5)");
   EXPECT_EQ(db_error([&] { db::IndexReader r(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (4)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (5)");
   const auto foreign = dir / "foreign.sqlite";
   {
     db::Connection c(foreign, db::Connection::Mode::ReadWriteCreate);
@@ -278,6 +348,56 @@ TEST(Transaction, RollsBackUnlessCommittedAndNeverMasksTheError) {
     tx.commit();
   }
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM t"), 1);
+}
+
+// A savepoint keeps what it released and undoes the rest, inside the transaction around it.
+TEST(Savepoint, ReleaseKeepsAndTheDestructorUndoesOnlyItsOwnPart) {
+  TempDir dir("db_test_savepoint");
+  const auto file = dir / "t.sqlite";
+  db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+  c.exec("CREATE TABLE t(x INTEGER PRIMARY KEY)");
+  {
+    db::Transaction tx(c);
+    c.exec("INSERT INTO t VALUES (1)");
+    {
+      db::Savepoint kept(c, "kept");
+      c.exec("INSERT INTO t VALUES (2)");
+      kept.release();
+    }
+    const std::string error = db_error([&] {
+      db::Savepoint undone(c, "undone");
+      c.exec("INSERT INTO t VALUES (3)");
+      c.exec("INSERT INTO t VALUES (3)");  // constraint failure: the transaction stays open
+      undone.release();
+    });
+    EXPECT_NE(error.find("UNIQUE constraint failed: t.x"), std::string::npos) << error;
+    EXPECT_TRUE(c.in_transaction());  // only the savepoint's part was undone
+    tx.commit();
+  }
+  EXPECT_EQ(text_rows(file, "SELECT group_concat(x) FROM (SELECT x FROM t ORDER BY x)"), "1,2\n");
+  EXPECT_THROW(db::Savepoint(c, "no; DROP TABLE t"), std::invalid_argument);
+}
+
+// A full disk inside a savepoint: SQLite rolls back the whole transaction by itself (an INSERT
+// with no statement journal), so no savepoint is left. The destructor neither throws nor says
+// "no such savepoint"; the caller sees SQLITE_FULL.
+TEST(Savepoint, AfterSQLiteRolledBackEverythingTheDiskErrorIsWhatIsSeen) {
+  TempDir dir("db_test_savepoint_full");
+  const auto file = dir / "t.sqlite";
+  db::Connection c(file, db::Connection::Mode::ReadWriteCreate);
+  db::configure(c, true);
+  c.exec("CREATE TABLE t(x TEXT NOT NULL)");
+  c.exec("PRAGMA max_page_count = " + std::to_string(scalar(file, "PRAGMA page_count") + 1));
+  const std::string error = db_error([&] {
+    db::Transaction tx(c);
+    db::Savepoint part(c, "part");
+    for (int i = 0; i < 100; ++i) c.exec("INSERT INTO t VALUES (printf('%.3000c', 'x'))");
+    part.release();
+    tx.commit();
+  });
+  EXPECT_NE(error.find("database or disk is full"), std::string::npos) << error;
+  EXPECT_FALSE(c.in_transaction());
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM t"), 0);
 }
 
 TEST(Reader, MissingDatabaseIsAnErrorAndIsNotCreated) {

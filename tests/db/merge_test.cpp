@@ -15,11 +15,13 @@
 #include <numeric>
 #include <sstream>
 
+#include <sqlite3.h>
 #include <nlohmann/json.hpp>
 
 #include "db/merge.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "db/writer.hpp"
 #include "support/cli.hpp"
 #include "support/test_support.hpp"
 
@@ -133,6 +135,19 @@ std::string content_of(const fs::path& db) {
                         "WHERE clips_fts MATCH 'walk OR jump OR run OR unknown' ORDER BY c.path");
   return out;
 }
+
+// Every connection this process opens on a file named "capped-<pages>.sqlite" may not grow past
+// <pages> pages (PRAGMA max_page_count): the file meets a full disk there, and SQLite answers
+// SQLITE_FULL as for a real one. sqlite3_auto_extension passes no context, hence the limit in the name.
+int cap_capped_files(sqlite3* db, char**, const sqlite3_api_routines*) {
+  const char* file = sqlite3_db_filename(db, "main");
+  int pages = 0;
+  if (file != nullptr && std::sscanf(fs::path(file).filename().c_str(), "capped-%d.sqlite", &pages) == 1)
+    sqlite3_exec(db, ("PRAGMA max_page_count = " + std::to_string(pages)).c_str(), nullptr, nullptr, nullptr);
+  return SQLITE_OK;
+}
+// sqlite3_auto_extension's own type for an entry point (void (*)(void) matches any function).
+auto capped_files_entry() { return reinterpret_cast<void (*)()>(&cap_capped_files); }
 
 std::int64_t rows(const fs::path& db, const std::string& table) {
   mocapkf::db::Connection c(db, mocapkf::db::Connection::Mode::ReadOnly);
@@ -418,6 +433,42 @@ TEST_F(MergeTest, BadShardSetsAreClearErrorsAndLeaveTheMergedIndexAsItWas) {
   EXPECT_EQ(into_plain.code, 4);
   EXPECT_NE(into_plain.err.find("not made by 'mocapkf merge'"), std::string::npos);
   expect_error({shards[0], shards[1], plain}, "not a shard index");
+}
+
+// A full disk while the rows are copied: SQLite rolls back the merge's whole transaction by
+// itself (SQLITE_FULL on an INSERT without a statement journal), and the error reported is the
+// disk's, not "cannot rollback - no transaction is active" from a second ROLLBACK; the new file is
+// removed. With room, the same shards merge.
+TEST_F(MergeTest, AFullDiskReportsTheDiskErrorNotARollbackError) {
+  const std::vector<fs::path> shards = index_shards(kData / "cmu_mb", 2, "s");
+  const fs::path empty = dir_ / "empty.sqlite";
+  { mocapkf::db::IndexWriter w(empty); }
+  auto pages_of = [](const fs::path& db) {
+    mocapkf::db::Connection c(db, mocapkf::db::Connection::Mode::ReadOnly);
+    mocapkf::db::Statement stmt(c, "PRAGMA page_count");
+    return stmt.step() ? stmt.int64(0) : -1;
+  };
+  const std::int64_t schema_pages = pages_of(empty);  // room for the schema and one page more
+  std::string capped = "capped-";
+  capped += std::to_string(schema_pages + 1);
+  capped += ".sqlite";
+  const fs::path out = dir_ / capped;
+  ASSERT_EQ(sqlite3_auto_extension(capped_files_entry()), SQLITE_OK);
+  std::string error = "(no error)";
+  try {
+    mocapkf::db::merge_shards(out, shards);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  sqlite3_cancel_auto_extension(capped_files_entry());
+  EXPECT_NE(error.find("database or disk is full"), std::string::npos) << error;
+  EXPECT_NE(error.find(": copying "), std::string::npos) << error;  // while the rows were copied
+  EXPECT_EQ(error.find("rollback"), std::string::npos) << error;
+  EXPECT_FALSE(fs::exists(out));
+  const fs::path roomy = dir_ / "roomy.sqlite";
+  const mocapkf::db::MergeReport report = mocapkf::db::merge_shards(roomy, shards);
+  EXPECT_EQ(report.clips, rows(shards[0], "clips") + rows(shards[1], "clips"));
+  EXPECT_GT(pages_of(roomy), schema_pages + 1);
 }
 
 TEST_F(MergeTest, IndexShardRejectsBadSpecsAndForeignFilesWritingNothing) {
