@@ -4,7 +4,9 @@
 //        least-position-error set on clips of at most MAXFRAMES analysed frames)
 //   quality_eval budget FILE...                           budget vs the exact minimum K at 1 and
 //        0.5 cm (or % of height where the unit is unknown)
-//   quality_eval synth N FRAMES                           the same two on N hand-made CMU-like clips
+//   quality_eval channels FILE...                         the per-channel simplifier (Blender's
+//        Decimate) tuned to budget's 1 cm, its channel keys against whole-pose keys
+//   quality_eval synth N FRAMES                           the same three on N hand-made CMU-like clips
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -15,7 +17,10 @@
 
 #include "../tests/support/eval_clips.hpp"
 #include "analysis/analyse.hpp"
+#include "eval/angles.hpp"
+#include "eval/channel_decimate.hpp"
 #include "eval/metrics.hpp"
+#include "eval/position_error.hpp"
 #include "io/load.hpp"
 #include "keyframes/exact.hpp"
 #include "keyframes/methods.hpp"
@@ -166,6 +171,120 @@ void budget_summary(const BudgetSummary& s) {
       s.ratio.size(), quantile(s.ratio, 0.5), quantile(s.ratio, 0.9), quantile(s.ratio, 1.0), s.missed_cm);
 }
 
+// The per-channel simplifier baseline: every channel reduced on its own (eval/channel_decimate),
+// one tolerance for the rotation channels (degrees) and one for the translation channels (file
+// units), as a user sets one error margin per kind of curve. For each of a few translation
+// tolerances (shares of the target) the rotation tolerance is bisected to the largest whose
+// rebuild keeps every joint of every frame within the target (1 cm, or 1 % of height where the
+// unit is unknown); the fewest channel keys over those is the baseline's count.
+struct ChannelSummary {
+  std::vector<double> ratio_linear, ratio_moving_linear;
+};
+
+struct ChannelBaseline {
+  motion::ChannelMatrix unwrapped;
+  std::vector<eval::channel_decimate::Reduction> reductions;
+  std::vector<char> rotation, moving;
+  motion::ForwardKinematics fk;
+  motion::ClipPositions positions;
+  motion::ChannelMatrix rebuilt;
+  explicit ChannelBaseline(const Prepared& p)
+      : unwrapped(eval::unwrap_rotation_channels(p.clip)), fk(p.clip.skeleton), rebuilt(unwrapped) {
+    for (const motion::Joint& j : p.clip.skeleton.joints)
+      for (const motion::ChannelKind c : j.channels) rotation.push_back(motion::is_rotation(c) ? 1 : 0);
+    const int channels = static_cast<int>(unwrapped.cols());
+    for (int c = 0; c < channels; ++c) {
+      reductions.push_back(eval::channel_decimate::reduce(unwrapped.data() + c, p.clip.frames(), channels));
+      moving.push_back(unwrapped.col(c).maxCoeff() > unwrapped.col(c).minCoeff() ? 1 : 0);
+    }
+  }
+  // Channel keys at (rotation, translation) tolerances, and the worst joint error of the rebuild
+  // in the target's unit.
+  long long keys(double rotation_tol, double translation_tol, bool moving_only) const {
+    long long n = 0;
+    for (std::size_t c = 0; c < reductions.size(); ++c)
+      if (!moving_only || moving[c])
+        n += reductions[c].frames -
+             eval::channel_decimate::removals(reductions[c], rotation[c] ? rotation_tol : translation_tol);
+    return n;
+  }
+  double worst(const Prepared& p, double rotation_tol, double translation_tol) {
+    const int channels = static_cast<int>(unwrapped.cols());
+    for (int c = 0; c < channels; ++c) {
+      const auto& r = reductions[static_cast<std::size_t>(c)];
+      eval::channel_decimate::rebuild(
+          unwrapped.data() + c, p.clip.frames(), channels,
+          eval::channel_decimate::keys(r, rotation[static_cast<std::size_t>(c)] ? rotation_tol : translation_tol),
+          rebuilt.data() + c);
+    }
+    fk.clip(rebuilt, positions);
+    double worst = 0;
+    const Eigen::Index joints = positions.cols() / 3;
+    for (int t = 0; t < p.clip.frames(); ++t)
+      worst =
+          std::max(worst, eval::frame_position_error(positions.row(t).data(), p.positions.row(t).data(), joints).max);
+    return worst;
+  }
+};
+
+void channel_row(const Prepared& p, ChannelSummary& s) {
+  const bool cm = p.clip.skeleton.unit_to_cm > 0;
+  const double target = cm ? 1.0 / p.clip.skeleton.unit_to_cm : 0.01 * p.height;  // file units
+  ChannelBaseline base(p);
+  long long best = -1, best_moving = -1;
+  double best_rot = 0, best_trans = 0, best_worst = 0;
+  for (double share : {0.1, 0.25, 0.5, 0.75}) {
+    const double trans = share * target;
+    // Per axis each translation channel may be off by `trans`: along a chain of them, or √3 of
+    // it in 3-D, that can exceed the target alone; such a share is skipped.
+    if (!(base.worst(p, 0, trans) <= target)) continue;
+    double lo = 0, hi = 1;  // degrees; lo is always a checked feasible tolerance
+    while (hi < 1e4 && base.worst(p, hi, trans) <= target) {
+      lo = hi;
+      hi *= 2;
+    }
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      (base.worst(p, mid, trans) <= target ? lo : hi) = mid;
+    }
+    const long long n = base.keys(lo, trans, false);
+    if (best < 0 || n < best) {
+      best = n;
+      best_moving = base.keys(lo, trans, true);
+      best_rot = lo;
+      best_trans = trans;
+      best_worst = base.worst(p, lo, trans);
+    }
+  }
+  keyframes::Params params;
+  params.of<keyframes::Budget>().budget = 1.0;
+  const auto k_linear = static_cast<long long>(run("budget", p, params, nullptr).size());
+  const long long channels = p.clip.channels();
+  long long moving = 0;
+  for (char m : base.moving) moving += m;
+  s.ratio_linear.push_back(static_cast<double>(best) / static_cast<double>(k_linear * channels));
+  s.ratio_moving_linear.push_back(static_cast<double>(best_moving) / static_cast<double>(k_linear * moving));
+  std::printf("%s\t%d\t%lld\t%lld\t%.4g\t%.4g\t%.4f\t%lld\t%lld\t%lld\t%lld\t%.3f\t%.3f\n", p.name.c_str(),
+              p.clip.frames(), channels, moving, best_rot,
+              cm ? best_trans * p.clip.skeleton.unit_to_cm : 100 * best_trans / p.height,
+              cm ? best_worst * p.clip.skeleton.unit_to_cm : 100 * best_worst / p.height, best, best_moving, k_linear,
+              k_linear * channels, s.ratio_linear.back(), s.ratio_moving_linear.back());
+}
+
+void channel_header() {
+  std::printf(
+      "clip\tT\tC\tC_moving\trot_tol_deg\ttrans_tol(cm|%%h)\tpos_max(cm|%%h)\tchannel_keys\tchannel_keys_moving\t"
+      "budget_K\tK*C\tchannel/K*C\tchannel_moving/K*C_moving\n");
+}
+
+void channel_summary(const ChannelSummary& s) {
+  std::printf(
+      "# %zu clips; per-channel keys / whole-pose keys (linear budget K x channels): median %.3f, 90th %.3f; "
+      "moving channels only: median %.3f, 90th %.3f\n",
+      s.ratio_linear.size(), quantile(s.ratio_linear, 0.5), quantile(s.ratio_linear, 0.9),
+      quantile(s.ratio_moving_linear, 0.5), quantile(s.ratio_moving_linear, 0.9));
+}
+
 Prepared load(const std::string& path) {
   int first = 0;
   return Prepared(path.substr(path.find_last_of('/') + 1),
@@ -176,7 +295,9 @@ Prepared load(const std::string& path) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: quality_eval select [--exact-pos N] FILE... | budget FILE... | synth N FRAMES\n");
+    std::fprintf(
+        stderr,
+        "usage: quality_eval select [--exact-pos N] FILE... | budget FILE... | channels FILE... | synth N FRAMES\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -194,6 +315,11 @@ int main(int argc, char** argv) {
       for (int i = 0; i < n; ++i)
         budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), b);
       budget_summary(b);
+      ChannelSummary c;
+      channel_header();
+      for (int i = 0; i < n; ++i)
+        channel_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), c);
+      channel_summary(c);
       return 0;
     }
     int arg = 2;
@@ -212,6 +338,11 @@ int main(int argc, char** argv) {
       budget_header();
       for (; arg < argc; ++arg) budget_rows(load(argv[arg]), b);
       budget_summary(b);
+    } else if (mode == "channels") {
+      ChannelSummary c;
+      channel_header();
+      for (; arg < argc; ++arg) channel_row(load(argv[arg]), c);
+      channel_summary(c);
     } else {
       std::fprintf(stderr, "quality_eval: unknown mode %s\n", mode.c_str());
       return 2;

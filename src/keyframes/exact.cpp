@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "eval/angles.hpp"
 #include "eval/interpolator.hpp"
 #include "eval/position_error.hpp"
 #include "keyframes/frame_sets.hpp"
@@ -67,6 +68,43 @@ std::vector<int> least_position_error_keys(const SelectionInput& input, eval::In
       interpolator.frame(t, row.data());
       fk.frame(row.data(), positions);
       sum += eval::frame_position_error(positions, input.positions.row(t).data()).sum;
+    }
+    return sum;
+  };
+  return least_cost_keys(frames, k, longest, [&](int a, std::vector<double>& cost) {
+    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_error(a, a + static_cast<int>(len));
+  });
+}
+
+std::vector<int> least_eq2_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
+                                int max_segment) {
+  const motion::Clip& clip = input.clip;
+  const int frames = clip.frames();
+  if (k >= frames) return all_frames(frames);
+  if (k < 2) throw std::invalid_argument("least_eq2_keys: K must be at least 2");
+  const int longest = std::min(max_segment > 0 ? max_segment : frames - 1, frames - 1);
+  if (static_cast<long long>(k - 1) * longest < frames - 1)
+    throw std::invalid_argument("least_eq2_keys: segments of " + std::to_string(longest) +
+                                " frames cannot cover the clip with K = " + std::to_string(k));
+  eval::check_channel_columns(clip);
+  const bool wrap = interpolation != eval::Interpolation::Raw;
+  std::vector<char> rotation(static_cast<std::size_t>(clip.channels()), 0);
+  for (const motion::Joint& joint : clip.skeleton.joints)
+    for (std::size_t c = 0; c < joint.channels.size(); ++c)
+      rotation[static_cast<std::size_t>(joint.first_channel) + c] = wrap && motion::is_rotation(joint.channels[c]);
+  eval::Interpolator interpolator(clip, interpolation, input.key_values);
+  std::vector<double> row(static_cast<std::size_t>(clip.channels()));
+  auto segment_error = [&](int a, int b) {
+    interpolator.set_segment(a, b);
+    double sum = 0.0;
+    for (int t = a + 1; t < b; ++t) {
+      interpolator.frame(t, row.data());
+      const double* original = clip.values.row(t).data();
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        const double d = row[c] - original[c];
+        const double e = rotation[c] ? eval::wrap_degrees(d) : d;
+        sum += e * e;
+      }
     }
     return sum;
   };

@@ -40,7 +40,8 @@ struct Grid {
   double cost(int i, int l) const { return table[static_cast<std::size_t>(i) * window + (l - 1)]; }
 };
 
-Grid make_grid(const SegmentCosts& cost, int k, int stride) {
+template <class Cost>
+Grid make_grid(const Cost& cost, int k, int stride) {
   Grid g;
   g.frames = cost.frames();
   g.stride = stride;
@@ -121,7 +122,8 @@ std::vector<int> penalised_dp(const Grid& g, double lambda) {
 // For many keys the layered DP's k · M · window grows as k²: instead the penalty per key
 // (Lagrange multiplier) is bisected until the penalised DP keeps at least k keys and as few as
 // it can, and the surplus keys are dropped one by one, each time the one whose removal costs least.
-std::vector<int> lagrangian_dp(const SegmentCosts& cost, const Grid& g, int k) {
+template <class Cost>
+std::vector<int> lagrangian_dp(const Cost& cost, const Grid& g, int k) {
   double lo = 0.0;  // every grid point: at least k keys (the grid has ≥ k points)
   double hi = 1.0;
   for (int i = 0; i < 200 && static_cast<int>(penalised_dp(g, hi).size()) > k; ++i) hi *= 4.0;
@@ -150,6 +152,89 @@ std::vector<int> lagrangian_dp(const SegmentCosts& cost, const Grid& g, int k) {
     best.erase(best.begin() + static_cast<std::ptrdiff_t>(drop));
   }
   return best;
+}
+
+template <class Cost>
+double sum_of_segments(const Cost& cost, const std::vector<int>& keys) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < keys.size(); ++i) total += cost(keys[i - 1], keys[i]);
+  return total;
+}
+
+template <class Cost>
+bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int stride) {
+  const int count = static_cast<int>(keys.size());
+  const int frames = cost.frames();
+  if (count < 3 || stride < 1 || radius < stride) return false;
+  const int steps = radius / stride;
+  const int choices = 2 * steps + 1;
+  const auto width = static_cast<std::size_t>(choices);
+  // Choice j of key i is keys[i] + (j − steps) · stride; -1 marks one off the clip's inner frames.
+  std::vector<int> position(static_cast<std::size_t>(count) * width, -1);
+  std::vector<double> f(position.size(), kInf);
+  std::vector<int> parent(position.size(), -1);
+  position[static_cast<std::size_t>(steps)] = keys.front();
+  f[static_cast<std::size_t>(steps)] = 0.0;
+  for (int i = 1; i + 1 < count; ++i)
+    for (int j = 0; j < choices; ++j) {
+      const int p = keys[static_cast<std::size_t>(i)] + (j - steps) * stride;
+      if (p >= 1 && p <= frames - 2) position[static_cast<std::size_t>(i) * width + j] = p;
+    }
+  position[static_cast<std::size_t>(count - 1) * width + steps] = keys.back();
+
+  for (int i = 1; i < count; ++i) {
+    const std::size_t here = static_cast<std::size_t>(i) * width;
+    const std::size_t before = here - width;
+    for (int j = 0; j < choices; ++j) {
+      const int p = position[here + j];
+      if (p < 0) continue;
+      double best = kInf;
+      int from = -1;
+      for (int q = 0; q < choices; ++q) {
+        const int pq = position[before + q];
+        const double fq = f[before + q];
+        if (pq < 0 || pq >= p || !(fq < kInf)) continue;
+        const double v = fq + cost(pq, p);
+        if (v < best) {
+          best = v;
+          from = q;
+        }
+      }
+      f[here + j] = best;
+      parent[here + j] = from;
+    }
+  }
+  const std::size_t last = static_cast<std::size_t>(count - 1) * width + steps;
+  // Accept only a real gain, so rounding cannot make keys wander back and forth.
+  const double current = sum_of_segments(cost, keys);
+  if (!(f[last] < current - 1e-12 * std::max(1.0, current))) return false;
+  int j = steps;
+  for (int i = count - 1; i >= 1; --i) {
+    const std::size_t at = static_cast<std::size_t>(i) * width + j;
+    keys[static_cast<std::size_t>(i)] = position[at];
+    j = parent[at];
+  }
+  return true;
+}
+
+template <class Cost>
+std::vector<int> select_keys(const Cost& cost, int k) {
+  const int frames = cost.frames();
+  if (frames < 1) throw std::invalid_argument("nearopt: the clip has no frames");
+  if (k >= frames) return all_frames(frames);
+  if (k < 2) throw std::invalid_argument("nearopt: K = " + std::to_string(k) + " is below 2");
+  if (k == 2) return {0, frames - 1};
+  const double mean_gap = static_cast<double>(frames - 1) / (k - 1);
+  const int stride = std::max(1, static_cast<int>(mean_gap / 3.0));
+  const Grid grid = make_grid(cost, k, stride);
+  // The layered DP is exact on the grid; past about 200 additions per frame (many keys) the
+  // penalised one does the same job in O(M · window) per penalty tried.
+  const bool layered = static_cast<double>(k) * grid.points * grid.window <= 200.0 * frames;
+  std::vector<int> keys = layered ? layered_dp(grid, k) : lagrangian_dp(cost, grid, k);
+  for (int g = stride / 2; g >= 1; g /= 2) refine_band(cost, keys, 2 * g, g);
+  for (int sweep = 0; sweep < 4 && refine_band(cost, keys, 2, 1); ++sweep) {
+  }
+  return keys;
 }
 
 }  // namespace
@@ -237,85 +322,16 @@ double SegmentCosts::operator()(int a, int b) const {
   return std::max(0.0, squares + cross);
 }
 
-double total_cost(const SegmentCosts& cost, const std::vector<int>& keys) {
-  double total = 0.0;
-  for (std::size_t i = 1; i < keys.size(); ++i) total += cost(keys[i - 1], keys[i]);
-  return total;
-}
-
+double total_cost(const SegmentCosts& cost, const std::vector<int>& keys) { return sum_of_segments(cost, keys); }
+double total_cost(const HermiteSegmentCosts& cost, const std::vector<int>& keys) { return sum_of_segments(cost, keys); }
 bool band_refine(const SegmentCosts& cost, std::vector<int>& keys, int radius, int stride) {
-  const int count = static_cast<int>(keys.size());
-  const int frames = cost.frames();
-  if (count < 3 || stride < 1 || radius < stride) return false;
-  const int steps = radius / stride;
-  const int choices = 2 * steps + 1;
-  const auto width = static_cast<std::size_t>(choices);
-  // Choice j of key i is keys[i] + (j − steps) · stride; -1 marks one off the clip's inner frames.
-  std::vector<int> position(static_cast<std::size_t>(count) * width, -1);
-  std::vector<double> f(position.size(), kInf);
-  std::vector<int> parent(position.size(), -1);
-  position[static_cast<std::size_t>(steps)] = keys.front();
-  f[static_cast<std::size_t>(steps)] = 0.0;
-  for (int i = 1; i + 1 < count; ++i)
-    for (int j = 0; j < choices; ++j) {
-      const int p = keys[static_cast<std::size_t>(i)] + (j - steps) * stride;
-      if (p >= 1 && p <= frames - 2) position[static_cast<std::size_t>(i) * width + j] = p;
-    }
-  position[static_cast<std::size_t>(count - 1) * width + steps] = keys.back();
-
-  for (int i = 1; i < count; ++i) {
-    const std::size_t here = static_cast<std::size_t>(i) * width;
-    const std::size_t before = here - width;
-    for (int j = 0; j < choices; ++j) {
-      const int p = position[here + j];
-      if (p < 0) continue;
-      double best = kInf;
-      int from = -1;
-      for (int q = 0; q < choices; ++q) {
-        const int pq = position[before + q];
-        const double fq = f[before + q];
-        if (pq < 0 || pq >= p || !(fq < kInf)) continue;
-        const double v = fq + cost(pq, p);
-        if (v < best) {
-          best = v;
-          from = q;
-        }
-      }
-      f[here + j] = best;
-      parent[here + j] = from;
-    }
-  }
-  const std::size_t last = static_cast<std::size_t>(count - 1) * width + steps;
-  // Accept only a real gain, so rounding cannot make keys wander back and forth.
-  const double current = total_cost(cost, keys);
-  if (!(f[last] < current - 1e-12 * std::max(1.0, current))) return false;
-  int j = steps;
-  for (int i = count - 1; i >= 1; --i) {
-    const std::size_t at = static_cast<std::size_t>(i) * width + j;
-    keys[static_cast<std::size_t>(i)] = position[at];
-    j = parent[at];
-  }
-  return true;
+  return refine_band(cost, keys, radius, stride);
 }
-
-std::vector<int> select(const SegmentCosts& cost, int k) {
-  const int frames = cost.frames();
-  if (frames < 1) throw std::invalid_argument("nearopt: the clip has no frames");
-  if (k >= frames) return all_frames(frames);
-  if (k < 2) throw std::invalid_argument("nearopt: K = " + std::to_string(k) + " is below 2");
-  if (k == 2) return {0, frames - 1};
-  const double mean_gap = static_cast<double>(frames - 1) / (k - 1);
-  const int stride = std::max(1, static_cast<int>(mean_gap / 3.0));
-  const Grid grid = make_grid(cost, k, stride);
-  // The layered DP is exact on the grid; past about 200 additions per frame (many keys) the
-  // penalised one does the same job in O(M · window) per penalty tried.
-  const bool layered = static_cast<double>(k) * grid.points * grid.window <= 200.0 * frames;
-  std::vector<int> keys = layered ? layered_dp(grid, k) : lagrangian_dp(cost, grid, k);
-  for (int g = stride / 2; g >= 1; g /= 2) band_refine(cost, keys, 2 * g, g);
-  for (int sweep = 0; sweep < 4 && band_refine(cost, keys, 2, 1); ++sweep) {
-  }
-  return keys;
+bool band_refine(const HermiteSegmentCosts& cost, std::vector<int>& keys, int radius, int stride) {
+  return refine_band(cost, keys, radius, stride);
 }
+std::vector<int> select(const SegmentCosts& cost, int k) { return select_keys(cost, k); }
+std::vector<int> select(const HermiteSegmentCosts& cost, int k) { return select_keys(cost, k); }
 
 std::vector<double> position_weights(const motion::Skeleton& skeleton, const motion::ClipPositions& positions) {
   const int joints = static_cast<int>(skeleton.joints.size());
