@@ -11,6 +11,7 @@
 #include "eval/interpolator.hpp"
 #include "eval/position_error.hpp"
 #include "keyframes/frame_sets.hpp"
+#include "keyframes/least_eq2.hpp"
 #include "keyframes/optimal.hpp"
 #include "keyframes/segment_check.hpp"
 

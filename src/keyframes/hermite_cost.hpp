@@ -67,3 +67,10 @@ class HermiteSegmentCosts {
 };
 
 }  // namespace mocapkf::keyframes
+
+// 'nearopt''s steps (nearopt.hpp) over this cost, for --interp cubic; defined in nearopt.cpp.
+namespace mocapkf::keyframes::nearopt {
+double total_cost(const HermiteSegmentCosts& cost, const std::vector<int>& keys);
+std::vector<int> select(const HermiteSegmentCosts& cost, int k);
+bool band_refine(const HermiteSegmentCosts& cost, std::vector<int>& keys, int radius, int stride);
+}  // namespace mocapkf::keyframes::nearopt

@@ -20,6 +20,7 @@
 #include "eval/angles.hpp"
 #include "eval/interpolator.hpp"
 #include "keyframes/frame_sets.hpp"
+#include "keyframes/hermite_cost.hpp"
 
 namespace mocapkf::keyframes::nearopt {
 

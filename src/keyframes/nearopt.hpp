@@ -7,7 +7,6 @@
 
 #include <Eigen/Core>
 
-#include "keyframes/hermite_cost.hpp"
 #include "keyframes/method.hpp"
 #include "motion/clip.hpp"
 #include "motion/fk.hpp"
@@ -55,25 +54,19 @@ class SegmentCosts {
   std::vector<double> sum_xx_;  // [i]: Σ_{s < i} Σ_c x(s, c)²
 };
 
-// Under --interp cubic the segment cost is keyframes::HermiteSegmentCosts (hermite_cost.hpp),
-// the same O(C) from prefix sums; every step below takes either.
-
 // Σ of cost over the segments between consecutive keys.
 double total_cost(const SegmentCosts& cost, const std::vector<int>& keys);
-double total_cost(const HermiteSegmentCosts& cost, const std::vector<int>& keys);
 
 // Exactly k keys (sorted, unique, 0 and T − 1 included; every frame when k ≥ T) of near-least
 // total cost: the exact DP over a grid of stride ≈ a third of the mean gap, then band_refine at
 // halving strides down to 1, then band_refine(radius 2, stride 1) until nothing moves.
 // Throws std::invalid_argument for k < 2 (with T ≥ 2).
 std::vector<int> select(const SegmentCosts& cost, int k);
-std::vector<int> select(const HermiteSegmentCosts& cost, int k);
 
 // One banded DP: key i (inner keys only) may move to keys[i] + j · stride for |j · stride| ≤
 // radius, all keys at once, and the least-cost set of such moves is taken (ties: no move). The
 // current set is one of the choices, so the result is never worse. Returns true if any key moved.
 bool band_refine(const SegmentCosts& cost, std::vector<int>& keys, int radius, int stride);
-bool band_refine(const HermiteSegmentCosts& cost, std::vector<int>& keys, int radius, int stride);
 
 // Per channel, the weight that turns a squared channel error into the squared joint-position
 // error it causes, averaged over the skeleton's joints (the position-error setting): 1 for a

@@ -11,6 +11,7 @@
 #include "eval/metrics.hpp"
 #include "keyframes/exact.hpp"
 #include "keyframes/hermite_cost.hpp"
+#include "keyframes/least_eq2.hpp"
 #include "keyframes/methods.hpp"
 #include "keyframes/nearopt.hpp"
 #include "keyframes/optimal.hpp"
