@@ -90,8 +90,9 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
   cmd->add_option("--k", cli.options.params.k, "Exactly this many key frames (default: the amplitude method's own K)")
       ->check(CLI::Range(2, 1 << 30));
   cmd->add_option("--interp", cli.interp,
-                  "Reconstruction: linear (unwrapped), slerp, or raw (the stored values as they are, no unwrapping)")
-      ->check(CLI::IsMember({"linear", "slerp", "raw"}))
+                  "Reconstruction: linear (unwrapped), slerp, raw (the stored values as they are, no unwrapping), or "
+                  "cubic (Hermite curves with fitted tangents, docs/animation.md)")
+      ->check(CLI::IsMember({"linear", "slerp", "raw", "cubic"}))
       ->capture_default_str();
   FlagBinder binder{cmd, {}};
   keyframes::for_each_field(cli.options.params, [&](const keyframes::MethodInfo& method, auto field) {
@@ -106,7 +107,7 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
 
 void finish_analysis_options(AnalysisCli& cli, const std::vector<std::string>& methods) {
   if (!eval::parse_interpolation(cli.interp, cli.options.params.interpolation))
-    throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
+    throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
   if (methods.empty()) throw CLI::ValidationError("name at least one key-frame method");
   try {
     keyframes::validate_settings(cli.options.params);

@@ -9,24 +9,40 @@ namespace mocapkf::eval {
 
 namespace {
 
-Eigen::Quaterniond channel_quaternion(const std::array<int, 3>& columns, motion::EulerOrder order, const double* row) {
-  Eigen::Vector3d radians;
-  for (int i = 0; i < 3; ++i) radians[i] = motion::deg_to_rad(row[columns[static_cast<std::size_t>(i)]]);
-  return motion::euler_to_quaternion(radians, order);
-}
-
 // `degrees` moved by whole turns to the value nearest `reference`.
 double nearest_turn(double degrees, double reference) {
   return degrees + 360.0 * std::round((reference - degrees) / 360.0);
 }
 
-}  // namespace
-
-KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_)
-    : interpolation(interpolation_),
-      values(interpolation_ == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)) {}
-
-namespace {
+// The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
+// them (the channels' own curves). Every rotation has a second Euler triple: (t0 + π, π − t1,
+// t2 + π) for Tait-Bryan orders, (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole
+// turns nearest the estimate, keep the closer, so the curve stays on the branch the file's curves use.
+void set_euler(const RotationTrack& s, const Eigen::Quaterniond& q, double* out) {
+  const Eigen::Vector3d e = motion::quaternion_to_euler(q, s.order);
+  const bool proper = s.order.axes[0] == s.order.axes[2];
+  const std::array<Eigen::Vector3d, 2> candidates{
+      Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),
+      Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0,
+                      proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
+                      motion::rad_to_deg(e[2]) + 180.0)};
+  Eigen::Vector3d best;
+  double best_distance = 0.0;
+  for (std::size_t k = 0; k < candidates.size(); ++k) {
+    Eigen::Vector3d v;
+    double distance = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double estimate = out[s.columns[static_cast<std::size_t>(i)]];
+      v[i] = nearest_turn(candidates[k][i], estimate);
+      distance += (v[i] - estimate) * (v[i] - estimate);
+    }
+    if (k == 0 || distance < best_distance) {
+      best = v;
+      best_distance = distance;
+    }
+  }
+  for (int i = 0; i < 3; ++i) out[s.columns[static_cast<std::size_t>(i)]] = best[i];
+}
 
 bool fits(const KeyValues* shared, const motion::Clip& clip, Interpolation interpolation) {
   return shared && shared->interpolation == interpolation && shared->values.rows() == clip.values.rows() &&
@@ -35,37 +51,48 @@ bool fits(const KeyValues* shared, const motion::Clip& clip, Interpolation inter
 
 }  // namespace
 
+KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_)
+    : interpolation(interpolation_),
+      values(interpolation_ == Interpolation::Raw ? clip.values : unwrap_rotation_channels(clip)),
+      rotations(interpolation_ == Interpolation::Cubic
+                    ? rotation_track_values(rotation_tracks(clip.skeleton, true), values)
+                    : motion::ChannelMatrix()) {}
+
 Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation, const KeyValues* shared)
-    : values_(fits(shared, clip, interpolation) ? &shared->values : &owned_),
-      owned_(values_ == &owned_ ? KeyValues(clip, interpolation).values : motion::ChannelMatrix()) {
-  if (interpolation != Interpolation::Slerp) return;
-  for (const motion::Joint& joint : clip.skeleton.joints) {
-    if (joint.rotation_order.size() != 3 || joint.rotation_channel_count() != 3) continue;
-    SlerpJoint s;
-    bool valid = true;
-    for (std::size_t i = 0; i < 3; ++i) {
-      const std::uint8_t index = joint.rotation_order[i];
-      if (index >= joint.channels.size() || !motion::is_rotation(joint.channels[index])) valid = false;
-      if (!valid) break;
-      s.columns[i] = joint.first_channel + index;
-      s.order.axes[i] = motion::axis_of(joint.channels[index]);
-    }
-    // Two equal neighbouring axes (X X Y) are no Euler order: such a joint stays linear.
-    if (!valid || s.order.axes[0] == s.order.axes[1] || s.order.axes[1] == s.order.axes[2]) continue;
-    slerp_joints_.push_back(s);
+    : interpolation_(interpolation) {
+  if (!fits(shared, clip, interpolation)) {
+    owned_.emplace(clip, interpolation);
+    shared = &*owned_;
   }
-  qa_.resize(slerp_joints_.size());
-  qb_.resize(slerp_joints_.size());
-  arc_.resize(slerp_joints_.size());
-  arc_sin_.resize(slerp_joints_.size());
+  values_ = &shared->values;
+  rotations_ = &shared->rotations;
+  if (interpolation == Interpolation::Slerp) {
+    tracks_ = rotation_tracks(clip.skeleton, false);
+    qa_.resize(tracks_.size());
+    qb_.resize(tracks_.size());
+    arc_.resize(tracks_.size());
+    arc_sin_.resize(tracks_.size());
+  } else if (interpolation == Interpolation::Cubic) {
+    tracks_ = rotation_tracks(clip.skeleton, true);
+    const auto channels = static_cast<std::size_t>(values_->cols());
+    const auto components = static_cast<std::size_t>(track_components(tracks_));
+    channel_m0_.resize(channels);
+    channel_m1_.resize(channels);
+    for (std::vector<double>* v : {&rotation_p0_, &rotation_p1_, &rotation_m0_, &rotation_m1_}) v->resize(components);
+  }
 }
 
 void Interpolator::set_segment(int a, int b) {
   a_ = a;
   b_ = b;
-  for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
-    qa_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, values_->row(a).data());
-    qb_[j] = channel_quaternion(slerp_joints_[j].columns, slerp_joints_[j].order, values_->row(b).data());
+  if (interpolation_ == Interpolation::Slerp) set_slerp_segment();
+  if (interpolation_ == Interpolation::Cubic) set_cubic_segment();
+}
+
+void Interpolator::set_slerp_segment() {
+  for (std::size_t j = 0; j < tracks_.size(); ++j) {
+    track_rotation(tracks_[j], values_->row(a_).data(), qa_[j].coeffs().data());
+    track_rotation(tracks_[j], values_->row(b_).data(), qb_[j].coeffs().data());
     double cosine = qa_[j].dot(qb_[j]);
     if (cosine < 0.0) {
       qb_[j].coeffs() = -qb_[j].coeffs();
@@ -74,6 +101,61 @@ void Interpolator::set_segment(int a, int b) {
     arc_[j] = std::acos(std::min(1.0, cosine));
     arc_sin_[j] = std::sin(arc_[j]);
   }
+}
+
+void Interpolator::set_cubic_segment() {
+  weights_.set_length(b_ - a_);
+  const std::size_t channels = channel_m0_.size();
+  const std::size_t components = rotation_m0_.size();
+  // The weighted sums of the interior frames, row by row (rows are contiguous).
+  std::fill(channel_m0_.begin(), channel_m0_.end(), 0.0);
+  std::fill(channel_m1_.begin(), channel_m1_.end(), 0.0);
+  std::fill(rotation_m0_.begin(), rotation_m0_.end(), 0.0);
+  std::fill(rotation_m1_.begin(), rotation_m1_.end(), 0.0);
+  for (int t = a_ + 1; t < b_; ++t) {
+    const double w0 = weights_.w0()[t - a_ - 1];
+    const double w1 = weights_.w1()[t - a_ - 1];
+    const double* __restrict v = values_->row(t).data();
+    double* __restrict y0 = channel_m0_.data();
+    double* __restrict y1 = channel_m1_.data();
+    for (std::size_t c = 0; c < channels; ++c) {
+      y0[c] += w0 * v[c];
+      y1[c] += w1 * v[c];
+    }
+    const double* __restrict r = rotations_->row(t).data();
+    double* __restrict z0 = rotation_m0_.data();
+    double* __restrict z1 = rotation_m1_.data();
+    for (std::size_t k = 0; k < components; ++k) {
+      z0[k] += w0 * r[k];
+      z1[k] += w1 * r[k];
+    }
+  }
+  const double* va = values_->row(a_).data();
+  const double* vb = values_->row(b_).data();
+  for (std::size_t c = 0; c < channels; ++c)
+    weights_.tangents(va[c], vb[c], channel_m0_[c], channel_m1_[c], channel_m0_[c], channel_m1_[c]);
+  if (components == 0) return;
+  const double* ra = rotations_->row(a_).data();
+  const double* rb = rotations_->row(b_).data();
+  for (const RotationTrack& track : tracks_) {
+    // The second key on the first one's side: the interior frames follow the first key's side
+    // (rotations_ is continuous in time), so the fit sees one smooth curve.
+    double dot = 0.0;
+    for (int i = 0; i < track.size(); ++i) dot += ra[track.first + i] * rb[track.first + i];
+    const double sign = dot < 0.0 ? -1.0 : 1.0;
+    for (int i = 0; i < track.size(); ++i) {
+      const auto k = static_cast<std::size_t>(track.first + i);
+      rotation_p0_[k] = ra[k];
+      rotation_p1_[k] = sign * rb[k];
+      weights_.tangents(rotation_p0_[k], rotation_p1_[k], rotation_m0_[k], rotation_m1_[k], rotation_m0_[k],
+                        rotation_m1_[k]);
+    }
+  }
+}
+
+Interpolator::CubicSegment Interpolator::cubic_segment() const {
+  return {channel_m0_.data(),  channel_m1_.data(),  rotation_p0_.data(),
+          rotation_p1_.data(), rotation_m0_.data(), rotation_m1_.data()};
 }
 
 void Interpolator::frame(int t, double* out) const {
@@ -85,11 +167,14 @@ void Interpolator::frame(int t, double* out) const {
     for (Eigen::Index c = 0; c < channels; ++c) out[c] = r[c];
     return;
   }
+  if (interpolation_ == Interpolation::Cubic) {
+    cubic_frame(t, out);
+    return;
+  }
   const double w = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
   for (Eigen::Index c = 0; c < channels; ++c) out[c] = (1.0 - w) * ra[c] + w * rb[c];
 
-  for (std::size_t j = 0; j < slerp_joints_.size(); ++j) {
-    const SlerpJoint& s = slerp_joints_[j];
+  for (std::size_t j = 0; j < tracks_.size(); ++j) {
     Eigen::Quaterniond q;
     if (arc_sin_[j] > 1e-9) {
       const double wa = std::sin((1.0 - w) * arc_[j]) / arc_sin_[j];
@@ -98,32 +183,44 @@ void Interpolator::frame(int t, double* out) const {
     } else {  // (nearly) the same rotation at both keys: the chord is the arc
       q.coeffs() = (1.0 - w) * qa_[j].coeffs() + w * qb_[j].coeffs();
     }
-    const Eigen::Vector3d e = motion::quaternion_to_euler(q, s.order);
-    // Every rotation has a second Euler triple: (t0 + π, π − t1, t2 + π) for Tait-Bryan orders,
-    // (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole turns nearest the linear estimate
-    // (out[]), keep the closer, so the curve stays on the branch the file's curves use.
-    const bool proper = s.order.axes[0] == s.order.axes[2];
-    const std::array<Eigen::Vector3d, 2> candidates{
-        Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),
-        Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0,
-                        proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
-                        motion::rad_to_deg(e[2]) + 180.0)};
-    Eigen::Vector3d best;
-    double best_distance = 0.0;
-    for (std::size_t k = 0; k < candidates.size(); ++k) {
-      Eigen::Vector3d v;
-      double distance = 0.0;
-      for (int i = 0; i < 3; ++i) {
-        const double linear = out[s.columns[static_cast<std::size_t>(i)]];
-        v[i] = nearest_turn(candidates[k][i], linear);
-        distance += (v[i] - linear) * (v[i] - linear);
-      }
-      if (k == 0 || distance < best_distance) {
-        best = v;
-        best_distance = distance;
+    set_euler(tracks_[j], q, out);
+  }
+}
+
+void Interpolator::cubic_frame(int t, double* out) const {
+  const std::size_t channels = channel_m0_.size();
+  const double s = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
+  const HermiteBasis h = hermite_basis(s);
+  const double* ra = values_->row(a_).data();
+  const double* rb = values_->row(b_).data();
+  for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+  for (const RotationTrack& track : tracks_) {
+    std::array<double, 4> q{};
+    double norm = 0.0;
+    for (int i = 0; i < track.size(); ++i) {
+      const auto k = static_cast<std::size_t>(track.first + i);
+      q[static_cast<std::size_t>(i)] = hermite(h, rotation_p0_[k], rotation_m0_[k], rotation_p1_[k], rotation_m1_[k]);
+      norm += q[static_cast<std::size_t>(i)] * q[static_cast<std::size_t>(i)];
+    }
+    if (!(norm > 1e-24)) {
+      // Tangents so wild the curve passes through zero: the chord instead (the keys are on one
+      // side, so it is at least 1/√2 long).
+      norm = 0.0;
+      for (int i = 0; i < track.size(); ++i) {
+        const auto k = static_cast<std::size_t>(track.first + i);
+        q[static_cast<std::size_t>(i)] = (1.0 - s) * rotation_p0_[k] + s * rotation_p1_[k];
+        norm += q[static_cast<std::size_t>(i)] * q[static_cast<std::size_t>(i)];
       }
     }
-    for (int i = 0; i < 3; ++i) out[s.columns[static_cast<std::size_t>(i)]] = best[i];
+    if (track.kind == RotationTrack::Kind::Axis) {
+      const double degrees = motion::rad_to_deg(2.0 * std::atan2(q[1], q[0]));
+      out[track.columns[0]] = nearest_turn(degrees, out[track.columns[0]]);
+      continue;
+    }
+    const double inverse = 1.0 / std::sqrt(norm);
+    Eigen::Quaterniond rotation;
+    rotation.coeffs() << q[0] * inverse, q[1] * inverse, q[2] * inverse, q[3] * inverse;
+    set_euler(track, rotation, out);
   }
 }
 

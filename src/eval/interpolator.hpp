@@ -1,12 +1,14 @@
 #pragma once
 // One frame rebuilt from the two key frames around it; shared by reconstruct(), measure() and the
 // budget selector so all three see bit-identical values.
-#include <array>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Geometry>
 
+#include "eval/hermite.hpp"
 #include "eval/reconstruct.hpp"
+#include "eval/rotation_tracks.hpp"
 #include "motion/clip.hpp"
 
 namespace mocapkf::eval {
@@ -18,6 +20,9 @@ struct KeyValues {
   KeyValues(const motion::Clip& clip, Interpolation interpolation);
   Interpolation interpolation;
   motion::ChannelMatrix values;
+  // Cubic: every frame's rotation tracks (rotation_track_values of rotation_tracks(skeleton, true)),
+  // what their tangents are fitted to; empty otherwise.
+  motion::ChannelMatrix rotations;
 };
 
 class Interpolator {
@@ -29,30 +34,56 @@ class Interpolator {
   Interpolator(const Interpolator&) = delete;
   Interpolator& operator=(const Interpolator&) = delete;
 
-  // Selects the key frames a < b whose frames in between come next (slerp: their quaternions).
+  // Selects the key frames a < b whose frames in between come next (slerp: their quaternions;
+  // cubic: the tangents fitted to frames a … b, O((b − a) · (C + R))).
   void set_segment(int a, int b);
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
 
   // The clip's values with rotation channels unwrapped along time (Raw: as stored): what a key frame holds.
   const motion::ChannelMatrix& unwrapped() const { return *values_; }
+  // Cubic: every frame's rotation tracks (KeyValues::rotations); empty otherwise.
+  const motion::ChannelMatrix& rotations() const { return *rotations_; }
+
+  // Cubic: the current segment's curves. Per channel c, the Hermite from unwrapped()(a, c) to
+  // unwrapped()(b, c) with tangents channel_m0[c], channel_m1[c]; per rotation track (tracks()),
+  // components k = first … first + size − 1 from rotation_p0[k] to rotation_p1[k] (p1 on p0's side
+  // of the sphere) with tangents rotation_m0[k], rotation_m1[k], normalised. Tangents are per unit
+  // of s = (t − a) / (b − a). A channel that belongs to a rotation track takes its value from the
+  // track; its own curve only picks which of the rotation's Euler triples (in whole turns) it gets.
+  struct CubicSegment {
+    const double* channel_m0;
+    const double* channel_m1;
+    const double* rotation_p0;
+    const double* rotation_p1;
+    const double* rotation_m0;
+    const double* rotation_m1;
+  };
+  CubicSegment cubic_segment() const;
+  // The rotation tracks rebuilt on a sphere: slerp's quaternions, or cubic's quaternion and axis tracks.
+  const std::vector<RotationTrack>& tracks() const { return tracks_; }
 
  private:
-  // A joint with exactly three rotation channels about valid Euler axes: slerped.
-  struct SlerpJoint {
-    std::array<int, 3> columns{};  // value columns in rotation_order
-    motion::EulerOrder order;
-  };
+  void set_slerp_segment();
+  void set_cubic_segment();
+  void cubic_frame(int t, double* out) const;
 
-  const motion::ChannelMatrix* values_;  // owned_ or the shared KeyValues (decided first)
-  motion::ChannelMatrix owned_;          // empty when the values are shared
-  std::vector<SlerpJoint> slerp_joints_;
+  Interpolation interpolation_;
+  std::optional<KeyValues> owned_;          // when no shared KeyValues fits
+  const motion::ChannelMatrix* values_;     // owned_ or the shared KeyValues' values
+  const motion::ChannelMatrix* rotations_;  // owned_ or the shared KeyValues' rotations (cubic)
+  std::vector<RotationTrack> tracks_;
   int a_ = 0;
   int b_ = 0;
-  // Per slerp joint, the current segment's key rotations (qb_ on qa_'s side of the sphere, so the
+  // Slerp, per track: the current segment's key rotations (qb_ on qa_'s side of the sphere, so the
   // arc is the shorter one) and the arc's angle and sine: per frame only two sines remain.
   std::vector<Eigen::Quaterniond> qa_, qb_;
   std::vector<double> arc_, arc_sin_;
+  // Cubic: the least-squares weights of the current length, the channels' tangents (C each) and
+  // the rotation tracks' key components and tangents (R each).
+  TangentWeights weights_;
+  std::vector<double> channel_m0_, channel_m1_;
+  std::vector<double> rotation_p0_, rotation_p1_, rotation_m0_, rotation_m1_;
 };
 
 }  // namespace mocapkf::eval

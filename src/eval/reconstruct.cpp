@@ -9,6 +9,7 @@ std::string_view to_string(Interpolation interpolation) {
   switch (interpolation) {
     case Interpolation::Slerp: return "slerp";
     case Interpolation::Raw: return "raw";
+    case Interpolation::Cubic: return "cubic";
     case Interpolation::Linear: break;
   }
   return "linear";
@@ -25,6 +26,10 @@ bool parse_interpolation(std::string_view text, Interpolation& out) {
   }
   if (text == "raw") {
     out = Interpolation::Raw;
+    return true;
+  }
+  if (text == "cubic") {
+    out = Interpolation::Cubic;
     return true;
   }
   return false;

@@ -8,16 +8,19 @@
 namespace mocapkf::eval {
 
 // Raw: the literal reading of the paper (docs/table3.md): linear in the stored values, no
-// unwrapping, and eq. 2 without the wrapped difference.
-enum class Interpolation { Linear, Slerp, Raw };
-std::string_view to_string(Interpolation interpolation);  // "linear", "slerp", "raw"
+// unwrapping, and eq. 2 without the wrapped difference. Cubic: the fitted Hermite curves of
+// docs/animation.md.
+enum class Interpolation { Linear, Slerp, Raw, Cubic };
+std::string_view to_string(Interpolation interpolation);  // "linear", "slerp", "raw", "cubic"
 bool parse_interpolation(std::string_view text, Interpolation& out);
 
 // T × C channel values rebuilt from `keys` (sorted, unique, first 0 and last T − 1).
 // Linear: per channel, linear in time between the surrounding key frames; rotation channels are
 // unwrapped first so a 179° → −179° step is 2°. Slerp: each joint's rotation (3 channels) as a
 // quaternion, spherical interpolation, back to the joint's Euler order; positions linear. Raw:
-// linear in the stored values as they are (a 179° → −179° step is a 358° sweep). `shared`: the
+// linear in the stored values as they are (a 179° → −179° step is a 358° sweep). Cubic: between
+// two keys a cubic Hermite curve with tangents fitted by least squares to the segment's frames,
+// on each joint's quaternion (normalised) and per position channel (eval/hermite.hpp). `shared`: the
 // clip's KeyValues for this interpolation if the caller has them (eval/interpolator.hpp).
 struct KeyValues;
 motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation,

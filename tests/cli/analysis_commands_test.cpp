@@ -76,6 +76,34 @@ TEST(ExtractCli, ABrokenFileIsExitOneNamingFileAndLine) {
   EXPECT_EQ(run_cli({"extract", kRun, "--method", "no-such-method"}).exit_code, 2);
 }
 
+TEST(ExtractCli, EveryMethodMeasuredUnderCubic) {
+  // DAZ: unit unknown, so budget's tolerance is 1 % of the height (pos_max).
+  for (const char* method : {"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal", "budget",
+                             "budget-exact"}) {
+    const auto r = run_cli({"extract", kRun, "--method", method, "--interp", "cubic", "--json"});
+    ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(std::isfinite(j["pos_max"].get<double>())) << method;
+    EXPECT_GE(j["k"].get<int>(), 2) << method;
+    if (std::string(method).rfind("budget", 0) == 0) EXPECT_LE(j["pos_max"].get<double>(), 1.0) << method;
+  }
+  // The same keys rebuild closer under cubic than linear.
+  const auto linear = nlohmann::json::parse(run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--json"}).out);
+  const auto cubic = nlohmann::json::parse(
+      run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--interp", "cubic", "--json"}).out);
+  EXPECT_EQ(linear["keyframes"], cubic["keyframes"]);
+  EXPECT_LT(cubic["pos_mean"].get<double>(), linear["pos_mean"].get<double>());
+  // budget keeps fewer keys for the same tolerance.
+  const auto budget_linear = nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--json"}).out);
+  const auto budget_cubic =
+      nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--interp", "cubic", "--json"}).out);
+  EXPECT_LT(budget_cubic["k"].get<int>(), budget_linear["k"].get<int>());
+  const auto compare = run_cli({"compare", kRun, "--k", "6", "--interp", "cubic", "--json"});
+  ASSERT_EQ(compare.exit_code, 0) << compare.err;
+  for (const auto& m : nlohmann::json::parse(compare.out)["methods"])
+    EXPECT_TRUE(std::isfinite(m["pos_max"].get<double>())) << m["method"];
+}
+
 TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
   const auto r = run_cli({"compare", kRun, kJog, "--k", "6", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;

@@ -523,7 +523,7 @@ TEST(Nearopt, PositionCostTracksTheExactLeastPositionError) {
 TEST(BudgetExact, EqualsBruteForceOnSmallClips) {
   for (unsigned seed = 1; seed <= 5; ++seed)
     for (int frames : {8, 14})
-      for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp}) {
+      for (Interpolation interp : {Interpolation::Linear, Interpolation::Slerp, Interpolation::Cubic}) {
         const Prepared p(random_small_clip(frames, seed));
         const auto error = segment_errors(p, interp);
         for (double cm : {0.5, 2.0, 5.0, 20.0}) {
@@ -537,4 +537,34 @@ TEST(BudgetExact, EqualsBruteForceOnSmallClips) {
   keyframes::Params unset;
   unset.of<keyframes::BudgetExact>().budget.reset();
   EXPECT_THROW(select("budget-exact", Prepared(random_small_clip(8, 1)), unset), std::invalid_argument);
+}
+
+// Under cubic a segment's tangents are fitted to its own frames, so whether a key set keeps the
+// tolerance still depends on each segment alone: the shortest path is the fewest keys. Checked
+// against every key set of a 14-frame clip (2^12 of them), measured whole.
+TEST(BudgetExact, CubicEqualsTheFewestOfEveryKeySet) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const int frames = 14;
+    const Prepared p(random_small_clip(frames, seed));
+    std::vector<double> worst;  // per key set (bit i: frame i + 1 a key), its pos_max_cm
+    for (unsigned mask = 0; mask < (1u << (frames - 2)); ++mask) {
+      std::vector<int> keys{0};
+      for (int i = 0; i < frames - 2; ++i)
+        if (mask & (1u << i)) keys.push_back(i + 1);
+      keys.push_back(frames - 1);
+      worst.push_back(p.measure(keys, Interpolation::Cubic).pos_max_cm);
+    }
+    for (double cm : {0.5, 2.0, 5.0, 20.0}) {
+      int fewest = frames;
+      for (unsigned mask = 0; mask < worst.size(); ++mask)
+        if (worst[mask] <= cm) fewest = std::min(fewest, 2 + __builtin_popcount(mask));
+      const std::vector<int> keys = select("budget-exact", p, with_budget(cm, Interpolation::Cubic));
+      expect_valid_keys(keys, frames);
+      EXPECT_EQ(static_cast<int>(keys.size()), fewest) << seed << " " << cm;
+      EXPECT_LE(p.measure(keys, Interpolation::Cubic).pos_max_cm, cm);
+      const std::vector<int> greedy = select("budget", p, with_budget(cm, Interpolation::Cubic));
+      EXPECT_LE(p.measure(greedy, Interpolation::Cubic).pos_max_cm, cm);
+      EXPECT_GE(greedy.size(), keys.size());
+    }
+  }
 }

@@ -1,0 +1,270 @@
+// --interp cubic: the Hermite basis and the least-squares tangents against hand-computed values
+// and a general least-squares solve, exact rebuilds of cubic motion, the sign chain of the
+// exported curves, and the curves reproducing what the interpolator rebuilds.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include <Eigen/Dense>
+
+#include "eval/cubic_fit.hpp"
+#include "eval/hermite.hpp"
+#include "eval/interpolator.hpp"
+#include "eval/metrics.hpp"
+#include "eval/reconstruct.hpp"
+#include "motion/fk.hpp"
+#include "motion/rotation.hpp"
+#include "support/eval_clips.hpp"
+
+using namespace mocapkf;
+using eval::Interpolation;
+using mocapkf::testing::clip;
+using mocapkf::testing::cmu_like_clip;
+using mocapkf::testing::joint;
+using CK = motion::ChannelKind;
+
+namespace {
+
+// The fitted tangents of one component through the TangentWeights' weighted sums.
+std::pair<double, double> fitted(int n, double p0, double p1, const std::vector<double>& interior) {
+  eval::TangentWeights w;
+  w.set_length(n);
+  double y0 = 0.0, y1 = 0.0;
+  for (int i = 1; i < n; ++i) {
+    y0 += w.w0()[i - 1] * interior[static_cast<std::size_t>(i - 1)];
+    y1 += w.w1()[i - 1] * interior[static_cast<std::size_t>(i - 1)];
+  }
+  double m0 = 0.0, m1 = 0.0;
+  w.tangents(p0, p1, y0, y1, m0, m1);
+  return {m0, m1};
+}
+
+double squared_error(int n, double p0, double p1, double m0, double m1, const std::vector<double>& interior) {
+  double sum = 0.0;
+  for (int i = 1; i < n; ++i) {
+    const double d = eval::hermite(eval::hermite_basis(static_cast<double>(i) / n), p0, m0, p1, m1) -
+                     interior[static_cast<std::size_t>(i - 1)];
+    sum += d * d;
+  }
+  return sum;
+}
+
+Eigen::Quaterniond joint_rotation(const motion::Joint& j, const double* row) {
+  Eigen::Quaterniond q = Eigen::Quaterniond::Identity();
+  for (std::uint8_t index : j.rotation_order)
+    q = q *
+        motion::axis_quaternion(motion::axis_of(j.channels[index]), motion::deg_to_rad(row[j.first_channel + index]));
+  return q;
+}
+
+}  // namespace
+
+TEST(Hermite, BasisAndValueByHand) {
+  const eval::HermiteBasis h = eval::hermite_basis(0.25);
+  EXPECT_DOUBLE_EQ(h.h00, 0.84375);    // 2/64 − 3/16 + 1
+  EXPECT_DOUBLE_EQ(h.h10, 0.140625);   // 1/64 − 2/16 + 1/4
+  EXPECT_DOUBLE_EQ(h.h01, 0.15625);    // −2/64 + 3/16
+  EXPECT_DOUBLE_EQ(h.h11, -0.046875);  // 1/64 − 1/16
+  // p0 = 1, m0 = 2, p1 = 3, m1 = −4: 0.84375 + 0.28125 + 0.46875 + 0.1875.
+  EXPECT_DOUBLE_EQ(eval::hermite(h, 1.0, 2.0, 3.0, -4.0), 1.78125);
+  const eval::HermiteBasis mid = eval::hermite_basis(0.5);
+  EXPECT_DOUBLE_EQ(mid.h00, 0.5);
+  EXPECT_DOUBLE_EQ(mid.h10, 0.125);
+  EXPECT_DOUBLE_EQ(mid.h11, -0.125);
+  const eval::HermiteBasis end = eval::hermite_basis(1.0);
+  EXPECT_EQ(end.h01, 1.0);
+  EXPECT_EQ(end.h00, 0.0);
+}
+
+TEST(Hermite, LeastSquaresTangentsEqualAGeneralSolveAndBeatEveryNeighbour) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-5.0, 5.0);
+  for (int n : {3, 4, 7, 20, 151}) {
+    const double p0 = u(rng), p1 = u(rng);
+    std::vector<double> y(static_cast<std::size_t>(n - 1));
+    for (double& v : y) v = u(rng);
+    const auto [m0, m1] = fitted(n, p0, p1, y);
+    // The design matrix [h10 h11] against y − h00·p0 − h01·p1, solved by Householder QR.
+    Eigen::MatrixXd design(n - 1, 2);
+    Eigen::VectorXd rhs(n - 1);
+    for (int i = 1; i < n; ++i) {
+      const eval::HermiteBasis h = eval::hermite_basis(static_cast<double>(i) / n);
+      design(i - 1, 0) = h.h10;
+      design(i - 1, 1) = h.h11;
+      rhs(i - 1) = y[static_cast<std::size_t>(i - 1)] - h.h00 * p0 - h.h01 * p1;
+    }
+    const Eigen::Vector2d best = design.colPivHouseholderQr().solve(rhs);
+    EXPECT_NEAR(m0, best[0], 1e-8 * (1.0 + std::abs(best[0]))) << n;
+    EXPECT_NEAR(m1, best[1], 1e-8 * (1.0 + std::abs(best[1]))) << n;
+    // Brute force: no tangent pair on a grid around the fit does better.
+    const double e = squared_error(n, p0, p1, m0, m1, y);
+    for (double d0 : {-0.01, 0.0, 0.01})
+      for (double d1 : {-0.01, 0.0, 0.01}) EXPECT_GE(squared_error(n, p0, p1, m0 + d0, m1 + d1, y), e - 1e-12) << n;
+  }
+}
+
+TEST(Hermite, DegenerateSegmentsAreTheChordOrTheNearestExactFit) {
+  // No interior frame: both tangents are the chord, so the segment is the straight line.
+  auto [c0, c1] = fitted(1, 2.0, 5.0, {});
+  EXPECT_DOUBLE_EQ(c0, 3.0);
+  EXPECT_DOUBLE_EQ(c1, 3.0);
+  // One interior frame (s = 1/2, h10 = 1/8, h11 = −1/8): the line gives 3.5, the frame is 4.5,
+  // so d = (1, −1)·1 / (2/64) · 1/8 = (4, −4): tangents 3 ± 4, through the frame exactly.
+  auto [m0, m1] = fitted(2, 2.0, 5.0, {4.5});
+  EXPECT_DOUBLE_EQ(m0, 7.0);
+  EXPECT_DOUBLE_EQ(m1, -1.0);
+  EXPECT_DOUBLE_EQ(eval::hermite(eval::hermite_basis(0.5), 2.0, m0, 5.0, m1), 4.5);
+  // Straight data keeps the chord at every length.
+  for (int n : {2, 3, 9}) {
+    std::vector<double> line;
+    for (int i = 1; i < n; ++i) line.push_back(2.0 + 3.0 * i / n);
+    auto [l0, l1] = fitted(n, 2.0, 5.0, line);
+    EXPECT_NEAR(l0, 3.0, 1e-12) << n;
+    EXPECT_NEAR(l1, 3.0, 1e-12) << n;
+  }
+}
+
+TEST(CubicRebuild, CubicMotionIsRebuiltExactlyFromItsEnds) {
+  // Root positions cubic in t, and a constant rotation: one segment of 12 frames rebuilds all.
+  const int frames = 13;
+  motion::ChannelMatrix v(frames, 6);
+  for (int t = 0; t < frames; ++t) {
+    const double x = t;
+    v.row(t) << 0.02 * x * x * x - 0.3 * x * x + x, 5.0 - 0.01 * x * x * x, 2.0 * x, 30.0, -20.0, 10.0;
+  }
+  const motion::Clip c =
+      clip({joint("root", -1, {0, 0, 0},
+                  {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+            joint("tip", 0, {0, 10, 0}, {})},
+           v, 1.0);
+  const motion::ChannelMatrix r = eval::reconstruct(c, {0, frames - 1}, Interpolation::Cubic);
+  EXPECT_LT((r - v).cwiseAbs().maxCoeff(), 1e-9);
+  const eval::Metrics m = eval::measure(c, motion::forward_kinematics(c), {0, frames - 1}, Interpolation::Cubic, 10.0);
+  EXPECT_LT(m.pos_max_cm, 1e-9);
+  // Linear misses the curve by a visible amount (the check can fail).
+  const eval::Metrics linear =
+      eval::measure(c, motion::forward_kinematics(c), {0, frames - 1}, Interpolation::Linear, 10.0);
+  EXPECT_GT(linear.pos_max_cm, 0.5);
+}
+
+TEST(CubicRebuild, RotationsAreTheNormalisedHermiteOfTheQuaternions) {
+  // A 3-channel joint and a one-channel one (ASF-like elbow) with smooth motion.
+  const int frames = 21;
+  motion::ChannelMatrix v(frames, 4);
+  for (int t = 0; t < frames; ++t)
+    v.row(t) << 60.0 * std::sin(0.15 * t), 25.0 * t / frames, -40.0 * std::cos(0.1 * t), 100.0 * std::sin(0.2 * t);
+  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+                               joint("elbow", 0, {0, 10, 0}, {CK::Xrotation}), joint("tip", 1, {0, 8, 0}, {})},
+                              v, 1.0);
+  const std::vector<int> keys{0, 7, 20};
+  const motion::ChannelMatrix r = eval::reconstruct(c, keys, Interpolation::Cubic);
+  const eval::CubicCurves curves = eval::cubic_curves(c, keys);
+  ASSERT_EQ(curves.tracks.size(), 2u);
+  EXPECT_EQ(curves.tracks[0].kind, eval::RotationTrack::Kind::Quaternion);
+  EXPECT_EQ(curves.tracks[1].kind, eval::RotationTrack::Kind::Axis);
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k) {
+    const int a = keys[k], b = keys[k + 1];
+    for (int t = a; t <= b; ++t) {
+      const eval::HermiteBasis h = eval::hermite_basis(static_cast<double>(t - a) / (b - a));
+      const auto i = static_cast<Eigen::Index>(k);
+      auto component = [&](int col) {
+        return eval::hermite(h, curves.rotation_values(i, col), curves.rotation_out(i, col),
+                             curves.rotation_values(i + 1, col), curves.rotation_in(i, col));
+      };
+      Eigen::Quaterniond q(component(3), component(0), component(1), component(2));  // (w, x, y, z)
+      q.normalize();
+      const Eigen::Quaterniond rebuilt = joint_rotation(c.skeleton.joints[0], r.row(t).data());
+      EXPECT_NEAR(std::abs(q.dot(rebuilt)), 1.0, 1e-12) << t;
+      // The elbow: (cos θ/2, sin θ/2) rebuilt, θ as the channel holds it (up to whole turns).
+      const double theta = 2.0 * std::atan2(component(5), component(4));
+      EXPECT_NEAR(std::remainder(motion::rad_to_deg(theta) - r(t, 3), 360.0), 0.0, 1e-9) << t;
+      if (t == a || t == b) {
+        EXPECT_EQ(r(t, 3), v(t, 3));
+      }
+    }
+  }
+  // Between the keys the cubic follows the motion far closer than the straight line.
+  const motion::ClipPositions p = motion::forward_kinematics(c);
+  EXPECT_LT(eval::measure(c, p, keys, Interpolation::Cubic, 18.0).pos_max_cm,
+            0.25 * eval::measure(c, p, keys, Interpolation::Slerp, 18.0).pos_max_cm);
+}
+
+TEST(CubicCurves, KeyQuaternionsChainOnThePreviousKeysSide) {
+  // Z turns 20° a frame: keys 10 frames apart are 200° apart, past the half turn, so each key's
+  // stored quaternion lies on the far side of the previous one's and the chain must flip it.
+  const int frames = 41;
+  motion::ChannelMatrix v(frames, 3);
+  for (int t = 0; t < frames; ++t) v.row(t) << 20.0 * t, 5.0, 0.0;
+  const motion::Clip c = clip(
+      {joint("root", -1, {0, 0, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}), joint("tip", 0, {0, 10, 0}, {})}, v,
+      1.0);
+  const std::vector<int> keys{0, 10, 20, 30, 40};
+  const eval::CubicCurves curves = eval::cubic_curves(c, keys);
+  const eval::KeyValues stored(c, Interpolation::Cubic);
+  int flips = 0;
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    const Eigen::Vector4d value = curves.rotation_values.row(static_cast<Eigen::Index>(k)).transpose();
+    const Eigen::Vector4d own = stored.rotations.row(keys[k]).transpose();
+    EXPECT_NEAR(value.norm(), 1.0, 1e-12);
+    EXPECT_NEAR(std::abs(value.dot(own)), 1.0, 1e-12) << "the key's own rotation, up to sign";
+    if (value.dot(own) < 0.0) ++flips;
+    if (k > 0) {
+      EXPECT_GE(value.dot(curves.rotation_values.row(static_cast<Eigen::Index>(k) - 1).transpose()), 0.0) << k;
+    }
+  }
+  EXPECT_GT(flips, 0) << "the stored values alone do not chain";
+  // Each segment played from the chain is the rotation the interpolator rebuilds.
+  const motion::ChannelMatrix r = eval::reconstruct(c, keys, Interpolation::Cubic);
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+    for (int t = keys[k]; t <= keys[k + 1]; ++t) {
+      const eval::HermiteBasis h = eval::hermite_basis(static_cast<double>(t - keys[k]) / (keys[k + 1] - keys[k]));
+      const auto i = static_cast<Eigen::Index>(k);
+      Eigen::Vector4d q;
+      for (int col = 0; col < 4; ++col)
+        q[col] = eval::hermite(h, curves.rotation_values(i, col), curves.rotation_out(i, col),
+                               curves.rotation_values(i + 1, col), curves.rotation_in(i, col));
+      const Eigen::Quaterniond played(q[3], q[0], q[1], q[2]);
+      EXPECT_NEAR(std::abs(played.normalized().dot(joint_rotation(c.skeleton.joints[0], r.row(t).data()))), 1.0, 1e-12)
+          << t;
+    }
+  EXPECT_DOUBLE_EQ(curves.segment_seconds(1), 10 * c.frame_time);
+}
+
+TEST(CubicCurves, ChannelTangentsAreTheInterpolatorsAndKeysHoldTheUnwrappedValues) {
+  const motion::Clip c = cmu_like_clip(90, 3);
+  const std::vector<int> keys{0, 1, 3, 30, 61, 89};  // lengths 1 and 2 too
+  const eval::CubicCurves curves = eval::cubic_curves(c, keys);
+  const eval::KeyValues stored(c, Interpolation::Cubic);
+  const motion::ChannelMatrix r = eval::reconstruct(c, keys, Interpolation::Cubic);
+  for (std::size_t k = 0; k < keys.size(); ++k)
+    EXPECT_EQ(curves.channel_values.row(static_cast<Eigen::Index>(k)), stored.values.row(keys[k]));
+  // The root's positions are channel curves: the Hermite of the stored tangents is the rebuild.
+  for (std::size_t k = 0; k + 1 < keys.size(); ++k)
+    for (int t = keys[k]; t <= keys[k + 1]; ++t) {
+      const eval::HermiteBasis h = eval::hermite_basis(static_cast<double>(t - keys[k]) / (keys[k + 1] - keys[k]));
+      const auto i = static_cast<Eigen::Index>(k);
+      for (int col = 0; col < 3; ++col)
+        EXPECT_NEAR(eval::hermite(h, curves.channel_values(i, col), curves.channel_out(i, col),
+                                  curves.channel_values(i + 1, col), curves.channel_in(i, col)),
+                    r(t, col), 1e-9)
+            << t << " " << col;
+    }
+  for (Eigen::Index col = 0; col < c.values.cols(); ++col) {
+    EXPECT_DOUBLE_EQ(curves.channel_out(0, col), curves.channel_values(1, col) - curves.channel_values(0, col))
+        << "a one-frame segment is the chord";
+    EXPECT_FALSE(std::isnan(curves.channel_in(1, col)));
+  }
+}
+
+TEST(CubicRebuild, NeverNaNAndKeysExact) {
+  const motion::Clip c = cmu_like_clip(120, 5);
+  const std::vector<int> keys{0, 1, 3, 6, 40, 41, 119};
+  const motion::ChannelMatrix r = eval::reconstruct(c, keys, Interpolation::Cubic);
+  EXPECT_TRUE(r.allFinite());
+  const eval::KeyValues stored(c, Interpolation::Cubic);
+  for (int k : keys) EXPECT_EQ(r.row(k), stored.values.row(k));
+  std::vector<int> all;
+  for (int t = 0; t < 120; ++t) all.push_back(t);
+  EXPECT_EQ(eval::reconstruct(c, all, Interpolation::Cubic), stored.values);
+}
