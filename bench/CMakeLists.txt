@@ -24,3 +24,8 @@ set_target_properties(parse_floor PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_
 add_executable(quality_eval quality_eval.cpp)
 target_link_libraries(quality_eval PRIVATE mocapkf_core mocapkf_options)
 set_target_properties(quality_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+
+# The report behind docs/animation.md's budget tables: linear and cubic budget, cubic's exact minimum.
+add_executable(cubic_eval cubic_eval.cpp)
+target_link_libraries(cubic_eval PRIVATE mocapkf_core mocapkf_options)
+set_target_properties(cubic_eval PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)

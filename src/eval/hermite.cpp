@@ -15,6 +15,7 @@ void TangentWeights::set_length(int n) {
   w0_.assign(interior, 0.0);
   w1_.assign(interior, 0.0);
   sum_w0_ = sum_w1_ = sum_ws0_ = sum_ws1_ = 0.0;
+  poly0_ = poly1_ = {};
   if (interior == 0) return;  // n = 1: the chord
   // The normal matrix [[Σ h10², Σ h10·h11], [Σ h10·h11, Σ h11²]].
   double a = 0.0, b = 0.0, c = 0.0;
@@ -25,6 +26,22 @@ void TangentWeights::set_length(int n) {
     c += h.h11 * h.h11;
   }
   const double det = a * c - b * b;
+  // h10 = s − 2s² + s³ and h11 = −s² + s³ (s = i / n), so each weight is a cubic in i without a
+  // constant term; its coefficients in s, then divided by n^k for powers of i.
+  std::array<double, 3> in_s0{}, in_s1{};
+  if (interior == 1) {
+    in_s0 = {1.0 / (a + c), -2.0 / (a + c), 1.0 / (a + c)};
+    in_s1 = {0.0, -1.0 / (a + c), 1.0 / (a + c)};
+  } else {
+    in_s0 = {c / det, (b - 2.0 * c) / det, (c - b) / det};
+    in_s1 = {-b / det, (2.0 * b - a) / det, (a - b) / det};
+  }
+  double scale = 1.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    scale /= n;
+    poly0_[k] = in_s0[k] * scale;
+    poly1_[k] = in_s1[k] * scale;
+  }
   for (std::size_t i = 0; i < interior; ++i) {
     const double s = static_cast<double>(i + 1) / n;
     const HermiteBasis h = hermite_basis(s);

@@ -4,6 +4,7 @@
 // the segment (a tangent per second is m / the segment's duration):
 //   p(s) = h00(s)·p0 + h10(s)·m0 + h01(s)·p1 + h11(s)·m1,
 // the segment of a glTF 2.0 CUBICSPLINE sampler (spec, Appendix C).
+#include <array>
 #include <vector>
 
 namespace mocapkf::eval {
@@ -37,6 +38,10 @@ class TangentWeights {
   // Interior frame i (1 ≤ i < n) is entry i − 1.
   const double* w0() const { return w0_.data(); }
   const double* w1() const { return w1_.data(); }
+  // The same weights as polynomials in i: w0[i − 1] = Σ_k poly0()[k]·i^(k+1) (k = 0, 1, 2), and
+  // w1 alike, so y0 = Σ_k poly0()[k]·M_(k+1) from the moments M_j = Σ_i i^j·y_i.
+  const std::array<double, 3>& poly0() const { return poly0_; }
+  const std::array<double, 3>& poly1() const { return poly1_; }
   // The fitted tangents from the key values and the interior frames' weighted sums
   // y0 = Σ w0[i]·y_i, y1 = Σ w1[i]·y_i.
   void tangents(double p0, double p1, double y0, double y1, double& m0, double& m1) const {
@@ -48,6 +53,7 @@ class TangentWeights {
  private:
   int n_ = 0;
   std::vector<double> w0_, w1_;
+  std::array<double, 3> poly0_{}, poly1_{};
   double sum_w0_ = 0.0, sum_w1_ = 0.0, sum_ws0_ = 0.0, sum_ws1_ = 0.0;
 };
 

@@ -79,6 +79,7 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
     channel_m0_.resize(channels);
     channel_m1_.resize(channels);
     for (std::vector<double>* v : {&rotation_p0_, &rotation_p1_, &rotation_m0_, &rotation_m1_}) v->resize(components);
+    moments_.resize(4 * (channels + components));
   }
 }
 
@@ -130,6 +131,12 @@ void Interpolator::set_cubic_segment() {
       z1[k] += w1 * r[k];
     }
   }
+  finish_cubic_segment();
+}
+
+void Interpolator::finish_cubic_segment() {
+  const std::size_t channels = channel_m0_.size();
+  const std::size_t components = rotation_m0_.size();
   const double* va = values_->row(a_).data();
   const double* vb = values_->row(b_).data();
   for (std::size_t c = 0; c < channels; ++c)
@@ -151,6 +158,89 @@ void Interpolator::set_cubic_segment() {
                         rotation_m1_[k]);
     }
   }
+}
+
+void Interpolator::move_moments(int from, int to, double sign) {
+  const std::size_t channels = channel_m0_.size();
+  const std::size_t width = channels + rotation_m0_.size();
+  double* m0 = moments_.data();
+  double* m1 = m0 + width;
+  double* m2 = m1 + width;
+  double* m3 = m2 + width;
+  for (int t = from; t <= to; ++t) {
+    const double p = t - estimate_a_;
+    const double w[4] = {sign, sign * p, sign * p * p, sign * p * p * p};
+    const double* v = values_->row(t).data();
+    for (std::size_t c = 0; c < channels; ++c) {
+      m0[c] += w[0] * v[c];
+      m1[c] += w[1] * v[c];
+      m2[c] += w[2] * v[c];
+      m3[c] += w[3] * v[c];
+    }
+    const double* r = rotations_->row(t).data();
+    for (std::size_t k = channels; k < width; ++k) {
+      m0[k] += w[0] * r[k - channels];
+      m1[k] += w[1] * r[k - channels];
+      m2[k] += w[2] * r[k - channels];
+      m3[k] += w[3] * r[k - channels];
+    }
+  }
+}
+
+void Interpolator::estimate_segment(int a, int b) {
+  const std::size_t channels = channel_m0_.size();
+  const std::size_t width = channels + rotation_m0_.size();
+  double* m0 = moments_.data();
+  double* m1 = m0 + width;
+  double* m2 = m1 + width;
+  double* m3 = m2 + width;
+  // Carried over while that moves fewer frames than summing afresh, and at most 64 times in a
+  // row, so the rounding of the differences stays far below the checker's margin.
+  const bool carry = estimate_a_ >= 0 && estimate_a_ < estimate_b_ &&
+                     std::abs(a - estimate_a_) + std::abs(b - estimate_b_) < b - a && estimate_updates_ < 64;
+  if (!carry) {
+    std::fill(moments_.begin(), moments_.end(), 0.0);
+    estimate_a_ = a;
+    estimate_b_ = a + 1;  // no interior frame
+    estimate_updates_ = 0;
+  } else {
+    ++estimate_updates_;
+  }
+  if (a != estimate_a_) {
+    // About the new anchor: t − a = (t − estimate_a_) + d.
+    const double d = estimate_a_ - a;
+    for (std::size_t k = 0; k < width; ++k) {
+      const double j0 = m0[k], j1 = m1[k], j2 = m2[k];
+      m3[k] += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
+      m2[k] += 2.0 * d * j1 + d * d * j0;
+      m1[k] += d * j0;
+    }
+  }
+  const int old_first = estimate_a_ + 1, old_last = estimate_b_ - 1;
+  estimate_a_ = a;
+  estimate_b_ = b;
+  // From interior frames old_first … old_last to a + 1 … b − 1, end by end.
+  if (a + 1 < old_first) move_moments(a + 1, std::min(old_first - 1, b - 1), 1.0);
+  if (a + 1 > old_first) move_moments(old_first, std::min(a, old_last), -1.0);
+  if (b - 1 > old_last) move_moments(std::max(old_last + 1, a + 1), b - 1, 1.0);
+  if (b - 1 < old_last) move_moments(std::max(b, old_first), old_last, -1.0);
+  a_ = a;
+  b_ = b;
+  weights_.set_length(b - a);
+  const std::array<double, 3>& p0 = weights_.poly0();
+  const std::array<double, 3>& p1 = weights_.poly1();
+  for (std::size_t k = 0; k < width; ++k) {
+    const double y0 = p0[0] * m1[k] + p0[1] * m2[k] + p0[2] * m3[k];
+    const double y1 = p1[0] * m1[k] + p1[1] * m2[k] + p1[2] * m3[k];
+    if (k < channels) {
+      channel_m0_[k] = y0;
+      channel_m1_[k] = y1;
+    } else {
+      rotation_m0_[k - channels] = y0;
+      rotation_m1_[k - channels] = y1;
+    }
+  }
+  finish_cubic_segment();
 }
 
 Interpolator::CubicSegment Interpolator::cubic_segment() const {

@@ -37,6 +37,11 @@ class Interpolator {
   // Selects the key frames a < b whose frames in between come next (slerp: their quaternions;
   // cubic: the tangents fitted to frames a … b, O((b − a) · (C + R))).
   void set_segment(int a, int b);
+  // Cubic: the segment [a, b] with tangents from moments of its frames carried over from the last
+  // call and moved to [a, b] (O((C + R) · frames moved), not O((C + R) · (b − a))). They equal
+  // set_segment's up to rounding (relative ~1e-11), so what frame() then rebuilds may only be used
+  // to reject a segment beyond a margin far above that (SegmentChecker); never to accept one.
+  void estimate_segment(int a, int b);
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
 
@@ -66,6 +71,11 @@ class Interpolator {
  private:
   void set_slerp_segment();
   void set_cubic_segment();
+  // The cubic key values and tangents of [a_, b_] from the interior frames' weighted sums, which
+  // channel_m*_ and rotation_m*_ hold on entry.
+  void finish_cubic_segment();
+  // Adds (sign +1) or removes (−1) frames from … to of the moments about estimate_a_.
+  void move_moments(int from, int to, double sign);
   void cubic_frame(int t, double* out) const;
 
   Interpolation interpolation_;
@@ -84,6 +94,12 @@ class Interpolator {
   TangentWeights weights_;
   std::vector<double> channel_m0_, channel_m1_;
   std::vector<double> rotation_p0_, rotation_p1_, rotation_m0_, rotation_m1_;
+  // estimate_segment: the moments Σ (t − estimate_a_)^j · y_t (j = 0 … 3) of frames
+  // estimate_a_ + 1 … estimate_b_ − 1, per value column then rotation component (4 · (C + R)).
+  std::vector<double> moments_;
+  int estimate_a_ = -1;
+  int estimate_b_ = -1;
+  int estimate_updates_ = 0;  // since the moments were last summed afresh
 };
 
 }  // namespace mocapkf::eval

@@ -12,6 +12,7 @@ namespace mocapkf::keyframes {
 SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
                                eval::SegmentErrors* record_into)
     : input_(input),
+      interpolation_(interpolation),
       interpolator_(input.clip, interpolation, input.key_values),
       fk_(input.clip.skeleton),
       rows_(static_cast<std::size_t>(kLanes * input.clip.channels()), 0.0),
@@ -35,7 +36,13 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
 
 bool SegmentChecker::feasible(int a, int b) {
   if (b - a < 2) return true;
-  interpolator_.set_segment(a, b);
+  const bool cubic = interpolation_ == eval::Interpolation::Cubic;
+  // Cubic's fit is O(b − a) per segment: the quick rejection below runs on tangents carried over
+  // from the last check (estimate_segment, equal up to rounding), hence its wider margin.
+  if (cubic && last_failure_ > a && last_failure_ < b)
+    interpolator_.estimate_segment(a, b);
+  else
+    interpolator_.set_segment(a, b);
   // Most checks fail, and at the frame and joint that broke the last one: FK of that joint's
   // chain alone rejects them at a fraction of a frame's cost. It only rejects, and only beyond a
   // margin far above rounding, so what passes is judged by the blocked FK that measure() uses.
@@ -44,7 +51,8 @@ bool SegmentChecker::feasible(int a, int b) {
     const Eigen::Vector3d x = fk_.joint_position(row_.data(), last_failure_joint_);
     const double* original = input_.positions.row(last_failure_).data() + 3 * last_failure_joint_;
     const double d = eval::frame_position_error(x.data(), original, 1).max;
-    if (in_unit(d) > tolerance_ + 1e-9 * (1.0 + tolerance_)) return false;
+    if (in_unit(d) > tolerance_ + (cubic ? 1e-6 : 1e-9) * (1.0 + tolerance_)) return false;
+    if (cubic) interpolator_.set_segment(a, b);
   }
   // Checking order: the frame that broke the last check, frames spread evenly over the segment
   // (an interpolation error peaks away from the keys), then the rest in time order.

@@ -32,6 +32,7 @@ class SegmentChecker {
 
   static constexpr int kLanes = motion::ForwardKinematics::kLanes;
   const SelectionInput& input_;
+  eval::Interpolation interpolation_;
   eval::Interpolator interpolator_;
   motion::ForwardKinematics fk_;
   std::vector<double> rows_;       // kLanes frames of channel values

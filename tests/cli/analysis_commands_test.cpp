@@ -78,17 +78,20 @@ TEST(ExtractCli, ABrokenFileIsExitOneNamingFileAndLine) {
 
 TEST(ExtractCli, EveryMethodMeasuredUnderCubic) {
   // DAZ: unit unknown, so budget's tolerance is 1 % of the height (pos_max).
-  for (const char* method : {"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal", "budget",
-                             "budget-exact"}) {
+  for (const char* method :
+       {"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt", "optimal", "budget", "budget-exact"}) {
     const auto r = run_cli({"extract", kRun, "--method", method, "--interp", "cubic", "--json"});
     ASSERT_EQ(r.exit_code, 0) << method << ": " << r.err;
     const nlohmann::json j = nlohmann::json::parse(r.out);
     EXPECT_TRUE(std::isfinite(j["pos_max"].get<double>())) << method;
     EXPECT_GE(j["k"].get<int>(), 2) << method;
-    if (std::string(method).rfind("budget", 0) == 0) EXPECT_LE(j["pos_max"].get<double>(), 1.0) << method;
+    if (std::string(method).rfind("budget", 0) == 0) {
+      EXPECT_LE(j["pos_max"].get<double>(), 1.0) << method;
+    }
   }
   // The same keys rebuild closer under cubic than linear.
-  const auto linear = nlohmann::json::parse(run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--json"}).out);
+  const auto linear =
+      nlohmann::json::parse(run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--json"}).out);
   const auto cubic = nlohmann::json::parse(
       run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--interp", "cubic", "--json"}).out);
   EXPECT_EQ(linear["keyframes"], cubic["keyframes"]);

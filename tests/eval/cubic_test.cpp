@@ -268,3 +268,53 @@ TEST(CubicRebuild, NeverNaNAndKeysExact) {
   for (int t = 0; t < 120; ++t) all.push_back(t);
   EXPECT_EQ(eval::reconstruct(c, all, Interpolation::Cubic), stored.values);
 }
+
+TEST(Hermite, WeightPolynomialsAreTheWeights) {
+  eval::TangentWeights w;
+  for (int n : {2, 3, 5, 40, 999}) {
+    w.set_length(n);
+    for (int i = 1; i < n; ++i) {
+      double p0 = 0.0, p1 = 0.0, power = 1.0;
+      for (std::size_t k = 0; k < 3; ++k) {
+        power *= i;
+        p0 += w.poly0()[k] * power;
+        p1 += w.poly1()[k] * power;
+      }
+      EXPECT_NEAR(p0, w.w0()[i - 1], 1e-9 * (1.0 + std::abs(w.w0()[i - 1]))) << n << " " << i;
+      EXPECT_NEAR(p1, w.w1()[i - 1], 1e-9 * (1.0 + std::abs(w.w1()[i - 1]))) << n << " " << i;
+    }
+  }
+}
+
+TEST(CubicRebuild, EstimatedSegmentsEqualTheFitUpToRounding) {
+  // The checker's quick rejection: moments carried from one segment to the next, as budget's
+  // gallop, bisection and look-ahead move them, against the fit summed afresh.
+  const motion::Clip c = cmu_like_clip(600, 9);
+  eval::Interpolator fresh(c, Interpolation::Cubic);
+  eval::Interpolator carried(c, Interpolation::Cubic);
+  std::mt19937 rng(3);
+  std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size());
+  int a = 10, b = 30;
+  double worst = 0.0;
+  for (int step = 0; step < 400; ++step) {
+    switch (step % 4) {
+      case 0: b = std::min(599, a + 2 * (b - a)); break;                // gallop
+      case 1: b = a + std::max(2, (b - a) * 3 / 4); break;              // bisect
+      case 2: a = std::max(0, a - static_cast<int>(rng() % 5)); break;  // look-ahead: earlier start
+      default:
+        if (b >= 590)
+          a = static_cast<int>(rng() % 300), b = a + 2 + static_cast<int>(rng() % 50);
+        else
+          a = std::min(b - 2, a + static_cast<int>(rng() % 20));
+    }
+    fresh.set_segment(a, b);
+    carried.estimate_segment(a, b);
+    for (int t = a; t <= b; t += std::max(1, (b - a) / 7)) {
+      fresh.frame(t, x.data());
+      carried.frame(t, y.data());
+      for (std::size_t i = 0; i < x.size(); ++i) worst = std::max(worst, std::abs(x[i] - y[i]));
+    }
+  }
+  EXPECT_LT(worst, 1e-8) << "degrees or file units";
+  EXPECT_GT(worst, 0.0) << "summed differently, so not the same bits (why it only rejects)";
+}

@@ -352,7 +352,10 @@ TEST(Interpolation, NamesRoundTrip) {
   EXPECT_EQ(eval::to_string(i), "slerp");
   ASSERT_TRUE(eval::parse_interpolation("linear", i));
   EXPECT_EQ(eval::to_string(i), "linear");
-  EXPECT_FALSE(eval::parse_interpolation("cubic", i));
+  ASSERT_TRUE(eval::parse_interpolation("cubic", i));
+  EXPECT_EQ(i, Interpolation::Cubic);
+  EXPECT_EQ(eval::to_string(i), "cubic");
+  EXPECT_FALSE(eval::parse_interpolation("bezier", i));
 }
 
 // ---- Real fixtures (tests/data, provenance in tests/data/README.md) ----
