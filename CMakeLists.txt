@@ -58,9 +58,17 @@ add_subdirectory(src/source) # libmocapkf_source: reopening an indexed clip's so
 add_subdirectory(src/site) # libmocapkf_site: the static web site of an index (browse)
 add_subdirectory(src/cli)  # the mocapkf executable
 
+# The first run (scripts/run.sh) installs only what the product needs: without GoogleTest (which
+# scripts/setup.sh --test installs) the suite is not configured, and scripts/test.sh's ctest,
+# run with --no-tests=error, fails rather than passing on no tests.
 if(MOCAPKF_TESTS)
-  enable_testing()
-  add_subdirectory(tests)
+  find_package(GTest QUIET)
+  if(GTest_FOUND)
+    enable_testing()
+    add_subdirectory(tests)
+  else()
+    message(STATUS "GoogleTest not installed: the tests are not configured (./scripts/test.sh installs and runs them)")
+  endif()
 endif()
 if(MOCAPKF_FUZZ)
   add_subdirectory(tests/fuzz)

@@ -83,6 +83,17 @@ void prune(const IndexRequest& request, const ScanReport& scan, const Share& sha
   }
 }
 
+// Without --prune: the indexed files of this share that are gone, so the run can say that their
+// rows stay. Folder failures ("a/b/") and paths under a folder not read completely are not counted.
+std::size_t stale_rows(const IndexRequest& request, const ScanReport& scan, const Share& share,
+                       const std::vector<std::string>& known_paths) {
+  if (request.prune) return 0;
+  const std::unordered_set<std::string> here = paths_of(share.jobs);
+  return static_cast<std::size_t>(std::count_if(known_paths.begin(), known_paths.end(), [&](const std::string& p) {
+    return !p.empty() && p.back() != '/' && !here.contains(p) && !share.others.contains(p) && !scan.incomplete_under(p);
+  }));
+}
+
 }  // namespace
 
 IndexReport run_index(const IndexRequest& request, IndexStore& store, const IndexCallbacks& callbacks) {
@@ -128,6 +139,7 @@ IndexReport run_index(const IndexRequest& request, ScanReport scan, IndexStore& 
   report.sink_busy_s = summary.sink_busy_s;
   report.failures = std::move(summary.failures);
 
+  report.stale = stale_rows(request, scan, share, known_paths);
   prune(request, scan, share, known_paths, store, report);
   store.finish_run(report);
   return report;

@@ -72,6 +72,7 @@ struct IndexReport {
   double seconds = 0.0;  // of the graph
   double sink_busy_s = 0.0;
   std::size_t pruned = 0;                 // paths removed because their file is gone
+  std::size_t stale = 0;                  // without --prune: indexed paths whose file is gone (kept)
   std::size_t moved_to_other_shards = 0;  // rows of this shard's index now in another shard
   bool cancelled = false;
   std::vector<std::string> failures;  // this run's failed files, in write order

@@ -267,6 +267,29 @@ std::vector<T> parse_array(const std::string& text, const char* column, const st
 
 }  // namespace
 
+std::vector<IndexReader::TypedPath> IndexReader::typed_paths(std::string_view clip) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path typed(clip);
+  if (clip.empty() || !fs::is_regular_file(typed, ec)) return {};
+  const fs::path file = fs::weakly_canonical(fs::absolute(typed, ec), ec);
+  if (ec) return {};
+  // Each run records its library folder (runs.params.dir, absolute); paths are relative to it.
+  Statement runs(impl_->connection,
+                 "SELECT DISTINCT json_extract(params, '$.dir') FROM runs"
+                 " WHERE json_valid(params) AND json_type(params, '$.dir') = 'text'");
+  std::vector<TypedPath> out;
+  while (runs.step()) {
+    const std::string dir = runs.text(0);
+    const fs::path root = fs::weakly_canonical(fs::path(dir), ec);
+    if (ec) continue;
+    const fs::path relative = file.lexically_relative(root);
+    if (relative.empty() || *relative.begin() == "..") continue;
+    out.push_back({relative.generic_string(), dir});
+  }
+  return out;
+}
+
 std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
   const std::string clip_columns = select_list(kClips);
   Statement exact(impl_->connection, "SELECT " + clip_columns + " FROM clips WHERE path = ?1");
@@ -274,8 +297,22 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
                                          " FROM clips WHERE trial = ?1"
                                          " OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
   std::vector<ClipDetail> out;
-  exact.bind(1, clip);
-  read_details(exact, out);
+  // A file as the user typed it (relative to the working folder, or absolute) under a library
+  // folder the index knows: that clip, whatever else its name matches.
+  for (const TypedPath& typed : typed_paths(clip)) {
+    std::vector<ClipDetail> found;
+    exact.bind(1, typed.relative);
+    read_details(exact, found);
+    exact.reset();
+    for (ClipDetail& d : found) {
+      const nlohmann::json params = d.run_id ? run_params(*d.run_id) : nlohmann::json();
+      if (params.is_object() && params.value("dir", std::string()) == typed.root) out.push_back(std::move(d));
+    }
+  }
+  if (out.empty()) {
+    exact.bind(1, clip);
+    read_details(exact, out);
+  }
   if (out.empty()) {  // only when no path is exactly CLIP
     loose.bind(1, clip);
     read_details(loose, out);
@@ -340,13 +377,26 @@ std::vector<FailureRow> IndexReader::failures() {
   return out;
 }
 
+std::vector<std::string> IndexReader::motion_types() {
+  Statement select(impl_->connection, "SELECT DISTINCT motion_type FROM clips ORDER BY motion_type");
+  std::vector<std::string> out;
+  while (select.step()) out.push_back(select.text(0));
+  return out;
+}
+
 std::vector<FailureRow> IndexReader::find_failures(std::string_view clip) {
   Statement select(impl_->connection,
                    "SELECT " + select_list(kFailures) +
                        " FROM failures"
                        " WHERE path = ?1 OR substr(path, -length(?1) - 1) = '/' || ?1 ORDER BY path");
-  select.bind(1, clip);
   std::vector<FailureRow> out;
+  for (const TypedPath& typed : typed_paths(clip)) {  // as find_clips: the typed file first
+    select.bind(1, typed.relative);
+    while (select.step()) out.push_back(read_failure(select));
+    select.reset();
+    if (!out.empty()) return out;
+  }
+  select.bind(1, clip);
   while (select.step()) out.push_back(read_failure(select));
   return out;
 }

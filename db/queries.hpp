@@ -123,8 +123,10 @@ class IndexReader {
 
   Summary summary(const std::optional<std::string>& motion_type = std::nullopt);
   std::vector<ClipRow> list_clips(const ClipFilter& filter);
-  // Clips named by CLIP: its exact relative path; else every clip whose trial is CLIP or whose
-  // path ends in "/CLIP". More than one result means CLIP is ambiguous.
+  // Clips named by CLIP: a file as typed (relative to the working folder, or absolute) that lies
+  // under the library folder of the run that indexed it; else its exact relative path; else
+  // every clip whose trial is CLIP or whose path ends in "/CLIP". More than one result means
+  // CLIP is ambiguous.
   std::vector<ClipDetail> find_clips(std::string_view clip);
   // Every clip with each method's key frames and params, ordered by path (what `browse` shows).
   std::vector<ClipDetail> all_clips();
@@ -132,13 +134,22 @@ class IndexReader {
   // schema 2 have no entry.
   std::map<std::int64_t, analysis::ClipAssets> all_assets();
   std::vector<FailureRow> failures();
-  // Failures whose path is CLIP or ends in "/CLIP".
+  // The motion types the index's clips have, sorted.
+  std::vector<std::string> motion_types();
+  // Failures of the file CLIP names as typed (as find_clips), else whose path is CLIP or ends in "/CLIP".
   std::vector<FailureRow> find_failures(std::string_view clip);
   // The parameters a run was started with (runs.params; `mocapkf index` stores the library
   // folder there as "dir"), or null when there is no such run.
   nlohmann::json run_params(std::int64_t run_id);
 
  private:
+  // CLIP as a file on disk: its path relative to each library folder of the index's runs that
+  // holds it (root as the run recorded it). Empty when CLIP is not an existing file.
+  struct TypedPath {
+    std::string relative;
+    std::string root;
+  };
+  std::vector<TypedPath> typed_paths(std::string_view clip);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

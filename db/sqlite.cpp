@@ -56,6 +56,11 @@ bool cannot_open_wal_index(sqlite3* db) {
   return rc != SQLITE_OK && (primary == SQLITE_READONLY || primary == SQLITE_CANTOPEN);
 }
 
+// A file that is not SQLite at all (a .bvh given as --db): say what it is, not which statement noticed.
+DbError not_an_index(const std::filesystem::path& path) {
+  return DbError(path.string() + ": not a mocapkf index (not an SQLite database; build one with 'mocapkf index')");
+}
+
 }  // namespace
 
 // ---- Connection -----------------------------------------------------------------------------
@@ -103,6 +108,7 @@ int Connection::changes() const { return sqlite3_changes(db_); }
 bool Connection::in_transaction() const { return sqlite3_get_autocommit(db_) == 0; }
 
 void Connection::fail(std::string_view what) const {
+  if ((sqlite3_extended_errcode(db_) & 0xFF) == SQLITE_NOTADB) throw not_an_index(path_);
   throw DbError(path_.string() + ": " + std::string(what) + ": " + sqlite3_errmsg(db_));
 }
 
@@ -158,8 +164,10 @@ bool Statement::step() {
   if (rc == SQLITE_ROW) return true;
   if (rc == SQLITE_DONE) return false;
   // Rewind before throwing so the statement is usable again and holds no locks.
+  const bool not_a_database = (sqlite3_extended_errcode(connection_->handle()) & 0xFF) == SQLITE_NOTADB;
   std::string message = std::string("cannot run '") + sql_ + "': " + sqlite3_errmsg(connection_->handle());
   sqlite3_reset(stmt_);
+  if (not_a_database) throw not_an_index(connection_->path());
   throw DbError(connection_->path().string() + ": " + message);
 }
 

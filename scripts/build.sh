@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Configures and builds mocapkf into build/ (or build-asan/ with --sanitize). Prints the binary's path.
+#   --mocapkf-only   install only what building and running need, and build the mocapkf target
+#                    alone (scripts/run.sh: the first run); otherwise every target, tests included
 set -euo pipefail
 cd "$(dirname "$0")/.."
-"./scripts/setup.sh"
+only=0
+for a in "$@"; do [ "$a" = "--mocapkf-only" ] && only=1; done
+if [ $only -eq 1 ]; then "./scripts/setup.sh"; else "./scripts/setup.sh" --test; fi
 
 dir=build
 # -Werror always (MOCAPKF_WERROR=OFF in the environment turns it off): one setting for build.sh,
@@ -15,6 +19,7 @@ for a in "$@"; do
     # run the same code.
     --sanitize) dir=build-asan; args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DMOCAPKF_WERROR=${MOCAPKF_WERROR:-ON}" "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" -DMOCAPKF_SANITIZE=ON) ;;
     --bench)    args+=(-DMOCAPKF_BENCHMARKS=ON) ;;
+    --mocapkf-only) ;;
     *) echo "build.sh: unknown option $a" >&2; exit 2 ;;
   esac
 done
@@ -25,5 +30,7 @@ if command -v ccache >/dev/null 2>&1; then
   export CCACHE_BASEDIR=${CCACHE_BASEDIR:-$(dirname "$PWD")} CCACHE_NOHASHDIR=${CCACHE_NOHASHDIR:-1}
 fi
 cmake -S . -B "$dir" "${args[@]}" >/dev/null
-cmake --build "$dir" -j "$jobs" >&2
+targets=()
+[ $only -eq 1 ] && targets=(--target mocapkf)
+cmake --build "$dir" -j "$jobs" "${targets[@]}" >&2
 echo "$PWD/$dir/mocapkf"

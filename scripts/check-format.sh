@@ -4,7 +4,7 @@
 # clang-format or not a git checkout.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-command -v clang-format >/dev/null 2>&1 || { echo "check-format: clang-format not found (scripts/setup.sh installs it)" >&2; exit 2; }
+command -v clang-format >/dev/null 2>&1 || { echo "check-format: clang-format not found (scripts/setup.sh --test installs it)" >&2; exit 2; }
 git rev-parse --git-dir >/dev/null 2>&1 || { echo "check-format: not a git checkout" >&2; exit 2; }
 # One clang-format process for all files (a process per file is slow on a loaded machine); it names
 # each file that differs in its "file:line:col: error: code should be clang-formatted" lines.

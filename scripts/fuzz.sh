@@ -37,7 +37,7 @@ done
 [ ${#targets[@]} -eq 0 ] && targets=(bvh asf amc analysis)
 
 if [ $build -eq 1 ]; then
-  "./scripts/setup.sh" >/dev/null
+  "./scripts/setup.sh" --test >/dev/null
   args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DMOCAPKF_FUZZ=ON -DMOCAPKF_TESTS=OFF)
   if command -v ccache >/dev/null 2>&1; then
     args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)

@@ -4,7 +4,7 @@
 # next commands to try. Extra arguments go to 'mocapkf index'.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bin=$(./scripts/build.sh)
+bin=$(./scripts/build.sh --mocapkf-only)  # the tests are scripts/test.sh's job
 db=${MOCAPKF_DB:-sample.sqlite}
 set +e
 "$bin" index tests/data --db "$db" "$@"

@@ -1,26 +1,39 @@
 #!/usr/bin/env bash
-# Installs, from Debian packages only, exactly what building, testing and benchmarking mocapkf need.
+# Installs, from Debian packages only, what mocapkf needs.
+#   ./scripts/setup.sh          what building and running mocapkf need (scripts/run.sh)
+#   ./scripts/setup.sh --test   that, plus what the tests, benchmarks and fuzzers need (scripts/test.sh)
 # Idempotent: prints nothing and touches nothing when every package is already present.
 set -euo pipefail
+
+test=0
+for a in "$@"; do
+  case "$a" in
+    --test) test=1 ;;
+    *) echo "setup.sh: unknown option $a (--test: the tests' tools too)" >&2; exit 2 ;;
+  esac
+done
 
 packages=(
   cmake g++ make pkg-config
   libtbb-dev libeigen3-dev libsqlite3-dev sqlite3 libcli11-dev
   nlohmann-json3-dev
   libtinygltf-dev           # the glTF container of export --gltf
-  libgtest-dev libbenchmark-dev
-  time   # /usr/bin/time -v, for peak RSS in scripts/bench.sh
   curl unzip  # scripts/fetch-cmu.sh
-  python3     # the local HTTP server of tests/scripts/fetch_cmu_test.sh
-  clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
-  clang-format              # the house style, checked by scripts/check-format.sh
-  chromium nodejs           # browser tests of the browse site (headless; tests/browser)
-  blender python3-numpy     # re-import test of export --gltf (headless; tests/gltf); numpy: its glTF importer
-  slurm-wlm munge           # a real local Slurm for the scale-out test
 )
-
-# npm: Debian's package, unless the installed nodejs brings its own (NodeSource's does).
-command -v npm >/dev/null 2>&1 || packages+=(npm)
+if [ $test -eq 1 ]; then
+  packages+=(
+    libgtest-dev libbenchmark-dev
+    time   # /usr/bin/time -v, for peak RSS in scripts/bench.sh
+    python3     # the local HTTP server of tests/scripts/fetch_cmu_test.sh
+    clang libclang-rt-14-dev  # libFuzzer targets (scripts/fuzz.sh)
+    clang-format              # the house style, checked by scripts/check-format.sh
+    chromium nodejs           # browser tests of the browse site (headless; tests/browser)
+    blender python3-numpy     # re-import test of export --gltf (headless; tests/gltf); numpy: its glTF importer
+    slurm-wlm munge           # a real local Slurm for the scale-out test
+  )
+  # npm: Debian's package, unless the installed nodejs brings its own (NodeSource's does).
+  command -v npm >/dev/null 2>&1 || packages+=(npm)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -35,6 +48,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+[ $test -eq 1 ] || exit 0
 # The browser tests' driver (puppeteer-core, pinned by the lock file; it drives the system
 # chromium above and downloads no browser). Installed again only when the lock file changes.
 browser="$(dirname "$0")/../tests/browser"

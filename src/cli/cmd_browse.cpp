@@ -6,6 +6,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/index_tables.hpp"
 #include "cli/text_output.hpp"
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
@@ -43,7 +44,14 @@ int run_browse(const BrowseOptions& o) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int missing = 0, changed = 0;
   for (const site::ClipPage& p : model.clips) {
-    if (p.source_state == site::SourceState::Missing) ++missing;
+    if (p.source_state == site::SourceState::Missing) {
+      ++missing;
+      // Each by name: the page is written, but without the file it has no player.
+      std::cerr << "mocapkf browse: " << printable(p.detail.clip.path) << ": source file not found"
+                << (p.source.empty() ? " (the index does not record its library folder; pass --library DIR)"
+                                     : " at " + printable(p.source.string()))
+                << '\n';
+    }
     if (p.source_state == site::SourceState::Changed) ++changed;
   }
   for (const std::string& e : r.playback_errors)
@@ -67,9 +75,9 @@ int run_browse(const BrowseOptions& o) {
               << r.unchanged << " unchanged, " << r.removed << " removed), playback for " << r.playable;
     if (missing) std::cerr << "; " << missing << " source files not found";
     if (changed) std::cerr << "; " << changed << " changed since indexing (flagged)";
-    std::cerr << "; " << r.bytes / 1e6 << " MB in " << seconds << " s\n";
+    std::cerr << "; " << format_number(r.bytes / 1e6, 1) << " MB in " << format_number(seconds, 2) << " s\n";
   }
-  return r.playback_errors.empty() ? kExitOk : kExitInputFailed;
+  return r.playback_errors.empty() && missing == 0 ? kExitOk : kExitInputFailed;
 }
 
 }  // namespace
@@ -81,14 +89,15 @@ void add_browse_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--out,-o", o->out, "Folder to write the site into (open DIR/index.html)")->required();
   cmd->add_option("--library", o->library, "Library folder for playback (default: the one each run indexed)");
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   cmd->add_option("--playback-fps", o->playback_fps, "The player's frame rate at most (frames are sampled)")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->footer(
-      "Exit codes: 0 ok, 1 some source files could not be read for playback (named on stderr), "
+      "Exit codes: 0 ok, 1 some source files are missing or could not be read for playback (each named on stderr; "
+      "the site is written all the same), "
       "2 usage, 4 no usable index or the site cannot be written.");
   set_command(cmd, exit_code, OnError::Fatal, [o] { return run_browse(*o); });
 }

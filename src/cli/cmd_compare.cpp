@@ -1,5 +1,6 @@
 // mocapkf compare FILE...: the paper's Table 3 — every method at the same K, per clip.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -13,6 +14,7 @@
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/index_tables.hpp"
 #include "cli/text_output.hpp"
 #include "eval/metrics_json.hpp"
 #include "io/load.hpp"
@@ -203,25 +205,35 @@ void print_markdown(const std::vector<ClipRow>& rows) {
 }
 
 void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
-  double best_paper = std::numeric_limits<double>::infinity();
-  double best_pos = std::numeric_limits<double>::infinity();
-  for (const auto& m : r.methods) {
-    best_paper = std::min(best_paper, m.metrics.paper_error);
-    best_pos = std::min(best_pos, m.metrics.pos_max_pct);
-  }
+  // Every metric column marks its best (smallest) value, ties included.
+  constexpr std::array<double eval::Metrics::*, 4> kColumns{&eval::Metrics::paper_error, &eval::Metrics::paper_rmse,
+                                                            &eval::Metrics::pos_mean_pct, &eval::Metrics::pos_max_pct};
+  std::array<double, kColumns.size()> best;
+  best.fill(std::numeric_limits<double>::infinity());
+  for (const auto& m : r.methods)
+    for (std::size_t c = 0; c < kColumns.size(); ++c) best[c] = std::min(best[c], m.metrics.*kColumns[c]);
   const int k = r.methods.empty() ? 0 : r.methods.front().metrics.k;
   std::cout << file << ": " << r.frames << " frames, K = " << k << " (" << std::fixed << std::setprecision(2)
             << (r.methods.empty() ? 0.0 : r.methods.front().metrics.ratio_pct) << " %)\n";
-  std::cout << "  " << std::left << std::setw(12) << "method" << std::right << std::setw(14) << "paper error"
-            << std::setw(12) << "rmse" << std::setw(16) << "pos mean %h" << std::setw(16) << "pos max %h" << '\n';
+  using Align = TextTable::Align;
+  TextTable table({{"method"},
+                   {"paper error", Align::Right},
+                   {"rmse", Align::Right},
+                   {"pos mean %h", Align::Right},
+                   {"pos max %h", Align::Right}});
   for (const auto& m : r.methods) {
-    const eval::Metrics& e = m.metrics;
-    const char* star_paper = e.paper_error == best_paper ? " *" : "  ";
-    const char* star_pos = e.pos_max_pct == best_pos ? " *" : "  ";
-    std::cout << "  " << std::left << std::setw(12) << m.method << std::right << std::setprecision(4) << std::setw(12)
-              << e.paper_error << star_paper << std::setw(12) << e.paper_rmse << std::setw(14) << e.pos_mean_pct << "  "
-              << std::setw(14) << e.pos_max_pct << star_pos << '\n';
+    std::vector<std::string> row{m.method};
+    for (std::size_t c = 0; c < kColumns.size(); ++c) {
+      const double v = m.metrics.*kColumns[c];
+      row.push_back(format_number(v, 4) + (v == best[c] ? " *" : "  "));
+    }
+    table.add_row(std::move(row));
   }
+  std::ostringstream text;
+  table.print(text);
+  std::istringstream lines(text.str());
+  for (std::string line; std::getline(lines, line);) std::cout << "  " << line << '\n';
+  std::cout << "  * the best (smallest) value of each column\n";
 }
 
 }  // namespace
@@ -230,7 +242,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<CompareArgs>();
   auto* cmd = app.add_subcommand(
       "compare", "Every method at the same K on each clip (the paper's Table 3); * marks the best per column");
-  cmd->add_option("files", args->files, "One or more .bvh / .amc files")->required()->check(CLI::ExistingFile);
+  cmd->add_option("files", args->files, "One or more .bvh / .amc files")->required();
   auto* json = cmd->add_flag("--json", args->json,
                              "One JSON object per file: file, frames, k, methods: [{method, k, ratio_pct, paper_error, "
                              "pos_mean, pos_max}] (pos_* in % of height)");
@@ -240,6 +252,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
                 "max, p99, share of frames within 1 cm)")
       ->excludes(json);
   add_analysis_options(cmd, args->analysis);
+  cmd->footer("Exit codes: 0 ok, 1 a file could not be read or analysed (named on stderr), 2 usage.");
   // A file that fails is a row of the answer (named on stderr, exit code 1), not the end of it.
   set_command(cmd, exit_code, OnError::InputFailed, [args] {
     finish_analysis_options(args->analysis, compared_methods());

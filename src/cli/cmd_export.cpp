@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/clip_lookup.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/gltf_export.hpp"
@@ -41,17 +42,9 @@ struct ExportOptions {
 
 int run_export(const ExportOptions& o) {
   db::IndexReader reader(o.db);
-  const auto found = reader.find_clips(o.clip);
-  if (found.size() != 1) {
-    if (found.empty())
-      std::cerr << "mocapkf export: no clip matches '" << o.clip << "' in " << o.db << '\n';
-    else {
-      std::cerr << "mocapkf export: '" << o.clip << "' is ambiguous; " << found.size() << " clips match:\n";
-      for (const auto& d : found) std::cerr << "  " << d.clip.path << '\n';
-    }
-    return kExitInputFailed;
-  }
-  const db::ClipDetail& d = found.front();
+  const std::optional<db::ClipDetail> found = find_one_clip(reader, o.clip, o.db, "export");
+  if (!found) return kExitInputFailed;
+  const db::ClipDetail& d = *found;
   const db::MethodStats* method = nullptr;
   for (const auto& m : d.clip.methods)
     if (m.method == o.method) method = &m;
@@ -73,6 +66,11 @@ int run_export(const ExportOptions& o) {
   const fs::path& file = where.file;
   for (const auto& out : {o.keyframes_out, o.reconstructed_out, o.gltf_out}) {
     if (!out) continue;
+    const fs::path folder = fs::path(*out).has_parent_path() ? fs::path(*out).parent_path() : fs::path(".");
+    if (std::error_code ec; !fs::is_directory(folder, ec)) {
+      std::cerr << "mocapkf export: cannot write " << *out << ": no folder " << folder.string() << '\n';
+      return kExitInputFailed;
+    }
     if (const std::string why = output_refusal(*out, where.root, o.force, "the indexed library"); !why.empty()) {
       std::cerr << "mocapkf export: " << why << '\n';
       return kExitInputFailed;
@@ -147,7 +145,9 @@ int run_export(const ExportOptions& o) {
 void add_export_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ExportOptions>();
   auto* cmd = app.add_subcommand("export", "Write an indexed clip's key poses, or the clip rebuilt from them, as BVH");
-  cmd->add_option("CLIP", o->clip, "Relative path (or its tail) or CMU trial name, as for 'show'")->required();
+  cmd->add_option("CLIP", o->clip,
+                  "The clip's file, its path in the index (or its tail) or CMU trial name, as for 'show'")
+      ->required();
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
   cmd->add_option("--method,-m", o->method, "Whose key frames")->capture_default_str();
   cmd->add_option("--keyframes", o->keyframes_out, "BVH of the K key poses only (in order; the file's frame time)");
@@ -162,9 +162,24 @@ void add_export_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->add_flag("--force", o->force, "Overwrite existing output files (never a file of the indexed library)");
+  cmd->footer(
+      "Exit codes: 0 written, 1 CLIP matches no clip or several, its file cannot be read, or an output cannot be "
+      "written (named on stderr), 2 usage, 4 no usable index.");
   set_command(cmd, exit_code, OnError::InputFailed, [o] {
     if (!o->keyframes_out && !o->reconstructed_out && !o->gltf_out)
       throw CLI::ValidationError("export", "give --keyframes OUT.bvh, --reconstructed OUT.bvh and/or --gltf OUT.glb");
+    // One file for two outputs would be written twice, the second replacing the first.
+    const std::pair<const char*, const std::optional<std::string>*> outputs[] = {
+        {"--keyframes", &o->keyframes_out}, {"--reconstructed", &o->reconstructed_out}, {"--gltf", &o->gltf_out}};
+    for (std::size_t i = 0; i < std::size(outputs); ++i)
+      for (std::size_t j = i + 1; j < std::size(outputs); ++j) {
+        const auto& a = *outputs[i].second;
+        const auto& b = *outputs[j].second;
+        std::error_code ec;
+        if (a && b && fs::weakly_canonical(*a, ec) == fs::weakly_canonical(*b, ec))
+          throw CLI::ValidationError("export", std::string(outputs[i].first) + " and " + outputs[j].first +
+                                                   " name the same file (" + *b + "); give each its own");
+      }
     return run_export(*o);
   });
 }

@@ -65,6 +65,7 @@ int run_extract(ExtractArgs& args) {
     j["frames"] = result.frames;
     j["method"] = m.method;
     j["keyframes"] = m.keyframes;
+    j["keyframes_in_file"] = report::in_file(m.keyframes, result.first_frame);
     j["first_frame"] = result.first_frame;
     j["blend_frames"] = result.blend_frames;
     j["file_frames"] = result.file_frames;
@@ -78,12 +79,11 @@ int run_extract(ExtractArgs& args) {
   const eval::Metrics& e = m.metrics;
   std::cout << args.file << ": " << result.frames << " frames";
   if (result.first_frame)
-    std::cout << " (" << report::left_out_frames(result.first_frame, result.blend_frames)
-              << " left out; indices below start at file frame " << result.first_frame << ")";
+    std::cout << " (" << report::left_out_frames(result.first_frame, result.blend_frames) << " left out)";
   std::cout << '\n'
             << std::fixed << std::setprecision(2) << "method " << m.method << ": K = " << e.k << " key frames, ratio "
             << e.ratio_pct << " %\n"
-            << "key frames: " << join(m.keyframes) << '\n'
+            << "key frames (file frames): " << join(report::in_file(m.keyframes, result.first_frame)) << '\n'
             << std::setprecision(4) << "paper error (eq. 2): " << e.paper_error << "   rmse " << e.paper_rmse << '\n'
             << "position error: mean " << e.pos_mean_pct << " %, max " << e.pos_max_pct << " % of height";
   if (std::isfinite(e.pos_max_cm)) std::cout << "  (mean " << e.pos_mean_cm << " cm, max " << e.pos_max_cm << " cm)";
@@ -100,7 +100,7 @@ int run_extract(ExtractArgs& args) {
 void add_extract_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ExtractArgs>();
   auto* cmd = app.add_subcommand("extract", "Key frames and reconstruction metrics of one clip");
-  cmd->add_option("file", args->file, "A .bvh or .amc file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("file", args->file, "A .bvh or .amc file")->required();
   cmd->add_option("--method,-m", args->method, method_help("Key-frame method"))
       ->check(method_check(false))
       ->capture_default_str();
@@ -114,6 +114,7 @@ void add_extract_command(CLI::App& app, int& exit_code) {
                   "samplers: slerp)");
   cmd->add_flag("--force", args->force, "Overwrite an existing --gltf file (never the input file)");
   add_analysis_options(cmd, args->analysis);
+  cmd->footer("Exit codes: 0 ok, 1 a file could not be read or analysed (named on stderr), 2 usage.");
   set_command(cmd, exit_code, OnError::InputFailed, [args] {
     try {
       return run_extract(*args);

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "batch/index_run.hpp"
+#include "batch/scan.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
@@ -127,6 +128,7 @@ void print_report(const IndexArgs& a, const batch::IndexRequest& request, const 
       if (request.shard) j["moved_to_other_shards"] = r.moved_to_other_shards;
       j["cancelled"] = r.cancelled;
       j["skipped_failed"] = r.skipped_failed;
+      j["stale"] = r.stale;
     }
     std::cout << json_text(j) << '\n';
   } else {
@@ -140,9 +142,12 @@ void print_report(const IndexArgs& a, const batch::IndexRequest& request, const 
     std::cout << " → " << a.db << '\n';
   }
   if (r.skipped_failed > 0)
-    std::cerr << "  " << r.skipped_failed << " unchanged file" << (r.skipped_failed == 1 ? "" : "s")
-              << " failed before and " << (r.skipped_failed == 1 ? "was" : "were")
-              << " not retried (mocapkf query --failures --db " << a.db << "; --force retries)\n";
+    std::cerr << "  " << r.skipped_failed << " recorded failure" << (r.skipped_failed == 1 ? "" : "s")
+              << " remain: unchanged file" << (r.skipped_failed == 1 ? "" : "s") << " that failed before, not retried"
+              << " (see mocapkf query --failures --db " << a.db << "; --force retries them)\n";
+  if (r.stale > 0)
+    std::cerr << "  " << r.stale << " indexed file" << (r.stale == 1 ? " is" : "s are")
+              << " no longer under the folder; their rows stay until a run with --prune\n";
   constexpr std::size_t kShown = 5;
   constexpr std::size_t kWidth = 160;  // a glance; the index keeps the whole message
   for (std::size_t i = 0; i < r.failures.size() && i < kShown; ++i) {
@@ -169,7 +174,11 @@ int run_index_command(IndexArgs& a) {
   request.options.limits = a.analysis.limits;
 
   if (!fs::is_directory(a.dir)) {
-    std::cerr << "mocapkf index: " << a.dir << ": no such folder\n";
+    if (fs::exists(a.dir))
+      std::cerr << "mocapkf index: " << a.dir << " is a file, not a library folder; for one clip run 'mocapkf extract "
+                << a.dir << "'\n";
+    else
+      std::cerr << "mocapkf index: " << a.dir << ": no such folder\n";
     return kExitFatal;
   }
   std::optional<db::ShardInfo> shard_info;
@@ -183,6 +192,15 @@ int run_index_command(IndexArgs& a) {
   }
   labels::Labeler labeler = labels::Labeler::builtin();
   if (a.labels) labeler.load_labels_file(*a.labels);
+  // Scanned before the index file is created: a folder without one motion file is almost always
+  // a wrong path, and leaves no empty index behind.
+  batch::ScanReport scan = batch::scan_library(a.dir);
+  if (scan.jobs.empty() && scan.unreadable.empty()) {
+    std::cerr << "mocapkf index: " << a.dir << ": no .bvh or .amc file under this folder";
+    if (scan.ignored > 0) std::cerr << " (" << scan.ignored << " other file" << (scan.ignored == 1 ? "" : "s") << ")";
+    std::cerr << "; is it the library folder?\n";
+    return kExitFatal;
+  }
 
   // One run per database: a second one would redo the same work and interleave its batches.
   db::LockHolder holder;
@@ -196,6 +214,7 @@ int run_index_command(IndexArgs& a) {
     }
     std::cerr << "mocapkf index: waiting for the index run that holds " << a.db << who << '\n';
     lock.emplace(db::RunLock::acquire(a.db));
+    scan = batch::scan_library(a.dir);  // the run we waited for may have taken its time
   }
 
   db::IndexWriter writer(a.db);
@@ -217,7 +236,7 @@ int run_index_command(IndexArgs& a) {
     const InterruptScope interrupts;
     callbacks.cancel = interrupts.flag();
     try {
-      report = batch::run_index(request, store, callbacks);
+      report = batch::run_index(request, std::move(scan), store, callbacks);
     } catch (...) {
       bar.finish();
       throw;
@@ -230,7 +249,8 @@ int run_index_command(IndexArgs& a) {
     std::cerr << "mocapkf index: interrupted; everything written so far is committed, re-run to continue\n";
     return kExitInterrupted;
   }
-  return report.failed > 0 ? kExitPartial : kExitOk;
+  // Failures recorded by an earlier run and not retried are still failures of the index.
+  return report.failed > 0 || report.skipped_failed > 0 ? kExitPartial : kExitOk;
 }
 
 }  // namespace
@@ -244,7 +264,7 @@ void add_index_command(CLI::App& app, int& exit_code) {
       ->capture_default_str()
       ->each([a](const std::string&) { a->db_given = true; });
   cmd->add_option("--threads,-j", a->threads, "Worker threads (0 = all cores)")
-      ->check(CLI::NonNegativeNumber)
+      ->check(CLI::Range(0, 4096))
       ->capture_default_str();
   cmd->add_option("--methods", a->methods,
                   method_help("Comma-separated key-frame methods (methods needing K use amplitude's K)"))
@@ -259,13 +279,14 @@ void add_index_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--force", a->force, "Re-index every file, even unchanged ones");
   cmd->add_flag("--wait", a->wait, "If another index run holds the database, wait for it instead of exiting with 5");
   cmd->add_option("--max-in-flight", a->max_in_flight, "Clips loaded at once (0 = 2 × threads)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1 << 20));
   cmd->add_flag("--json", a->json, "Print the final summary as JSON: seen, indexed, skipped, failed, frames, seconds");
   cmd->add_flag("--stats", a->stats, "With --json: also writer_busy_s, threads, pruned, cancelled");
   add_analysis_options(cmd, a->analysis);
   cmd->footer(
-      "Exit codes: 0 all indexed, 3 completed but some files failed (see 'mocapkf query --failures'), "
-      "4 fatal (DIR missing, database not writable), 5 another index run holds the database (see --wait), "
+      "Exit codes: 0 all indexed, 3 completed but some files failed, in this run or unchanged since an earlier one "
+      "(see 'mocapkf query --failures'), 4 fatal (DIR missing or without motion files, database not writable), 5 "
+      "another index run holds the database (see --wait), "
       "130 interrupted (committed work is kept).");
   set_command(cmd, exit_code, OnError::Fatal, [a] { return run_index_command(*a); });
 }

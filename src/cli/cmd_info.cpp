@@ -39,7 +39,8 @@ struct ClipSummary {
   double frame_time = 0;
   double fps = 0;
   double duration_s = 0;
-  double height = 0;  // file length units
+  double height = 0;    // file length units, along Y (the axis mocapkf takes as up)
+  double z_extent = 0;  // the rest pose's extent along Z, to notice a Z-up file
   motion::LengthUnit unit = motion::LengthUnit::Unknown;
   double unit_to_cm = 0;
 };
@@ -55,6 +56,10 @@ ClipSummary summarise(const std::string& file, const motion::Clip& clip) {
   s.fps = clip.fps();
   s.duration_s = clip.duration_s();
   s.height = motion::skeleton_height(clip.skeleton);
+  if (!clip.skeleton.joints.empty()) {
+    const motion::FramePositions rest = motion::rest_positions(clip.skeleton);
+    s.z_extent = rest.row(2).maxCoeff() - rest.row(2).minCoeff();
+  }
   s.unit = clip.skeleton.unit;
   s.unit_to_cm = clip.skeleton.unit_to_cm;
   return s;
@@ -70,8 +75,8 @@ std::string fixed(double value, int decimals) {
 }
 
 void print_table(const std::vector<ClipSummary>& rows) {
-  const std::vector<std::string> header = {"file", "format",     "joints", "channels", "frames",   "frame time",
-                                           "fps",  "duration s", "height", "unit",     "height cm"};
+  const std::vector<std::string> header = {"file", "format",     "joints",     "channels", "frames",   "frame time",
+                                           "fps",  "duration s", "height (Y)", "unit",     "height cm"};
   std::vector<std::vector<std::string>> cells;
   for (const ClipSummary& r : rows) {
     const bool known = r.unit_to_cm > 0;
@@ -99,6 +104,12 @@ void print_table(const std::vector<ClipSummary>& rows) {
   };
   print_row(header);
   for (const auto& row : cells) print_row(row);
+  // Height, thumbnails and % of height errors take Y as up; say so where a file stands along Z.
+  for (const ClipSummary& r : rows)
+    if (r.z_extent > 2 * r.height)
+      std::cout << printable(r.file) << ": the rest pose is " << fixed(r.z_extent, 2) << " units along Z but "
+                << fixed(r.height, 2) << " along Y: a Z-up file? mocapkf takes Y as up, so its height and % of "
+                << "height errors are not the figure's\n";
 }
 
 int run_info(const InfoOptions& options) {
@@ -127,10 +138,11 @@ int run_info(const InfoOptions& options) {
     }
     if (options.json) {
       const ClipSummary& s = *summary;
-      const nlohmann::ordered_json line = {
-          {"file", s.file},         {"format", s.format},         {"joints", s.joints},
-          {"channels", s.channels}, {"frames", s.frames},         {"frame_time", s.frame_time},
-          {"fps", s.fps},           {"duration_s", s.duration_s}, {"height", s.height}};
+      const nlohmann::ordered_json line = {{"file", s.file},     {"format", s.format},
+                                           {"joints", s.joints}, {"channels", s.channels},
+                                           {"frames", s.frames}, {"frame_time", s.frame_time},
+                                           {"fps", s.fps},       {"duration_s", s.duration_s},
+                                           {"height", s.height}, {"up_axis", "Y"}};
       std::cout << json_line(line) << '\n';
     } else {
       rows.push_back(*summary);
@@ -150,6 +162,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", options->json, "one JSON object per file, one per line");
   cmd->add_option("--asf", options->asf, "skeleton for every .amc given (instead of pairing by name)");
   add_read_limit_options(cmd, options->limits);
+  cmd->footer("Exit codes: 0 ok, 1 a file could not be read or analysed (named on stderr), 2 usage.");
   set_command(cmd, exit_code, OnError::InputFailed, [options] { return run_info(*options); });
 }
 

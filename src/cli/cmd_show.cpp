@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "cli/clip_lookup.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/index_tables.hpp"
@@ -12,6 +13,7 @@
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
+#include "keyframes/methods.hpp"
 #include "report/left_out.hpp"
 
 namespace mocapkf::cli {
@@ -22,6 +24,7 @@ struct ShowOptions {
   std::string db = "mocapkf.sqlite";
   std::string clip;
   bool json = false;
+  bool wide = false;
 };
 
 using Align = TextTable::Align;
@@ -41,7 +44,35 @@ void print_frames(const std::vector<int>& frames, const std::string& indent, std
   if (!line.empty()) std::cout << indent << line << '\n';
 }
 
-void print_detail(const db::ClipDetail& d) {
+// A method's settings as "interp=linear k=18": short enough for the line that names the method.
+std::string settings_text(const nlohmann::json& params) {
+  if (!params.is_object()) return json_text(params);
+  std::string out;
+  for (const auto& [name, value] : params.items())
+    out += (out.empty() ? "" : " ") + printable(name) + "=" +
+           (value.is_string() ? printable(value.get<std::string>()) : json_text(value));
+  return out;
+}
+
+// The params key (canonical JSON, one long line) as one "name: value" line per setting, a
+// method's settings under "settings.METHOD".
+void print_params(const std::string& params_key) {
+  const nlohmann::json key = nlohmann::json::parse(params_key, nullptr, false);
+  if (!key.is_object()) {
+    std::cout << "  params        " << printable(params_key) << '\n';
+    return;
+  }
+  std::cout << "  params\n";
+  for (const auto& [name, value] : key.items()) {
+    if (value.is_object() && !value.empty())
+      for (const auto& [inner, setting] : value.items())
+        std::cout << "    " << printable(name + "." + inner) << ": " << json_text(setting) << '\n';
+    else
+      std::cout << "    " << printable(name) << ": " << json_text(value) << '\n';
+  }
+}
+
+void print_detail(const db::ClipDetail& d, const TableLayout& layout) {
   const db::ClipRow& c = d.clip;
   std::cout << printable(c.path) << '\n';
   auto field = [](const char* name, const std::string& value) {
@@ -53,9 +84,10 @@ void print_detail(const db::ClipDetail& d) {
   field("format", c.format + (d.asf_path.empty() ? "" : " (skeleton " + d.asf_path + ")"));
   const double seconds = c.fps > 0 ? c.frames / c.fps : 0.0;
   const std::string left_out = report::left_out_frames(c.first_frame, c.blend_frames);
-  field("frames", format_int(c.frames) + " at " + format_number(c.fps, 2) + " fps (" + format_number(seconds, 2) +
-                      " s); analysed " + format_int(d.analysed_frames) + " from frame " + format_int(c.first_frame) +
-                      (left_out.empty() ? "" : " (" + left_out + " left out)"));
+  field("frames",
+        format_int(c.frames) + " at " + format_number(c.fps, 2) + " fps (" + format_number(seconds, 2) + " s)");
+  field("analysed", format_int(d.analysed_frames) + " from frame " + format_int(c.first_frame));
+  if (!left_out.empty()) field("left out", left_out);
   field("skeleton", format_int(d.joints) + " joints, " + format_int(d.channels) + " channels, height " +
                         format_number(d.height, 2) + " (" + (d.length_unit.empty() ? "unit unknown" : d.length_unit) +
                         ")");
@@ -67,65 +99,55 @@ void print_detail(const db::ClipDetail& d) {
   field("file", format_int(d.size) + " bytes, mtime_ns " + format_int(d.mtime_ns) +
                     (d.asf_path.empty() ? "" : " (the later of the AMC's and its skeleton's)"));
   field("indexed", d.indexed_at + (d.run_id ? " (run " + format_int(*d.run_id) + ")" : ""));
-  field("params", d.params_key);
+  print_params(d.params_key);
   std::cout << '\n';
   if (c.methods.empty()) {
     std::cout << "No key frames recorded.\n";
     return;
   }
+  constexpr bool kWide = true;
   TextTable table({{"method"},
+                   {"role", Align::Left, kWide},
                    {"K", Align::Right},
                    {"ratio %", Align::Right},
                    {"paper err", Align::Right},
-                   {"rmse", Align::Right},
+                   {"rmse", Align::Right, kWide},
                    {"pos mean %", Align::Right},
                    {"pos max %", Align::Right},
-                   {"p99 %", Align::Right},
-                   {"pos mean cm", Align::Right},
+                   {"p99 %", Align::Right, kWide},
+                   {"pos mean cm", Align::Right, kWide},
                    {"pos max cm", Align::Right},
-                   {"p99 cm", Align::Right}});
+                   {"p99 cm", Align::Right, kWide}});
   for (const auto& m : c.methods) {
     const eval::Metrics& x = m.metrics;
-    table.add_row({method_cell(m.method), format_int(x.k), format_number(x.ratio_pct, 2),
-                   format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.paper_rmse), 3),
-                   format_number(eval::known(x.pos_mean_pct), 2), format_number(eval::known(x.pos_max_pct), 2),
-                   format_number(eval::known(x.pos_p99_pct), 2), format_number(eval::known(x.pos_mean_cm), 2),
-                   format_number(eval::known(x.pos_max_cm), 2), format_number(eval::known(x.pos_p99_cm), 2)});
+    table.add_row({m.method, std::string(keyframes::role_label(m.method)), format_int(x.k),
+                   format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
+                   format_number(eval::known(x.paper_rmse), 3), format_number(eval::known(x.pos_mean_pct), 2),
+                   format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_p99_pct), 2),
+                   format_number(eval::known(x.pos_mean_cm), 2), format_number(eval::known(x.pos_max_cm), 2),
+                   format_number(eval::known(x.pos_p99_cm), 2)});
   }
-  table.print(std::cout);
-  std::cout << "p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n";
-  std::cout << "\nKey frames (indices into the analysed frames; file frame = index + " << d.clip.first_frame << "):\n";
+  table.print(std::cout, layout);
+  std::cout << "pos: joint-position error, % of height or cm"
+            << (layout.wide ? "; p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n"
+                            : "; --wide: role, rmse, p99, mean cm\n");
+  std::cout << "\nKey frames (frames of the file):\n";
   for (const auto& m : c.methods) {
-    std::cout << "  " << m.method << " (" << m.frames.size() << ")  " << json_text(m.params) << '\n';
-    print_frames(m.frames, "    ", 96);
+    std::cout << "  " << m.method << " (" << m.frames.size() << ")  " << settings_text(m.params) << '\n';
+    print_frames(report::in_file(m.frames, d.clip.first_frame), "    ", 76);
   }
 }
 
 int run_show(const ShowOptions& o) {
   db::IndexReader reader(o.db);
-  auto found = reader.find_clips(o.clip);
-  for (db::ClipDetail& d : found) order_methods(d);
-  if (found.size() == 1) {
-    if (o.json)
-      std::cout << json_text(to_json(found[0]), 2) << '\n';
-    else
-      print_detail(found[0]);
-    return kExitOk;
-  }
-  if (found.size() > 1) {
-    std::cerr << "mocapkf show: '" << o.clip << "' is ambiguous; " << found.size() << " clips match:\n";
-    for (const auto& d : found) std::cerr << "  " << printable(d.clip.path) << '\n';
-    std::cerr << "Give the relative path to choose one.\n";
-    return kExitInputFailed;
-  }
-  const auto failed = reader.find_failures(o.clip);
-  if (!failed.empty()) {
-    for (const auto& f : failed)
-      std::cerr << "mocapkf show: " << printable(f.path) << " could not be indexed: " << printable(f.error) << '\n';
-  } else {
-    std::cerr << "mocapkf show: no clip matches '" << o.clip << "' in " << o.db << '\n';
-  }
-  return kExitInputFailed;
+  std::optional<db::ClipDetail> found = find_one_clip(reader, o.clip, o.db, "show");
+  if (!found) return kExitInputFailed;
+  order_methods(*found);
+  if (o.json)
+    std::cout << json_text(to_json(*found), 2) << '\n';
+  else
+    print_detail(*found, table_layout(o.wide));
+  return kExitOk;
 }
 
 }  // namespace
@@ -133,9 +155,15 @@ int run_show(const ShowOptions& o) {
 void add_show_command(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ShowOptions>();
   auto* cmd = app.add_subcommand("show", "One indexed clip: metadata, each method's key frames and metrics");
-  cmd->add_option("CLIP", o->clip, "Relative path (or its tail, e.g. 01_01.bvh) or CMU trial name (01_01)")->required();
+  cmd->add_option(
+         "CLIP", o->clip,
+         "The clip's file (as a path from here, or absolute), its path in the index (or its tail, e.g. 01_01.bvh), or "
+         "its CMU trial name (01_01)")
+      ->required();
   cmd->add_option("--db", o->db, "Index database file")->capture_default_str();
   cmd->add_flag("--json", o->json, "JSON instead of text");
+  cmd->add_flag("--wide", o->wide, "Every column of the methods' table (default: the main ones)");
+  cmd->footer("Exit codes: 0 ok, 1 CLIP matches no clip or several (named on stderr), 2 usage, 4 no usable index.");
   set_command(cmd, exit_code, OnError::Fatal, [o] { return run_show(*o); });
 }
 

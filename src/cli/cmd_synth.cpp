@@ -70,7 +70,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--frames-total", args->options.frames_total,
                   "Scale clip lengths so they sum to about this many frames (CMU: 4250000 for 2534 clips)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_option("--seed", args->options.seed, "Random seed; the same seed writes the same files")
       ->capture_default_str();
   cmd->add_option("--asfamc", args->options.asfamc_share,
@@ -95,6 +95,7 @@ void add_synth_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("!--no-tpose", args->options.insert_tpose,
                 "Do not start BVH clips with the sources' cgspeed T-pose frame");
   cmd->add_flag("--json", args->json, "Print the summary as JSON: clips, frames, bytes, seconds, ...");
+  cmd->footer("Exit codes: 0 written, 2 usage, 4 the library cannot be written.");
   set_command(cmd, exit_code, OnError::Fatal, [args] {
     const batch::SynthSources sources = load_sources(*args);
     const labels::CmuTrialIndex index = labels::CmuTrialIndex::builtin();

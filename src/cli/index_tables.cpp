@@ -3,9 +3,14 @@
 #include "cli/text_output.hpp"
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
+#include "report/left_out.hpp"
+
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 
 namespace mocapkf::cli {
 
@@ -33,20 +38,59 @@ void TextTable::add_row(std::vector<std::string> cells) {
 
 void TextTable::add_separator() { rows_.emplace_back(); }
 
-void TextTable::print(std::ostream& out) const {
-  std::vector<std::size_t> width(columns_.size());
-  for (std::size_t c = 0; c < columns_.size(); ++c) {
-    width[c] = columns_[c].header.size();
+TableLayout table_layout(bool wide) {
+  TableLayout layout;
+  layout.wide = wide;
+  if (const char* columns = std::getenv("COLUMNS"); columns && *columns) {
+    char* end = nullptr;
+    const long n = std::strtol(columns, &end, 10);
+    if (*end == '\0' && n > 0) layout.width = static_cast<std::size_t>(n);
+  } else if (winsize size{}; ::isatty(STDOUT_FILENO) && ::ioctl(STDOUT_FILENO, TIOCGWINSZ, &size) == 0) {
+    layout.width = size.ws_col;
+  }
+  return layout;
+}
+
+void TextTable::print(std::ostream& out) const { print(out, TableLayout{true, 0}); }
+
+void TextTable::print(std::ostream& out, const TableLayout& layout) const {
+  std::vector<std::size_t> shown;
+  for (std::size_t c = 0; c < columns_.size(); ++c)
+    if (layout.wide || !columns_[c].wide_only) shown.push_back(c);
+  std::vector<std::size_t> width(shown.size());
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    width[i] = columns_[shown[i]].header.size();
     for (const auto& row : rows_)
-      if (!row.empty()) width[c] = std::max(width[c], row[c].size());
+      if (!row.empty()) width[i] = std::max(width[i], row[shown[i]].size());
+  }
+  const auto total = [&] {
+    std::size_t sum = 2 * (shown.size() - 1);
+    for (std::size_t w : width) sum += w;
+    return sum;
+  };
+  // Fit the terminal: shorten the widest column that may be cut, one character at a time.
+  constexpr std::size_t kMinimum = 12;
+  if (layout.width > 0 && !layout.wide) {
+    while (total() > layout.width) {
+      std::size_t widest = shown.size();
+      for (std::size_t i = 0; i < shown.size(); ++i)
+        if (columns_[shown[i]].fit != Fit::Keep && width[i] > kMinimum &&
+            (widest == shown.size() || width[i] > width[widest]))
+          widest = i;
+      if (widest == shown.size()) break;
+      --width[widest];
+    }
   }
   auto line = [&](const std::vector<std::string>& cells) {
     std::string text;
-    for (std::size_t c = 0; c < columns_.size(); ++c) {
-      const std::string& cell = cells[c];
-      const std::string pad(width[c] - cell.size(), ' ');
-      if (c > 0) text += "  ";
-      text += columns_[c].align == Align::Right ? pad + cell : cell + pad;
+    for (std::size_t i = 0; i < shown.size(); ++i) {
+      const Column& column = columns_[shown[i]];
+      std::string cell = cells[shown[i]];
+      if (cell.size() > width[i])
+        cell = column.fit == Fit::CutStart ? truncate_start(cell, width[i]) : truncate(cell, width[i]);
+      const std::string pad(width[i] - cell.size(), ' ');
+      if (i > 0) text += "  ";
+      text += column.align == Align::Right ? pad + cell : cell + pad;
     }
     while (!text.empty() && text.back() == ' ') text.pop_back();
     out << text << '\n';
@@ -54,9 +98,7 @@ void TextTable::print(std::ostream& out) const {
   std::vector<std::string> headers;
   for (const auto& column : columns_) headers.push_back(column.header);
   line(headers);
-  std::size_t total = 0;
-  for (std::size_t w : width) total += w;
-  const std::string rule(total + 2 * (columns_.size() - 1), '-');
+  const std::string rule(total(), '-');
   out << rule << '\n';
   for (const auto& row : rows_) {
     if (row.empty())
@@ -79,6 +121,23 @@ std::string truncate(const std::string& text, std::size_t width) {
   if (text.size() <= width) return text;
   if (width <= 3) return text.substr(0, width);
   return text.substr(0, width - 3) + "...";
+}
+
+std::string truncate_start(const std::string& text, std::size_t width) {
+  if (text.size() <= width) return text;
+  if (width <= 3) return text.substr(text.size() - width);
+  return "..." + text.substr(text.size() - (width - 3));
+}
+
+std::string format_span(double seconds) {
+  char buffer[32];
+  if (seconds >= 3600 * 0.995)
+    std::snprintf(buffer, sizeof buffer, "%.2f h", seconds / 3600);
+  else if (seconds >= 59.5)
+    std::snprintf(buffer, sizeof buffer, "%.1f min", seconds / 60);
+  else
+    std::snprintf(buffer, sizeof buffer, "%.0f s", seconds);
+  return buffer;
 }
 
 namespace {
@@ -175,7 +234,10 @@ nlohmann::json to_json(const db::ClipRow& clip) {
 nlohmann::json to_json(const db::ClipDetail& d) {
   nlohmann::json j = to_json(d.clip);
   nlohmann::json methods = nlohmann::json::array();
-  for (const auto& m : d.clip.methods) methods.push_back(to_json(m, true));
+  for (const auto& m : d.clip.methods) {
+    methods.push_back(to_json(m, true));
+    methods.back()["keyframes_in_file"] = report::in_file(m.frames, d.clip.first_frame);
+  }
   j["methods"] = methods;
   j["size"] = d.size;
   j["mtime_ns"] = d.mtime_ns;

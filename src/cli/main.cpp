@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1, 1);
   app.footer(
       "Run 'mocapkf SUBCOMMAND --help' for a subcommand's options. Exit codes: 0 ok, 1 an input failed, "
-      "2 usage, 3 index completed with failures, 4 fatal.");
+      "2 usage, 3 index completed with failures, 4 fatal, 5 another index run holds the database, 130 interrupted. "
+      "Each subcommand's --help lists the codes it returns.");
 
   int exit_code = kExitOk;
   add_info_command(app, exit_code);

@@ -147,7 +147,15 @@ void write_text_file(const std::filesystem::path& path, const std::function<void
   std::filesystem::path temp = path;
   temp += ".tmp-" + std::to_string(::getpid());
   std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot open " + temp.string() + " for writing: " + std::strerror(errno));
+  if (!out) {
+    // The user's path, not the temporary one: that is the file they asked for.
+    const int error = errno;
+    std::error_code ec;
+    const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
+    if (!std::filesystem::is_directory(folder, ec))
+      throw std::runtime_error("cannot write " + path.string() + ": no folder " + folder.string());
+    throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(error));
+  }
   write(out);
   out.close();
   std::error_code ec;

@@ -78,7 +78,10 @@ std::string_view without_extension(std::string_view name) {
   return dot == std::string_view::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
+// CMU's numbering: at least two digits, no more leading zeros than that ("003" and "3" are "03";
+// "143" stays), so a release that zero-pads to three digits names the same trial.
 std::string padded(std::string_view digits) {
+  while (digits.size() > 2 && digits.front() == '0') digits.remove_prefix(1);
   std::string out(digits);
   if (out.size() < 2) out.insert(0, 2 - out.size(), '0');
   return out;

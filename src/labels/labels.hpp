@@ -78,7 +78,8 @@ struct Label {
 };
 
 // The CMU trial named by a file name: "01_01.bvh" → "01_01", "09_06-run.amc" → "09_06",
-// "1_2.bvh" → "01_02"; empty when the name does not start with digits '_' digits.
+// "1_2.bvh" → "01_02", "003_02.bvh" → "03_02" (the iClone release pads to three digits);
+// empty when the name does not start with digits '_' digits.
 std::string cmu_trial_from_path(std::string_view path);
 
 // Built once per run; label() is const and may be called from many threads at once.

@@ -9,4 +9,11 @@ std::string left_out_frames(int first_frame, std::optional<int> blend_frames) {
   return text;
 }
 
+std::vector<int> in_file(const std::vector<int>& analysed_frames, int first_frame) {
+  std::vector<int> out;
+  out.reserve(analysed_frames.size());
+  for (int f : analysed_frames) out.push_back(f + first_frame);
+  return out;
+}
+
 }  // namespace mocapkf::report

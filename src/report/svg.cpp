@@ -102,7 +102,7 @@ std::string svg_open(double width, double height, bool standalone, const std::st
   return svg.str();
 }
 
-void axes(std::ostringstream& svg, const Panel& p, double frame_time, bool x_labels, bool y_labels) {
+void axes(std::ostringstream& svg, const Panel& p, double frame_time, bool x_labels, bool y_labels, int first_frame) {
   svg << "<rect x=\"" << num(p.left) << "\" y=\"" << num(p.top) << "\" width=\"" << num(p.width) << "\" height=\""
       << num(p.height) << "\" fill=\"none\" stroke=\"#444\"/>\n";
   const double xs = nice_step(p.x1 - p.x0, 10);
@@ -111,12 +111,13 @@ void axes(std::ostringstream& svg, const Panel& p, double frame_time, bool x_lab
         << "\" y2=\"" << num(p.top + p.height + 4) << "\" stroke=\"#444\"/>\n";
     if (x_labels)
       svg << "<text x=\"" << num(p.x(f)) << "\" y=\"" << num(p.top + p.height + 16)
-          << "\" text-anchor=\"middle\" font-size=\"11\">" << static_cast<long>(std::lround(f)) << "</text>\n";
+          << "\" text-anchor=\"middle\" font-size=\"11\">" << static_cast<long>(std::lround(f)) + first_frame
+          << "</text>\n";
   }
   if (x_labels && frame_time > 0)
     svg << "<text x=\"" << num(p.left + p.width / 2) << "\" y=\"" << num(p.top + p.height + 32)
-        << "\" text-anchor=\"middle\" font-size=\"12\">frame (" << num(1.0 / frame_time, 0) << " fps; "
-        << num((p.x1 - p.x0) * frame_time, 2) << " s)</text>\n";
+        << "\" text-anchor=\"middle\" font-size=\"12\">" << (first_frame > 0 ? "file frame (" : "frame (")
+        << num(1.0 / frame_time, 0) << " fps; " << num((p.x1 - p.x0) * frame_time, 2) << " s)</text>\n";
   const double ys = nice_step(p.y1 - p.y0, 5);
   for (double v = std::ceil(p.y0 / ys) * ys; v <= p.y1 + 1e-12; v += ys) {
     svg << "<line x1=\"" << num(p.left - 4) << "\" y1=\"" << num(p.y(v)) << "\" x2=\"" << num(p.left) << "\" y2=\""
@@ -182,7 +183,7 @@ std::string feature_curve_svg(const CurveData& c, const std::vector<KeyMarks>& m
 
   Panel p{70, 60, width - 100, main_h, 0, last, 0, 1};
   std::tie(p.y0, p.y1) = padded_range(c.smoothed, c.projected);
-  axes(svg, p, frame_time, true, true);
+  axes(svg, p, frame_time, true, true, options.first_frame);
   svg << "<text x=\"18\" y=\"" << num(p.top + p.height / 2) << "\" font-size=\"12\" transform=\"rotate(-90 18 "
       << num(p.top + p.height / 2) << ")\" text-anchor=\"middle\">feature curve c(t)</text>\n";
   if (c.projected.size() == c.smoothed.size())
@@ -233,7 +234,7 @@ std::string feature_curve_svg(const CurveData& c, const std::vector<KeyMarks>& m
     const Eigen::VectorXd row = c.distances.row(i).transpose();
     const std::vector<double> values(row.data(), row.data() + row.size());
     std::tie(s.y0, s.y1) = padded_range(values, {});
-    axes(svg, s, frame_time, i == strips - 1, false);
+    axes(svg, s, frame_time, i == strips - 1, false, options.first_frame);
     polyline(svg, s, row, "stroke=\"#2ca02c\" stroke-width=\"1.2\"");
     if (!marks.empty())
       for (int f : marks.front().frames)

@@ -37,6 +37,9 @@ struct CurvePlotOptions {
   bool with_distances = false;  // the nine raw distances in small panels under the curve
   int width = 960;
   bool standalone = true;  // an SVG file (XML prolog, white background) or inline markup
+  // Frames left out at the start: the axis is labelled in file frames (analysed frame + this),
+  // the numbering a person reads everywhere else.
+  int first_frame = 0;
 };
 
 // The paper's Fig. 2: the smoothed feature curve (and the unsmoothed one, faint), the

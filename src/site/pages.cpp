@@ -232,6 +232,7 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
       if (const db::MethodStats* m = find_method(page, name_m)) marks.push_back({m->method, m->frames});
     report::CurvePlotOptions o;
     o.standalone = false;
+    o.first_frame = d.clip.first_frame;  // file frames, as the pose strips and the player number them
     h << "<div class=\"scroll\">" << report::feature_curve_svg(curve, marks, 1.0 / fps, o) << "</div>\n";
   } else {
     h << "<p class=\"muted\">No stored curve.</p>\n";

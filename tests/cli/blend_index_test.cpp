@@ -85,7 +85,7 @@ TEST_F(BlendIndex, ShowJsonGivesTheBlendInNextToFirstFrame) {
 TEST_F(BlendIndex, ShowTextAndQueryJsonSayItToo) {
   const auto text = run_cli({"show", "handmade_blend.bvh", "--db", db().string()});
   ASSERT_EQ(text.exit_code, 0) << text.err;
-  EXPECT_NE(text.out.find("from frame 4 (inserted T-pose frame 0 and its 3-frame blend-in left out)"),
+  EXPECT_NE(text.out.find("from frame 4\n  left out      inserted T-pose frame 0 and its 3-frame blend-in\n"),
             std::string::npos)
       << text.out;
   const auto query = run_cli({"query", "--db", db().string(), "--json"});

@@ -77,7 +77,7 @@ TEST(InfoCliTest, JsonForAsfAmc) {
   const nlohmann::json a = nlohmann::json::parse(lines[0]);
   const nlohmann::json b = nlohmann::json::parse(lines[1]);
   const std::set<std::string> expected_keys = {"file",       "format", "joints",     "channels", "frames",
-                                               "frame_time", "fps",    "duration_s", "height"};
+                                               "frame_time", "fps",    "duration_s", "height",   "up_axis"};
   EXPECT_EQ(keys_of(a), expected_keys);
   EXPECT_EQ(keys_of(b), expected_keys);
   EXPECT_EQ(a.at("file"), kAmc01);

@@ -168,20 +168,30 @@ TEST_F(QueryCli, SummaryTable) {
   std::getline(lines, header);
   std::getline(lines, rule);
   std::getline(lines, first);
-  EXPECT_EQ(header,
-            "type   method              clips  frames  hours  ratio %  median %  paper err  pos mean %  pos max %"
-            "  pos mean cm  pos max cm  p99 max %  p99 max cm  p99 fw cm  within 1cm %")
-      << header;
+  // The compact columns (80 characters); --wide below has every one.
+  EXPECT_EQ(header, "type   method     clips  time  ratio %  pos mean %  pos max %  p99 max cm") << header;
   EXPECT_EQ(rule.find_first_not_of('-'), std::string::npos);
   // Every row says its method's role (paper, baseline, ours, bound). jump/amplitude: p99 1.5 % and
   // 0 % → max 1.50; the cm figures and the share from the one clip with a unit: 2000 of 2752 frames.
+  // jump/amplitude: 5503 frames at 120 fps are 46 s (0.01 h).
+  EXPECT_EQ(first, "jump   amplitude      2  46 s     5.00        0.25       2.00        2.50") << first;
+  EXPECT_TRUE(contains(r.out, "\np99: a clip's 99th-percentile frame error")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\n(all)  amplitude")) << r.out;
+  const Output wide = run("query --summary --wide");
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  std::istringstream wide_lines(wide.out);
+  std::getline(wide_lines, header);
+  EXPECT_EQ(header,
+            "type   method     role      clips  frames  time  ratio %  median %  paper err  pos mean %  pos max %"
+            "  pos mean cm  pos max cm  p99 max %  p99 max cm  p99 fw cm  within 1cm %")
+      << header;
+  std::getline(wide_lines, rule);
+  std::getline(wide_lines, first);
   EXPECT_EQ(first,
-            "jump   amplitude (paper)       2    5503   0.01     5.00      5.00      2.000        0.25       2.00"
+            "jump   amplitude  paper         2    5503  46 s     5.00      5.00      2.000        0.25       2.00"
             "         0.90        3.50       1.50        2.50       2.50          72.7")
       << first;
-  EXPECT_TRUE(contains(r.out, "\np99: a clip's 99th-percentile frame error")) << r.out;
-  EXPECT_TRUE(contains(r.out, "\n(all)  amplitude (paper)")) << r.out;
-  EXPECT_TRUE(contains(r.out, "uniform (baseline)")) << r.out;
+  EXPECT_TRUE(contains(wide.out, "uniform    baseline")) << wide.out;
 }
 
 TEST_F(QueryCli, ListFiltersAndJson) {
@@ -234,9 +244,16 @@ TEST_F(QueryCli, ListFiltersAndJson) {
 TEST_F(QueryCli, ListTable) {
   const Output r = run("query --type run");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_TRUE(contains(r.out, "cmu_daz/09_06.bvh  run      141  run          amplitude (paper)   14")) << r.out;
-  EXPECT_TRUE(contains(r.out, "\n1 clip\n")) << r.out;
-  const Output none = run("query --type swim");
+  EXPECT_TRUE(contains(r.out, "cmu_daz/09_06.bvh  run      141  amplitude  14")) << r.out;
+  EXPECT_TRUE(contains(r.out, "\n1 clip (")) << r.out;
+  const Output wide = run("query --type run --wide");
+  EXPECT_TRUE(contains(wide.out, "cmu_daz/09_06.bvh  run      141  run          amplitude  paper     14")) << wide.out;
+  // A type no clip has is a usage error that names the index's types; a search that finds
+  // nothing is an empty answer.
+  const Output swim = run("query --type swim");
+  EXPECT_EQ(swim.exit_code, 2);
+  EXPECT_TRUE(contains(swim.err, "no clip of mocapkf.sqlite has motion type 'swim'")) << swim.err;
+  const Output none = run("query --search nosuchword");
   EXPECT_EQ(none.exit_code, 0);
   EXPECT_EQ(none.out, "No clips match.\n");
 }
@@ -272,7 +289,7 @@ TEST_F(QueryCli, ShowOneClip) {
   EXPECT_EQ(r.out.rfind("cmu_mb/01_01.bvh\n", 0), 0u);
   EXPECT_TRUE(contains(r.out, "  description   playground - forward jumps, turn around\n")) << r.out;
   EXPECT_TRUE(contains(r.out, "  motion type   jump\n"));
-  EXPECT_TRUE(contains(r.out, "  amplitude (4)  {\"interp\":\"linear\"}\n    0 40 90 2751\n")) << r.out;
+  EXPECT_TRUE(contains(r.out, "  amplitude (4)  interp=linear\n    0 40 90 2751\n")) << r.out;
   EXPECT_EQ(run("show 09_06.bvh").exit_code, 0);  // a path's tail
 }
 

@@ -36,6 +36,9 @@ TEST(CmuTrial, FromFileNames) {
   EXPECT_EQ(labels::cmu_trial_from_path("cmu_asfamc/09_06-run.amc"), "09_06");
   EXPECT_EQ(labels::cmu_trial_from_path("cmu/143_42.bvh"), "143_42");
   EXPECT_EQ(labels::cmu_trial_from_path("1_2.bvh"), "01_02");
+  // CMU's iClone release pads the subject to three digits: 003_02 is trial 03_02.
+  EXPECT_EQ(labels::cmu_trial_from_path("iclone/003_02.bvh"), "03_02");
+  EXPECT_EQ(labels::cmu_trial_from_path("0143_042.bvh"), "143_42");
   EXPECT_EQ(labels::cmu_trial_from_path("sub\\16_01.bvh"), "16_01");
   EXPECT_EQ(labels::cmu_trial_from_path("01.asf"), "");
   EXPECT_EQ(labels::cmu_trial_from_path("09-run.asf"), "");
@@ -86,6 +89,12 @@ TEST(Labeler, CmuTrialsGetTheirDescriptionAndType) {
   EXPECT_EQ(c.motion_type, "unknown");
   // 122_01 "clean", but subject #122 is "Varying Height and Length Steps": the subject decides.
   EXPECT_EQ(labeler.label("122_01.amc").motion_type, "walk");
+  // The iClone release's zero-padded name finds its trial: "walk on uneven terrain", a walk.
+  const labels::Label d = labeler.label("iclone/003_02.bvh");
+  EXPECT_EQ(d.subject, "03");
+  EXPECT_EQ(d.trial, "03_02");
+  EXPECT_EQ(d.description, "walk on uneven terrain");
+  EXPECT_EQ(d.motion_type, "walk");
 }
 
 TEST(Labeler, AnnotatesClipMeta) {
