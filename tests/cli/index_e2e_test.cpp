@@ -189,11 +189,12 @@ TEST_F(Library, IndexesGoodClipsRecordsBadOnesAndReRunsIncrementally) {
   // Nothing changed: nothing is redone, and the index is byte-for-byte the same content.
   const std::string before = content(db_);
   const CommandResult second = index("--stats");
-  EXPECT_EQ(second.code, 0) << second.err;
+  EXPECT_EQ(second.code, 3) << second.err;  // the recorded failures remain failures of the index
   EXPECT_EQ(json::parse(second.out)["skipped"], 8);
   EXPECT_EQ(json::parse(second.out)["indexed"], 0);
   EXPECT_EQ(json::parse(second.out)["skipped_failed"], 4);  // and the user is told they are still failures
-  EXPECT_NE(second.err.find("4 unchanged files failed before"), std::string::npos) << second.err;
+  EXPECT_NE(second.err.find("4 recorded failures remain: unchanged files that failed before"), std::string::npos)
+      << second.err;
   EXPECT_EQ(content(db_), before);
 
   // A touched file is redone; so is an orphan AMC once its folder gains an ASF.
@@ -257,8 +258,8 @@ TEST_F(Library, QueryShowAndExportTheResult) {
   const Eigen::RowVectorXd d = rebuilt.values.row(keys[1]) - original.values.row(keys[1] + offset);
   for (Eigen::Index c = 0; c < d.size(); ++c) EXPECT_NEAR(std::remainder(d[c], 360.0), 0.0, 1e-6) << c;
 
-  // The text table carries each method's p99 next to its max, as the JSON has them.
-  const CommandResult text = run("show 05_06 --db '" + db_.string() + "'");
+  // The wide text table carries each method's p99 next to its max, as the JSON has them.
+  const CommandResult text = run("show 05_06 --wide --db '" + db_.string() + "'");
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_NE(text.out.find("p99 %"), std::string::npos) << text.out;
   for (const auto& m : detail["methods"]) {
@@ -301,8 +302,8 @@ TEST_F(Library, ATouchedSkeletonIsAChangeForExportAndBrowseUntilReIndexed) {
   EXPECT_TRUE(export_warns());
   EXPECT_EQ(browse_changed(), 1);
 
-  const CommandResult reindexed = index();  // the recorded failures are skipped: exit 0
-  ASSERT_EQ(reindexed.code, 0) << reindexed.err;
+  const CommandResult reindexed = index();  // the recorded failures are skipped, and still failures: exit 3
+  ASSERT_EQ(reindexed.code, 3) << reindexed.err;
   EXPECT_EQ(json::parse(reindexed.out).at("indexed"), 1);  // the AMC, and only it
   EXPECT_FALSE(export_warns());
   EXPECT_EQ(browse_changed(), 0);
@@ -406,7 +407,7 @@ TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForI
   const CommandResult second = run(index);
   EXPECT_EQ(second.code, 5) << second.err;
   EXPECT_NE(second.err.find("(pid " + std::to_string(first) + " on host "), std::string::npos) << second.err;
-  EXPECT_EQ(exit_code_of(first), 0);  // the bad files failed before and are unchanged: skipped
+  EXPECT_EQ(exit_code_of(first), 3);  // the bad files failed before and are unchanged: skipped, still failures
   // Only the first run and the waiting one above are recorded.
   mocapkf::db::Connection c(db_, mocapkf::db::Connection::Mode::ReadOnly);
   mocapkf::db::Statement runs(c, "SELECT count(*) FROM runs");
