@@ -6,6 +6,7 @@
 #include "db/columns.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
+#include "text/shell_quote.hpp"
 
 namespace mocapkf::db {
 
@@ -104,8 +105,8 @@ struct IndexReader::Impl {
   static Connection open(const std::filesystem::path& path) {
     std::error_code ec;
     if (!std::filesystem::is_regular_file(path, ec))
-      throw DbError(path.string() + ": no index database here (build one with 'mocapkf index DIR --db " +
-                    path.string() + "')");
+      throw DbError(path.string() + ": no index database here (build one with: mocapkf index DIR --db " +
+                    text::shell_quote(path.string()) + ")");
     return Connection(path, Connection::Mode::ReadOnly);
   }
   Connection connection;

@@ -84,4 +84,5 @@ if ! unzip -q -o "$zip" -d "$dir"; then
   exit 1
 fi
 touch "$done_mark"
-echo "fetch-cmu.sh: done. Index it with: mocapkf index $dir --db cmu.sqlite"
+. "$(dirname "$0")/lib/shell-quote.sh"
+echo "fetch-cmu.sh: done. Index it with: mocapkf index $(shell_quote "$dir") --db cmu.sqlite"

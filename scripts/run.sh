@@ -14,15 +14,18 @@ set -e
 [ "$rc" -eq 0 ] || [ "$rc" -eq 3 ] || exit "$rc"
 "$bin" query --summary --db "$db"
 
-mocapkf=$(realpath --relative-to=. "$bin")
+# The commands to paste, quoted as mocapkf quotes the ones it prints (MOCAPKF_DB may hold anything).
+. scripts/lib/shell-quote.sh
+mocapkf=$(shell_quote "$(realpath --relative-to=. "$bin")")
+qdb=$(shell_quote "$db")
 echo
 echo "Next, try:"
-echo "  $mocapkf query --failures --db $db                  # the broken files and what is wrong with each"
-echo "  $mocapkf query --search \"jump*\" --db $db            # clips by description (FTS5)"
-echo "  $mocapkf show 01_01 --db $db                        # one clip: its key frames and errors per method"
-echo "  $mocapkf export 01_01 --db $db --keyframes 01_01-keys.bvh"
+echo "  $mocapkf query --failures --db $qdb                  # the broken files and what is wrong with each"
+echo "  $mocapkf query --search 'jump*' --db $qdb            # clips by description (FTS5)"
+echo "  $mocapkf show 01_01 --db $qdb                        # one clip: its key frames and errors per method"
+echo "  $mocapkf export 01_01 --db $qdb --keyframes 01_01-keys.bvh"
 # Only what this binary can do: browse is listed once the subcommand exists.
 if "$bin" browse --help >/dev/null 2>&1; then
-  echo "  $mocapkf browse --db $db --out site/                # a static site of the index"
+  echo "  $mocapkf browse --db $qdb --out site/                # a static site of the index"
 fi
 echo "  ./scripts/fetch-cmu.sh ~/cmu                         # the whole CMU database (1 GB), then index it"

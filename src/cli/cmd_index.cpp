@@ -144,7 +144,7 @@ void print_report(const IndexArgs& a, const batch::IndexRequest& request, const 
   if (r.skipped_failed > 0)
     std::cerr << "  " << r.skipped_failed << " recorded failure" << (r.skipped_failed == 1 ? "" : "s")
               << " remain: unchanged file" << (r.skipped_failed == 1 ? "" : "s") << " that failed before, not retried"
-              << " (see mocapkf query --failures --db " << a.db << "; --force retries them)\n";
+              << " (see mocapkf query --failures --db " << shell_quote(a.db) << "; --force retries them)\n";
   if (r.stale > 0)
     std::cerr << "  " << r.stale << " indexed file" << (r.stale == 1 ? " is" : "s are")
               << " no longer under the folder; their rows stay until a run with --prune\n";
@@ -155,7 +155,8 @@ void print_report(const IndexArgs& a, const batch::IndexRequest& request, const 
     std::cerr << "  failed: " << printable(f.size() > kWidth ? f.substr(0, kWidth - 3) + "..." : f) << '\n';
   }
   if (r.failures.size() > kShown)
-    std::cerr << "... and " << r.failures.size() - kShown << " more: mocapkf query --failures --db " << a.db << '\n';
+    std::cerr << "... and " << r.failures.size() - kShown << " more: mocapkf query --failures --db "
+              << shell_quote(a.db) << '\n';
 }
 
 // Parses and checks what batch::run_index cannot (the database file and its lock), wires the

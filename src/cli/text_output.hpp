@@ -6,10 +6,12 @@
 #include <string_view>
 
 #include "text/json_text.hpp"
+#include "text/shell_quote.hpp"
 
 namespace mocapkf::cli {
 
-using text::json_text;  // every JSON the CLI prints (invalid UTF-8 becomes U+FFFD)
+using text::json_text;    // every JSON the CLI prints (invalid UTF-8 becomes U+FFFD)
+using text::shell_quote;  // every command the CLI prints for the user to paste
 
 // `text` for a terminal: C0 and C1 control characters (ESC, CR, BEL, ...; tab and newline
 // too) and bytes that are not UTF-8 become \xNN; valid UTF-8 is kept.

@@ -4,6 +4,7 @@
 #include "keyframes/methods.hpp"
 #include "report/left_out.hpp"
 #include "text/json_text.hpp"
+#include "text/shell_quote.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -270,9 +271,10 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   h << "<section><h2>Export</h2>\n<pre class=\"cmd\">";
   for (const std::string& name_m : model.methods)
     if (find_method(page, name_m))
-      h << html_escape("mocapkf export '" + c.path + "' --db '" + db + "' --method " + name_m + " --keyframes " + stem +
-                       "-" + name_m + "-keys.bvh --reconstructed " + stem + "-" + name_m + "-rebuilt.bvh --gltf " +
-                       stem + "-" + name_m + ".glb")
+      h << html_escape(
+               text::shell_command({"mocapkf", "export", c.path, "--db", db, "--method", name_m, "--keyframes",
+                                    stem + "-" + name_m + "-keys.bvh", "--reconstructed",
+                                    stem + "-" + name_m + "-rebuilt.bvh", "--gltf", stem + "-" + name_m + ".glb"}))
         << '\n';
   h << "</pre></section>\n</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
   return h.str();

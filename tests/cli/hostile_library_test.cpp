@@ -7,6 +7,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -14,6 +15,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -36,6 +38,33 @@ std::string slurp(const fs::path& p) {
 }
 
 using Result = mocapkf::testing::CliResult;
+
+// `html` with the four entities report::xml_escape writes turned back into characters.
+std::string html_unescape(std::string html) {
+  for (const auto& [entity, c] :
+       {std::pair<std::string, std::string>{"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&amp;", "&"}})
+    for (std::size_t at = html.find(entity); at != std::string::npos; at = html.find(entity, at + c.size()))
+      html.replace(at, entity.size(), c);
+  return html;
+}
+
+// What pasting `commands` into bash in `cwd` passes to `mocapkf`, a stub there that prints each
+// argument followed by NUL.
+std::string argv_of(const fs::path& cwd, const std::string& commands) {
+  const fs::path script = cwd.parent_path() / "pasted.sh";
+  std::ofstream(script, std::ios::binary) << "mocapkf() { for a in \"$@\"; do printf '%s\\0' \"$a\"; done; }\n"
+                                          << commands << '\n';
+  std::string out;
+  FILE* pipe = ::popen(("cd " + mocapkf::testing::shell_quoted(cwd.string()) + " && bash " +
+                        mocapkf::testing::shell_quoted(script.string()))
+                           .c_str(),
+                       "r");
+  if (pipe == nullptr) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  ::pclose(pipe);
+  return out;
+}
 
 class Hostile : public ::testing::Test {
  protected:
@@ -249,6 +278,56 @@ TEST_F(Hostile, BrowseWritesTheSiteOfNamesThatAreNotUtf8OrHoldEscapeCodes) {
   const Result again = run("browse --db '" + db_.string() + "' --out '" + out.string() + "' --threads 1 --json");
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_EQ(json::parse(again.out)["unchanged"], 3);
+}
+
+// A clip page shows the export commands to copy. Pasted into a shell, each must run `mocapkf
+// export` with exactly the clip's path, the index and the output names, whatever the names hold:
+// the page used to wrap the path in single quotes without escaping the quotes inside, and left
+// the output names bare, so `x'; touch pwned; '.bvh` ran `touch pwned`. Here the shown commands
+// run through bash with `mocapkf` a stub that prints its arguments.
+TEST_F(Hostile, TheSitesExportCommandsPassEveryNameAsItIsAndRunNothingElse) {
+  const std::vector<std::string> names = {"a\"';alert(1);'.bvh", "x'; touch pwned; '.bvh", "$(touch pwned).bvh",
+                                          "`touch pwned`.bvh",   "two  words.bvh",         "new\nline.bvh"};
+  for (const std::string& name : names) copy("other/bandai2_run_normal_001.bvh", name);
+  const fs::path db = dir_ / "it's $(db).sqlite";
+  const fs::path out = dir_ / "site";
+  using mocapkf::testing::run_cli;
+  ASSERT_EQ(run_cli({"index", lib_.string(), "--db", db.string(), "--methods", "amplitude,uniform"}).exit_code, 0);
+  const Result site = run_cli({"browse", "--db", db.string(), "--out", out.string(), "--threads", "1"});
+  ASSERT_EQ(site.exit_code, 0) << site.err;
+
+  // slug → path, from the library data.
+  const std::string prefix = "window.MKF_LIBRARY = ";
+  const std::string lib = slurp(out / "data/library.js");
+  const json data = json::parse(lib.substr(prefix.size(), lib.rfind(';') - prefix.size()));
+  ASSERT_EQ(data["clips"].size(), names.size());
+  const fs::path scratch = dir_ / "paste";
+  fs::create_directories(scratch);
+  std::set<std::string> seen;
+  for (const auto& row : data["clips"]) {
+    const std::string slug = row[0].get<std::string>(), path = row[6].get<std::string>();
+    seen.insert(path);
+    const std::string html = slurp(out / "clips" / (slug + ".html"));
+    const std::string open = "<pre class=\"cmd\">";
+    const std::size_t from = html.find(open);
+    ASSERT_NE(from, std::string::npos) << slug;
+    const std::string shown =
+        html_unescape(html.substr(from + open.size(), html.find("</pre>", from) - from - open.size()));
+
+    std::string expected;
+    // The outputs are named after the trial when the labels give one, else after the file.
+    const std::string trial = row[1].get<std::string>();
+    const std::string stem = trial.empty() ? fs::path(path).stem().string() : trial;
+    for (const std::string method : {"amplitude", "uniform"})
+      for (const std::string& arg :
+           {std::string("export"), path, std::string("--db"), db.string(), std::string("--method"), std::string(method),
+            std::string("--keyframes"), stem + "-" + method + "-keys.bvh", std::string("--reconstructed"),
+            stem + "-" + method + "-rebuilt.bvh", std::string("--gltf"), stem + "-" + method + ".glb"})
+        expected.append(arg).push_back('\0');
+    EXPECT_EQ(argv_of(scratch, shown), expected) << shown;
+  }
+  EXPECT_EQ(seen, std::set<std::string>(names.begin(), names.end()));
+  EXPECT_TRUE(fs::is_empty(scratch)) << "a pasted command ran something";  // no `pwned`
 }
 
 TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibrary) {
