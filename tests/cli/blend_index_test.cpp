@@ -1,4 +1,4 @@
-// The blend-in count through the index (issue 12): `mocapkf index` stores it next to
+// The blend-in count through the index: `mocapkf index` stores it next to
 // first_frame, and `show` (text and --json) and `query --json` report it. A hand-made clip whose
 // blend-in is known by construction, and the real DAZ clip with its 4-frame blend.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// End to end, a library the way users' disks really look (issue 8): FIFOs, links to devices,
+// End to end, a library the way users' disks really look: FIFOs, links to devices,
 // absurd frame times, folders that cannot be read, deep nesting under a low descriptor limit,
 // huge sparse files. `mocapkf index` must finish, say what failed and why, and never prune rows
 // it cannot prove gone.

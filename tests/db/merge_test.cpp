@@ -243,7 +243,7 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
     };
     EXPECT_EQ(strip(json::parse(a.out)), strip(json::parse(b.out))) << args;
   }
-  // The blend-in count travels with its clip (issue 12): DAZ 09_06's T-pose and 4-frame blend.
+  // The blend-in count travels with its clip: DAZ 09_06's T-pose and 4-frame blend.
   const json daz = json::parse(run("show cmu_daz/09_06.bvh --json --db " + q(out)).out);
   EXPECT_EQ(daz["first_frame"], 5);
   EXPECT_EQ(daz["blend_frames"], 4);

@@ -1,4 +1,4 @@
-// Hostile inputs for the readers and the walk (issue 8): special files are refused without being
+// Hostile inputs for the readers and the walk: special files are refused without being
 // opened, frame times and declared sizes are bounded, and a walk reports every folder it could
 // not read instead of stopping.
 #include <gtest/gtest.h>
