@@ -225,7 +225,8 @@ test("a source file changed since indexing is flagged, and not played", async ()
     clipDetail.slug = data.clips.find((r) => r[6] === target.path)[0];
     fs.renameSync(library, library + "-moved");
     siteMoved = path.join(work, "site-moved");
-    const moved = JSON.parse(mocapkf(["browse", "--db", db, "--out", siteMoved, "--json"]));
+    // Sources not found: the site is still written, and browse exits 1 naming each missing file.
+    const moved = JSON.parse(mocapkf(["browse", "--db", db, "--out", siteMoved, "--json"], [1]));
     assert.equal(moved.playable, 0);
     browser = await launch(path.join(work, "chromium-profile"));
     for (const t of tests) {

@@ -116,7 +116,7 @@ TEST_F(GltfExport, RefusesExistingUnwritableAndLibraryFiles) {
 
   r = export_gltf("09_06", dir_ / "missing/folder/x.glb");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("cannot open"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no folder " + (dir_ / "missing/folder").string()), std::string::npos) << r.err;
 
   // extract never writes over its input, not even with --force.
   const fs::path input = dir_ / "in.bvh";
