@@ -103,8 +103,9 @@ TEST(ExtractCli, EveryMethodMeasuredUnderCubic) {
   EXPECT_LT(budget_cubic["k"].get<int>(), budget_linear["k"].get<int>());
   const auto compare = run_cli({"compare", kRun, "--k", "6", "--interp", "cubic", "--json"});
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
-  for (const auto& m : nlohmann::json::parse(compare.out)["methods"])
-    EXPECT_TRUE(std::isfinite(m["pos_max"].get<double>())) << m["method"];
+  // Parsed into a local: a range-for over a member of a temporary would read freed memory.
+  const auto compared = nlohmann::json::parse(compare.out);
+  for (const auto& m : compared["methods"]) EXPECT_TRUE(std::isfinite(m["pos_max"].get<double>())) << m["method"];
 }
 
 TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
