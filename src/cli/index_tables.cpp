@@ -140,33 +140,6 @@ std::string format_span(double seconds) {
   return buffer;
 }
 
-namespace {
-
-template <class Row>
-void order_by_method(std::vector<Row>& rows) {
-  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) {
-    return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
-  });
-}
-
-}  // namespace
-
-void order_methods(db::Summary& summary) {
-  // by_type stays grouped by motion type; within a type, table order.
-  std::stable_sort(summary.by_type.begin(), summary.by_type.end(),
-                   [](const db::SummaryRow& a, const db::SummaryRow& b) {
-                     if (a.motion_type != b.motion_type) return a.motion_type < b.motion_type;
-                     return keyframes::method_rank(a.method) < keyframes::method_rank(b.method);
-                   });
-  order_by_method(summary.all_types);
-}
-
-void order_methods(std::vector<db::ClipRow>& clips) {
-  for (db::ClipRow& c : clips) order_by_method(c.methods);
-}
-
-void order_methods(db::ClipDetail& detail) { order_by_method(detail.clip.methods); }
-
 std::string method_cell(const std::string& method) {
   return method + " (" + std::string(keyframes::role_label(method)) + ")";
 }

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "db/method_order.hpp"
 #include "db/queries.hpp"
 
 namespace mocapkf::cli {
@@ -58,11 +59,6 @@ std::string truncate_start(const std::string& text, std::size_t width);
 // A length of time in the unit that reads best: "2.35 h", "12.4 min", "41 s".
 std::string format_span(double seconds);
 
-// Puts methods in the method table's order (keyframes/methods.hpp), as every output shows them;
-// the index returns them by name.
-void order_methods(db::Summary& summary);
-void order_methods(std::vector<db::ClipRow>& clips);
-void order_methods(db::ClipDetail& detail);
 // "amplitude (paper)": a method and its role, for text tables.
 std::string method_cell(const std::string& method);
 

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <set>
 
+#include "db/method_order.hpp"
 #include "keyframes/methods.hpp"
 #include "site/site.hpp"
 
@@ -27,6 +28,7 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
   SiteModel model;
   model.db_path = db_path;
   model.summary = reader.summary();
+  db::order_methods(model.summary);  // the panels', the CLI's and the table's one order
   model.failures = reader.failures();
   model.assets = reader.all_assets();
   std::map<std::int64_t, nlohmann::json> runs;

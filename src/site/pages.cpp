@@ -3,6 +3,7 @@
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
 #include "report/left_out.hpp"
+#include "text/count_noun.hpp"
 #include "text/json_text.hpp"
 #include "text/shell_quote.hpp"
 
@@ -337,8 +338,8 @@ std::string library_page_html(const SiteModel& model) {
   std::ostringstream h;
   h << head("mocapkf · " + model.db_path.filename().string(), "") << "<body class=\"library-page\">\n"
     << "<header class=\"top\"><a class=\"brand\" href=\"index.html\">mocapkf</a><span class=\"muted\">"
-    << html_escape(model.db_path.filename().string()) << " · " << model.clips.size()
-    << " clips</span></header>\n<main>\n"
+    << html_escape(model.db_path.filename().string()) << " · "
+    << text::count_noun(static_cast<long long>(model.clips.size()), "clip") << "</span></header>\n<main>\n"
     << "<h1>Library</h1>\n<p class=\"lead\" id=\"lead\"></p>\n"
     << "<section><h2>Methods by motion type</h2>\n<p class=\"note\">Mean joint-position error per motion type "
        "(% of skeleton height); shorter is better. Each panel is one motion type, one bar per method.</p>\n"

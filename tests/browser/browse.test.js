@@ -156,6 +156,56 @@ test("clip page: K stick figures per method strip; player advances on play and s
   await page.close();
 });
 
+test("two clips of one trial differ by their file; the summary keeps the method order; 1400 px needs no sideways scroll", async () => {
+  const errors = [];
+  const page = await visit(browser, fileUrl(site, "index.html"), errors);
+  await page.setViewport({ width: 1400, height: 900 });
+  // 01_01 is both an AMC and a BVH in tests/data: the file column tells them apart.
+  await page.type("#search", "01_01");
+  await new Promise((r) => setTimeout(r, 250));
+  const files = await page.$$eval("#rows a.row", (rs) => rs.map((r) => [r.dataset.trial, r.querySelector(".f").textContent]));
+  const expected = clips.filter((c) => c.trial === "01_01").map((c) => ["01_01", c.path]);
+  assert.ok(expected.length >= 2, "tests/data holds 01_01 twice");
+  assert.deepEqual(files.filter(([t]) => t === "01_01").sort(), expected.sort());
+  // Within each motion type the table lists methods in the order of the panels' legend (the CLI's).
+  const legend = await page.evaluate(() => window.MKF_LIBRARY.methods.map((m) => m.name));
+  const rows = await page.$$eval("#summary tbody tr", (rs) => rs.map((r) => [r.dataset.type, r.dataset.method]));
+  const byType = {};
+  for (const [type, method] of rows) (byType[type] = byType[type] || []).push(method);
+  for (const [type, methods] of Object.entries(byType))
+    assert.deepEqual(methods, legend.filter((m) => methods.includes(m)), `method order under ${type}`);
+  const cliOrder = summary.all_types.map((r) => r.method);
+  assert.deepEqual(byType.all, cliOrder, "the overall rows as query --summary lists them");
+  // Nothing wider than the window at 1400 px, the clip list included.
+  const overflow = await page.evaluate(() => {
+    const list = document.getElementById("list");
+    return [document.documentElement.scrollWidth, list.scrollWidth - list.clientWidth];
+  });
+  assert.ok(overflow[0] <= 1400, `library page is ${overflow[0]} px wide at 1400`);
+  assert.ok(overflow[1] <= 0, `clip list overflows by ${overflow[1]} px`);
+  await page.close();
+  const clipPage = await visit(browser, fileUrl(site, "clips/" + clipDetail.slug + ".html"), errors);
+  await clipPage.setViewport({ width: 1400, height: 900 });
+  const clipWidth = await clipPage.evaluate(() => document.documentElement.scrollWidth);
+  assert.ok(clipWidth <= 1400, `clip page is ${clipWidth} px wide at 1400`);
+  await clipPage.close();
+  // A library of one clip says "1 clip".
+  const oneLib = path.join(work, "one"), oneDb = path.join(work, "one.sqlite"), oneSite = path.join(work, "site-one");
+  fs.mkdirSync(oneLib);
+  fs.copyFileSync(path.join(library + "-moved", clipDetail.path), path.join(oneLib, path.basename(clipDetail.path)));
+  mocapkf(["index", oneLib, "--db", oneDb]);
+  mocapkf(["browse", "--db", oneDb, "--out", oneSite]);
+  const one = await visit(browser, fileUrl(oneSite, "index.html"), errors);
+  const texts = await one.evaluate(() => [document.querySelector("header.top .muted").textContent,
+                                          document.getElementById("lead").textContent,
+                                          document.getElementById("count").textContent]);
+  assert.match(texts[0], / · 1 clip$/);
+  assert.match(texts[1], /^1 clip · \d+ s · 1 motion type · /);
+  assert.equal(texts[2], "1 of 1 clip");
+  await one.close();
+  assert.deepEqual(errors, []);
+});
+
 test("no console errors from an HTTP server", async () => {
   const port = await freePort();
   const server = spawn("python3", ["-m", "http.server", String(port), "--bind", "127.0.0.1", "--directory", site],

@@ -28,6 +28,13 @@
     if (text !== undefined) e.textContent = text;
     return e;
   }
+  function count(n, noun) { return n + " " + noun + (n === 1 ? "" : "s"); }
+  // A length of time in the unit that reads best, as the CLI's tables print it (format_span).
+  function span(seconds) {
+    if (seconds >= 3600 * 0.995) return (seconds / 3600).toFixed(2) + " h";
+    if (seconds >= 59.5) return (seconds / 60).toFixed(1) + " min";
+    return seconds.toFixed(0) + " s";
+  }
   function fmt(v, p) { return v === null || v === undefined ? "–" : Number(v).toFixed(p); }
 
   // The words FTS5's unicode61 tokenizer sees: runs of letters and digits, lower-cased.
@@ -66,10 +73,10 @@
     countByType[c.type]++;
   });
   types.sort();
-  var hours = clips.reduce(function (s, c) { return s + c.seconds; }, 0) / 3600;
-  document.getElementById("lead").textContent = clips.length + " clips · " + hours.toFixed(1) + " hours · " +
-      types.length + " motion types · methods: " + methods.map(function (m) { return m.name + " (" + m.role + ")"; }).join(", ") +
-      " · " + L.failures.length + " failures";
+  var seconds = clips.reduce(function (s, c) { return s + c.seconds; }, 0);
+  document.getElementById("lead").textContent = count(clips.length, "clip") + " · " + span(seconds) + " · " +
+      count(types.length, "motion type") + " · methods: " + methods.map(function (m) { return m.name + " (" + m.role + ")"; }).join(", ") +
+      " · " + count(L.failures.length, "failure");
 
   function drawChart() {
     var chart = document.getElementById("chart");
@@ -110,7 +117,7 @@
 
   function drawTable() {
     var t = document.getElementById("summary");
-    var head = ["motion type", "method", "clips", "hours", "median ratio %", "mean eq. 2", "mean error %", "max error %", "mean cm", "max cm"];
+    var head = ["motion type", "method", "clips", "length", "median ratio %", "mean eq. 2", "mean error %", "max error %", "mean cm", "max cm"];
     var tr = el("tr");
     head.forEach(function (h) { tr.appendChild(el("th", {}, h)); });
     var thead = el("thead"); thead.appendChild(tr); t.appendChild(thead);
@@ -124,7 +131,9 @@
       mc.appendChild(el("span", { "class": "swatch", style: "background:" + (m ? m.colour : "#999") }));
       mc.appendChild(document.createTextNode(r.method));
       row.appendChild(mc);
-      [[r.clips, 0], [r.hours, 2], [r.median_ratio, 2], [r.mean_paper, 4], [r.mean_pct, 2], [r.max_pct, 2], [r.mean_cm, 2], [r.max_cm, 2]]
+      row.appendChild(el("td", {}, fmt(r.clips, 0)));
+      row.appendChild(el("td", {}, span(r.hours * 3600)));
+      [[r.median_ratio, 2], [r.mean_paper, 4], [r.mean_pct, 2], [r.max_pct, 2], [r.mean_cm, 2], [r.max_cm, 2]]
         .forEach(function (v) { row.appendChild(el("td", {}, fmt(v[0], v[1]))); });
       tbody.appendChild(row);
     }
@@ -139,6 +148,7 @@
     { key: "trial", label: "trial", sort: function (c) { return c.trial; } },
     { key: "description", label: "description", sort: function (c) { return c.description.toLowerCase(); } },
     { key: "type", label: "type", sort: function (c) { return c.type; } },
+    { key: "path", label: "file", sort: function (c) { return c.path; } },
     { key: "seconds", label: "length s", sort: function (c) { return c.seconds; }, num: true },
     { key: "k", label: "K", sort: function (c) { return c.m[primary] ? c.m[primary][0] : -1; }, num: true },
     { key: "ratio", label: "ratio %", sort: function (c) { return c.m[primary] ? c.m[primary][1] : -1; }, num: true }
@@ -149,7 +159,7 @@
   });
   var state = { type: "", query: [], sort: "trial", asc: true, filtered: clips };
   var list = document.getElementById("list");
-  list.style.setProperty("--method-cols", "repeat(" + methods.length + ", 95px)");
+  list.style.setProperty("--method-cols", "repeat(" + methods.length + ", 76px)");
   var headRow = document.getElementById("list-head");
   columns.forEach(function (col) {
     var s = el("span", { "data-key": col.key, "class": col.num ? "num" : "" }, col.label);
@@ -172,6 +182,8 @@
     a.appendChild(el("span", { "class": "t" }, c.trial));
     a.appendChild(el("span", { "class": "d", title: c.description }, c.description));
     a.appendChild(el("span", {}, c.type));
+    // Two clips of one trial (an AMC and a BVH release) differ only here: the file, from its end.
+    a.appendChild(el("span", { "class": "f", title: c.path }, c.path));
     var p = c.m[primary];
     a.appendChild(el("span", { "class": "num" }, c.seconds.toFixed(1)));
     a.appendChild(el("span", { "class": "num" }, p ? p[0] : "–"));
@@ -215,7 +227,7 @@
       s.className = (s.getAttribute("data-key") === state.sort ? "sorted" + (state.asc ? " asc" : "") : "") +
                     (columns.filter(function (c) { return c.key === s.getAttribute("data-key"); })[0].num ? " num" : "");
     });
-    document.getElementById("count").textContent = f.length + " of " + clips.length + " clips";
+    document.getElementById("count").textContent = f.length + " of " + count(clips.length, "clip");
     viewport.scrollTop = 0;
     render();
   }
