@@ -168,18 +168,9 @@ void add_export_command(CLI::App& app, int& exit_code) {
   set_command(cmd, exit_code, OnError::InputFailed, [o] {
     if (!o->keyframes_out && !o->reconstructed_out && !o->gltf_out)
       throw CLI::ValidationError("export", "give --keyframes OUT.bvh, --reconstructed OUT.bvh and/or --gltf OUT.glb");
-    // One file for two outputs would be written twice, the second replacing the first.
-    const std::pair<const char*, const std::optional<std::string>*> outputs[] = {
-        {"--keyframes", &o->keyframes_out}, {"--reconstructed", &o->reconstructed_out}, {"--gltf", &o->gltf_out}};
-    for (std::size_t i = 0; i < std::size(outputs); ++i)
-      for (std::size_t j = i + 1; j < std::size(outputs); ++j) {
-        const auto& a = *outputs[i].second;
-        const auto& b = *outputs[j].second;
-        std::error_code ec;
-        if (a && b && fs::weakly_canonical(*a, ec) == fs::weakly_canonical(*b, ec))
-          throw CLI::ValidationError("export", std::string(outputs[i].first) + " and " + outputs[j].first +
-                                                   " name the same file (" + *b + "); give each its own");
-      }
+    const std::string shared = shared_output_refusal(
+        {{"--keyframes", &o->keyframes_out}, {"--reconstructed", &o->reconstructed_out}, {"--gltf", &o->gltf_out}});
+    if (!shared.empty()) throw CLI::ValidationError("export", shared);
     return run_export(*o);
   });
 }

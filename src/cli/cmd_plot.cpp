@@ -8,6 +8,7 @@
 #include "cli/clip_lookup.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
+#include "cli/output_guard.hpp"
 #include "db/queries.hpp"
 #include "io/load.hpp"
 #include "report/left_out.hpp"
@@ -28,11 +29,20 @@ struct PlotArgs {
   AnalysisCli analysis;
 };
 
+// What plot reads, which its outputs never replace: a file named on the command line (and its
+// ASF), or the indexed library of a clip named from the index.
+struct Inputs {
+  std::filesystem::path protect;
+  std::string what;
+  std::filesystem::path asf;
+};
+
 // The file to plot: FILE itself, or when no such file exists and the index does, the file of the
 // clip it names there (as show and export take it). nullopt: the index said why not (stderr).
-std::optional<io::LoadOptions> source(const PlotArgs& args, std::filesystem::path& file) {
+std::optional<io::LoadOptions> source(const PlotArgs& args, std::filesystem::path& file, Inputs& inputs) {
   io::LoadOptions load{.asf = {}, .limits = args.analysis.limits};
   file = args.file;
+  inputs = {file, "the input file", {}};
   std::error_code ec;
   if (std::filesystem::exists(file, ec) || !std::filesystem::is_regular_file(args.db, ec)) return load;
   db::IndexReader reader(args.db);
@@ -42,14 +52,16 @@ std::optional<io::LoadOptions> source(const PlotArgs& args, std::filesystem::pat
   if (root.empty()) throw std::runtime_error("the index does not record where " + clip->clip.path + " lives");
   file = root / clip->clip.path;
   if (!clip->asf_path.empty()) load.asf = root / clip->asf_path;
+  inputs = {root, "the indexed library", {}};
   return load;
 }
 
-// An existing output needs --force, as export's do.
-void check_writable(const std::optional<std::string>& out, bool force) {
-  std::error_code ec;
-  if (out && !force && std::filesystem::exists(std::filesystem::symlink_status(*out, ec)))
-    throw std::runtime_error(*out + " exists; pass --force to overwrite it");
+// As export's: an existing output needs --force, and no output replaces an input.
+void check_writable(const std::optional<std::string>& out, const Inputs& inputs, bool force) {
+  if (!out) return;
+  std::string refusal = output_refusal(*out, inputs.protect, force, inputs.what);
+  if (refusal.empty() && !inputs.asf.empty()) refusal = output_refusal(*out, inputs.asf, force, "the skeleton (.asf)");
+  if (!refusal.empty()) throw std::runtime_error(refusal);
 }
 
 void write_text(const std::string& path, const std::string& text) {
@@ -69,7 +81,7 @@ void add_plot_command(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--db", args->db, "Index to look the clip up in when FILE is not a file")->capture_default_str();
   cmd->add_option("--out,-o", args->out, "SVG file to write")->required();
-  cmd->add_flag("--force", args->force, "Overwrite existing output files");
+  cmd->add_flag("--force", args->force, "Overwrite existing output files (never a file it reads)");
   cmd->add_option("--method,-m", args->method, method_help("Whose key frames to mark"))
       ->check(method_check(false))
       ->capture_default_str();
@@ -82,11 +94,24 @@ void add_plot_command(CLI::App& app, int& exit_code) {
   set_command(cmd, exit_code, OnError::InputFailed, [args] {
     finish_analysis_options(args->analysis, {args->method});
     args->analysis.options.keep_curve = true;
-    check_writable(args->out, args->force);
-    check_writable(args->poses_out, args->force);
+    const std::optional<std::string> out = args->out;
+    const std::string shared = shared_output_refusal({{"--out", &out}, {"--poses", &args->poses_out}});
+    if (!shared.empty()) throw CLI::ValidationError("plot", shared);
     std::filesystem::path file;
-    const std::optional<io::LoadOptions> load = source(*args, file);
+    Inputs inputs;
+    const std::optional<io::LoadOptions> load = source(*args, file, inputs);
     if (!load) return static_cast<int>(kExitInputFailed);
+    if (load->asf) {
+      inputs.asf = *load->asf;
+    } else if (io::format_of(file) == motion::Format::AsfAmc) {
+      try {
+        inputs.asf = io::find_asf_for(file);
+      } catch (const std::exception&) {
+        // No skeleton to protect: loading the clip below says what is missing.
+      }
+    }
+    check_writable(out, inputs, args->force);
+    check_writable(args->poses_out, inputs, args->force);
     const motion::Clip clip = io::load_clip(file, *load);
     const analysis::ClipAnalysis result = analysis::analyse_clip(clip, args->analysis.options);
     report::CurvePlotOptions plot;

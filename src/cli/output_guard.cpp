@@ -17,4 +17,16 @@ std::string output_refusal(const fs::path& out, const fs::path& protect, bool fo
   return "";
 }
 
+std::string shared_output_refusal(const std::vector<NamedOutput>& outputs) {
+  for (std::size_t i = 0; i < outputs.size(); ++i)
+    for (std::size_t j = i + 1; j < outputs.size(); ++j) {
+      const std::optional<std::string>& a = *outputs[i].path;
+      const std::optional<std::string>& b = *outputs[j].path;
+      std::error_code ec;
+      if (a && b && fs::weakly_canonical(*a, ec) == fs::weakly_canonical(*b, ec))
+        return outputs[i].option + " and " + outputs[j].option + " name the same file (" + *b + "); give each its own";
+    }
+  return "";
+}
+
 }  // namespace mocapkf::cli

@@ -337,4 +337,25 @@ TEST_F(FirstHour, PlotRefusesToOverwriteAndTakesAClipName) {
   EXPECT_TRUE(has(none.err, "mocapkf plot: no clip matches '99_99'")) << none.err;
 }
 
+TEST_F(FirstHour, PlotNeverReplacesWhatItReadsNorWritesOneFileTwice) {
+  TempDir out;
+  const fs::path amc = out / "09_06-run.amc", asf = out / "09-run.asf";
+  fs::copy_file(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/09_06-run.amc", amc);
+  fs::copy_file(std::string(MOCAPKF_TEST_DATA) + "/cmu_asfamc/09-run.asf", asf);
+  const auto size_of = [](const fs::path& p) { return fs::file_size(p); };
+  const std::uintmax_t amc_size = size_of(amc), asf_size = size_of(asf);
+  for (const fs::path& input : {amc, asf}) {
+    const CliResult r = run_cli({"plot", amc.string(), "--out", input.string(), "--force"});
+    EXPECT_EQ(r.exit_code, 1) << r.err;
+    EXPECT_TRUE(has(r.err, "it is never overwritten")) << r.err;
+  }
+  EXPECT_EQ(size_of(amc), amc_size);
+  EXPECT_EQ(size_of(asf), asf_size);
+  const std::string svg = (out / "x.svg").string();
+  const CliResult twice = run_cli({"plot", amc.string(), "--out", svg, "--poses", svg});
+  EXPECT_EQ(twice.exit_code, 2) << twice.err;
+  EXPECT_TRUE(has(twice.err, "--out and --poses name the same file (" + svg + "); give each its own")) << twice.err;
+  EXPECT_FALSE(fs::exists(svg));
+}
+
 }  // namespace
