@@ -22,6 +22,7 @@ struct BrowseOptions {
   std::optional<std::string> library;
   int threads = 0;
   double playback_fps = 30;
+  bool force = false;
   bool json = false;
 };
 
@@ -40,7 +41,14 @@ int run_browse(const BrowseOptions& o) {
   site::WriteOptions write_options;
   write_options.threads = o.threads;
   write_options.playback_fps = o.playback_fps;
-  const site::WriteReport r = site::write_site(model, o.out, write_options);
+  write_options.force = o.force;
+  site::WriteReport r;
+  try {
+    r = site::write_site(model, o.out, write_options);
+  } catch (const site::FolderRefused& e) {
+    std::cerr << "mocapkf browse: " << e.what() << '\n';
+    return kExitInputFailed;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   int missing = 0, changed = 0;
   for (const site::ClipPage& p : model.clips) {
@@ -94,10 +102,12 @@ void add_browse_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--playback-fps", o->playback_fps, "The player's frame rate at most (frames are sampled)")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
+  cmd->add_flag("--force", o->force,
+                "Write into a folder that holds other files (never over, nor deleting, a file the site did not write)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->footer(
       "Exit codes: 0 ok, 1 some source files are missing or could not be read for playback (each named on stderr; "
-      "the site is written all the same), "
+      "the site is written all the same), or --out holds files that are not a mocapkf site (nothing is written), "
       "2 usage, 4 no usable index or the site cannot be written.");
   set_command(cmd, exit_code, OnError::Fatal, [o] { return run_browse(*o); });
 }

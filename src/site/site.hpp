@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,18 @@ std::string slug_of(const std::string& path);
 struct WriteOptions {
   int threads = 0;           // 0: all cores
   double playback_fps = 30;  // the player's frames per second at most (samples of the file's frames)
+  bool force = false;        // write into a folder that holds other files (never over one of them)
+};
+
+// Why the site may not be written into `out`, or "" when it may. A folder that is missing, empty
+// or a site of ours (it has site-state.json) may be written. Any other folder needs `force`, and
+// even then no file the site would write may already be there: a site never replaces or deletes
+// a file it did not write.
+std::string folder_refusal(const SiteModel& model, const std::filesystem::path& out, bool force);
+
+// The site refused to write into its folder (folder_refusal says why).
+struct FolderRefused : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct WriteReport {
@@ -70,7 +83,8 @@ struct WriteReport {
 };
 
 // Writes (or updates) the site in `out`. Only pages whose content changed are rewritten.
-// Throws std::runtime_error naming the file when something cannot be written.
+// Throws FolderRefused when folder_refusal refuses `out`, and std::runtime_error naming the file
+// when something cannot be written.
 WriteReport write_site(const SiteModel& model, const std::filesystem::path& out, const WriteOptions& options);
 
 }  // namespace mocapkf::site

@@ -29,6 +29,9 @@ namespace {
 // Bumped when what the pages or the playback data hold changes, so a re-run rewrites every
 // page (the build's version and the embedded CSS/JS are part of every page's key too).
 constexpr std::string_view kLayoutVersion = "2";
+// A folder that has it is a site of ours: written before any page (so an interrupted first run
+// still marks the folder as ours) and again, complete, at the end.
+constexpr const char* kStateFile = "site-state.json";
 
 // FNV-1a, 64 bit, over the bytes of what a page is made from: a re-run compares these keys
 // with the state file and renders nothing for a clip whose inputs are the same.
@@ -160,7 +163,37 @@ struct PageResult {
 
 }  // namespace
 
+std::string folder_refusal(const SiteModel& model, const fs::path& out, bool force) {
+  std::error_code ec;
+  if (!fs::exists(out, ec)) return "";
+  if (!fs::is_directory(out, ec)) return out.string() + " is not a folder";
+  if (fs::is_empty(out, ec) || fs::exists(out / kStateFile, ec)) return "";
+  if (!force)
+    return out.string() + " holds files that are not a mocapkf site (it has no " + kStateFile +
+           "); choose another folder, or pass --force to write the site beside them";
+  std::vector<fs::path> ours = {out / "index.html", out / "data" / "library.js"};
+  for (const char* asset : {"site.css", "library.js", "clip.js"}) ours.push_back(out / "assets" / asset);
+  for (const ClipPage& page : model.clips) {
+    ours.push_back(out / "clips" / (page.slug + ".html"));
+    ours.push_back(out / "thumbs" / (page.slug + ".svg"));
+    ours.push_back(out / "play" / (page.slug + ".js"));
+  }
+  std::size_t taken = 0;
+  const fs::path* first = nullptr;
+  for (const fs::path& p : ours)
+    if (fs::exists(fs::symlink_status(p, ec))) {
+      ++taken;
+      if (!first) first = &p;
+    }
+  if (!first) return "";
+  return out.string() + " is not a mocapkf site and already holds " + first->string() +
+         (taken > 1 ? " (and " + std::to_string(taken - 1) + " more of the site's file names)" : "") +
+         ", which the site would replace; choose another folder";
+}
+
 WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteOptions& options) {
+  if (const std::string refusal = folder_refusal(model, out, options.force); !refusal.empty())
+    throw FolderRefused(refusal);
   for (const char* sub : {"", "assets", "data", "clips", "thumbs", "play"}) {
     std::error_code ec;
     fs::create_directories(out / sub, ec);
@@ -170,8 +203,12 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   write_if_changed(out / "assets" / "library.js", embedded::library_js());
   write_if_changed(out / "assets" / "clip.js", embedded::clip_js());
 
-  const fs::path state_file = out / "site-state.json";
+  const fs::path state_file = out / kStateFile;
   const nlohmann::json old_state = read_state(state_file);
+  std::error_code state_ec;
+  if (!fs::exists(state_file, state_ec))
+    write_file(state_file,
+               text::json_text(nlohmann::json{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}}));
   const nlohmann::json old_pages = old_state.value("pages", nlohmann::json::object());
   auto old_entry = [&](const std::string& slug, const char* field) -> std::string {
     const auto it = old_pages.find(slug);

@@ -228,6 +228,40 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_FALSE(std::filesystem::exists(out / "play" / (changed.clips[0].slug + ".js")));
 }
 
+TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  const std::filesystem::path out = dir / "mine";
+  std::filesystem::create_directories(out / "clips");
+  const auto write = [](const std::filesystem::path& p, const char* text) { std::ofstream(p) << text; };
+  write(out / "index.html", "my own page");
+  write(out / "notes.txt", "keep me");
+  const auto refused = testing::error_of<site::FolderRefused>([&] { site::write_site(model, out, {}); });
+  EXPECT_NE(std::string(refused.what()).find("not a mocapkf site (it has no site-state.json)"), std::string::npos)
+      << refused.what();
+  // With force, the site may go beside other files, but never over one: index.html is taken.
+  site::WriteOptions force;
+  force.force = true;
+  const auto taken = testing::error_of<site::FolderRefused>([&] { site::write_site(model, out, force); });
+  EXPECT_NE(std::string(taken.what()).find((out / "index.html").string() + ", which the site would replace"),
+            std::string::npos)
+      << taken.what();
+  EXPECT_EQ(read_text(out / "index.html"), "my own page");
+  EXPECT_EQ(read_text(out / "notes.txt"), "keep me");
+  EXPECT_FALSE(std::filesystem::exists(out / "site-state.json"));
+  // Beside other files and with nothing in the way, force writes it; from then on the folder is ours.
+  std::filesystem::rename(out / "index.html", out / "index.old");
+  EXPECT_EQ(site::write_site(model, out, force).written, 1);
+  EXPECT_EQ(site::folder_refusal(model, out, false), "");
+  EXPECT_EQ(site::write_site(model, out, {}).written, 0);
+  EXPECT_EQ(read_text(out / "notes.txt"), "keep me");
+  EXPECT_EQ(read_text(out / "index.old"), "my own page");
+  // An empty or missing folder needs nothing.
+  EXPECT_EQ(site::folder_refusal(model, dir / "nowhere", false), "");
+  std::filesystem::create_directories(dir / "empty");
+  EXPECT_EQ(site::folder_refusal(model, dir / "empty", false), "");
+}
+
 TEST(Site, SlugsAreFileNameSafeAndDistinct) {
   EXPECT_EQ(site::slug_of("a/b c.bvh").substr(0, 10), "a_b_c.bvh-");
   EXPECT_NE(site::slug_of("a/b.bvh"), site::slug_of("a_b.bvh"));
