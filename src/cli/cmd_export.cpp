@@ -120,7 +120,7 @@ int run_export(const ExportOptions& o) {
     if (!o.interp)
       interpolation = source::stored_interpolation(*method);
     else if (!eval::parse_interpolation(*o.interp, interpolation))
-      throw CLI::ValidationError("--interp", "must be linear, slerp or raw");
+      throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
     const std::string interp(eval::to_string(interpolation));
     motion::Clip rebuilt = analysed;
     rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
@@ -155,10 +155,12 @@ void add_export_command(CLI::App& app, int& exit_code) {
                   "BVH of every analysed frame rebuilt from the key frames by interpolation");
   cmd->add_option("--gltf", o->gltf_out,
                   "Binary glTF 2.0 (.glb): skeleton, skin and one animation holding only the key frames, timed on "
-                  "the file's timeline (LINEAR samplers: slerp)");
+                  "the file's timeline (LINEAR samplers for slerp and linear, CUBICSPLINE with the fitted tangents "
+                  "for cubic)");
   cmd->add_option("--interp", o->interp,
-                  "linear or slerp for --reconstructed and --gltf (default: what the index used)")
-      ->check(CLI::IsMember({"linear", "slerp", "raw"}));
+                  "linear, slerp, raw or cubic for --reconstructed; linear, slerp or cubic for --gltf (default: "
+                  "what the index used)")
+      ->check(CLI::IsMember({"linear", "slerp", "raw", "cubic"}));
   cmd->add_option("--root", o->root, "Library folder the index's paths are relative to (default: the one indexed)");
   cmd->add_flag("--json", o->json, "Print what was written as JSON");
   cmd->add_flag("--force", o->force, "Overwrite existing output files (never a file of the indexed library)");

@@ -9,6 +9,7 @@
 #include "cli/text_output.hpp"
 #include "eval/position_error.hpp"
 #include "gltf/animation.hpp"
+#include "gltf/cubic_animation.hpp"
 #include "gltf/writer.hpp"
 
 namespace mocapkf::cli {
@@ -16,10 +17,13 @@ namespace mocapkf::cli {
 nlohmann::json write_gltf(const motion::Clip& analysed, const std::vector<int>& keys, int first_frame,
                           const std::string& interp, const std::filesystem::path& out, bool quiet,
                           const std::string& command) {
-  if (interp != "linear" && interp != "slerp")
-    throw std::invalid_argument("--gltf writes LINEAR (slerp) samplers; keys measured under '" + interp +
-                                "' interpolation have no glTF sampler (use --interp slerp)");
-  const gltf::Animation animation = gltf::key_animation(analysed, keys, first_frame);
+  const bool cubic = interp == "cubic";
+  if (interp != "linear" && interp != "slerp" && !cubic)
+    throw std::invalid_argument("--gltf writes LINEAR (slerp) or CUBICSPLINE (cubic) samplers; keys measured under '" +
+                                interp + "' interpolation have no glTF sampler (use --interp slerp or cubic)");
+  const gltf::Animation animation =
+      cubic ? gltf::cubic_animation(analysed, keys, first_frame) : gltf::key_animation(analysed, keys, first_frame);
+  const char* sampler = cubic ? "CUBICSPLINE" : "LINEAR";
   const gltf::GlbSummary summary = gltf::write_glb_file(analysed.skeleton, animation, out);
   const gltf::PlaybackError played = gltf::playback_error(analysed, animation);
   const double height = motion::skeleton_height(analysed.skeleton);
@@ -33,7 +37,7 @@ nlohmann::json write_gltf(const motion::Clip& analysed, const std::vector<int>& 
   const auto number = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   nlohmann::json report{{"gltf", out.string()},
                         {"interp", interp},
-                        {"sampler", "LINEAR"},
+                        {"sampler", sampler},
                         {"keys", keys.size()},
                         {"nodes", summary.nodes},
                         {"channels", summary.channels},
@@ -51,7 +55,7 @@ nlohmann::json write_gltf(const motion::Clip& analysed, const std::vector<int>& 
 
   std::ostringstream line;
   line << std::fixed << std::setprecision(4) << "wrote " << out.string() << ": " << summary.nodes << " nodes, "
-       << keys.size() << " keys (LINEAR samplers) at file frames " << keys.front() + first_frame << " to "
+       << keys.size() << " keys (" << sampler << " samplers) at file frames " << keys.front() + first_frame << " to "
        << keys.back() + first_frame << ", " << std::setprecision(6) << analysed.frame_time << " s per frame";
   if (summary.unit_known)
     line << ", lengths in metres";

@@ -13,8 +13,9 @@ namespace mocapkf::cli {
 
 // Writes `keys` (analysed-frame indices) of `analysed` to `out`, timed on the file's timeline
 // (file frame = key + first_frame). `interp` is the interpolation the keys were measured with
-// ("linear", "slerp"); the file's samplers are glTF LINEAR (slerp), so for "linear" the file plays
-// the slerp rebuild, and the error printed is the file's own (measured by playing it back).
+// ("linear", "slerp", "cubic"): glTF LINEAR (slerp) samplers for the first two, so for "linear" the
+// file plays the slerp rebuild; CUBICSPLINE with the fitted tangents for "cubic". The error printed
+// is the file's own (measured by playing it back).
 // Prints what it wrote to stderr unless `quiet`, and each renamed joint always (`command`
 // prefixes those lines); returns the JSON report:
 // {gltf, interp, sampler, keys, nodes, channels, metres_per_unit, unit_known, played: {pos_mean,

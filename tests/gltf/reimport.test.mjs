@@ -4,8 +4,8 @@
 // (`--method budget --budget 0`: a rebuild with no error), played by three.js too, so both sides
 // are three.js FK of float32 files. Checks: the samplers hold exactly the key times; the mean and
 // max joint-position error three.js plays equal what mocapkf reports within 0.1 mm: `extract`'s
-// own figures for slerp (glTF LINEAR is slerp), and the figures export prints for the file
-// (`gltf.played`) for every interpolation.
+// own figures for slerp (glTF LINEAR is slerp) and for cubic on BVH clips (CUBICSPLINE with the
+// fitted tangents), and the figures export prints for the file (`gltf.played`) for every one.
 //   node reimport.test.mjs MOCAPKF_BINARY DATA_DIR
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -102,6 +102,12 @@ const cases = [
   // ASF/AMC: bone axes, 1- and 2-channel joints (slerp of those leaves the joint's channels, so
   // only the file's own figures are compared).
   { file: 'cmu_asfamc/09_06-run.amc', args: ['--method', 'amplitude', '--interp', 'slerp'], exact: false },
+  // CUBICSPLINE: the fitted tangents per second; three.js plays extract's cubic figures.
+  { file: 'cmu_mb/01_01.bvh', args: ['--method', 'amplitude', '--interp', 'cubic'], exact: true },
+  { file: 'cmu_daz/09_06.bvh', args: ['--method', 'uniform', '--k', '12', '--interp', 'cubic'], exact: true },
+  { file: 'other/bandai1_kick_normal_001.bvh', args: ['--method', 'nearopt', '--interp', 'cubic'], exact: true },
+  // ASF under cubic: 2-channel joints are a product of two curves that one sampler approximates.
+  { file: 'cmu_asfamc/09_06-run.amc', args: ['--method', 'amplitude', '--interp', 'cubic'], exact: false },
 ];
 
 try {
