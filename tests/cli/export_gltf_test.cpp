@@ -86,6 +86,41 @@ TEST_F(GltfExport, WritesTheIndexedKeysOnTheFilesTimelineAndLeavesTheIndexAlone)
   EXPECT_EQ(slurp(db_), before);  // nothing in the index changed
 }
 
+// A row indexed under cubic exports as CUBICSPLINE without --interp (its own interpolation), and
+// the file plays the error the index stored for it; --interp cubic does the same for a linear row,
+// and extract writes it too.
+TEST_F(GltfExport, CubicRowsAndInterpCubicWriteCubicSplineThatPlaysTheIndexedError) {
+  const fs::path cubic_db = dir_ / "cubic.sqlite";
+  ASSERT_EQ(run("index " + q(lib_ / "a") + " --db " + q(cubic_db) + " --interp cubic --json").exit_code, 0);
+  const json clip = json::parse(run("show 09_06 --db " + q(cubic_db) + " --json").out);
+  const json* budget = nullptr;
+  for (const json& m : clip["methods"])
+    if (m["method"] == "budget") budget = &m;
+  ASSERT_NE(budget, nullptr) << clip.dump();
+  ASSERT_EQ((*budget)["params"]["interp"], "cubic");
+  const fs::path out = dir_ / "cubic.glb";
+  Result r = run("export 09_06 --db " + q(cubic_db) + " --method budget --gltf " + q(out) + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  json j = json::parse(r.out);
+  EXPECT_EQ(j["gltf"]["sampler"], "CUBICSPLINE");
+  EXPECT_EQ(j["gltf"]["interp"], "cubic");
+  EXPECT_EQ(j["gltf"]["keys"], (*budget)["k"]);
+  EXPECT_NEAR(j["gltf"]["played"]["pos_mean_units"].get<double>(), (*budget)["pos_mean_units"].get<double>(), 1e-6);
+  EXPECT_NEAR(j["gltf"]["played"]["pos_max_units"].get<double>(), (*budget)["pos_max_units"].get<double>(), 1e-6);
+  const std::string bytes = slurp(out);
+  EXPECT_NE(bytes.find("\"CUBICSPLINE\""), std::string::npos);
+  EXPECT_EQ(bytes.find("\"LINEAR\""), std::string::npos);
+
+  r = export_gltf("09_06", out, "--method uniform --interp cubic --force --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(json::parse(r.out)["gltf"]["sampler"], "CUBICSPLINE");
+  r = run("extract " + q(lib_ / "a/09_06.bvh") + " --interp cubic --gltf " + q(out) + " --force --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  j = json::parse(r.out);
+  EXPECT_EQ(j["gltf"]["sampler"], "CUBICSPLINE");
+  EXPECT_NEAR(j["gltf"]["played"]["pos_mean_units"].get<double>(), j["pos_mean_units"].get<double>(), 1e-6);
+}
+
 TEST_F(GltfExport, AClipThatMatchesNothingOrSeveralIsAnError) {
   const fs::path out = dir_ / "x.glb";
   Result r = export_gltf("no_such_clip", out);
