@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <ostream>
 #include <sstream>
 
 namespace mocapkf::site {
@@ -120,13 +121,12 @@ std::string thumbnail_svg(const ClipPage& page, const SiteModel& model) {
   return report::key_poses_svg(page.assets ? page.assets->parents : std::vector<int>{}, poses, clip_camera(page), o);
 }
 
-std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note) {
-  const db::ClipDetail& d = page.detail;
-  const db::ClipRow& c = d.clip;
-  const std::string name = c.trial.empty() ? c.path : c.trial;
-  const double fps = c.fps > 0 ? c.fps : 1.0;
-  const ErrorUnit unit = error_unit(page);
-  std::ostringstream h;
+namespace {
+
+// The clip page, one section per step, in page order. Each writes its HTML to `h`.
+
+void clip_title_html(std::ostream& h, const ClipPage& page, const std::string& name) {
+  const db::ClipRow& c = page.detail.clip;
   h << head(name + " · mocapkf", "../") << "<body class=\"clip-page\" data-slug=\"" << page.slug << "\" data-source=\""
     << to_string(page.source_state) << "\">\n"
     << "<header class=\"top\"><a class=\"brand\" href=\"../index.html\">mocapkf</a><a href=\"../index.html\">← "
@@ -140,8 +140,12 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   if (!page.assets)
     h << "<div class=\"flag\">This clip was indexed before the index kept key poses; run <code>mocapkf index</code> "
          "again to add them.</div>\n";
+}
 
-  // Metadata.
+void metadata_html(std::ostream& h, const ClipPage& page) {
+  const db::ClipDetail& d = page.detail;
+  const db::ClipRow& c = d.clip;
+  const double fps = c.fps > 0 ? c.fps : 1.0;
   auto row = [&](const char* key, const std::string& value) {
     h << "<dt>" << key << "</dt><dd>" << html_escape(value) << "</dd>";
   };
@@ -161,8 +165,12 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   h << "</dl>\n<details><summary>parameters</summary><pre>"
     << html_escape(text::json_text(nlohmann::json::parse(d.params_key, nullptr, false), 1)) << "</pre><p>run:</p><pre>"
     << html_escape(text::json_text(page.run_params, 1)) << "</pre></details></section>\n";
+}
 
-  // Metrics per method, best value per column marked.
+// Metrics per method, best value per column marked.
+void methods_table_html(std::ostream& h, const ClipPage& page, const SiteModel& model) {
+  const db::ClipRow& c = page.detail.clip;
+  const ErrorUnit unit = error_unit(page);
   h << "<section><h2>Methods</h2>\n<table class=\"methods\"><thead><tr><th>method</th><th>K</th><th>ratio %</th>"
        "<th>eq. 2 error</th><th>mean error ("
     << unit.label() << ")</th><th>max error (" << unit.label() << ")</th></tr></thead><tbody>\n";
@@ -196,9 +204,10 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   h << "</tbody></table><p class=\"note\">Best value per column in bold. Errors are joint positions of the clip "
        "rebuilt "
        "from the key frames against the original, after forward kinematics.</p></section>\n";
+}
 
-  // Key-pose strips, one camera and one scale for the whole clip.
-  const report::Camera camera = clip_camera(page);
+// Key-pose strips, one camera and one scale for the whole clip.
+void key_poses_html(std::ostream& h, const ClipPage& page, const SiteModel& model, const report::Camera& camera) {
   h << "<section><h2>Key poses</h2>\n";
   if (page.assets) {
     for (const std::string& name_m : model.methods) {
@@ -219,8 +228,12 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
     h << "<p class=\"muted\">No stored key poses.</p>\n";
   }
   h << "</section>\n";
+}
 
-  // The feature curve (Fig. 2): the primary method's key frames as asterisks, every method's as ticks.
+// The feature curve (Fig. 2): the primary method's key frames as asterisks, every method's as ticks.
+void feature_curve_html(std::ostream& h, const ClipPage& page, const SiteModel& model) {
+  const db::ClipDetail& d = page.detail;
+  const double fps = d.clip.fps > 0 ? d.clip.fps : 1.0;
   h << "<section><h2>Feature curve</h2>\n";
   if (page.assets && page.assets->curve.size() >= 2) {
     report::CurveData curve;
@@ -240,8 +253,10 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
     h << "<p class=\"muted\">No stored curve.</p>\n";
   }
   h << "</section>\n";
+}
 
-  // Player.
+void player_html(std::ostream& h, const ClipPage& page, const SiteModel& model, const report::Camera& camera,
+                 bool playable, const std::string& play_note) {
   h << "<section><h2>Player</h2>\n<div id=\"player\" class=\"player\"";
   if (playable) h << " data-play=\"../play/" << page.slug << ".js\"";
   h << " data-cam-ax=\"" << fixed(camera.ax, 4) << "\" data-cam-az=\"" << fixed(camera.az, 4) << "\">\n";
@@ -252,7 +267,8 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
          "<div class=\"controls\"><label>method <select id=\"method\">";
     for (const std::string& name_m : model.methods)
       if (find_method(page, name_m)) h << "<option>" << html_escape(name_m) << "</option>";
-    h << "</select></label><label>speed <select id=\"speed\"><option value=\"0.25\">¼×</option><option "
+    h << "</select></label><label>curves <select id=\"interp\"></select></label><label>speed <select "
+         "id=\"speed\"><option value=\"0.25\">¼×</option><option "
          "value=\"0.5\">½×</option>"
          "<option value=\"1\" selected>1×</option><option value=\"2\">2×</option></select></label>"
          "<label><input id=\"overlay\" type=\"checkbox\"> overlay</label><span id=\"error\" "
@@ -265,8 +281,11 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
     h << "<p class=\"flag\" id=\"no-playback\">Playback is not available: " << html_escape(play_note) << "</p>\n";
   }
   h << "</div></section>\n";
+}
 
-  // Export.
+// The commands to paste, each argument shell-quoted.
+void export_commands_html(std::ostream& h, const ClipPage& page, const SiteModel& model) {
+  const db::ClipRow& c = page.detail.clip;
   const std::string stem = c.trial.empty() ? std::filesystem::path(c.path).stem().string() : c.trial;
   const std::string db = model.db_path.string();
   h << "<section><h2>Export</h2>\n<pre class=\"cmd\">";
@@ -277,7 +296,23 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
                                     stem + "-" + name_m + "-keys.bvh", "--reconstructed",
                                     stem + "-" + name_m + "-rebuilt.bvh", "--gltf", stem + "-" + name_m + ".glb"}))
         << '\n';
-  h << "</pre></section>\n</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
+  h << "</pre></section>\n";
+}
+
+}  // namespace
+
+std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note) {
+  const db::ClipRow& c = page.detail.clip;
+  const report::Camera camera = clip_camera(page);
+  std::ostringstream h;
+  clip_title_html(h, page, c.trial.empty() ? c.path : c.trial);
+  metadata_html(h, page);
+  methods_table_html(h, page, model);
+  key_poses_html(h, page, model, camera);
+  feature_curve_html(h, page, model);
+  player_html(h, page, model, camera, playable, play_note);
+  export_commands_html(h, page, model);
+  h << "</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
   return h.str();
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "analysis/analyse.hpp"
@@ -154,22 +155,48 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   // than through the JSON serialiser, which escaped every character of them.
   std::string text = "window.MKF_PLAY = " + text::json_text(play);
   text.pop_back();  // the closing brace: the streams follow
-  text.append(",\"original\":\"").append(pack_positions(original, width)).append("\",\"rebuilt\":{");
+  text.append(",\"original\":\"").append(pack_positions(original, width)).append("\"");
   std::vector<std::int16_t> positions;
-  bool first_method = true;
-  for (const db::MethodStats& m : d.clip.methods) {
-    const eval::Interpolation interp = source::stored_interpolation(m);
-    positions.clear();
-    sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, interp), step, unit, ox, oz, positions);
-    if (!first_method) text += ',';
-    text.append(text::json_text(json(m.method)))
-        .append(":\"")
-        .append(pack_positions(positions, width, &original))
-        .append("\"");
-    first_method = false;
+  json interps = json::object(), other_interps = json::object();
+  // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...}.
+  auto append_rebuilds = [&](const char* name, auto interpolation_of) {
+    text.append(",\"").append(name).append("\":{");
+    bool first = true;
+    for (const db::MethodStats& m : d.clip.methods) {
+      const std::optional<eval::Interpolation> interp = interpolation_of(m);
+      if (!interp) continue;
+      positions.clear();
+      sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, *interp), step, unit, ox, oz, positions);
+      if (!first) text += ',';
+      text.append(text::json_text(json(m.method)))
+          .append(":\"")
+          .append(pack_positions(positions, width, &original))
+          .append("\"");
+      first = false;
+    }
+    text += '}';
+  };
+  append_rebuilds("rebuilt", [&](const db::MethodStats& m) {
+    const eval::Interpolation own = source::stored_interpolation(m);
+    interps[m.method] = std::string(eval::to_string(own));
     keys[m.method] = m.frames;
-  }
-  text.append("},\"keys\":")
+    return std::optional(own);
+  });
+  // The same keys under the other kind of curve, for the player's switch: straight segments
+  // against fitted cubics.
+  append_rebuilds("other", [&](const db::MethodStats& m) -> std::optional<eval::Interpolation> {
+    const eval::Interpolation own = source::stored_interpolation(m);
+    if (own == eval::Interpolation::Raw) return std::nullopt;
+    const eval::Interpolation other =
+        own == eval::Interpolation::Cubic ? eval::Interpolation::Linear : eval::Interpolation::Cubic;
+    other_interps[m.method] = std::string(eval::to_string(other));
+    return other;
+  });
+  text.append(",\"interp\":")
+      .append(text::json_text(interps))
+      .append(",\"other_interp\":")
+      .append(text::json_text(other_interps))
+      .append(",\"keys\":")
       .append(text::json_text(keys))
       .append("};\n");  // analysed frames; sample i shows analysed frame i·step
   return text;

@@ -28,7 +28,7 @@ namespace {
 
 // Bumped when what the pages or the playback data hold changes, so a re-run rewrites every
 // page (the build's version and the embedded CSS/JS are part of every page's key too).
-constexpr std::string_view kLayoutVersion = "2";
+constexpr std::string_view kLayoutVersion = "3";
 // A folder that has it is a site of ours: written before any page (so an interrupted first run
 // still marks the folder as ours) and again, complete, at the end.
 constexpr const char* kStateFile = "site-state.json";
@@ -161,6 +161,145 @@ struct PageResult {
   std::string error;
 };
 
+// What the last run recorded for each page (site-state.json), looked up by slug.
+class PreviousState {
+ public:
+  explicit PreviousState(const nlohmann::json& state) : pages_(state.value("pages", nlohmann::json::object())) {}
+  std::string entry(const std::string& slug, const char* field) const {
+    const auto it = pages_.find(slug);
+    return it != pages_.end() && it->is_object() ? it->value(field, "") : "";
+  }
+  const nlohmann::json& pages() const { return pages_; }
+
+ private:
+  nlohmann::json pages_;
+};
+
+void write_assets(const fs::path& out) {
+  for (const char* sub : {"", "assets", "data", "clips", "thumbs", "play"}) {
+    std::error_code ec;
+    fs::create_directories(out / sub, ec);
+    if (ec) throw std::runtime_error((out / sub).string() + ": cannot create folder: " + ec.message());
+  }
+  write_if_changed(out / "assets" / "site.css", embedded::site_css());
+  write_if_changed(out / "assets" / "library.js", embedded::library_js());
+  write_if_changed(out / "assets" / "clip.js", embedded::clip_js());
+}
+
+// What every page is built with: the layout, the version and the embedded CSS/JS.
+std::string build_key() {
+  return hash_hex(std::string(kLayoutVersion) + "|" + MOCAPKF_VERSION + "|" + std::string(embedded::site_css()) +
+                      std::string(embedded::library_js()),
+                  embedded::clip_js());
+}
+
+// One clip's page, thumbnail and playback data, each written only when its inputs changed.
+PageResult write_page(const ClipPage& page, const SiteModel& model, const fs::path& out, const WriteOptions& options,
+                      const PreviousState& previous, const std::string& build) {
+  PageResult r;
+  const fs::path html_path = out / "clips" / (page.slug + ".html");
+  const fs::path thumb_path = out / "thumbs" / (page.slug + ".svg");
+  const fs::path play_path = out / "play" / (page.slug + ".js");
+  std::error_code ec;
+  bool playable = false;
+  std::string note;
+  std::optional<report::Camera> camera_cache;  // from every stored pose: only when something is drawn
+  auto camera = [&] { return camera_cache ? *camera_cache : *(camera_cache = clip_camera(page)); };
+  if (page.source_state == SourceState::Available) {
+    const std::string key = playback_key(page, options.playback_fps);
+    if (previous.entry(page.slug, "play") == key && fs::exists(play_path, ec)) {
+      playable = true;
+    } else {
+      try {
+        write_file(play_path, playback_js(page, options.playback_fps, camera()));
+        playable = true;
+      } catch (const std::exception& e) {
+        r.error = page.detail.clip.path + ": " + e.what();
+        note = std::string("the source file could not be read (") + e.what() + ")";
+      }
+    }
+    if (playable) r.play_hash = key;
+  } else if (page.source_state == SourceState::Missing) {
+    note = page.source.empty() ? "the index records no library folder (use --library DIR)"
+                               : "the source file " + page.source.string() + " is not there (use --library DIR)";
+  } else {
+    note = "the source file changed since it was indexed";
+  }
+  if (!playable) fs::remove(play_path, ec);
+  // Decided from the inputs: the same index rows, assets, source state and playback as last
+  // time, and the files still there, means the same page, so nothing is rendered.
+  r.inputs = hash_hex(page_inputs_key(page, model, build), playable ? r.play_hash : "no playback: " + note);
+  if (previous.entry(page.slug, "inputs") == r.inputs && fs::exists(html_path, ec) && fs::exists(thumb_path, ec)) {
+    r.page_hash = previous.entry(page.slug, "page");
+    return r;
+  }
+  r.rendered = true;
+  const std::string html = clip_page_html(page, model, playable, note);
+  const std::string thumb = thumbnail_svg(page, model);
+  r.page_hash = hash_hex(html, thumb);
+  if (previous.entry(page.slug, "page") == r.page_hash && fs::exists(html_path, ec) && fs::exists(thumb_path, ec))
+    return r;
+  write_file(html_path, html);
+  write_file(thumb_path, thumb);
+  r.written = true;
+  return r;
+}
+
+// write_page for every clip, on `threads` workers; the first write failure is thrown after all ran.
+std::vector<PageResult> write_pages(const SiteModel& model, const fs::path& out, const WriteOptions& options,
+                                    const PreviousState& previous) {
+  const std::string build = build_key();
+  std::vector<PageResult> results(model.clips.size());
+  const int threads = options.threads > 0 ? options.threads : oneapi::tbb::this_task_arena::max_concurrency();
+  oneapi::tbb::task_arena arena(threads);
+  std::mutex failure_mutex;
+  std::string first_failure;
+  arena.execute([&] {
+    oneapi::tbb::parallel_for(std::size_t{0}, model.clips.size(), [&](std::size_t i) {
+      try {
+        results[i] = write_page(model.clips[i], model, out, options, previous, build);
+      } catch (const std::exception& e) {  // a write failure: reported after the loop
+        std::lock_guard lock(failure_mutex);
+        if (first_failure.empty()) first_failure = e.what();
+      }
+    });
+  });
+  if (!first_failure.empty()) throw std::runtime_error(first_failure);
+  return results;
+}
+
+// The new state and the report's page counts, from every page's result.
+nlohmann::json tally(const SiteModel& model, const std::vector<PageResult>& results, WriteReport& report) {
+  nlohmann::json state{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}};
+  for (std::size_t i = 0; i < model.clips.size(); ++i) {
+    const PageResult& r = results[i];
+    state["pages"][model.clips[i].slug] = {{"inputs", r.inputs}, {"page", r.page_hash}, {"play", r.play_hash}};
+    ++report.pages;
+    if (r.rendered) ++report.rendered;
+    if (r.written)
+      ++report.written;
+    else
+      ++report.unchanged;
+    if (!r.play_hash.empty()) ++report.playable;
+    if (!r.error.empty()) report.playback_errors.push_back(r.error);
+  }
+  return state;
+}
+
+// Pages of clips that left the index (only files the last run recorded as its own).
+int remove_departed(const fs::path& out, const PreviousState& previous, const nlohmann::json& state) {
+  int removed = 0;
+  for (const auto& [slug, entry] : previous.pages().items()) {
+    if (state["pages"].contains(slug)) continue;
+    std::error_code ec;
+    fs::remove(out / "clips" / (slug + ".html"), ec);
+    fs::remove(out / "thumbs" / (slug + ".svg"), ec);
+    fs::remove(out / "play" / (slug + ".js"), ec);
+    ++removed;
+  }
+  return removed;
+}
+
 }  // namespace
 
 std::string folder_refusal(const SiteModel& model, const fs::path& out, bool force) {
@@ -194,119 +333,17 @@ std::string folder_refusal(const SiteModel& model, const fs::path& out, bool for
 WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteOptions& options) {
   if (const std::string refusal = folder_refusal(model, out, options.force); !refusal.empty())
     throw FolderRefused(refusal);
-  for (const char* sub : {"", "assets", "data", "clips", "thumbs", "play"}) {
-    std::error_code ec;
-    fs::create_directories(out / sub, ec);
-    if (ec) throw std::runtime_error((out / sub).string() + ": cannot create folder: " + ec.message());
-  }
-  write_if_changed(out / "assets" / "site.css", embedded::site_css());
-  write_if_changed(out / "assets" / "library.js", embedded::library_js());
-  write_if_changed(out / "assets" / "clip.js", embedded::clip_js());
-
+  write_assets(out);
   const fs::path state_file = out / kStateFile;
-  const nlohmann::json old_state = read_state(state_file);
-  std::error_code state_ec;
-  if (!fs::exists(state_file, state_ec))
+  const PreviousState previous(read_state(state_file));
+  std::error_code ec;
+  if (!fs::exists(state_file, ec))
     write_file(state_file,
                text::json_text(nlohmann::json{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}}));
-  const nlohmann::json old_pages = old_state.value("pages", nlohmann::json::object());
-  auto old_entry = [&](const std::string& slug, const char* field) -> std::string {
-    const auto it = old_pages.find(slug);
-    return it != old_pages.end() && it->is_object() ? it->value(field, "") : "";
-  };
-
-  const std::string build = hash_hex(std::string(kLayoutVersion) + "|" + MOCAPKF_VERSION + "|" +
-                                         std::string(embedded::site_css()) + std::string(embedded::library_js()),
-                                     embedded::clip_js());
-  std::vector<PageResult> results(model.clips.size());
-  auto build_one = [&](std::size_t i) {
-    const ClipPage& page = model.clips[i];
-    PageResult& r = results[i];
-    const fs::path html_path = out / "clips" / (page.slug + ".html");
-    const fs::path thumb_path = out / "thumbs" / (page.slug + ".svg");
-    const fs::path play_path = out / "play" / (page.slug + ".js");
-    std::error_code ec;
-    bool playable = false;
-    std::string note;
-    std::optional<report::Camera> camera_cache;  // from every stored pose: only when something is drawn
-    auto camera = [&] { return camera_cache ? *camera_cache : *(camera_cache = clip_camera(page)); };
-    if (page.source_state == SourceState::Available) {
-      const std::string key = playback_key(page, options.playback_fps);
-      if (old_entry(page.slug, "play") == key && fs::exists(play_path, ec)) {
-        playable = true;
-      } else {
-        try {
-          write_file(play_path, playback_js(page, options.playback_fps, camera()));
-          playable = true;
-        } catch (const std::exception& e) {
-          r.error = page.detail.clip.path + ": " + e.what();
-          note = std::string("the source file could not be read (") + e.what() + ")";
-        }
-      }
-      if (playable) r.play_hash = key;
-    } else if (page.source_state == SourceState::Missing) {
-      note = page.source.empty() ? "the index records no library folder (use --library DIR)"
-                                 : "the source file " + page.source.string() + " is not there (use --library DIR)";
-    } else {
-      note = "the source file changed since it was indexed";
-    }
-    if (!playable) fs::remove(play_path, ec);
-    // Decided from the inputs: the same index rows, assets, source state and playback as last
-    // time, and the files still there, means the same page, so nothing is rendered.
-    r.inputs = hash_hex(page_inputs_key(page, model, build), playable ? r.play_hash : "no playback: " + note);
-    if (old_entry(page.slug, "inputs") == r.inputs && fs::exists(html_path, ec) && fs::exists(thumb_path, ec)) {
-      r.page_hash = old_entry(page.slug, "page");
-      return;
-    }
-    r.rendered = true;
-    const std::string html = clip_page_html(page, model, playable, note);
-    const std::string thumb = thumbnail_svg(page, model);
-    r.page_hash = hash_hex(html, thumb);
-    if (old_entry(page.slug, "page") == r.page_hash && fs::exists(html_path, ec) && fs::exists(thumb_path, ec)) return;
-    write_file(html_path, html);
-    write_file(thumb_path, thumb);
-    r.written = true;
-  };
-
-  const int threads = options.threads > 0 ? options.threads : oneapi::tbb::this_task_arena::max_concurrency();
-  oneapi::tbb::task_arena arena(threads);
-  std::mutex failure_mutex;
-  std::string first_failure;
-  arena.execute([&] {
-    oneapi::tbb::parallel_for(std::size_t{0}, model.clips.size(), [&](std::size_t i) {
-      try {
-        build_one(i);
-      } catch (const std::exception& e) {  // a write failure: reported after the loop
-        std::lock_guard lock(failure_mutex);
-        if (first_failure.empty()) first_failure = e.what();
-      }
-    });
-  });
-  if (!first_failure.empty()) throw std::runtime_error(first_failure);
-
+  const std::vector<PageResult> results = write_pages(model, out, options, previous);
   WriteReport report;
-  nlohmann::json state{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}};
-  for (std::size_t i = 0; i < model.clips.size(); ++i) {
-    const PageResult& r = results[i];
-    state["pages"][model.clips[i].slug] = {{"inputs", r.inputs}, {"page", r.page_hash}, {"play", r.play_hash}};
-    ++report.pages;
-    if (r.rendered) ++report.rendered;
-    if (r.written)
-      ++report.written;
-    else
-      ++report.unchanged;
-    if (!r.play_hash.empty()) ++report.playable;
-    if (!r.error.empty()) report.playback_errors.push_back(r.error);
-  }
-  // Pages of clips that left the index.
-  for (const auto& [slug, entry] : old_pages.items()) {
-    if (state["pages"].contains(slug)) continue;
-    std::error_code ec;
-    fs::remove(out / "clips" / (slug + ".html"), ec);
-    fs::remove(out / "thumbs" / (slug + ".svg"), ec);
-    fs::remove(out / "play" / (slug + ".js"), ec);
-    ++report.removed;
-  }
+  const nlohmann::json state = tally(model, results, report);
+  report.removed = remove_departed(out, previous, state);
   write_if_changed(out / "data" / "library.js", library_data_js(model));
   write_if_changed(out / "index.html", library_page_html(model));
   write_file(state_file, text::json_text(state));

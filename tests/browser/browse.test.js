@@ -152,6 +152,17 @@ test("clip page: K stick figures per method strip; player advances on play and s
   assert.notEqual(f2, f1, "frame counter moved on scrub");
   assert.notEqual(await pixels(), p1, "canvas changed on scrub");
   assert.match(await page.$eval("#error", (e) => e.textContent), /error \d+\.\d+ %/);
+  // The curves switch: the method's own interpolation as indexed, or the other curve at the same keys.
+  const method = await page.$eval("#method", (s) => s.value);
+  const own = clipDetail.methods.find((m) => m.method === method).params.interp || "linear";
+  const choices = await page.$$eval("#interp option", (os) => os.map((o) => [o.value, o.textContent]));
+  assert.deepEqual(choices, [["own", `${own} (as indexed)`], ["other", own === "cubic" ? "linear" : "cubic"]]);
+  const ownError = await page.$eval("#error", (e) => e.textContent), p2 = await pixels();
+  await page.select("#interp", "other");
+  assert.notEqual(await page.$eval("#error", (e) => e.textContent), ownError, "the other curve's error at this frame");
+  assert.notEqual(await pixels(), p2, "the other curve is drawn");
+  await page.select("#interp", "own");
+  assert.equal(await page.$eval("#error", (e) => e.textContent), ownError);
   assert.deepEqual(errors, []);
   await page.close();
 });

@@ -11,11 +11,13 @@
 #include "db/queries.hpp"
 #include "db/sqlite.hpp"
 #include "db/writer.hpp"
+#include "eval/reconstruct.hpp"
 #include "io/load.hpp"
 #include "report/svg.hpp"
 #include "site/pages.hpp"
 #include "site/playback.hpp"
 #include "site/site.hpp"
+#include "source/reopen.hpp"
 #include "support/test_support.hpp"
 
 namespace mocapkf {
@@ -226,6 +228,43 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_NE(read_text(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out / "play" / (changed.clips[0].slug + ".js")));
+}
+
+TEST_F(SiteFromIndex, ThePlayerHoldsEachMethodsOwnRebuildAndTheOtherCurveAtTheSameKeys) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  const site::ClipPage& page = model.clips[0];
+  std::string js = site::playback_js(page, 30, site::clip_camera(page));
+  const std::string prefix = "window.MKF_PLAY = ";
+  ASSERT_EQ(js.rfind(prefix, 0), 0u);
+  const nlohmann::json play = nlohmann::json::parse(js.substr(prefix.size(), js.size() - prefix.size() - 2));
+  const std::size_t width = 3 * play["parents"].size(), frames = play["frames"].get<std::size_t>();
+  const int step = play["step"].get<int>();
+  const std::vector<std::int16_t> original =
+      site::unpack_positions(play["original"].get<std::string>(), frames * width, width);
+  ASSERT_FALSE(page.detail.clip.methods.empty());
+  for (const db::MethodStats& m : page.detail.clip.methods) {
+    const std::string own(eval::to_string(source::stored_interpolation(m)));
+    EXPECT_EQ(play["interp"][m.method], own) << m.method;
+    EXPECT_EQ(play["other_interp"][m.method], own == "cubic" ? "linear" : "cubic") << m.method;
+    const auto rebuilt =
+        site::unpack_positions(play["rebuilt"][m.method].get<std::string>(), frames * width, width, &original);
+    const auto other =
+        site::unpack_positions(play["other"][m.method].get<std::string>(), frames * width, width, &original);
+    // Both curves pass through the keys: at a key frame that is sampled, both are the original.
+    int sampled_keys = 0;
+    for (int k : m.frames) {
+      if (k % step != 0) continue;
+      ++sampled_keys;
+      const std::size_t row = static_cast<std::size_t>(k / step) * width;
+      for (std::size_t i = 0; i < width; ++i) {
+        ASSERT_EQ(rebuilt[row + i], original[row + i]) << m.method << " key " << k;
+        ASSERT_EQ(other[row + i], original[row + i]) << m.method << " key " << k;
+      }
+    }
+    EXPECT_GT(sampled_keys, 0) << m.method;
+    EXPECT_NE(rebuilt, other) << m.method << ": between keys the two curves differ";
+  }
 }
 
 TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {

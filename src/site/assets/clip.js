@@ -44,32 +44,26 @@
     return out;
   }
 
-  function start(P) {
-    var J = P.parents.length, W = 3 * J, N = P.frames;
-    var original = unpack(P.original, N * W, W), rebuilt = {};
+  // Every stream of play/<slug>.js decoded: the original motion, each method's rebuild with its
+  // own interpolation, and the same keys rebuilt with the other one (linear ↔ cubic).
+  function decode(P) {
+    var W = 3 * P.parents.length, N = P.frames;
+    var original = unpack(P.original, N * W, W), rebuilt = {}, other = {};
     for (var m in P.rebuilt) rebuilt[m] = unpack(P.rebuilt[m], N * W, W, original);
-    var ax = P.camera[0], az = P.camera[1];
-    var canvas = document.getElementById("stage"), ctx = canvas.getContext("2d");
-    var playButton = document.getElementById("play"), scrub = document.getElementById("scrub");
-    var counter = document.getElementById("frame"), errorText = document.getElementById("error");
-    var methodSelect = document.getElementById("method"), speedSelect = document.getElementById("speed");
-    var overlay = document.getElementById("overlay"), timeline = document.getElementById("timeline");
-    var colours = {};
-    document.querySelectorAll(".strip").forEach(function (s) {
-      var sw = s.querySelector(".swatch");
-      if (sw) colours[s.getAttribute("data-method")] = sw.style.background;
-    });
-    scrub.max = N - 1;
-    var frame = 0, playing = false, last = 0, position = 0;
+    for (var o in P.other || {}) other[o] = unpack(P.other[o], N * W, W, original);
+    return { original: original, rebuilt: rebuilt, other: other };
+  }
 
-    // One scale for the whole clip: the tallest extent above the lowest point fills 80%.
+  // The canvas and how a pose is drawn on it: one scale for the whole clip (the tallest extent
+  // above the lowest point fills 80 %), seen from the clip's camera.
+  function makeStage(P, canvas, original) {
+    var J = P.parents.length, W = 3 * J, ax = P.camera[0], az = P.camera[1], ctx = canvas.getContext("2d");
     var lo = Infinity, hi = -Infinity;
     for (var i = 1; i < original.length; i += 3) { lo = Math.min(lo, original[i]); hi = Math.max(hi, original[i]); }
     var scale = canvas.height * 0.8 / Math.max(P.units_per_height, hi - lo);
     var floorY = canvas.height - 30;
-
     function sx(d, t, j) { return ax * d[t * W + 3 * j] + az * d[t * W + 3 * j + 2]; }
-    function drawFigure(d, t, cx, centre, colour) {
+    function figure(d, t, cx, centre, colour) {
       ctx.strokeStyle = colour;
       ctx.lineWidth = 3;
       ctx.lineCap = "round";
@@ -82,7 +76,7 @@
       }
       ctx.stroke();
     }
-    function drawGround(x0, x1, centre, cx) {
+    function ground(x0, x1, centre, cx) {
       ctx.strokeStyle = "#c9c9c4";
       ctx.lineWidth = 1;
       ctx.beginPath();
@@ -96,52 +90,80 @@
       }
       ctx.stroke();
     }
-    function frameError(d, t) {
-      var sum = 0;
-      for (var j = 0; j < J; j++) {
-        var dx = d[t * W + 3 * j] - original[t * W + 3 * j], dy = d[t * W + 3 * j + 1] - original[t * W + 3 * j + 1],
-            dz = d[t * W + 3 * j + 2] - original[t * W + 3 * j + 2];
-        sum += Math.sqrt(dx * dx + dy * dy + dz * dz);
-      }
-      return sum / J / P.units_per_height;  // skeleton heights
+    return { ctx: ctx, sx: sx, figure: figure, ground: ground };
+  }
+
+  // Mean joint distance between a rebuild and the original at sample t, in skeleton heights.
+  function frameError(P, original, d, t) {
+    var J = P.parents.length, W = 3 * J, sum = 0;
+    for (var j = 0; j < J; j++) {
+      var dx = d[t * W + 3 * j] - original[t * W + 3 * j], dy = d[t * W + 3 * j + 1] - original[t * W + 3 * j + 1],
+          dz = d[t * W + 3 * j + 2] - original[t * W + 3 * j + 2];
+      sum += Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
-    function drawTimeline(method) {
-      timeline.textContent = "";
-      var keys = P.keys[method] || [];
-      keys.forEach(function (k) {
-        var i = document.createElement("i");
-        i.style.left = (100 * (k / P.step) / Math.max(1, N - 1)) + "%";
-        i.style.background = colours[method] || "#d62728";
-        timeline.appendChild(i);
-      });
-      var b = document.createElement("b");
-      b.id = "cursor";
-      timeline.appendChild(b);
+    return sum / J / P.units_per_height;
+  }
+
+  function drawTimeline(P, timeline, keys, colour) {
+    timeline.textContent = "";
+    keys.forEach(function (k) {
+      var i = document.createElement("i");
+      i.style.left = (100 * (k / P.step) / Math.max(1, P.frames - 1)) + "%";
+      i.style.background = colour;
+      timeline.appendChild(i);
+    });
+    var b = document.createElement("b");
+    b.id = "cursor";
+    timeline.appendChild(b);
+  }
+
+  function start(P) {
+    var N = P.frames, streams = decode(P), original = streams.original;
+    var canvas = document.getElementById("stage"), stage = makeStage(P, canvas, original), ctx = stage.ctx;
+    var playButton = document.getElementById("play"), scrub = document.getElementById("scrub");
+    var counter = document.getElementById("frame"), errorText = document.getElementById("error");
+    var methodSelect = document.getElementById("method"), speedSelect = document.getElementById("speed");
+    var interpSelect = document.getElementById("interp");
+    var overlay = document.getElementById("overlay"), timeline = document.getElementById("timeline");
+    var colours = {};
+    document.querySelectorAll(".strip").forEach(function (s) {
+      var sw = s.querySelector(".swatch");
+      if (sw) colours[s.getAttribute("data-method")] = sw.style.background;
+    });
+    scrub.max = N - 1;
+    var frame = 0, playing = false, last = 0, position = 0;
+
+    // The rebuild shown: the method's own interpolation, or the other one at the same keys.
+    function shown() {
+      var method = methodSelect.value, own = (P.interp || {})[method] || "linear";
+      var useOther = interpSelect && interpSelect.value === "other" && streams.other[method];
+      return { method: method, data: useOther ? streams.other[method] : streams.rebuilt[method],
+               interp: useOther ? P.other_interp[method] : own };
     }
     function draw() {
-      var method = methodSelect.value, d = rebuilt[method], colour = colours[method] || "#d62728";
+      var s = shown(), d = s.data, colour = colours[s.method] || "#d62728";
       ctx.clearRect(0, 0, canvas.width, canvas.height);
-      var centre = sx(original, frame, 0);
+      var centre = stage.sx(original, frame, 0);
       if (overlay.checked) {
-        drawGround(0, canvas.width, centre, canvas.width / 2);
-        drawFigure(original, frame, canvas.width / 2, centre, "rgba(51,51,51,0.85)");
-        if (d) drawFigure(d, frame, canvas.width / 2, centre, colour);
+        stage.ground(0, canvas.width, centre, canvas.width / 2);
+        stage.figure(original, frame, canvas.width / 2, centre, "rgba(51,51,51,0.85)");
+        if (d) stage.figure(d, frame, canvas.width / 2, centre, colour);
       } else {
         var half = canvas.width / 2;
-        drawGround(10, half - 10, centre, half / 2);
-        drawGround(half + 10, canvas.width - 10, centre, half + half / 2);
-        drawFigure(original, frame, half / 2, centre, "#333");
-        if (d) drawFigure(d, frame, half + half / 2, centre, colour);
+        stage.ground(10, half - 10, centre, half / 2);
+        stage.ground(half + 10, canvas.width - 10, centre, half + half / 2);
+        stage.figure(original, frame, half / 2, centre, "#333");
+        if (d) stage.figure(d, frame, half + half / 2, centre, colour);
         ctx.fillStyle = "#6b7280";
         ctx.font = "13px system-ui, sans-serif";
         ctx.fillText("original", 16, 22);
-        ctx.fillText(method + " (rebuilt from key frames)", half + 16, 22);
+        ctx.fillText(s.method + " (rebuilt from key frames, " + s.interp + ")", half + 16, 22);
       }
       var fileFrame = P.first_frame + frame * P.step;
       counter.textContent = "frame " + fileFrame + " · " + (fileFrame / (P.fps * P.step)).toFixed(2) + " s";
       counter.setAttribute("data-frame", String(frame));
       if (d) {
-        var e = frameError(d, frame);
+        var e = frameError(P, original, d, frame);
         errorText.textContent = "error " + (100 * e).toFixed(2) + " % of height" +
             (P.cm_per_height > 0 ? " · " + (e * P.cm_per_height).toFixed(1) + " cm" : "");
       }
@@ -158,6 +180,21 @@
       draw();
       window.requestAnimationFrame(tick);
     }
+    // The interpolation choices of the selected method: its own (as indexed) and the other one.
+    function fillInterp(method) {
+      if (!interpSelect) return;
+      interpSelect.textContent = "";
+      var own = document.createElement("option");
+      own.value = "own";
+      own.textContent = ((P.interp || {})[method] || "linear") + " (as indexed)";
+      interpSelect.appendChild(own);
+      if (streams.other[method]) {
+        var other = document.createElement("option");
+        other.value = "other";
+        other.textContent = P.other_interp[method];
+        interpSelect.appendChild(other);
+      }
+    }
     playButton.addEventListener("click", function () {
       playing = !playing;
       playButton.textContent = playing ? "❚❚ pause" : "▶ play";
@@ -167,11 +204,14 @@
     });
     scrub.addEventListener("input", function () { frame = Number(scrub.value); position = frame; draw(); });
     methodSelect.addEventListener("change", function () {
-      drawTimeline(methodSelect.value);
-      document.getElementById("rebuilt-swatch").style.background = colours[methodSelect.value] || "#d62728";
-      document.getElementById("rebuilt-name").textContent = methodSelect.value + " rebuilt";
+      var method = methodSelect.value;
+      drawTimeline(P, timeline, P.keys[method] || [], colours[method] || "#d62728");
+      fillInterp(method);
+      document.getElementById("rebuilt-swatch").style.background = colours[method] || "#d62728";
+      document.getElementById("rebuilt-name").textContent = method + " rebuilt";
       draw();
     });
+    if (interpSelect) interpSelect.addEventListener("change", draw);
     overlay.addEventListener("change", draw);
     methodSelect.dispatchEvent(new Event("change"));
     root.setAttribute("data-ready", "true");
