@@ -11,6 +11,7 @@
 #include "eval/reconstruct.hpp"
 #include "gltf/animation.hpp"
 #include "gltf/cubic_animation.hpp"
+#include "gltf/writer.hpp"
 #include "io/load.hpp"
 #include "motion/fk.hpp"
 
@@ -60,7 +61,8 @@ TEST(GltfCubic, CubicSplinePlaysTheCubicRebuildOfBvhClips) {
 
 // ASF: the bone axis C conjugates values and tangents alike. Joints with one rotation channel and
 // three are exact; those with two (lhand, lfoot, lthumb: a product of two cubic curves) are
-// matched at the keys and in their end slopes, and the rest of the gap is bounded here.
+// matched at the keys and in their end slopes, and the rest of the gap (at the joints below them,
+// keys every 6 frames) is bounded here.
 TEST(GltfCubic, AsfKeysAreExactAndTheTwoChannelGapIsSmall) {
   io::LoadOptions load;
   load.asf = kData / "cmu_asfamc/09-run.asf";
@@ -76,8 +78,9 @@ TEST(GltfCubic, AsfKeysAreExactAndTheTwoChannelGapIsSmall) {
   for (const int k : keys)
     EXPECT_LT((played.row(k) - original.row(k)).cwiseAbs().maxCoeff(), 1e-9 * height) << "key " << k;
   const double gap = max_difference(played, expected);
+  // Measured: 0.78 mm at most (ltoes_End, below lfoot's rx rz), 0.59 mm at ltoes; 1 mm in metres.
   EXPECT_GT(gap, 0.0);
-  EXPECT_LT(gap, 1e-3 * height);
+  EXPECT_LT(gap * gltf::metres_per_unit(clip.skeleton), 1e-3);
   const eval::Metrics m = eval::measure(clip, original, keys, eval::Interpolation::Cubic, height);
   const gltf::PlaybackError e = gltf::playback_error(clip, animation);
   EXPECT_NEAR(e.mean, m.pos_mean, 1e-4 * height);

@@ -4,8 +4,8 @@
 // (`--method budget --budget 0`: a rebuild with no error), played by three.js too, so both sides
 // are three.js FK of float32 files. Checks: the samplers hold exactly the key times; the mean and
 // max joint-position error three.js plays equal what mocapkf reports within 0.1 mm: `extract`'s
-// own figures for slerp (glTF LINEAR is slerp) and for cubic on BVH clips (CUBICSPLINE with the
-// fitted tangents), and the figures export prints for the file (`gltf.played`) for every one.
+// own figures for slerp (glTF LINEAR is slerp) and for cubic (CUBICSPLINE with the fitted
+// tangents, BVH and ASF/AMC), and the figures export prints for the file (`gltf.played`) for every one.
 //   node reimport.test.mjs MOCAPKF_BINARY DATA_DIR
 import { execFileSync } from 'node:child_process';
 import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
@@ -106,8 +106,10 @@ const cases = [
   { file: 'cmu_mb/01_01.bvh', args: ['--method', 'amplitude', '--interp', 'cubic'], exact: true },
   { file: 'cmu_daz/09_06.bvh', args: ['--method', 'uniform', '--k', '12', '--interp', 'cubic'], exact: true },
   { file: 'other/bandai1_kick_normal_001.bvh', args: ['--method', 'nearopt', '--interp', 'cubic'], exact: true },
-  // ASF under cubic: 2-channel joints are a product of two curves that one sampler approximates.
-  { file: 'cmu_asfamc/09_06-run.amc', args: ['--method', 'amplitude', '--interp', 'cubic'], exact: false },
+  // ASF under cubic: a 2-channel joint is a product of two curves that one sampler approximates
+  // (matched at the keys and in its end slopes); the gap moves extract's mean and max by less than
+  // 0.001 mm here, so the file still plays extract's figures.
+  { file: 'cmu_asfamc/09_06-run.amc', args: ['--method', 'amplitude', '--interp', 'cubic'], exact: true },
 ];
 
 try {
