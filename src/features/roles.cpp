@@ -186,102 +186,130 @@ const RoleTable& default_role_table() {
   return table;
 }
 
-RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
-  if (skeleton.joints.empty()) throw std::invalid_argument("skeleton has no joints to bind roles to");
-  const FirstJoints first_joint = first_joints(skeleton);
+namespace {
 
+// A binding being completed: the joints the table named, and stand-ins, each marked approximated.
+class PartialBinding {
+ public:
+  explicit PartialBinding(SchemeMatch best) {
+    binding_.scheme = std::move(best.scheme);
+    binding_.joints = best.joints;
+  }
+  int& at(Role r) { return binding_.joints[index(r)]; }
+  void stand_in(Role r, int joint) {
+    at(r) = joint;
+    approximated_[index(r)] = true;
+  }
+  // The binding, with "Role=joint" for each stand-in.
+  RoleBinding finish(const Skeleton& skeleton) && {
+    for (std::size_t r = 0; r < approximated_.size(); ++r)
+      if (approximated_[r])
+        binding_.approximated.push_back(std::string(kRoleNames[r]) + "=" +
+                                        skeleton.joints[static_cast<std::size_t>(binding_.joints[r])].name);
+    return std::move(binding_);
+  }
+
+ private:
+  RoleBinding binding_;
+  std::array<bool, kRoleCount> approximated_{};
+};
+
+// The scheme of the table that names the most roles of this skeleton.
+SchemeMatch best_scheme(const Skeleton& skeleton, const RoleTable& table) {
+  const FirstJoints first_joint = first_joints(skeleton);
   SchemeMatch best{"", {}, 0};
   best.joints.fill(-1);
   for (const std::string& scheme : table.schemes) {
     SchemeMatch m = match_scheme(first_joint, table, scheme);
     if (m.count > best.count) best = std::move(m);
   }
+  return best;
+}
 
-  RoleBinding binding;
-  binding.scheme = best.scheme;
-  binding.joints = best.joints;
-  std::array<bool, kRoleCount> approximated{};
-  auto at = [&](Role r) -> int& { return binding.joints[index(r)]; };
-  auto stand_in = [&](Role r, int joint) {
-    at(r) = joint;
-    approximated[index(r)] = true;
-  };
+int head_end_site(const Skeleton& skeleton, PartialBinding& b) {
+  return b.at(Role::Head) >= 0 ? first_child(skeleton, b.at(Role::Head), true) : -1;
+}
 
-  if (at(Role::Hips) < 0) stand_in(Role::Hips, 0);  // joints are stored parents first
-  const int hips = at(Role::Hips);
-  auto head_end_site = [&] { return at(Role::Head) >= 0 ? first_child(skeleton, at(Role::Head), true) : -1; };
-  if (at(Role::HeadTop) < 0) at(Role::HeadTop) = head_end_site();
+// A head top found but no head: the first joint above the top that is not an end site.
+void head_below_top(const Skeleton& skeleton, PartialBinding& b, int hips) {
+  if (b.at(Role::Head) >= 0 || b.at(Role::HeadTop) < 0) return;
+  int j = parent_of(skeleton, b.at(Role::HeadTop));
+  while (j >= 0 && skeleton.joints[static_cast<std::size_t>(j)].end_site) j = parent_of(skeleton, j);
+  b.stand_in(Role::Head, j >= 0 ? j : hips);
+}
 
-  if (at(Role::Head) < 0 && at(Role::HeadTop) >= 0) {
-    int j = parent_of(skeleton, at(Role::HeadTop));
-    while (j >= 0 && skeleton.joints[static_cast<std::size_t>(j)].end_site) j = parent_of(skeleton, j);
-    stand_in(Role::Head, j >= 0 ? j : hips);
+// No chest: where the two arms meet (if that is on the way to the head), else halfway up to the head.
+void stand_in_spine(const Skeleton& skeleton, PartialBinding& b, int hips) {
+  if (b.at(Role::Spine1) >= 0) return;
+  const int left = b.at(Role::LeftArm) >= 0 ? b.at(Role::LeftArm) : b.at(Role::LeftHand);
+  const int right = b.at(Role::RightArm) >= 0 ? b.at(Role::RightArm) : b.at(Role::RightHand);
+  const int head = b.at(Role::Head);
+  int chosen = -1;
+  if (left >= 0 && right >= 0) {
+    const int shoulders = common_ancestor(skeleton, left, right);
+    if (shoulders >= 0 && shoulders != hips &&
+        (head < 0 || (shoulders != head && is_ancestor_or_self(skeleton, shoulders, head))))
+      chosen = shoulders;
   }
-
-  if (at(Role::Spine1) < 0) {
-    const int left = at(Role::LeftArm) >= 0 ? at(Role::LeftArm) : at(Role::LeftHand);
-    const int right = at(Role::RightArm) >= 0 ? at(Role::RightArm) : at(Role::RightHand);
-    const int head = at(Role::Head);
-    int chosen = -1;
-    if (left >= 0 && right >= 0) {
-      const int shoulders = common_ancestor(skeleton, left, right);
-      if (shoulders >= 0 && shoulders != hips &&
-          (head < 0 || (shoulders != head && is_ancestor_or_self(skeleton, shoulders, head))))
-        chosen = shoulders;
-    }
-    if (chosen < 0 && head >= 0) {
-      std::vector<int> between;  // Head's ancestors below Hips, nearest to the head first
-      for (int j = parent_of(skeleton, head); j >= 0 && j != hips; j = parent_of(skeleton, j)) between.push_back(j);
-      chosen = between.empty() ? hips : between[between.size() / 2];
-    }
-    stand_in(Role::Spine1, chosen >= 0 ? chosen : hips);
+  if (chosen < 0 && head >= 0) {
+    std::vector<int> between;  // Head's ancestors below Hips, nearest to the head first
+    for (int j = parent_of(skeleton, head); j >= 0 && j != hips; j = parent_of(skeleton, j)) between.push_back(j);
+    chosen = between.empty() ? hips : between[between.size() / 2];
   }
+  b.stand_in(Role::Spine1, chosen >= 0 ? chosen : hips);
+}
 
-  if (at(Role::Head) < 0) {
-    // The deepest joint under Spine1 outside the arms' subtrees: the end of the neck chain.
-    const int spine = at(Role::Spine1);
-    const std::vector<char> under_spine = subtree(skeleton, spine);
-    // The arms' chains and subtrees: a joint on an arm's chain or below it is no neck.
-    std::vector<char> arm(skeleton.joints.size(), 0);
-    for (Role r : {Role::LeftArm, Role::LeftHand, Role::RightArm, Role::RightHand}) {
-      if (at(r) < 0) continue;
-      const std::vector<char> above = chain(skeleton, at(r)), below = subtree(skeleton, at(r));
-      for (std::size_t j = 0; j < arm.size(); ++j) arm[j] |= above[j] | below[j];
-    }
-    const std::vector<int> depth = depths(skeleton);
-    int deepest = spine, deepest_depth = -1;
-    for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
-      const int ji = static_cast<int>(j);
-      if (skeleton.joints[j].end_site || !under_spine[j]) continue;
-      if (arm[j] && ji != spine) continue;
-      const int d = depth[j];
-      if (d > deepest_depth) {
-        deepest = ji;
-        deepest_depth = d;
-      }
-    }
-    stand_in(Role::Head, deepest);
+// No head: the deepest joint under Spine1 outside the arms' subtrees, the end of the neck chain.
+void stand_in_head(const Skeleton& skeleton, PartialBinding& b) {
+  if (b.at(Role::Head) >= 0) return;
+  const int spine = b.at(Role::Spine1);
+  const std::vector<char> under_spine = subtree(skeleton, spine);
+  // The arms' chains and subtrees: a joint on an arm's chain or below it is no neck.
+  std::vector<char> arm(skeleton.joints.size(), 0);
+  for (Role r : {Role::LeftArm, Role::LeftHand, Role::RightArm, Role::RightHand}) {
+    if (b.at(r) < 0) continue;
+    const std::vector<char> above = chain(skeleton, b.at(r)), below = subtree(skeleton, b.at(r));
+    for (std::size_t j = 0; j < arm.size(); ++j) arm[j] |= above[j] | below[j];
   }
-  if (at(Role::HeadTop) < 0) {
-    const int tip = head_end_site();
-    if (tip >= 0)
-      at(Role::HeadTop) = tip;
-    else
-      stand_in(Role::HeadTop, at(Role::Head));
+  const std::vector<int> depth = depths(skeleton);
+  int deepest = spine, deepest_depth = -1;
+  for (std::size_t j = 0; j < skeleton.joints.size(); ++j) {
+    const int ji = static_cast<int>(j);
+    if (skeleton.joints[j].end_site || !under_spine[j]) continue;
+    if (arm[j] && ji != spine) continue;
+    const int d = depth[j];
+    if (d > deepest_depth) {
+      deepest = ji;
+      deepest_depth = d;
+    }
   }
+  b.stand_in(Role::Head, deepest);
+}
 
+// No head top: the head's end site, else the head itself.
+void stand_in_head_top(const Skeleton& skeleton, PartialBinding& b) {
+  if (b.at(Role::HeadTop) >= 0) return;
+  const int tip = head_end_site(skeleton, b);
+  if (tip >= 0)
+    b.at(Role::HeadTop) = tip;
+  else
+    b.stand_in(Role::HeadTop, b.at(Role::Head));
+}
+
+// A limb missing one end takes the joint two steps along from the other; missing both, its anchor.
+void stand_in_limbs(const Skeleton& skeleton, PartialBinding& b, int hips) {
   struct Limb {
     Role upper, lower;
     int anchor;
   };
+  const int chest = b.at(Role::Spine1);
   for (const Limb& limb : {Limb{Role::LeftUpLeg, Role::LeftFoot, hips}, Limb{Role::RightUpLeg, Role::RightFoot, hips},
-                           Limb{Role::LeftArm, Role::LeftHand, at(Role::Spine1)},
-                           Limb{Role::RightArm, Role::RightHand, at(Role::Spine1)}}) {
-    const int upper = at(limb.upper), lower = at(limb.lower);
+                           Limb{Role::LeftArm, Role::LeftHand, chest}, Limb{Role::RightArm, Role::RightHand, chest}}) {
+    const int upper = b.at(limb.upper), lower = b.at(limb.lower);
     if (upper >= 0 && lower >= 0) continue;
     if (upper < 0 && lower < 0) {
-      stand_in(limb.upper, limb.anchor);
-      stand_in(limb.lower, limb.anchor);
+      b.stand_in(limb.upper, limb.anchor);
+      b.stand_in(limb.lower, limb.anchor);
     } else if (upper < 0) {  // two joints up from the foot/hand: foot → knee → hip
       int j = lower;
       for (int step = 0; step < 2; ++step) {
@@ -289,7 +317,7 @@ RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
         if (p < 0 || p == limb.anchor) break;
         j = p;
       }
-      stand_in(limb.upper, j);
+      b.stand_in(limb.upper, j);
     } else {  // two joints down from the hip/shoulder along the first child
       int j = upper;
       for (int step = 0; step < 2; ++step) {
@@ -297,15 +325,26 @@ RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
         if (c < 0) break;
         j = c;
       }
-      stand_in(limb.lower, j);
+      b.stand_in(limb.lower, j);
     }
   }
+}
 
-  for (std::size_t r = 0; r < approximated.size(); ++r)
-    if (approximated[r])
-      binding.approximated.push_back(std::string(kRoleNames[r]) + "=" +
-                                     skeleton.joints[static_cast<std::size_t>(binding.joints[r])].name);
-  return binding;
+}  // namespace
+
+RoleBinding bind_roles(const Skeleton& skeleton, const RoleTable& table) {
+  if (skeleton.joints.empty()) throw std::invalid_argument("skeleton has no joints to bind roles to");
+  PartialBinding b(best_scheme(skeleton, table));
+  // In this order: each stand-in may use the ones before it.
+  if (b.at(Role::Hips) < 0) b.stand_in(Role::Hips, 0);  // joints are stored parents first
+  const int hips = b.at(Role::Hips);
+  if (b.at(Role::HeadTop) < 0) b.at(Role::HeadTop) = head_end_site(skeleton, b);
+  head_below_top(skeleton, b, hips);
+  stand_in_spine(skeleton, b, hips);
+  stand_in_head(skeleton, b);
+  stand_in_head_top(skeleton, b);
+  stand_in_limbs(skeleton, b, hips);
+  return std::move(b).finish(skeleton);
 }
 
 }  // namespace mocapkf::features
