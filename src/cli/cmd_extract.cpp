@@ -111,7 +111,7 @@ void add_extract_command(CLI::App& app, int& exit_code) {
                 "(pos_* in % of height), plus paper_rmse, pos_*_cm, first_frame, params, ...");
   cmd->add_option("--gltf", args->gltf_out,
                   "Also write the key frames as binary glTF 2.0 (.glb), timed on the file's timeline (LINEAR "
-                  "samplers: slerp)");
+                  "samplers for slerp and linear, CUBICSPLINE with the fitted tangents for cubic)");
   cmd->add_flag("--force", args->force, "Overwrite an existing --gltf file (never the input file)");
   add_analysis_options(cmd, args->analysis);
   cmd->footer("Exit codes: 0 ok, 1 a file could not be read or analysed (named on stderr), 2 usage.");
