@@ -14,6 +14,8 @@
 #include <utility>
 #include <vector>
 
+#include "eval/metrics.hpp"
+
 namespace mocapkf::db {
 
 template <std::size_t N>
@@ -31,6 +33,13 @@ struct Columns {
   }
   // The 1-based parameter of `column` in insert_sql's statement.
   consteval int param(std::string_view column) const { return (*this)[column] + 1; }
+  // The same lookups for a name known only from a field table: −1 when not listed (field tables
+  // check theirs at compile time with static_assert, so −1 never reaches a statement).
+  constexpr int index_of(std::string_view column) const {
+    for (std::size_t i = 0; i < N; ++i)
+      if (names[i] == column) return static_cast<int>(i);
+    return -1;
+  }
 };
 
 template <std::size_t N>
@@ -52,6 +61,19 @@ inline constexpr Columns kKeyframes{"keyframes", std::to_array<std::string_view>
     "pos_mean_pct", "pos_max_pct", "pos_mean_cm", "pos_max_cm", "frames", "pos_p99", "pos_p99_pct",
     "pos_p99_cm", "frames_within_1cm"})};
 
+// clang-format on
+
+// Every column eval::Metrics::fields names is a keyframes column.
+constexpr bool keyframes_hold_every_metric() {
+  eval::Metrics m{};
+  bool ok = true;
+  eval::Metrics::fields(
+      m, [&](auto field) { ok = ok && (field.column.empty() || kKeyframes.index_of(field.column) >= 0); });
+  return ok;
+}
+static_assert(keyframes_hold_every_metric(), "a column of eval::Metrics::fields is not in kKeyframes");
+
+// clang-format off
 inline constexpr Columns kFailures{"failures", std::to_array<std::string_view>({
     "path", "error", "size", "mtime_ns", "params_key", "run_id", "at"})};
 

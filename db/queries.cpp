@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <filesystem>
+#include <type_traits>
 
 #include "db/columns.hpp"
 #include "db/schema.hpp"
@@ -236,20 +237,17 @@ MethodStats read_method(const Statement& s, int first, int analysed_frames, bool
   m.method = s.text(at(c["method"]));
   eval::Metrics& x = m.metrics;  // Statement::real reads NULL as NaN
   x.frames = analysed_frames;
-  x.k = s.integer(at(c["k"]));
-  x.ratio_pct = s.real(at(c["ratio_pct"]));
-  x.paper_error = s.real(at(c["paper_error"]));
-  x.paper_rmse = s.real(at(c["paper_rmse"]));
-  x.pos_mean = s.real(at(c["pos_mean"]));
-  x.pos_max = s.real(at(c["pos_max"]));
-  x.pos_mean_pct = s.real(at(c["pos_mean_pct"]));
-  x.pos_max_pct = s.real(at(c["pos_max_pct"]));
-  x.pos_mean_cm = s.real(at(c["pos_mean_cm"]));
-  x.pos_max_cm = s.real(at(c["pos_max_cm"]));
-  x.pos_p99 = s.real(at(c["pos_p99"]));
-  x.pos_p99_pct = s.real(at(c["pos_p99_pct"]));
-  x.pos_p99_cm = s.real(at(c["pos_p99_cm"]));
-  if (!s.is_null(at(c["frames_within_1cm"]))) x.frames_within_1cm = s.integer(at(c["frames_within_1cm"]));
+  eval::Metrics::fields(x, [&](auto field) {
+    if (field.column.empty()) return;
+    const int column = at(c.index_of(field.column));
+    using T = std::remove_cvref_t<decltype(field.value)>;
+    if constexpr (std::is_same_v<T, double>)
+      field.value = s.real(column);
+    else if constexpr (std::is_same_v<T, std::optional<int>>)
+      field.value = s.is_null(column) ? std::nullopt : std::optional<int>(static_cast<int>(s.integer(column)));
+    else
+      field.value = static_cast<T>(s.integer(column));
+  });
   if (with_frames) {
     m.params = nlohmann::json::parse(s.text(at(c["params"])), nullptr, false);
     m.frames = parse_frames(s.text(at(c["frames"])), db);

@@ -117,22 +117,11 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
     insert_keyframes.bind(kKeyframes.param("clip_id"), clip_id)
         .bind(kKeyframes.param("method"), method.method)
         .bind(kKeyframes.param("params"), text::json_text(method.params))
-        .bind(kKeyframes.param("k"), x.k)
-        .bind(kKeyframes.param("ratio_pct"), x.ratio_pct)
-        .bind(kKeyframes.param("paper_error"), x.paper_error)
-        .bind(kKeyframes.param("paper_rmse"), x.paper_rmse)
-        .bind(kKeyframes.param("pos_mean"), x.pos_mean)
-        .bind(kKeyframes.param("pos_max"), x.pos_max)
-        .bind(kKeyframes.param("pos_mean_pct"), x.pos_mean_pct)
-        .bind(kKeyframes.param("pos_max_pct"), x.pos_max_pct)
-        .bind(kKeyframes.param("pos_mean_cm"), x.pos_mean_cm)
-        .bind(kKeyframes.param("pos_max_cm"), x.pos_max_cm)
-        .bind(kKeyframes.param("frames"), frames_json)
-        .bind(kKeyframes.param("pos_p99"), x.pos_p99)
-        .bind(kKeyframes.param("pos_p99_pct"), x.pos_p99_pct)
-        .bind(kKeyframes.param("pos_p99_cm"), x.pos_p99_cm)
-        .bind(kKeyframes.param("frames_within_1cm"), x.frames_within_1cm)
-        .run();
+        .bind(kKeyframes.param("frames"), frames_json);
+    eval::Metrics::fields(x, [&](auto field) {
+      if (!field.column.empty()) insert_keyframes.bind(kKeyframes.index_of(field.column) + 1, field.value);
+    });
+    insert_keyframes.run();
   }
   write_assets(clip_id, a.assets);  // always a row: a missing one means "indexed before schema 2"
 }

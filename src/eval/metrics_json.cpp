@@ -1,25 +1,11 @@
 #include "eval/metrics_json.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace mocapkf::eval {
 
 namespace {
-
-// Each real-valued key once, with the Metrics member it shows.
-struct RealKey {
-  const char* key;
-  double Metrics::*metric;
-};
-
-constexpr RealKey kRealKeys[] = {
-    {"ratio_pct", &Metrics::ratio_pct},     {"paper_error", &Metrics::paper_error},
-    {"paper_rmse", &Metrics::paper_rmse},   {"pos_mean", &Metrics::pos_mean_pct},
-    {"pos_max", &Metrics::pos_max_pct},     {"pos_p99", &Metrics::pos_p99_pct},
-    {"pos_mean_cm", &Metrics::pos_mean_cm}, {"pos_max_cm", &Metrics::pos_max_cm},
-    {"pos_p99_cm", &Metrics::pos_p99_cm},   {"pos_mean_units", &Metrics::pos_mean},
-    {"pos_max_units", &Metrics::pos_max},   {"pos_p99_units", &Metrics::pos_p99},
-};
 
 template <typename T>
 nlohmann::json or_null(const std::optional<T>& value) {
@@ -34,8 +20,17 @@ std::optional<double> known(double value) {
 }
 
 nlohmann::json metrics_json(const Metrics& m) {
-  nlohmann::json j{{"k", m.k}, {"frames_within_1cm", or_null(m.frames_within_1cm)}};
-  for (const RealKey& f : kRealKeys) j[f.key] = or_null(known(m.*f.metric));
+  nlohmann::json j = nlohmann::json::object();
+  Metrics::fields(m, [&](auto field) {
+    if (field.json.empty()) return;
+    using T = std::remove_cvref_t<decltype(field.value)>;
+    if constexpr (std::is_same_v<T, double>)
+      j[std::string(field.json)] = or_null(known(field.value));
+    else if constexpr (std::is_same_v<T, std::optional<int>>)
+      j[std::string(field.json)] = or_null(field.value);
+    else
+      j[std::string(field.json)] = field.value;
+  });
   return j;
 }
 

@@ -25,6 +25,7 @@
 #include "eval/reconstruct.hpp"
 #include "eval/segment_errors.hpp"
 #include "features/curve.hpp"
+#include "meta/member_count.hpp"
 #include "motion/clip.hpp"
 #include "motion/fk.hpp"
 
@@ -101,43 +102,11 @@ concept Method = requires(const SelectionInput& in, const Request& r, typename M
   M::Settings::fields(cs, [](auto) {});
 };
 
-namespace detail {
-
-// Converts to anything: counts an aggregate's members (T{any, any, ...} compiles for at most
-// as many initialisers as T has members; no member here is itself an aggregate).
-struct AnyValue {
-  template <class T>
-  operator T() const;
-};
-
-template <class T, std::size_t... I>
-constexpr bool brace_initialisable(std::index_sequence<I...>) {
-  return requires { T{(static_cast<void>(I), AnyValue{})...}; };
-}
-
-template <class T, std::size_t N = 0>
-constexpr std::size_t member_count() {
-  if constexpr (brace_initialisable<T>(std::make_index_sequence<N + 1>{}))
-    return member_count<T, N + 1>();
-  else
-    return N;
-}
-
-template <class S>
-constexpr std::size_t listed_field_count() {
-  S settings{};
-  std::size_t n = 0;
-  S::fields(settings, [&n](auto) { ++n; });
-  return n;
-}
-
-}  // namespace detail
-
 // True when S::fields lists every member of S: a member added without its line there does
 // not compile (methods.hpp asserts this for every method).
 template <class S>
 constexpr bool lists_every_member() {
-  return detail::listed_field_count<S>() == detail::member_count<S>();
+  return meta::lists_every_member<S>();
 }
 
 }  // namespace mocapkf::keyframes

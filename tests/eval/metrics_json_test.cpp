@@ -92,3 +92,46 @@ TEST(MetricsJson, KnownIsSetForFiniteValuesOnly) {
   EXPECT_FALSE(eval::known(std::nan("")).has_value());
   EXPECT_FALSE(eval::known(-std::numeric_limits<double>::infinity()).has_value());
 }
+
+// The field table (eval::Metrics::fields): one line per member, each column and JSON key once,
+// and its unit agreeing with what the key's name says.
+TEST(MetricsFields, EachColumnAndKeyOnceAndEachUnitAsItsNameSays) {
+  eval::Metrics m = known_unit();
+  std::set<std::string> members, columns, keys;
+  int listed = 0;
+  eval::Metrics::fields(m, [&](auto field) {
+    ++listed;
+    members.insert(std::string(field.member));
+    if (!field.column.empty()) {
+      EXPECT_TRUE(columns.insert(std::string(field.column)).second) << field.column;
+    }
+    if (!field.json.empty()) {
+      EXPECT_TRUE(keys.insert(std::string(field.json)).second) << field.json;
+    }
+    const std::string key(field.json);
+    const auto ends_with = [&](const std::string& tail) {
+      return key.size() >= tail.size() && key.compare(key.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    if (ends_with("_cm")) {
+      EXPECT_EQ(field.unit, eval::MetricUnit::Centimetres) << key;
+    }
+    if (ends_with("_units")) {
+      EXPECT_EQ(field.unit, eval::MetricUnit::FileUnits) << key;
+    }
+    if (key == "pos_mean" || key == "pos_max" || key == "pos_p99") {
+      EXPECT_EQ(field.unit, eval::MetricUnit::PercentOfHeight) << key;
+    }
+  });
+  EXPECT_EQ(listed, 15);
+  EXPECT_EQ(members.size(), 15u);
+  // Every JSON key metrics_json writes comes from the table, and no other.
+  std::set<std::string> written;
+  const nlohmann::json j = eval::metrics_json(m);
+  for (const auto& [key, value] : j.items()) written.insert(key);
+  EXPECT_EQ(written, keys);
+  // The table reaches the members: a value set through it is the member's.
+  eval::Metrics::fields(m, [](auto field) {
+    if (field.member == "pos_max_cm") field.value = 7.5;
+  });
+  EXPECT_EQ(m.pos_max_cm, 7.5);
+}
