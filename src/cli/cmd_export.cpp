@@ -40,21 +40,90 @@ struct ExportOptions {
   bool force = false;
 };
 
+// The clip's row of method `o.method`, or nullptr after saying which methods it has.
+const db::MethodStats* method_row(const db::ClipDetail& d, const std::string& name) {
+  for (const auto& m : d.clip.methods)
+    if (m.method == name) return &m;
+  std::string have;
+  for (const auto& m : d.clip.methods) have += (have.empty() ? "" : ", ") + m.method;
+  std::cerr << "mocapkf export: " << d.clip.path << " has no '" << name << "' key frames (indexed: " << have << ")\n";
+  return nullptr;
+}
+
+// Every output's folder exists and no output replaces a file it must not; false after saying why.
+bool outputs_writable(const ExportOptions& o, const source::Source& where) {
+  for (const auto& out : {o.keyframes_out, o.reconstructed_out, o.gltf_out}) {
+    if (!out) continue;
+    const fs::path folder = fs::path(*out).has_parent_path() ? fs::path(*out).parent_path() : fs::path(".");
+    if (std::error_code ec; !fs::is_directory(folder, ec)) {
+      std::cerr << "mocapkf export: cannot write " << *out << ": no folder " << folder.string() << '\n';
+      return false;
+    }
+    if (const std::string why = output_refusal(*out, where.root, o.force, "the indexed library"); !why.empty()) {
+      std::cerr << "mocapkf export: " << why << '\n';
+      return false;
+    }
+  }
+  return true;
+}
+
+// The stored key frames (analysed frames) as the file's frames, or nullopt when one is outside it.
+std::optional<std::vector<int>> key_file_frames(const db::MethodStats& method, const source::Reopened& reopened,
+                                                const fs::path& file) {
+  const int offset = reopened.first_frame;
+  std::vector<int> file_frames;
+  for (int f : method.frames) {
+    if (f < 0 || f + offset >= reopened.file.frames()) {
+      std::cerr << "mocapkf export: key frame " << f << " is outside " << file.string() << " ("
+                << reopened.file.frames() << " frames); re-index it\n";
+      return std::nullopt;
+    }
+    file_frames.push_back(f + offset);
+  }
+  return file_frames;
+}
+
+// A BVH name is one unique word: says which joints the written files call differently.
+nlohmann::json renamed_joints(const motion::Clip& clip) {
+  nlohmann::json renamed = nlohmann::json::array();
+  for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
+    renamed.push_back({{"joint", r.name}, {"written", r.written}});
+    std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
+              << "' (BVH joint names are single unique words)\n";
+  }
+  return renamed;
+}
+
+// --interp, else the interpolation the method's row was measured under.
+eval::Interpolation export_interpolation(const ExportOptions& o, const db::MethodStats& method) {
+  if (!o.interp) return source::stored_interpolation(method);
+  eval::Interpolation interpolation = eval::Interpolation::Linear;
+  if (!eval::parse_interpolation(*o.interp, interpolation))
+    throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
+  return interpolation;
+}
+
+void write_rebuilt(const ExportOptions& o, const db::MethodStats& method, const motion::Clip& analysed,
+                   nlohmann::json& report) {
+  const eval::Interpolation interpolation = export_interpolation(o, method);
+  const std::string interp(eval::to_string(interpolation));
+  motion::Clip rebuilt = analysed;
+  rebuilt.values = eval::reconstruct(analysed, method.frames, interpolation);
+  io::write_bvh_file(rebuilt, *o.reconstructed_out);
+  report["reconstructed"] = *o.reconstructed_out;
+  report["interp"] = interp;
+  if (!o.json)
+    std::cerr << "wrote " << *o.reconstructed_out << ": " << rebuilt.frames() << " frames rebuilt by " << interp
+              << " interpolation from " << method.frames.size() << " key frames\n";
+}
+
 int run_export(const ExportOptions& o) {
   db::IndexReader reader(o.db);
   const std::optional<db::ClipDetail> found = find_one_clip(reader, o.clip, o.db, "export");
   if (!found) return kExitInputFailed;
   const db::ClipDetail& d = *found;
-  const db::MethodStats* method = nullptr;
-  for (const auto& m : d.clip.methods)
-    if (m.method == o.method) method = &m;
-  if (method == nullptr) {
-    std::string have;
-    for (const auto& m : d.clip.methods) have += (have.empty() ? "" : ", ") + m.method;
-    std::cerr << "mocapkf export: " << d.clip.path << " has no '" << o.method << "' key frames (indexed: " << have
-              << ")\n";
-    return kExitInputFailed;
-  }
+  const db::MethodStats* method = method_row(d, o.method);
+  if (!method) return kExitInputFailed;
 
   // The library folder: --root, else the folder the clip's run indexed.
   const std::optional<fs::path> library = o.root ? std::optional<fs::path>(*o.root) : std::nullopt;
@@ -63,79 +132,32 @@ int run_export(const ExportOptions& o) {
     std::cerr << "mocapkf export: the index does not record where " << d.clip.path << " lives; pass --root DIR\n";
     return kExitInputFailed;
   }
-  const fs::path& file = where.file;
-  for (const auto& out : {o.keyframes_out, o.reconstructed_out, o.gltf_out}) {
-    if (!out) continue;
-    const fs::path folder = fs::path(*out).has_parent_path() ? fs::path(*out).parent_path() : fs::path(".");
-    if (std::error_code ec; !fs::is_directory(folder, ec)) {
-      std::cerr << "mocapkf export: cannot write " << *out << ": no folder " << folder.string() << '\n';
-      return kExitInputFailed;
-    }
-    if (const std::string why = output_refusal(*out, where.root, o.force, "the indexed library"); !why.empty()) {
-      std::cerr << "mocapkf export: " << why << '\n';
-      return kExitInputFailed;
-    }
-  }
+  if (!outputs_writable(o, where)) return kExitInputFailed;
   if (where.state == source::SourceState::Changed)
-    std::cerr << "mocapkf export: warning: " << file.string()
+    std::cerr << "mocapkf export: warning: " << where.file.string()
               << (where.asf.empty() ? "" : " or its skeleton " + where.asf.string())
               << " changed since it was indexed; key frames may not fit\n";
   const source::Reopened reopened = source::reopen(d, where);
-  const motion::Clip& clip = reopened.file;
-  const motion::Clip& analysed = reopened.analysed;
-
-  // Stored key frames index the analysed frames; the file's frame is index + first_frame.
-  const int offset = reopened.first_frame;
-  std::vector<int> file_frames;
-  for (int f : method->frames) {
-    if (f < 0 || f + offset >= clip.frames()) {
-      std::cerr << "mocapkf export: key frame " << f << " is outside " << file.string() << " (" << clip.frames()
-                << " frames); re-index it\n";
-      return kExitInputFailed;
-    }
-    file_frames.push_back(f + offset);
-  }
+  const std::optional<std::vector<int>> file_frames = key_file_frames(*method, reopened, where.file);
+  if (!file_frames) return kExitInputFailed;
 
   nlohmann::json report{{"clip", d.clip.path}, {"method", o.method}, {"k", method->frames.size()}};
-  // A BVH name is one unique word: say which joints the written files call differently.
-  nlohmann::json renamed = nlohmann::json::array();
-  if (o.keyframes_out || o.reconstructed_out)
-    for (const io::RenamedJoint& r : io::bvh_renamed_joints(clip.skeleton)) {
-      renamed.push_back({{"joint", r.name}, {"written", r.written}});
-      std::cerr << "mocapkf export: joint '" << printable(r.name) << "' is written as '" << printable(r.written)
-                << "' (BVH joint names are single unique words)\n";
-    }
-  report["renamed_joints"] = renamed;
+  report["renamed_joints"] =
+      o.keyframes_out || o.reconstructed_out ? renamed_joints(reopened.file) : nlohmann::json::array();
   if (o.keyframes_out) {
     io::BvhWriteOptions write;
-    write.frames = &file_frames;
-    io::write_bvh_file(clip, *o.keyframes_out, write);
+    write.frames = &*file_frames;
+    io::write_bvh_file(reopened.file, *o.keyframes_out, write);
     report["keyframes"] = *o.keyframes_out;
     if (!o.json)
-      std::cerr << "wrote " << *o.keyframes_out << ": " << file_frames.size() << " key poses of " << d.clip.path
+      std::cerr << "wrote " << *o.keyframes_out << ": " << file_frames->size() << " key poses of " << d.clip.path
                 << '\n';
   }
-  if (o.reconstructed_out) {
-    eval::Interpolation interpolation = eval::Interpolation::Linear;
-    if (!o.interp)
-      interpolation = source::stored_interpolation(*method);
-    else if (!eval::parse_interpolation(*o.interp, interpolation))
-      throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
-    const std::string interp(eval::to_string(interpolation));
-    motion::Clip rebuilt = analysed;
-    rebuilt.values = eval::reconstruct(analysed, method->frames, interpolation);
-    io::write_bvh_file(rebuilt, *o.reconstructed_out);
-    report["reconstructed"] = *o.reconstructed_out;
-    report["interp"] = interp;
-    if (!o.json)
-      std::cerr << "wrote " << *o.reconstructed_out << ": " << rebuilt.frames() << " frames rebuilt by " << interp
-                << " interpolation from " << method->frames.size() << " key frames\n";
-  }
-  if (o.gltf_out) {
-    const std::string interp =
-        o.interp ? *o.interp : std::string(eval::to_string(source::stored_interpolation(*method)));
-    report["gltf"] = write_gltf(analysed, method->frames, offset, interp, *o.gltf_out, o.json, "export");
-  }
+  if (o.reconstructed_out) write_rebuilt(o, *method, reopened.analysed, report);
+  if (o.gltf_out)
+    report["gltf"] =
+        write_gltf(reopened.analysed, method->frames, reopened.first_frame,
+                   std::string(eval::to_string(export_interpolation(o, *method))), *o.gltf_out, o.json, "export");
   if (o.json) std::cout << json_text(report) << '\n';
   return kExitOk;
 }
