@@ -1,5 +1,6 @@
 #pragma once
-// 'optimal': exactly K key frames of least total linear-interpolation error (eq. 2 numerator).
+// 'optimal': exactly K key frames of least total linear-interpolation error (eq. 2 numerator,
+// rotation errors taken along the unwrapped channels: see docs/keyframes.md, "optimal").
 #include <functional>
 #include <vector>
 
@@ -8,14 +9,14 @@
 namespace mocapkf::keyframes {
 
 struct Optimal {
-  static constexpr MethodInfo info{"optimal",
-                                   "exactly K key frames of least eq. 2 error (dynamic programming; a bound)",
-                                   KUse::Required, Role::Bound};
+  static constexpr MethodInfo info{
+      "optimal", "exactly K key frames of least eq. 2 error along unwrapped angles (dynamic programming; the bound)",
+      KUse::Required, Role::Bound};
   struct Settings {
-    int max_segment = 0;  // longest segment the DP considers, frames; 0: min(T − 1, max(4 T / K, 64))
+    int max_segment = 0;  // longest segment the DP considers, frames; 0: any an optimum can use (exact)
     template <class S, class F>
     static constexpr void fields(S& x, F&& f) {
-      f(Field{"max_segment", x.max_segment, "max-segment", "longest segment considered, frames (0 = automatic)"});
+      f(Field{"max_segment", x.max_segment, "max-segment", "longest segment considered, frames (0 = any: exact)"});
     }
     void validate() const;
   };

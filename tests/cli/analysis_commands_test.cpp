@@ -129,11 +129,9 @@ TEST(CompareCli, EveryMethodAtTheSameKForEachFile) {
     }
     EXPECT_EQ(names, (std::vector<std::string>{"amplitude", "uniform", "saliency", "quaternion", "chord", "nearopt",
                                                "optimal"}));
-    // optimal has the least eq. 2 error of any K frames whose segments are at most its bound,
-    // max(4T/K, 64) frames: uniform's and chord's (moved within their uniform neighbours) are.
+    // optimal has the least eq. 2 error of any K frames: no method at the same K goes below it.
     const double optimal = row["methods"][6]["paper_error"].get<double>();
-    EXPECT_LE(optimal, row["methods"][1]["paper_error"].get<double>() + 1e-9);
-    EXPECT_LE(optimal, row["methods"][4]["paper_error"].get<double>() + 1e-9);
+    for (const auto& m : row["methods"]) EXPECT_LE(optimal, m["paper_error"].get<double>() + 1e-9) << m["method"];
   }
 }
 
