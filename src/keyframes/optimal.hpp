@@ -1,6 +1,6 @@
 #pragma once
 // 'optimal': exactly K key frames of least total linear-interpolation error (eq. 2 numerator,
-// rotation errors taken along the unwrapped channels: see docs/keyframes.md, "optimal").
+// rotation errors wrapped as eq. 2 wraps them). docs/evaluation.md, "optimal".
 #include <functional>
 #include <vector>
 
@@ -9,9 +9,9 @@
 namespace mocapkf::keyframes {
 
 struct Optimal {
-  static constexpr MethodInfo info{
-      "optimal", "exactly K key frames of least eq. 2 error along unwrapped angles (dynamic programming; the bound)",
-      KUse::Required, Role::Bound};
+  static constexpr MethodInfo info{"optimal",
+                                   "exactly K key frames of least eq. 2 error (dynamic programming; the bound)",
+                                   KUse::Required, Role::Bound};
   struct Settings {
     int max_segment = 0;  // longest segment the DP considers, frames; 0: any an optimum can use (exact)
     template <class S, class F>
