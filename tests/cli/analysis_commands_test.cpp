@@ -30,11 +30,6 @@ const std::string kRun = (kData / "cmu_daz/09_06.bvh").string();
 // cgspeed DAZ 02_03: 174 frames, also with the T-pose and a 4-frame blend-in: 169 analysed.
 const std::string kJog = (kData / "cmu_daz/02_03.bvh").string();
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
 std::size_t count(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + what.size())) ++n;
@@ -210,7 +205,7 @@ TEST(PlotCli, WritesTheCurveAndThePosesOfTheChosenMethod) {
   const auto r = run_cli({"plot", kRun, "--method", "uniform", "--k", "4", "--out", curve.string(), "--poses",
                           poses.string(), "--distances"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string svg = slurp(curve);
+  const std::string svg = mocapkf::testing::read_file(curve);
   EXPECT_EQ(svg.rfind("<?xml", 0), 0u);
   EXPECT_NE(svg.find(">09_06.bvh</text>"), std::string::npos);
   EXPECT_NE(svg.find("uniform: 4 key frames of 137 (2.92 %)"), std::string::npos);
@@ -218,7 +213,7 @@ TEST(PlotCli, WritesTheCurveAndThePosesOfTheChosenMethod) {
   EXPECT_EQ(count(svg, "<polyline"), 2u + 9u);                                // curve, Lowess, 9 distances
   // The key poses are labelled with file frames: analysed 0, 45, 91, 136 (round(136 · i / 3))
   // are file frames 5, 50, 96, 141 once the T-pose and its blend-in are left out.
-  const std::string strip = slurp(poses);
+  const std::string strip = mocapkf::testing::read_file(poses);
   EXPECT_EQ(count(strip, "<g class=\"pose\""), 4u);
   for (int f : {5, 50, 96, 141}) EXPECT_NE(strip.find(">" + std::to_string(f) + " · "), std::string::npos) << f;
   EXPECT_NE(r.err.find("wrote " + curve.string()), std::string::npos);

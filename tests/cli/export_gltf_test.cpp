@@ -25,13 +25,6 @@ using Result = mocapkf::testing::CliResult;
 
 const fs::path kData = MOCAPKF_TEST_DATA;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string q(const fs::path& p) { return mocapkf::testing::shell_quoted(p.string()); }
 
 class GltfExport : public ::testing::Test {
@@ -57,7 +50,7 @@ class GltfExport : public ::testing::Test {
 };
 
 TEST_F(GltfExport, WritesTheIndexedKeysOnTheFilesTimelineAndLeavesTheIndexAlone) {
-  const std::string before = slurp(db_);
+  const std::string before = mocapkf::testing::read_file(db_);
   const json clip = json::parse(show("09_06"));
   const fs::path out = dir_ / "09_06.glb";
   const Result r = export_gltf("09_06", out, "--method uniform --json");
@@ -69,9 +62,9 @@ TEST_F(GltfExport, WritesTheIndexedKeysOnTheFilesTimelineAndLeavesTheIndexAlone)
   ASSERT_NE(uniform, nullptr) << clip.dump();
   EXPECT_EQ(j["gltf"]["keys"], (*uniform)["keyframes"].size());
   EXPECT_EQ(j["gltf"]["sampler"], "LINEAR");
-  EXPECT_EQ(slurp(out).substr(0, 4), "glTF");
+  EXPECT_EQ(mocapkf::testing::read_file(out).substr(0, 4), "glTF");
   // The file says where its keys sit: file frame = analysed index + the 5 frames left out.
-  const std::string bytes = slurp(out);
+  const std::string bytes = mocapkf::testing::read_file(out);
   const std::uint32_t json_length = *reinterpret_cast<const std::uint32_t*>(bytes.data() + 12);
   const json doc = json::parse(bytes.substr(20, json_length));
   const json& info = doc["asset"]["extras"]["mocapkf"];
@@ -83,7 +76,7 @@ TEST_F(GltfExport, WritesTheIndexedKeysOnTheFilesTimelineAndLeavesTheIndexAlone)
   EXPECT_EQ(j["gltf"]["interp"], "linear");
   const Result text = export_gltf("09_06", out, "--method uniform --force");
   EXPECT_NE(text.err.find("glTF LINEAR is slerp"), std::string::npos) << text.err;
-  EXPECT_EQ(slurp(db_), before);  // nothing in the index changed
+  EXPECT_EQ(mocapkf::testing::read_file(db_), before);  // nothing in the index changed
 }
 
 // A row indexed under cubic exports as CUBICSPLINE without --interp (its own interpolation), and
@@ -107,7 +100,7 @@ TEST_F(GltfExport, CubicRowsAndInterpCubicWriteCubicSplineThatPlaysTheIndexedErr
   EXPECT_EQ(j["gltf"]["keys"], (*budget)["k"]);
   EXPECT_NEAR(j["gltf"]["played"]["pos_mean_units"].get<double>(), (*budget)["pos_mean_units"].get<double>(), 1e-6);
   EXPECT_NEAR(j["gltf"]["played"]["pos_max_units"].get<double>(), (*budget)["pos_max_units"].get<double>(), 1e-6);
-  const std::string bytes = slurp(out);
+  const std::string bytes = mocapkf::testing::read_file(out);
   EXPECT_NE(bytes.find("\"CUBICSPLINE\""), std::string::npos);
   EXPECT_EQ(bytes.find("\"LINEAR\""), std::string::npos);
 
@@ -138,16 +131,16 @@ TEST_F(GltfExport, RefusesExistingUnwritableAndLibraryFiles) {
   Result r = export_gltf("09_06", out);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("exists; pass --force to overwrite it"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(out), "precious");
+  EXPECT_EQ(mocapkf::testing::read_file(out), "precious");
   r = export_gltf("09_06", out, "--force");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(out).substr(0, 4), "glTF");
+  EXPECT_EQ(mocapkf::testing::read_file(out).substr(0, 4), "glTF");
 
-  const std::string source = slurp(lib_ / "a/09_06.bvh");
+  const std::string source = mocapkf::testing::read_file(lib_ / "a/09_06.bvh");
   r = export_gltf("09_06", lib_ / "a/09_06.bvh", "--force");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("is a file of the indexed library"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(lib_ / "a/09_06.bvh"), source);
+  EXPECT_EQ(mocapkf::testing::read_file(lib_ / "a/09_06.bvh"), source);
 
   r = export_gltf("09_06", dir_ / "missing/folder/x.glb");
   EXPECT_EQ(r.exit_code, 1);
@@ -159,7 +152,7 @@ TEST_F(GltfExport, RefusesExistingUnwritableAndLibraryFiles) {
   r = run("extract " + q(input) + " --method uniform --k 2 --gltf " + q(input) + " --force");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("is the input file"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(input), slurp(kData / "other/test_simple.bvh"));
+  EXPECT_EQ(mocapkf::testing::read_file(input), mocapkf::testing::read_file(kData / "other/test_simple.bvh"));
 }
 
 // Joint names that are not UTF-8 (and so collide once made valid) become unique valid node names, each named; a
@@ -187,7 +180,7 @@ TEST_F(GltfExport, OddNamesAndASkeletonWithoutRotationsGiveCorrectFiles) {
   EXPECT_NE(r.err.find("is written as 'B\xEF\xBF\xBD_2'"), std::string::npos) << r.err;
   EXPECT_EQ(j["gltf"]["channels"], 4);                                        // four translations, no rotation
   EXPECT_DOUBLE_EQ(j["gltf"]["played"]["pos_max_units"].get<double>(), 0.0);  // linear data, linear keys
-  EXPECT_EQ(slurp(out).substr(0, 4), "glTF");
+  EXPECT_EQ(mocapkf::testing::read_file(out).substr(0, 4), "glTF");
 }
 
 // A 100,000-frame clip: the file holds only the keys (O(K · joints)); the clip itself is what

@@ -30,13 +30,6 @@ using nlohmann::json;
 
 const fs::path kData = MOCAPKF_TEST_DATA;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 using Result = mocapkf::testing::CliResult;
 
 // `html` with the four entities report::xml_escape writes turned back into characters.
@@ -113,7 +106,7 @@ TEST_F(Hostile, SpecialFilesAndAbsurdFrameTimesAreFailuresOfTheirOwnNotAHangOrAC
   fs::create_directories(lib_ / "amc");
   ASSERT_EQ(::mkfifo((lib_ / "amc/01.asf").c_str(), 0600), 0);  // the FIFO that hung `index` forever
   copy("cmu_asfamc/09_06-run.amc", "amc/01_01.amc");
-  const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
+  const std::string good = mocapkf::testing::read_file(kData / "other/bandai2_run_normal_001.bvh");
   std::ofstream(lib_ / "tiny_frames.bvh")
       << std::regex_replace(good, std::regex("Frame Time:[^\\n]*"), "Frame Time: 1e-12");
 
@@ -254,7 +247,7 @@ TEST_F(Hostile, BrowseWritesTheSiteOfNamesThatAreNotUtf8OrHoldEscapeCodes) {
   // The library data is a script holding one JSON value: valid, with each invalid byte as
   // U+FFFD (as `query --json` prints it) and ESC escaped by JSON itself.
   const std::string prefix = "window.MKF_LIBRARY = ";
-  std::string lib = slurp(out / "data/library.js");
+  std::string lib = mocapkf::testing::read_file(out / "data/library.js");
   ASSERT_EQ(lib.rfind(prefix, 0), 0u);
   EXPECT_EQ(lib.find('\x1b'), std::string::npos);
   lib = lib.substr(prefix.size(), lib.rfind(';') - prefix.size());
@@ -269,7 +262,7 @@ TEST_F(Hostile, BrowseWritesTheSiteOfNamesThatAreNotUtf8OrHoldEscapeCodes) {
   // Every clip has its page and its playback data, which is JSON after its prefix too.
   for (const std::string& slug : slugs) {
     EXPECT_TRUE(fs::exists(out / "clips" / (slug + ".html"))) << slug;
-    std::string play = slurp(out / "play" / (slug + ".js"));
+    std::string play = mocapkf::testing::read_file(out / "play" / (slug + ".js"));
     ASSERT_EQ(play.rfind("window.MKF_PLAY = ", 0), 0u) << slug;
     play = play.substr(std::string("window.MKF_PLAY = ").size());
     EXPECT_EQ(json::parse(play.substr(0, play.rfind(';')))["slug"], slug);
@@ -298,7 +291,7 @@ TEST_F(Hostile, TheSitesExportCommandsPassEveryNameAsItIsAndRunNothingElse) {
 
   // slug → path, from the library data.
   const std::string prefix = "window.MKF_LIBRARY = ";
-  const std::string lib = slurp(out / "data/library.js");
+  const std::string lib = mocapkf::testing::read_file(out / "data/library.js");
   const json data = json::parse(lib.substr(prefix.size(), lib.rfind(';') - prefix.size()));
   ASSERT_EQ(data["clips"].size(), names.size());
   const fs::path scratch = dir_ / "paste";
@@ -307,7 +300,7 @@ TEST_F(Hostile, TheSitesExportCommandsPassEveryNameAsItIsAndRunNothingElse) {
   for (const auto& row : data["clips"]) {
     const std::string slug = row[0].get<std::string>(), path = row[6].get<std::string>();
     seen.insert(path);
-    const std::string html = slurp(out / "clips" / (slug + ".html"));
+    const std::string html = mocapkf::testing::read_file(out / "clips" / (slug + ".html"));
     const std::string open = "<pre class=\"cmd\">";
     const std::size_t from = html.find(open);
     ASSERT_NE(from, std::string::npos) << slug;
@@ -333,7 +326,7 @@ TEST_F(Hostile, TheSitesExportCommandsPassEveryNameAsItIsAndRunNothingElse) {
 TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibrary) {
   copy("cmu_mb/05_06.bvh", "05_06.bvh");
   ASSERT_EQ(index().exit_code, 0);
-  const std::string source_before = slurp(lib_ / "05_06.bvh");
+  const std::string source_before = mocapkf::testing::read_file(lib_ / "05_06.bvh");
   const fs::path out = dir_ / "keys.bvh";
   std::ofstream(out) << "precious";
   const std::string base = "export 05_06 --db '" + db_.string() + "' --keyframes ";
@@ -341,10 +334,10 @@ TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibra
   Result r = run(base + "'" + out.string() + "'");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("exists; pass --force to overwrite it"), std::string::npos) << r.err;
-  EXPECT_EQ(slurp(out), "precious");
+  EXPECT_EQ(mocapkf::testing::read_file(out), "precious");
   r = run(base + "'" + out.string() + "' --force");
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(slurp(out).rfind("HIERARCHY", 0), 0u);
+  EXPECT_EQ(mocapkf::testing::read_file(out).rfind("HIERARCHY", 0), 0u);
 
   // The source clip itself, directly or through a link: refused even with --force.
   fs::create_symlink(lib_ / "05_06.bvh", dir_ / "link.bvh");
@@ -353,7 +346,7 @@ TEST_F(Hostile, ExportRefusesExistingFilesWithoutForceAndNeverOverwritesTheLibra
     EXPECT_EQ(r.exit_code, 1) << target;
     EXPECT_NE(r.err.find("is a file of the indexed library"), std::string::npos) << r.err;
   }
-  EXPECT_EQ(slurp(lib_ / "05_06.bvh"), source_before);
+  EXPECT_EQ(mocapkf::testing::read_file(lib_ / "05_06.bvh"), source_before);
 }
 
 // A hand-made BVH whose joints `Left Arm` and `Left_Arm` are one word apart: export used to write
@@ -393,7 +386,7 @@ TEST_F(Hostile, ExportMakesCollidingJointNamesUniqueAndTheFileReadsBack) {
   EXPECT_EQ(files[0]["channels"], 12);
   EXPECT_EQ(files[0]["frames"], report["k"]);
   EXPECT_EQ(files[1]["frames"], 60);
-  const std::string text = slurp(keys);
+  const std::string text = mocapkf::testing::read_file(keys);
   EXPECT_NE(text.find("JOINT Left_Arm_2\n"), std::string::npos);
   EXPECT_NE(text.find("JOINT Left_Arm\n"), std::string::npos);
 

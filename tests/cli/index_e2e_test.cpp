@@ -2,6 +2,8 @@
 // pruning, kill -9 and resume, and the query/show/export commands on the result.
 #include <gtest/gtest.h>
 
+#include "support/test_support.hpp"
+
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
@@ -44,13 +46,6 @@ struct CommandResult {
   std::string err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // Starts `mocapkf ARGS` in the background, stdout to /dev/null and stderr to `err`.
 pid_t spawn_mocapkf(std::vector<std::string> args, const fs::path& err) {
   args.insert(args.begin(), kBinary);
@@ -90,7 +85,7 @@ class Library : public ::testing::Test {
     fs::copy_file(kData / "cmu_asfamc/09-run.asf", lib_ / "asfamc/09-run.asf");
     fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", lib_ / "asfamc/09_06-run.amc");
     fs::copy_file(kData / "cmu_asfamc/09_06-run.amc", lib_ / "orphan/07_01.amc");  // no ASF anywhere near
-    const std::string good = slurp(kData / "other/bandai2_run_normal_001.bvh");
+    const std::string good = mocapkf::testing::read_file(kData / "other/bandai2_run_normal_001.bvh");
     write(lib_ / "bad/truncated.bvh", good.substr(0, good.size() * 9 / 10));
     write(lib_ / "bad/empty.bvh", "");
     static constexpr char kJunk[] =
@@ -385,8 +380,9 @@ TEST_F(Library, ASecondIndexRunOnTheSameDatabaseRefusesNamingTheFirstOrWaitsForI
     EXPECT_FALSE(fs::exists(db_));
     lock.reset();
     EXPECT_EQ(exit_code_of(waiting), 3);  // the fixture's bad files: completed with failures
-    EXPECT_NE(slurp(err).find("waiting for the index run that holds " + db_.string() + " " + who), std::string::npos)
-        << slurp(err);
+    EXPECT_NE(mocapkf::testing::read_file(err).find("waiting for the index run that holds " + db_.string() + " " + who),
+              std::string::npos)
+        << mocapkf::testing::read_file(err);
     ASSERT_TRUE(fs::exists(db_));
   }
 

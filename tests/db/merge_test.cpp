@@ -38,13 +38,6 @@ struct CommandResult {
   std::string err;
 };
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 class MergeTest : public ::testing::Test {
@@ -251,8 +244,8 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
   const CommandResult e2 = run("export cmu_mb/01_01.bvh --db " + q(out) + " --keyframes " + q(dir_ / "b.bvh"));
   ASSERT_EQ(e1.code, 0) << e1.err;
   ASSERT_EQ(e2.code, 0) << e2.err;
-  EXPECT_EQ(slurp(dir_ / "a.bvh"), slurp(dir_ / "b.bvh"));
-  EXPECT_GT(slurp(dir_ / "a.bvh").size(), 1000u);
+  EXPECT_EQ(mocapkf::testing::read_file(dir_ / "a.bvh"), mocapkf::testing::read_file(dir_ / "b.bvh"));
+  EXPECT_GT(mocapkf::testing::read_file(dir_ / "a.bvh").size(), 1000u);
 
   // browse: the same site, file for file. The library page and its data differ only in the
   // index's name; key-pose thumbnails not at all (clip pages also show run ids and times).
@@ -261,7 +254,7 @@ TEST_F(MergeTest, KeepsProvenanceAndServesQueryShowExportBrowse) {
     EXPECT_EQ(b.code, 0) << b.err;
     std::map<std::string, std::string> files;
     for (const auto& e : fs::recursive_directory_iterator(site))
-      if (e.is_regular_file()) files[fs::relative(e.path(), site).string()] = slurp(e.path());
+      if (e.is_regular_file()) files[fs::relative(e.path(), site).string()] = mocapkf::testing::read_file(e.path());
     return files;
   };
   const auto site_one = site_of(one, dir_ / "site-one");
@@ -482,8 +475,8 @@ TEST_F(MergeTest, IndexShardRejectsBadSpecsAndForeignFilesWritingNothing) {
   EXPECT_EQ(run("index " + q(kData / "cmu_mb") + " --shard 0/2").code, 2);  // no --db
 
   ASSERT_EQ(run("index " + q(kData / "cmu_mb") + " --shard 0/2 --db " + q(db)).code, 0);
-  const std::string bytes = slurp(db);
-  const auto unchanged = [&] { return slurp(db) == bytes; };  // not EXPECT_EQ: binary
+  const std::string bytes = mocapkf::testing::read_file(db);
+  const auto unchanged = [&] { return mocapkf::testing::read_file(db) == bytes; };  // not EXPECT_EQ: binary
   for (const std::string& args : {std::string("--shard 1/2"), std::string("--shard 0/3"),
                                   std::string("--shard 0/2 --tau 0.7"), std::string("")}) {
     const CommandResult r = run("index " + q(kData / "cmu_mb") + " " + args + " --db " + q(db));

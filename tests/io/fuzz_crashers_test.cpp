@@ -10,6 +10,7 @@
 #include <string>
 
 #include "fuzz/fuzz_support.hpp"
+#include "support/test_support.hpp"
 
 using namespace mocapkf;
 
@@ -18,20 +19,13 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kData = MOCAPKF_TEST_DATA;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 int replay(const fs::path& folder, const std::function<void(std::string_view)>& body) {
   int n = 0;
   if (!fs::is_directory(folder)) return 0;
   for (const auto& e : fs::recursive_directory_iterator(folder)) {
     if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
     SCOPED_TRACE(e.path().string());
-    body(slurp(e.path()));
+    body(mocapkf::testing::read_file(e.path()));
     ++n;
   }
   return n;

@@ -41,16 +41,9 @@ ParseError load_error(const fs::path& path, const io::LoadOptions& options = {})
   return mocapkf::testing::error_of<ParseError>([&] { io::load_clip(path, options); });
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // A small valid BVH whose "Frame Time:" line says `frame_time`.
 std::string bvh_with_frame_time(const std::string& frame_time) {
-  const std::string text = slurp(kData / "other/bandai2_run_normal_001.bvh");
+  const std::string text = mocapkf::testing::read_file(kData / "other/bandai2_run_normal_001.bvh");
   return std::regex_replace(text, std::regex("Frame Time:[^\\n]*"), "Frame Time: " + frame_time);
 }
 
@@ -228,7 +221,7 @@ TEST(Limits, AsfBonesAndNamesAreCapped) {
 
 TEST(AmcFrames, TheLargestFrameNumberIsRefusedNotOverflowed) {
   const motion::Skeleton skeleton = io::read_asf(kData / "cmu_asfamc/09-run.asf");
-  const std::string amc = slurp(kData / "cmu_asfamc/09_06-run.amc");
+  const std::string amc = mocapkf::testing::read_file(kData / "cmu_asfamc/09_06-run.amc");
   // Renumber so the first frame is the largest long long: the next frame number cannot follow it.
   std::string text = std::regex_replace(amc, std::regex("\n1\n"), "\n9223372036854775807\n");
   const ParseError e = mocapkf::testing::error_of<ParseError>([&] { io::parse_amc(text, "t.amc", skeleton); });

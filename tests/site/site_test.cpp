@@ -25,13 +25,6 @@ namespace {
 
 using testing::TempDir;
 
-std::string read_text(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::size_t count_of(const std::string& text, const std::string& what) {
   std::size_t n = 0;
   for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
@@ -191,7 +184,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   const site::WriteReport first = site::write_site(model, out, {});
   EXPECT_EQ(first.written, 1);
   EXPECT_EQ(first.playable, 1);
-  const std::string html = read_text(out / "clips" / (model.clips[0].slug + ".html"));
+  const std::string html = testing::read_file(out / "clips" / (model.clips[0].slug + ".html"));
   for (const auto& m : model.clips[0].detail.clip.methods)
     EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) + "\""),
               std::string::npos);
@@ -217,7 +210,8 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   const site::WriteReport fourth = site::write_site(relabelled, out, {});
   EXPECT_EQ(fourth.rendered, 1);
   EXPECT_EQ(fourth.written, 1);
-  EXPECT_NE(read_text(out / "clips" / (model.clips[0].slug + ".html")).find("a new description"), std::string::npos);
+  EXPECT_NE(testing::read_file(out / "clips" / (model.clips[0].slug + ".html")).find("a new description"),
+            std::string::npos);
 
   std::ofstream(source, std::ios::app) << "\n";  // the file changes after indexing
   site::SiteModel changed = site::build_model(reader, db_path, {});
@@ -225,7 +219,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   const site::WriteReport third = site::write_site(changed, out, {});
   EXPECT_EQ(third.written, 1);
   EXPECT_EQ(third.playable, 0);
-  EXPECT_NE(read_text(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""),
+  EXPECT_NE(testing::read_file(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""),
             std::string::npos);
   EXPECT_FALSE(std::filesystem::exists(out / "play" / (changed.clips[0].slug + ".js")));
 }
@@ -285,16 +279,16 @@ TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
   EXPECT_NE(std::string(taken.what()).find((out / "index.html").string() + ", which the site would replace"),
             std::string::npos)
       << taken.what();
-  EXPECT_EQ(read_text(out / "index.html"), "my own page");
-  EXPECT_EQ(read_text(out / "notes.txt"), "keep me");
+  EXPECT_EQ(testing::read_file(out / "index.html"), "my own page");
+  EXPECT_EQ(testing::read_file(out / "notes.txt"), "keep me");
   EXPECT_FALSE(std::filesystem::exists(out / "site-state.json"));
   // Beside other files and with nothing in the way, force writes it; from then on the folder is ours.
   std::filesystem::rename(out / "index.html", out / "index.old");
   EXPECT_EQ(site::write_site(model, out, force).written, 1);
   EXPECT_EQ(site::folder_refusal(model, out, false), "");
   EXPECT_EQ(site::write_site(model, out, {}).written, 0);
-  EXPECT_EQ(read_text(out / "notes.txt"), "keep me");
-  EXPECT_EQ(read_text(out / "index.old"), "my own page");
+  EXPECT_EQ(testing::read_file(out / "notes.txt"), "keep me");
+  EXPECT_EQ(testing::read_file(out / "index.old"), "my own page");
   // An empty or missing folder needs nothing.
   EXPECT_EQ(site::folder_refusal(model, dir / "nowhere", false), "");
   std::filesystem::create_directories(dir / "empty");

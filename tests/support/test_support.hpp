@@ -3,6 +3,7 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -10,6 +11,14 @@
 #include <unistd.h>
 
 namespace mocapkf::testing {
+
+// A file's bytes as they are ("" when it cannot be read: the test's own assertions then fail).
+inline std::string read_file(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 // A fresh directory under the system temp dir, removed with everything in it (permissions are
 // restored first, so tests may make files unreadable).
