@@ -6,12 +6,17 @@
 //        0.5 cm (or % of height where the unit is unknown)
 //   quality_eval channels FILE...                         the per-channel simplifier (Blender's
 //        Decimate) tuned to budget's 1 cm, its channel keys against whole-pose keys
+//   quality_eval cubic FILE...                            cubic nearopt/optimal (Hermite cost) at
+//        amplitude's K against linear nearopt
+//   quality_eval figure FILE CHANNEL FIRST LAST           one channel, original vs linear and
+//        cubic rebuilds at the same keys, SVG on stdout
 //   quality_eval synth N FRAMES                           the same three on N hand-made CMU-like clips
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -19,11 +24,15 @@
 #include "analysis/analyse.hpp"
 #include "eval/angles.hpp"
 #include "eval/channel_decimate.hpp"
+#include "eval/interpolator.hpp"
 #include "eval/metrics.hpp"
 #include "eval/position_error.hpp"
+#include "eval/reconstruct.hpp"
 #include "io/load.hpp"
 #include "keyframes/exact.hpp"
+#include "keyframes/hermite_cost.hpp"
 #include "keyframes/methods.hpp"
+#include "keyframes/nearopt.hpp"
 
 using namespace mocapkf;
 
@@ -41,8 +50,8 @@ struct Prepared {
     curve = features::compute_curve(clip.skeleton, positions, height);
   }
   keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
-  eval::Metrics measure(const std::vector<int>& keys) const {
-    return eval::measure(clip, positions, keys, eval::Interpolation::Linear, height);
+  eval::Metrics measure(const std::vector<int>& keys, eval::Interpolation interp = eval::Interpolation::Linear) const {
+    return eval::measure(clip, positions, keys, interp, height);
   }
 };
 
@@ -285,19 +294,173 @@ void channel_summary(const ChannelSummary& s) {
       quantile(s.ratio_moving_linear, 0.5), quantile(s.ratio_moving_linear, 0.9));
 }
 
+// Cubic selection at amplitude's K: nearopt chosen for lines and measured under linear, against
+// nearopt chosen for the curve (the Hermite cost) and measured under cubic; optimal under cubic
+// (the DP over the same cost) beside them.
+struct CubicSummary {
+  std::vector<double> pos_ratio, pos_ratio_linear_keys, cost_ratio, eq2_ratio;
+  double nearopt_s = 0, optimal_s = 0;
+  long long frames = 0;
+  int optimal_beaten_eq2 = 0;
+};
+
+void cubic_row(const Prepared& p, CubicSummary& s) {
+  keyframes::Params params;
+  const int k = static_cast<int>(run("amplitude", p, params, nullptr).size());
+  params.k = k;
+  keyframes::Params cubic = params;
+  cubic.interpolation = eval::Interpolation::Cubic;
+  const std::vector<int> near_linear = run("nearopt", p, params, nullptr);
+  double t_near = 0, t_opt = 0;
+  const std::vector<int> near_cubic = run("nearopt", p, cubic, &t_near);
+  const std::vector<int> opt_cubic = run("optimal", p, cubic, &t_opt);
+  const eval::Metrics lin = p.measure(near_linear);
+  const eval::Metrics lin_keys_cubic = p.measure(near_linear, eval::Interpolation::Cubic);
+  const eval::Metrics cub = p.measure(near_cubic, eval::Interpolation::Cubic);
+  const eval::Metrics opt = p.measure(opt_cubic, eval::Interpolation::Cubic);
+  const keyframes::HermiteSegmentCosts cost(
+      keyframes::cubic_cost_columns(p.clip, eval::KeyValues(p.clip, eval::Interpolation::Cubic), {}), {});
+  const double c_near = keyframes::nearopt::total_cost(cost, near_cubic),
+               c_opt = keyframes::nearopt::total_cost(cost, opt_cubic);
+  auto ratio = [](double a, double b) { return b > 0 ? a / b : (a > 0 ? INFINITY : 1.0); };
+  s.pos_ratio.push_back(ratio(cub.pos_mean, lin.pos_mean));
+  s.pos_ratio_linear_keys.push_back(ratio(lin_keys_cubic.pos_mean, lin.pos_mean));
+  s.cost_ratio.push_back(ratio(c_near, c_opt));
+  s.eq2_ratio.push_back(ratio(cub.paper_error, opt.paper_error));
+  if (cub.paper_error < opt.paper_error) ++s.optimal_beaten_eq2;
+  s.nearopt_s += t_near;
+  s.optimal_s += t_opt;
+  s.frames += p.clip.frames();
+  std::printf("%s\t%d\t%d\t%.4f\t%.4f\t%.4f\t%.4f\t%.3f\t%.3f\t%.4g\t%.4g\t%.4f\t%.4f\t%.2f\t%.2f\n", p.name.c_str(),
+              p.clip.frames(), k, lin.pos_mean_pct, lin_keys_cubic.pos_mean_pct, cub.pos_mean_pct, opt.pos_mean_pct,
+              s.pos_ratio.back(), s.pos_ratio_linear_keys.back(), cub.paper_error, opt.paper_error, s.cost_ratio.back(),
+              s.eq2_ratio.back(), 1e6 * t_near / p.clip.frames(), 1e6 * t_opt / p.clip.frames());
+}
+
+void cubic_header() {
+  std::printf(
+      "clip\tT\tK\tlinear_nearopt_pos%%\tsame_keys_cubic_pos%%\tcubic_nearopt_pos%%\tcubic_optimal_pos%%\t"
+      "cubic/linear_pos\tsame_keys_cubic/linear_pos\tcubic_nearopt_eq2\tcubic_optimal_eq2\tnearopt/optimal_cost\t"
+      "nearopt/optimal_eq2\tnearopt_us/frame\toptimal_us/frame\n");
+}
+
+void cubic_summary(const CubicSummary& s) {
+  std::printf(
+      "# %zu clips; mean joint-position error, cubic nearopt / linear nearopt: median %.3f, 90th %.3f, max %.3f "
+      "(linear nearopt's keys rebuilt cubic: median %.3f)\n",
+      s.pos_ratio.size(), quantile(s.pos_ratio, 0.5), quantile(s.pos_ratio, 0.9), quantile(s.pos_ratio, 1.0),
+      quantile(s.pos_ratio_linear_keys, 0.5));
+  std::printf(
+      "# cubic nearopt / cubic optimal: Hermite cost median %.4f, max %.4f; measured eq. 2 median %.4f, min %.4f "
+      "(%d clips where nearopt's eq. 2 is below optimal's)\n",
+      quantile(s.cost_ratio, 0.5), quantile(s.cost_ratio, 1.0), quantile(s.eq2_ratio, 0.5), quantile(s.eq2_ratio, 0.0),
+      s.optimal_beaten_eq2);
+  std::printf("# CPU time over all clips: cubic nearopt %.2f us/frame, cubic optimal %.2f us/frame\n",
+              1e6 * s.nearopt_s / s.frames, 1e6 * s.optimal_s / s.frames);
+}
+
 Prepared load(const std::string& path) {
   int first = 0;
   return Prepared(path.substr(path.find_last_of('/') + 1),
                   analysis::analysed_frames(io::load_clip(path), false, first));
 }
 
+// One channel of a clip over frames [first, last]: the original, and the linear and cubic
+// rebuilds at the same keys (nearopt's for linear at amplitude's K), as an SVG line chart.
+std::string channel_figure(const Prepared& p, int channel, int first, int last) {
+  keyframes::Params params;
+  params.k = static_cast<int>(run("amplitude", p, keyframes::Params{}, nullptr).size());
+  const std::vector<int> keys = run("nearopt", p, params, nullptr);
+  const motion::ChannelMatrix unwrapped = eval::unwrap_rotation_channels(p.clip);
+  const motion::ChannelMatrix linear = eval::reconstruct(p.clip, keys, eval::Interpolation::Linear);
+  const motion::ChannelMatrix cubic = eval::reconstruct(p.clip, keys, eval::Interpolation::Cubic);
+  // Rebuilt rotations may differ from the stored ones by whole turns: draw them on the
+  // unwrapped curve's turn.
+  auto same_turn = [&](double v, int t) {
+    return unwrapped(t, channel) + eval::wrap_degrees(v - unwrapped(t, channel));
+  };
+  double lo = INFINITY, hi = -INFINITY;
+  for (int t = first; t <= last; ++t)
+    for (double v : {unwrapped(t, channel), same_turn(linear(t, channel), t), same_turn(cubic(t, channel), t)}) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+  const double w = 900, h = 360, left = 60, right = 150, top = 30, bottom = 40;
+  auto x = [&](double t) { return left + (t - first) / std::max(1, last - first) * (w - left - right); };
+  auto y = [&](double v) { return top + (hi - v) / std::max(1e-9, hi - lo) * (h - top - bottom); };
+  std::string svg;
+  char buf[256];
+  std::snprintf(buf, sizeof buf,
+                "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%.0f\" height=\"%.0f\" font-family=\"sans-serif\" "
+                "font-size=\"12\">\n<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
+                w, h);
+  svg += buf;
+  const motion::Joint* joint = nullptr;
+  for (const motion::Joint& j : p.clip.skeleton.joints)
+    if (channel >= j.first_channel && channel < j.first_channel + static_cast<int>(j.channels.size())) joint = &j;
+  std::snprintf(
+      buf, sizeof buf,
+      "<text x=\"%.0f\" y=\"18\">%s, %s channel %d, frames %d-%d, %zu keys (nearopt at amplitude's K)</text>\n", left,
+      p.name.c_str(), joint ? joint->name.c_str() : "?", channel, first, last, keys.size());
+  svg += buf;
+  for (int i = 0; i <= 4; ++i) {
+    const double v = lo + (hi - lo) * i / 4.0;
+    std::snprintf(
+        buf, sizeof buf,
+        "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.1f\" y2=\"%.1f\" stroke=\"#ddd\"/><text x=\"4\" y=\"%.1f\">%.1f</text>\n",
+        left, w - right, y(v), y(v), y(v) + 4, v);
+    svg += buf;
+  }
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"%.0f\">frame</text>\n", (w - right) / 2, h - 8);
+  svg += buf;
+  for (int key : keys) {
+    if (key < first || key > last) continue;
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.1f\" x2=\"%.1f\" y1=\"%.0f\" y2=\"%.0f\" stroke=\"#bbb\" stroke-dasharray=\"3,3\"/>\n",
+                  x(key), x(key), top, h - bottom);
+    svg += buf;
+  }
+  struct Series {
+    const char* name;
+    const char* colour;
+    double width;
+    std::function<double(int)> value;
+  };
+  const Series series[] = {
+      {"original", "#000", 2.5, [&](int t) { return unwrapped(t, channel); }},
+      {"linear", "#d62728", 1.5, [&](int t) { return same_turn(linear(t, channel), t); }},
+      {"cubic", "#1f77b4", 1.5, [&](int t) { return same_turn(cubic(t, channel), t); }},
+  };
+  int row = 0;
+  for (const Series& s : series) {
+    svg += "<polyline fill=\"none\" stroke=\"" + std::string(s.colour) + "\" stroke-width=\"" +
+           std::to_string(s.width) + "\" points=\"";
+    for (int t = first; t <= last; ++t) {
+      std::snprintf(buf, sizeof buf, "%.1f,%.1f ", x(t), y(s.value(t)));
+      svg += buf;
+    }
+    svg += "\"/>\n";
+    std::snprintf(buf, sizeof buf,
+                  "<line x1=\"%.0f\" x2=\"%.0f\" y1=\"%d\" y2=\"%d\" stroke=\"%s\" stroke-width=\"%.1f\"/><text "
+                  "x=\"%.0f\" y=\"%d\">%s</text>\n",
+                  w - right + 15, w - right + 40, 50 + 20 * row, 50 + 20 * row, s.colour, s.width, w - right + 45,
+                  54 + 20 * row, s.name);
+    svg += buf;
+    ++row;
+  }
+  std::snprintf(buf, sizeof buf, "<text x=\"%.0f\" y=\"%d\" fill=\"#888\">dashed: keys</text>\n", w - right + 15,
+                54 + 20 * row);
+  svg += buf;
+  return svg + "</svg>\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(
-        stderr,
-        "usage: quality_eval select [--exact-pos N] FILE... | budget FILE... | channels FILE... | synth N FRAMES\n");
+    std::fprintf(stderr,
+                 "usage: quality_eval select [--exact-pos N] FILE... | budget FILE... | channels FILE... | cubic "
+                 "FILE... | figure FILE CHANNEL FIRST LAST | synth N FRAMES\n");
     return 2;
   }
   const std::string mode = argv[1];
@@ -320,6 +483,11 @@ int main(int argc, char** argv) {
       for (int i = 0; i < n; ++i)
         channel_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), c);
       channel_summary(c);
+      CubicSummary q;
+      cubic_header();
+      for (int i = 0; i < n; ++i)
+        cubic_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), q);
+      cubic_summary(q);
       return 0;
     }
     int arg = 2;
@@ -338,6 +506,15 @@ int main(int argc, char** argv) {
       budget_header();
       for (; arg < argc; ++arg) budget_rows(load(argv[arg]), b);
       budget_summary(b);
+    } else if (mode == "cubic") {
+      CubicSummary c;
+      cubic_header();
+      for (; arg < argc; ++arg) cubic_row(load(argv[arg]), c);
+      cubic_summary(c);
+    } else if (mode == "figure" && argc == 6) {
+      // quality_eval figure FILE CHANNEL FIRST LAST: the SVG on stdout.
+      const std::string svg = channel_figure(load(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]));
+      std::fputs(svg.c_str(), stdout);
     } else if (mode == "channels") {
       ChannelSummary c;
       channel_header();

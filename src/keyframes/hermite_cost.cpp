@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "eval/interpolator.hpp"
+#include "eval/rotation_tracks.hpp"
 
 namespace mocapkf::keyframes {
 
@@ -206,6 +210,30 @@ double HermiteSegmentCosts::operator()(int a, int b) const {
     rest += cross + d * (d * h.s2 - 2.0 * s1) - h.gain(d, s1, acc[2] * inv2, acc[3] * inv3);
   }
   return std::max(0.0, squares + rest);
+}
+
+Trajectory cubic_cost_columns(const motion::Clip& clip, const eval::KeyValues& cubic,
+                              const std::vector<double>& weights) {
+  const std::vector<eval::RotationTrack> tracks = eval::rotation_tracks(clip.skeleton, true);
+  const int channels = static_cast<int>(cubic.values.cols());
+  auto weight = [&](int c) { return weights.empty() ? 1.0 : std::max(0.0, weights[static_cast<std::size_t>(c)]); };
+  std::vector<char> in_track(static_cast<std::size_t>(channels), 0);
+  for (const eval::RotationTrack& track : tracks)
+    for (int i = 0; i < (track.kind == eval::RotationTrack::Kind::Quaternion ? 3 : 1); ++i)
+      in_track[static_cast<std::size_t>(track.columns[static_cast<std::size_t>(i)])] = 1;
+  std::vector<int> own;
+  for (int c = 0; c < channels; ++c)
+    if (!in_track[static_cast<std::size_t>(c)]) own.push_back(c);
+  const Eigen::Index rotations = cubic.rotations.cols();
+  Trajectory out(cubic.values.rows(), static_cast<Eigen::Index>(own.size()) + rotations);
+  for (std::size_t i = 0; i < own.size(); ++i)
+    out.col(static_cast<Eigen::Index>(i)) = cubic.values.col(own[i]) * std::sqrt(weight(own[i]));
+  constexpr double kDegreesPerHalfChord = 360.0 / std::numbers::pi;
+  for (const eval::RotationTrack& track : tracks)
+    for (int i = 0; i < track.size(); ++i)
+      out.col(static_cast<Eigen::Index>(own.size()) + track.first + i) =
+          cubic.rotations.col(track.first + i) * (kDegreesPerHalfChord * std::sqrt(weight(track.columns[0])));
+  return out;
 }
 
 }  // namespace mocapkf::keyframes

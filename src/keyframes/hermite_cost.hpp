@@ -15,6 +15,11 @@
 #include <vector>
 
 #include "keyframes/segment_cost.hpp"
+#include "motion/clip.hpp"
+
+namespace mocapkf::eval {
+struct KeyValues;
+}
 
 namespace mocapkf::keyframes {
 
@@ -65,6 +70,15 @@ class HermiteSegmentCosts {
   std::vector<double> squares_;    // [t]: Σ over t's block up to t of Σ_c v(u, c)²
   std::vector<HermiteSums> sums_;  // [L]
 };
+
+// The columns the cubic rebuild fits its tangents to, as one trajectory for the costs above:
+// each rotation track's components (KeyValues::rotations: a joint's quaternion, or the (cos, sin)
+// of half the angle of each axis of a 1- or 2-channel joint), scaled by 360/π so that a small
+// rotation error of θ degrees counts θ², as a turn about one axis does in eq. 2's Euler channels;
+// then every other channel (positions, joints whose axes are no Euler order) as its own values.
+// `weights` (C channel weights, or empty for all 1) scale them, a track by its first channel's.
+Trajectory cubic_cost_columns(const motion::Clip& clip, const eval::KeyValues& cubic,
+                              const std::vector<double>& weights);
 
 }  // namespace mocapkf::keyframes
 

@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -374,6 +375,14 @@ std::vector<int> Nearopt::select(const SelectionInput& input, const Request& req
   eval::check_channel_columns(input.clip);
   const std::vector<double> weights =
       settings.position_cost ? nearopt::position_weights(input.clip.skeleton, input.positions) : std::vector<double>{};
+  if (request.interpolation == eval::Interpolation::Cubic) {
+    // The curves' own columns (quaternions, positions), weighted as the channels they rebuild.
+    std::optional<eval::KeyValues> own;
+    if (!input.key_values || input.key_values->interpolation != eval::Interpolation::Cubic)
+      own.emplace(input.clip, eval::Interpolation::Cubic);
+    const eval::KeyValues& values = own ? *own : *input.key_values;
+    return nearopt::select(HermiteSegmentCosts(cubic_cost_columns(input.clip, values, weights), {}), k);
+  }
   // The values key frames hold (Raw: as stored, as raw eq. 2 measures them).
   if (input.key_values && input.key_values->interpolation == request.interpolation)
     return nearopt::select(nearopt::SegmentCosts(input.key_values->values, weights), k);

@@ -14,14 +14,23 @@
 // f + floor(a, b) ≤ U, so each start a reaches only as far as that holds for its cheapest
 // prefix: exact for any K, where a fixed longest segment cut the optimum off on long, smooth
 // stretches.
+//
+// Under --interp cubic the same DP runs over the Hermite cost of the curves' own columns
+// (hermite_cost.hpp: each segment's tangents fitted by least squares), with nearopt's cubic keys
+// for U and the best cubic through a segment's inner frames as its floor: exact for that cost.
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
+#include <Eigen/LU>
+
 #include "eval/angles.hpp"
+#include "eval/interpolator.hpp"
+#include "keyframes/hermite_cost.hpp"
 #include "keyframes/nearopt.hpp"
 #include "keyframes/optimal.hpp"
 #include "keyframes/segment_cost.hpp"
@@ -42,14 +51,16 @@ using FloorsFrom = std::function<int(int, double, std::vector<double>&)>;
 // f + floor(a, b) > bound: given a solution of cost `bound`, no such segment is in an optimum, and
 // the prefix of an optimum is never dearer in the DP than in that optimum, so it stays exact.
 std::vector<int> least_cost(int frames, int k, const std::vector<int>& reach, const CostsFrom& costs_from,
-                            const FloorsFrom& floors_from = nullptr, double bound = 0.0) {
+                            const FloorsFrom& floors_from = nullptr, double bound = 0.0, double slack = 0.0) {
   const auto width = static_cast<std::size_t>(frames);
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const int max_segment = *std::max_element(reach.begin(), reach.end());
   std::vector<double> f(static_cast<std::size_t>(k) * width, kInf);
   std::vector<int> parent(static_cast<std::size_t>(k) * width, -1);
   std::vector<double> cost(static_cast<std::size_t>(max_segment) + 1), floor;
-  const double limit = bound * (1.0 + 1e-9);  // rounding on the side of keeping a segment
+  // Rounding on the side of keeping a segment: relative to U, and absolute (`slack`) for a U
+  // near 0, where the costs' own rounding is all there is.
+  const double limit = bound * (1.0 + 1e-9) + slack;
   f[0] = 0.0;
 
   for (int a = 0; a + 1 < frames; ++a) {
@@ -206,6 +217,86 @@ struct Eq2Columns {
   }
 };
 
+// The cubic floor of segments from a, for the Hermite cost (hermite_cost.hpp): a segment's
+// Hermite is one cubic in time, so its cost is at least the inner frames' distance from the best
+// cubic through them (least squares per column), which never shrinks as the segment grows
+// either. The moments Σ τ^j y (j ≤ 3, τ and y from the first inner frame) grow by one frame per
+// step; with s = τ / n the Gram matrix G of 1, s, s², s³ depends on n alone (`inverse[n]` = G⁻¹,
+// conditioned like a 4 × 4 Hilbert matrix) and the floor is Σ y² − bᵀ G⁻¹ b per column, b_j =
+// Σ s^j y; 1e-8 of Σ y² is taken off for its rounding. Up to 4 inner frames a cubic meets them
+// all (floor 0). O(R · C). `moments` is workspace.
+int cubic_floors_from(const Trajectory& u, const std::vector<Eigen::Matrix4d>& inverse, int a, double limit,
+                      std::vector<double>& floor, std::vector<double>& moments) {
+  const int frames = static_cast<int>(u.rows());
+  const auto columns = static_cast<std::size_t>(u.cols());
+  moments.assign(4 * columns, 0.0);
+  floor.assign(2, 0.0);
+  const double* origin = u.row(std::min(a + 1, frames - 1)).data();
+  double squares = 0.0;
+  int len = 1;
+  // Frame a + len becomes an inner frame of [a, a + len + 1].
+  for (; a + len + 1 < frames; ++len) {
+    const double* row = u.row(a + len).data();
+    const double tau = len - 1, tau2 = tau * tau;
+    const double powers[4] = {1.0, tau, tau2, tau2 * tau};
+    for (std::size_t c = 0; c < columns; ++c) {
+      const double y = row[c] - origin[c];
+      squares += y * y;
+      for (std::size_t j = 0; j < 4; ++j) moments[4 * c + j] += powers[j] * y;
+    }
+    double value = 0.0;
+    if (len >= 5) {
+      const Eigen::Matrix4d& g = inverse[static_cast<std::size_t>(len)];
+      const double inv = 1.0 / len;
+      const Eigen::Vector4d scale(1.0, inv, inv * inv, inv * inv * inv);
+      double fitted = 0.0;
+      for (std::size_t c = 0; c < columns; ++c) {
+        const Eigen::Vector4d b = Eigen::Map<const Eigen::Vector4d>(moments.data() + 4 * c).cwiseProduct(scale);
+        fitted += b.dot(g * b);
+      }
+      value = squares - fitted - 1e-8 * squares;
+    }
+    if (value > limit) break;
+    floor.push_back(value);
+  }
+  return len;
+}
+
+// G⁻¹ of cubic_floors_from for n = 5 … frames − 1 inner frames, from the power sums Σ τ^p,
+// p ≤ 6, of τ = 0 … n − 1.
+std::vector<Eigen::Matrix4d> cubic_gram_inverses(int frames) {
+  std::vector<Eigen::Matrix4d> inverse(static_cast<std::size_t>(std::max(frames, 1)), Eigen::Matrix4d::Zero());
+  double power[7] = {0, 0, 0, 0, 0, 0, 0};
+  for (int n = 1; n < frames; ++n) {
+    double p = 1.0;
+    for (double& sum : power) {
+      sum += p;
+      p *= n - 1;
+    }
+    if (n < 5) continue;
+    Eigen::Matrix4d gram;
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) gram(i, j) = power[i + j] / std::pow(static_cast<double>(n), i + j);
+    inverse[static_cast<std::size_t>(n)] = gram.inverse();
+  }
+  return inverse;
+}
+
+// 1e-9 of Σ over columns of the squared deviations from the column's mean: far above the
+// rounding of any segment cost of these values, far below any cost that matters.
+double rounding_slack(const Trajectory& u) {
+  double sum = 0.0;
+  for (Eigen::Index c = 0; c < u.cols(); ++c) sum += (u.col(c).array() - u.col(c).mean()).square().sum();
+  return 1e-9 * sum;
+}
+
+// Every segment length from each start: 0 … frames − 2 reach the last frame.
+std::vector<int> every_length(int frames) {
+  std::vector<int> reach(static_cast<std::size_t>(frames - 1));
+  for (int a = 0; a + 1 < frames; ++a) reach[static_cast<std::size_t>(a)] = frames - 1 - a;
+  return reach;
+}
+
 }  // namespace
 
 std::vector<int> least_cost_keys(int frames, int k, int max_segment, const CostsFrom& costs_from) {
@@ -227,6 +318,29 @@ std::vector<int> Optimal::select(const SelectionInput& input, const Request& req
     throw std::invalid_argument("optimal: " + std::to_string(k - 1) + " segments of at most " +
                                 std::to_string(settings.max_segment) + " frames cannot cover the " +
                                 std::to_string(frames) + " frames of " + clip.source);
+  if (request.interpolation == eval::Interpolation::Cubic) {
+    // The Hermite cost of the curves' own columns (hermite_cost.hpp), exact for that cost.
+    std::optional<eval::KeyValues> own;
+    if (!input.key_values || input.key_values->interpolation != eval::Interpolation::Cubic)
+      own.emplace(clip, eval::Interpolation::Cubic);
+    const Trajectory u = cubic_cost_columns(clip, own ? *own : *input.key_values, {});
+    std::vector<double> moments;
+    const CostsFrom costs = [&](int a, std::vector<double>& cost) {
+      hermite_costs_from(u, a, static_cast<int>(cost.size()) - 1, cost, moments);
+    };
+    if (settings.max_segment > 0) return least_cost_keys(frames, k, std::min(settings.max_segment, frames - 1), costs);
+    const std::vector<int> near = nearopt::select(HermiteSegmentCosts(u, {}), k);
+    double bound = 0.0;
+    for (std::size_t i = 1; i < near.size(); ++i) bound += hermite_segment_cost(u, near[i - 1], near[i]);
+    const std::vector<Eigen::Matrix4d> inverse = cubic_gram_inverses(frames);
+    std::vector<double> work;
+    return least_cost(
+        frames, k, every_length(frames), costs,
+        [&](int a, double limit, std::vector<double>& floor) {
+          return cubic_floors_from(u, inverse, a, limit, floor, work);
+        },
+        bound, rounding_slack(u));
+  }
   const Eq2Columns u(clip, request.interpolation == eval::Interpolation::Raw);
   std::vector<double> column, sum_ty;
   const CostsFrom costs = [&](int a, std::vector<double>& cost) { u.costs_from(a, cost, column, sum_ty); };
@@ -235,15 +349,13 @@ std::vector<int> Optimal::select(const SelectionInput& input, const Request& req
   const std::vector<int> near = nearopt::select(nearopt::SegmentCosts(u.all, {}), k);
   double bound = 0.0;
   for (std::size_t i = 1; i < near.size(); ++i) bound += u.cost(near[i - 1], near[i]);
-  std::vector<int> reach(static_cast<std::size_t>(frames - 1));
-  for (int a = 0; a + 1 < frames; ++a) reach[static_cast<std::size_t>(a)] = frames - 1 - a;
   std::vector<double> sums;
   return least_cost(
-      frames, k, reach, costs,
+      frames, k, every_length(frames), costs,
       [&](int a, double limit, std::vector<double>& floor) {
         return line_floors_from(u.narrow, a, limit, floor, sums);
       },
-      bound);
+      bound, rounding_slack(u.all));
 }
 
 }  // namespace mocapkf::keyframes

@@ -1,6 +1,7 @@
 #pragma once
 // 'optimal': exactly K key frames of least total linear-interpolation error (eq. 2 numerator,
-// rotation errors wrapped as eq. 2 wraps them). docs/evaluation.md, "optimal".
+// rotation errors wrapped as eq. 2 wraps them); under --interp cubic, of least Hermite cost
+// (hermite_cost.hpp). docs/evaluation.md, "optimal".
 #include <functional>
 #include <vector>
 

@@ -8,7 +8,11 @@
 #include <limits>
 #include <random>
 
+#include "analysis/analyse.hpp"
+#include "eval/interpolator.hpp"
 #include "eval/metrics.hpp"
+#include "features/curve.hpp"
+#include "io/bvh.hpp"
 #include "keyframes/exact.hpp"
 #include "keyframes/hermite_cost.hpp"
 #include "keyframes/least_eq2.hpp"
@@ -130,5 +134,70 @@ TEST(CubicSelect, NearoptOverTheHermiteCostIsNearTheOptimum) {
     const double found = keyframes::nearopt::total_cost(cost, near);
     EXPECT_GE(found, optimum * (1 - 1e-9)) << k;
     EXPECT_LE(found, optimum * 1.10) << k;
+  }
+}
+
+namespace {
+
+keyframes::Params cubic_k(int k, int max_segment = 0) {
+  keyframes::Params params;
+  params.k = k;
+  params.interpolation = Interpolation::Cubic;
+  params.of<keyframes::Optimal>().max_segment = max_segment;
+  return params;
+}
+
+// The cost optimal and nearopt minimise under cubic: the Hermite residual of the curves' own columns.
+double hermite_total(const keyframes::Trajectory& u, const std::vector<int>& keys) {
+  double sum = 0;
+  for (std::size_t i = 1; i < keys.size(); ++i) sum += keyframes::hermite_segment_cost(u, keys[i - 1], keys[i]);
+  return sum;
+}
+
+keyframes::Trajectory cubic_columns(const motion::Clip& c) {
+  return keyframes::cubic_cost_columns(c, eval::KeyValues(c, Interpolation::Cubic), {});
+}
+
+}  // namespace
+
+TEST(CubicSelect, OptimalAndNearoptUnderCubicEqualBruteForce) {
+  for (int frames : {12, 14})
+    for (unsigned seed : {4u, 5u, 6u}) {
+      const Prepared p(small_clip(frames, seed));
+      const keyframes::Trajectory u = cubic_columns(p.clip);
+      for (int k : {3, 4, 5}) {
+        double best = std::numeric_limits<double>::infinity();
+        for_each_key_set(frames, k, [&](const std::vector<int>& s) { best = std::min(best, hermite_total(u, s)); });
+        for (const char* method : {"optimal", "nearopt"}) {
+          const std::vector<int> keys = keyframes::select(method, p.input(), cubic_k(k));
+          ASSERT_EQ(keys.size(), static_cast<std::size_t>(k));
+          EXPECT_NEAR(hermite_total(u, keys), best, 1e-9 * (1 + best))
+              << method << " T " << frames << " seed " << seed << " K " << k;
+        }
+      }
+    }
+}
+
+TEST(CubicSelect, NoMethodBelowOptimalUnderCubic) {
+  for (const char* file : {"cmu_daz/09_06.bvh", "cmu_asfnames/16_01.bvh", "cmu_daz/02_03.bvh"}) {
+    int first = 0;
+    motion::Clip c = analysis::analysed_frames(io::read_bvh(std::string(MOCAPKF_TEST_DATA) + "/" + file), false, first);
+    Prepared p(std::move(c));
+    p.curve = features::compute_curve(p.clip.skeleton, p.positions, p.height);
+    const keyframes::Trajectory u = cubic_columns(p.clip);
+    const int amplitude_k = static_cast<int>(keyframes::select("amplitude", p.input(), {}).size());
+    for (int k : {std::max(3, amplitude_k / 2), amplitude_k, 2 * amplitude_k}) {
+      const double optimal = hermite_total(u, keyframes::select("optimal", p.input(), cubic_k(k)));
+      // The old fixed limit's optimum is one of the sets the exact one is measured against.
+      const double limited =
+          hermite_total(u, keyframes::select("optimal", p.input(), cubic_k(k, std::max(64, 4 * p.clip.frames() / k))));
+      EXPECT_LE(optimal, limited * (1 + 1e-9)) << file << " K " << k;
+      for (const keyframes::MethodInfo& info : keyframes::method_infos()) {
+        if (info.k == keyframes::KUse::None || std::string(info.id) == "optimal") continue;
+        const std::vector<int> keys = keyframes::select(info.id, p.input(), cubic_k(k));
+        if (static_cast<int>(keys.size()) != k) continue;
+        EXPECT_LE(optimal, hermite_total(u, keys) * (1 + 1e-9)) << file << " " << info.id << " K " << k;
+      }
+    }
   }
 }
