@@ -139,6 +139,21 @@ Summary IndexReader::summary(const std::optional<std::string>& motion_type) {
       out.all_types.push_back(std::move(row));
     }
   }
+  // Each group's interpolations, from the rows' parameters (the views predate them).
+  Statement interps(impl_->connection,
+                    "SELECT DISTINCT c.motion_type, k.method,"
+                    " COALESCE(CASE WHEN json_valid(k.params) THEN json_extract(k.params, '$.interp') END, 'linear')"
+                    " FROM keyframes k JOIN clips c ON c.id = k.clip_id ORDER BY 3");
+  auto add = [](std::string& list, const std::string& interp) {
+    if (("," + list + ",").find("," + interp + ",") == std::string::npos) list += (list.empty() ? "" : ",") + interp;
+  };
+  while (interps.step()) {
+    const std::string type = interps.text(0), method = interps.text(1), interp = interps.text(2);
+    for (SummaryRow& row : out.by_type)
+      if (row.motion_type == type && row.method == method) add(row.interp, interp);
+    for (SummaryRow& row : out.all_types)
+      if (row.method == method) add(row.interp, interp);
+  }
   return out;
 }
 
@@ -248,8 +263,8 @@ MethodStats read_method(const Statement& s, int first, int analysed_frames, bool
     else
       field.value = static_cast<T>(s.integer(column));
   });
+  m.params = nlohmann::json::parse(s.text(at(c["params"])), nullptr, false);  // small; holds "interp"
   if (with_frames) {
-    m.params = nlohmann::json::parse(s.text(at(c["params"])), nullptr, false);
     m.frames = parse_frames(s.text(at(c["frames"])), db);
   }
   return m;

@@ -24,6 +24,10 @@ namespace mocapkf::db {
 struct SummaryRow {
   std::string motion_type;  // empty in the all-types rows
   std::string method;
+  // The interpolations the group's rows were measured under (their params' "interp", linear
+  // when a row has none), sorted and comma-separated: "cubic", or "cubic,linear" in an index
+  // written partly by an older run.
+  std::string interp;
   std::int64_t clips = 0;
   std::int64_t frames = 0;  // frames in the files
   double hours = 0.0;       // Σ frames / fps / 3600
@@ -56,7 +60,7 @@ struct MethodStats {
   // A value the row does not hold (NULL: a column added after the row was written) is NaN, and
   // frames_within_1cm unset, as eval::Metrics marks an unknown cm figure; eval::known() reads it.
   eval::Metrics metrics;
-  nlohmann::json params;    // filled by find_clips and all_clips only
+  nlohmann::json params;    // what the selector used, "interp" among them
   std::vector<int> frames;  // key frames, indices into the analysed frames; find_clips and all_clips only
 };
 

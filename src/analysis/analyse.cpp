@@ -1,6 +1,7 @@
 #include "analysis/analyse.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -43,13 +44,18 @@ std::string params_key(const AnalysisOptions& options) {
   nlohmann::json key;
   key["methods"] = options.methods;
   key["k"] = p.k ? nlohmann::json(*p.k) : nlohmann::json(nullptr);
-  key["interp"] = std::string(eval::to_string(p.interpolation));
+  // The run's interpolation; a method rebuilt otherwise (budget by default) says so in its settings,
+  // so an all-linear run keeps the key it had before methods had interpolations of their own.
+  const eval::Interpolation run_interpolation = p.interpolation.value_or(eval::Interpolation::Linear);
+  key["interp"] = std::string(eval::to_string(run_interpolation));
   key["lowess_span_fraction"] = options.curve.lowess_span_fraction;
   key["lowess_min_span"] = options.curve.lowess_min_span;
   key["keep_tpose"] = options.keep_tpose;
   nlohmann::json& settings = key["settings"] = nlohmann::json::object();
   for (const std::string& m : methods_selected(options)) {
     settings[m] = keyframes::parameters_json(m, p);
+    if (const eval::Interpolation own = keyframes::interpolation_for(m, p); own != run_interpolation)
+      settings[m]["interp"] = std::string(eval::to_string(own));
     // Only from revision 2 on, so a key written before revisions existed stays valid for the
     // methods that have not changed since.
     if (const int revision = keyframes::find_method(m).revision; revision > 1) key["revisions"][m] = revision;
@@ -74,12 +80,27 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
   result.explained_variance = curve.explained_variance;
   result.approximated_roles = curve.approximated_roles;
 
-  // Every method of a run rebuilds with the same interpolation: its key values are made once.
-  const eval::KeyValues key_values(clip, options.params.interpolation);
-  // Budget's verified segments, for measuring budget without FK of its rebuild a second time.
-  eval::SegmentErrors segment_errors(options.params.interpolation);
-  const keyframes::SelectionInput selection{clip, positions, curve, result.height, &key_values, &segment_errors};
   for (const std::string& name : options.methods) keyframes::check_runnable(name, options.params);
+  // What the methods rebuilding under one interpolation share, made once per interpolation used:
+  // the key values, and budget's verified segments (measured without FK of its rebuild again).
+  struct Rebuild {
+    eval::KeyValues key_values;
+    eval::SegmentErrors segment_errors;
+    keyframes::SelectionInput selection;
+  };
+  std::vector<std::unique_ptr<Rebuild>> rebuilds;
+  auto rebuild_for = [&](const std::string& name) -> Rebuild& {
+    const eval::Interpolation interpolation = keyframes::interpolation_for(name, options.params);
+    for (const auto& r : rebuilds)
+      if (r->key_values.interpolation == interpolation) return *r;
+    auto r = std::unique_ptr<Rebuild>(new Rebuild{eval::KeyValues(clip, interpolation),
+                                                  eval::SegmentErrors(interpolation),
+                                                  {clip, positions, curve, result.height, nullptr, nullptr}});
+    r->selection.key_values = &r->key_values;
+    r->selection.segment_errors = &r->segment_errors;
+    rebuilds.push_back(std::move(r));
+    return *rebuilds.back();
+  };
 
   // Methods that need K and were given none take the default-K method's count. Each distinct
   // (method, K) is selected once: that method's own run is the one that set the default.
@@ -95,7 +116,7 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     const std::optional<int> k = uses_k ? params.k : std::nullopt;
     for (const Selected& s : selected)
       if (s.method == name && s.k == k) return s.keys;
-    selected.push_back({name, k, keyframes::select(name, selection, params)});
+    selected.push_back({name, k, keyframes::select(name, rebuild_for(name).selection, params)});
     return selected.back().keys;
   };
   const bool needs_default_k = needs_default_k_run(options);
@@ -111,9 +132,10 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     method.method = name;
     method.keyframes = keys_of(name, params);
     method.params = keyframes::parameters_json(name, params);
-    method.params["interp"] = std::string(eval::to_string(params.interpolation));
-    method.metrics = eval::measure(clip, positions, method.keyframes, params.interpolation, result.height, &key_values,
-                                   &segment_errors);
+    Rebuild& rebuild = rebuild_for(name);
+    method.params["interp"] = std::string(eval::to_string(rebuild.key_values.interpolation));
+    method.metrics = eval::measure(clip, positions, method.keyframes, rebuild.key_values.interpolation, result.height,
+                                   &rebuild.key_values, &rebuild.segment_errors);
     result.methods.push_back(std::move(method));
   }
 

@@ -57,6 +57,15 @@ struct FlagBinder {
   }
 };
 
+// "budget and budget-exact cubic, the others linear": the methods whose own differs from linear.
+std::string own_interpolations() {
+  std::string cubic;
+  for (const keyframes::MethodInfo& m : keyframes::method_infos())
+    if (m.interpolation != eval::Interpolation::Linear)
+      cubic += (cubic.empty() ? "" : " and ") + std::string(m.id) + " " + std::string(eval::to_string(m.interpolation));
+  return cubic.empty() ? "linear" : cubic + ", the others linear";
+}
+
 }  // namespace
 
 void add_read_limit_options(CLI::App* cmd, io::ReadLimits& limits) {
@@ -90,10 +99,10 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
   cmd->add_option("--k", cli.options.params.k, "Exactly this many key frames (default: the amplitude method's own K)")
       ->check(CLI::Range(2, 1 << 30));
   cmd->add_option("--interp", cli.interp,
-                  "Reconstruction: linear (unwrapped), slerp, raw (the stored values as they are, no unwrapping), or "
-                  "cubic (Hermite curves with fitted tangents, docs/animation.md)")
+                  "Reconstruction of every method: linear (unwrapped), slerp, raw (the stored values as they are, no "
+                  "unwrapping), or cubic (Hermite curves with fitted tangents, docs/animation.md)")
       ->check(CLI::IsMember({"linear", "slerp", "raw", "cubic"}))
-      ->capture_default_str();
+      ->default_str("each method's own: " + own_interpolations());
   FlagBinder binder{cmd, {}};
   keyframes::for_each_field(cli.options.params, [&](const keyframes::MethodInfo& method, auto field) {
     if (!field.flag.empty()) binder.bind(method, field);
@@ -106,8 +115,12 @@ void add_analysis_options(CLI::App* cmd, AnalysisCli& cli) {
 }
 
 void finish_analysis_options(AnalysisCli& cli, const std::vector<std::string>& methods) {
-  if (!eval::parse_interpolation(cli.interp, cli.options.params.interpolation))
-    throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
+  if (cli.interp) {
+    eval::Interpolation interpolation{};
+    if (!eval::parse_interpolation(*cli.interp, interpolation))
+      throw CLI::ValidationError("--interp", "must be linear, slerp, raw or cubic");
+    cli.options.params.interpolation = interpolation;
+  }
   if (methods.empty()) throw CLI::ValidationError("name at least one key-frame method");
   try {
     keyframes::validate_settings(cli.options.params);

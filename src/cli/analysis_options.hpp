@@ -16,7 +16,7 @@ namespace mocapkf::cli {
 
 struct AnalysisCli {
   analysis::AnalysisOptions options;
-  std::string interp = "linear";
+  std::optional<std::string> interp;  // unset: each method's own (keyframes::interpolation_for)
   io::ReadLimits limits;
 };
 

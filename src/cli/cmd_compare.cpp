@@ -40,11 +40,13 @@ std::string bound_names() {
   return out;
 }
 
-// "`amplitude` (paper), `uniform` (baseline), ...": every table says which row is which.
-std::string roles_legend(const std::vector<std::string>& methods) {
+// "`amplitude` (paper, linear), `uniform` (baseline, linear), ...": every table says which row
+// is which, and how it was rebuilt.
+std::string roles_legend(const std::vector<analysis::MethodResult>& methods) {
   std::string out;
-  for (const std::string& m : methods)
-    out += (out.empty() ? "`" : ", `") + m + "` (" + std::string(keyframes::role_label(m)) + ")";
+  for (const analysis::MethodResult& m : methods)
+    out += (out.empty() ? "`" : ", `") + m.method + "` (" + std::string(keyframes::role_label(m.method)) + ", " +
+           stored_interp(m.params) + ")";
   return out;
 }
 
@@ -145,14 +147,16 @@ void print_library_summary(const std::vector<const analysis::ClipAnalysis*>& cli
 // methods other than the bound, per metric.
 void print_markdown(const std::vector<ClipRow>& rows) {
   std::vector<std::string> methods;
+  std::string legend;
   for (const ClipRow& r : rows)
     if (r.result) {
       for (const auto& m : r.result->methods) methods.push_back(m.method);
+      legend = roles_legend(r.result->methods);
       break;
     }
   std::cout << "Cells: paper error (eq. 2) · max joint-position error, % of skeleton height (cm where the "
                "file's unit is known). **Bold**: best of the row, per metric, without "
-            << bound_names() << " (bounds, not contenders). Methods: " << roles_legend(methods) << ".\n\n";
+            << bound_names() << " (bounds, not contenders). Methods (role, interpolation): " << legend << ".\n\n";
   std::cout << "| clip | frames | K | ratio % |";
   for (const auto& m : methods) std::cout << ' ' << m << " |";
   std::cout << "\n|---|---:|---:|---:|";
@@ -222,7 +226,7 @@ void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
                    {"pos mean %h", Align::Right},
                    {"pos max %h", Align::Right}});
   for (const auto& m : r.methods) {
-    std::vector<std::string> row{m.method};
+    std::vector<std::string> row{method_interp_cell(m.method, stored_interp(m.params))};
     for (std::size_t c = 0; c < kColumns.size(); ++c) {
       const double v = m.metrics.*kColumns[c];
       row.push_back(format_number(v, 4) + (v == best[c] ? " *" : "  "));
@@ -233,7 +237,7 @@ void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
   table.print(text);
   std::istringstream lines(text.str());
   for (std::string line; std::getline(lines, line);) std::cout << "  " << line << '\n';
-  std::cout << "  * the best (smallest) value of each column\n";
+  std::cout << "  * the best (smallest) value of each column; (cubic): the rebuild where it is not linear\n";
 }
 
 }  // namespace
@@ -269,6 +273,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
           for (const auto& m : r.methods) {
             nlohmann::json j = eval::metrics_json(m.metrics);
             j["method"] = m.method;
+            j["interp"] = stored_interp(m.params);
             methods.push_back(std::move(j));
           }
           std::cout << json_text(nlohmann::json{{"file", file},

@@ -43,7 +43,7 @@ using Align = TextTable::Align;
 
 void add_summary_rows(TextTable& table, const std::vector<db::SummaryRow>& rows, const char* type_label) {
   for (const auto& r : rows) {
-    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, r.method,
+    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, method_interp_cell(r.method, r.interp),
                    std::string(keyframes::role_label(r.method)), format_int(r.clips), format_int(r.frames),
                    format_span(r.hours * 3600), format_number(r.mean_ratio_pct, 2),
                    format_number(r.median_ratio_pct, 2), format_number(r.mean_paper_error, 3),
@@ -85,7 +85,8 @@ void print_summary(const db::Summary& s, const TableLayout& layout) {
   }
   table.print(std::cout, layout);
   // The columns' names are short; what they mean is said once, under the table.
-  std::cout << "pos: joint-position error, % of height or cm (clips whose unit is known).\n"
+  std::cout << "(cubic): the interpolation a method rebuilds with, where it is not linear.\n"
+               "pos: joint-position error, % of height or cm (clips whose unit is known).\n"
                "p99: a clip's 99th-percentile frame error; max: the worst clip's.\n";
   if (layout.wide)
     std::cout << "fw: the clips' mean weighted by frames. within 1cm: share of the frames whose worst joint is\n"
@@ -120,11 +121,11 @@ void print_clips(const std::vector<db::ClipRow>& clips, const TableLayout& layou
       const db::MethodStats& m = c.methods[i];
       const eval::Metrics& x = m.metrics;
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
-      row.insert(
-          row.end(),
-          {m.method, std::string(keyframes::role_label(m.method)), format_int(x.k), format_number(x.ratio_pct, 2),
-           format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.pos_mean_pct), 2),
-           format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_mean_cm), 2)});
+      row.insert(row.end(),
+                 {method_interp_cell(m.method, stored_interp(m.params)), std::string(keyframes::role_label(m.method)),
+                  format_int(x.k), format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
+                  format_number(eval::known(x.pos_mean_pct), 2), format_number(eval::known(x.pos_max_pct), 2),
+                  format_number(eval::known(x.pos_mean_cm), 2)});
       table.add_row(std::move(row));
     }
   }

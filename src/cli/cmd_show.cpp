@@ -120,15 +120,16 @@ void print_detail(const db::ClipDetail& d, const TableLayout& layout) {
                    {"p99 cm", Align::Right, kWide}});
   for (const auto& m : c.methods) {
     const eval::Metrics& x = m.metrics;
-    table.add_row({m.method, std::string(keyframes::role_label(m.method)), format_int(x.k),
-                   format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
+    table.add_row({method_interp_cell(m.method, stored_interp(m.params)), std::string(keyframes::role_label(m.method)),
+                   format_int(x.k), format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
                    format_number(eval::known(x.paper_rmse), 3), format_number(eval::known(x.pos_mean_pct), 2),
                    format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_p99_pct), 2),
                    format_number(eval::known(x.pos_mean_cm), 2), format_number(eval::known(x.pos_max_cm), 2),
                    format_number(eval::known(x.pos_p99_cm), 2)});
   }
   table.print(std::cout, layout);
-  std::cout << "pos: joint-position error, % of height or cm"
+  std::cout << "(cubic): the interpolation a method rebuilds with, where it is not linear\n"
+            << "pos: joint-position error, % of height or cm"
             << (layout.wide ? "; p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n"
                             : "; --wide: role, rmse, p99, mean cm\n");
   std::cout << "\nKey frames (frames of the file):\n";

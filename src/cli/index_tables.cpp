@@ -144,11 +144,22 @@ std::string method_cell(const std::string& method) {
   return method + " (" + std::string(keyframes::role_label(method)) + ")";
 }
 
+std::string stored_interp(const nlohmann::json& params) {
+  if (params.is_object())
+    if (const auto it = params.find("interp"); it != params.end() && it->is_string()) return it->get<std::string>();
+  return "linear";
+}
+
+std::string method_interp_cell(const std::string& method, const std::string& interp) {
+  return interp.empty() || interp == "linear" ? method : method + " (" + interp + ")";
+}
+
 nlohmann::json to_json(const db::SummaryRow& row) {
   nlohmann::json j;
   if (!row.motion_type.empty()) j["motion_type"] = row.motion_type;
   j["method"] = row.method;
   j["role"] = std::string(keyframes::role_label(row.method));
+  j["interp"] = row.interp;
   j["clips"] = row.clips;
   j["frames"] = row.frames;
   j["hours"] = row.hours;
@@ -182,6 +193,7 @@ nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
   nlohmann::json j = eval::metrics_json(m.metrics);
   j["method"] = m.method;
   j["role"] = std::string(keyframes::role_label(m.method));
+  j["interp"] = stored_interp(m.params);
   if (with_frames) {
     j["params"] = m.params;
     j["keyframes"] = m.frames;

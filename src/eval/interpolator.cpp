@@ -9,9 +9,16 @@ namespace mocapkf::eval {
 
 namespace {
 
+// x rounded to the nearest integer (ties to even), for |x| < 2^51: inline, where std::round is a
+// library call on this target (most of a cubic frame's rebuild is these and the Euler angles).
+double round_near(double x) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 · 2^52: adding it leaves no fraction bits
+  return std::abs(x) < 0x1p51 ? (x + kShift) - kShift : x;
+}
+
 // `degrees` moved by whole turns to the value nearest `reference`.
 double nearest_turn(double degrees, double reference) {
-  return degrees + 360.0 * std::round((reference - degrees) / 360.0);
+  return degrees + 360.0 * round_near((reference - degrees) / 360.0);
 }
 
 // The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
@@ -258,7 +265,7 @@ void Interpolator::frame(int t, double* out) const {
     return;
   }
   if (interpolation_ == Interpolation::Cubic) {
-    cubic_frame(t, out);
+    cubic_frame(t, out, nullptr);
     return;
   }
   const double w = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
@@ -277,7 +284,14 @@ void Interpolator::frame(int t, double* out) const {
   }
 }
 
-void Interpolator::cubic_frame(int t, double* out) const {
+void Interpolator::frame_of_joints(int t, double* out, const char* joints) const {
+  if (interpolation_ == Interpolation::Cubic && t != a_ && t != b_)
+    cubic_frame(t, out, joints);
+  else
+    frame(t, out);
+}
+
+void Interpolator::cubic_frame(int t, double* out, const char* joints) const {
   const std::size_t channels = channel_m0_.size();
   const double s = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
   const HermiteBasis h = hermite_basis(s);
@@ -285,6 +299,7 @@ void Interpolator::cubic_frame(int t, double* out) const {
   const double* rb = values_->row(b_).data();
   for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
   for (const RotationTrack& track : tracks_) {
+    if (joints != nullptr && joints[track.joint] == 0) continue;
     std::array<double, 4> q{};
     double norm = 0.0;
     for (int i = 0; i < track.size(); ++i) {

@@ -44,6 +44,10 @@ class Interpolator {
   void estimate_segment(int a, int b);
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
+  // The same values as frame() for the channels of the joints with joints[j] != 0 (the others
+  // are left unfinished): cubic rebuilds a rotation track only for its joint, the dearest part of
+  // a frame, so a check of one joint's chain pays for that chain alone.
+  void frame_of_joints(int t, double* out, const char* joints) const;
 
   // The clip's values with rotation channels unwrapped along time (Raw: as stored): what a key frame holds.
   const motion::ChannelMatrix& unwrapped() const { return *values_; }
@@ -76,7 +80,7 @@ class Interpolator {
   void finish_cubic_segment();
   // Adds (sign +1) or removes (−1) frames from … to of the moments about estimate_a_.
   void move_moments(int from, int to, double sign);
-  void cubic_frame(int t, double* out) const;
+  void cubic_frame(int t, double* out, const char* joints) const;
 
   Interpolation interpolation_;
   std::optional<KeyValues> owned_;          // when no shared KeyValues fits

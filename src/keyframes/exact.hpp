@@ -13,7 +13,9 @@ namespace mocapkf::keyframes {
 struct BudgetExact {
   static constexpr MethodInfo info{"budget-exact",
                                    "the exact fewest key frames within --budget (shortest path; slow, a bound)",
-                                   KUse::None, Role::Bound};
+                                   KUse::None, Role::Bound, 1,
+                                   // budget's bound: under budget's interpolation
+                                   Budget::info.interpolation};
   struct Settings {
     std::optional<double> budget = kDefaultBudget;  // as budget's: cm when the unit is known, else % of height
     int max_segment = 0;                            // longest segment searched, frames; 0: any length

@@ -77,6 +77,10 @@ struct MethodInfo {
   // key (from 2 on), so an index run by an older build re-analyses the clips this method's
   // change touches, and keeps the rest.
   int revision = 1;
+  // The rebuild the method selects and is measured under unless --interp names one for every
+  // method: budget's answer is the one an animation package plays back (cubic curves), the
+  // paper's comparison stays linear.
+  eval::Interpolation interpolation = eval::Interpolation::Linear;
 };
 
 // One member of a method's Settings, as its `fields` function lists it. `value` is const when

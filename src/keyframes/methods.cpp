@@ -99,6 +99,10 @@ std::string_view role_label(std::string_view id) {
   return m ? to_string(m->role) : std::string_view("unknown");
 }
 
+eval::Interpolation interpolation_for(std::string_view id, const Params& params) {
+  return params.interpolation.value_or(find_method(id).interpolation);
+}
+
 void validate_settings(const Params& params) {
   Methods::for_each([&]<class M>(std::type_identity<M>) { params.of<M>().validate(); });
 }
@@ -117,7 +121,8 @@ std::vector<int> select(std::string_view id, const SelectionInput& input, const 
     if (input.positions.rows() != frames)
       throw std::invalid_argument(name + ": joint positions have " + std::to_string(input.positions.rows()) +
                                   " frames for a clip of " + std::to_string(frames));
-    Request request{M::info.k == KUse::None ? std::nullopt : params.k, params.interpolation};
+    Request request{M::info.k == KUse::None ? std::nullopt : params.k,
+                    params.interpolation.value_or(M::info.interpolation)};
     if (M::info.k == KUse::Required && !request.k)
       throw std::invalid_argument("method '" + name + "' needs a number of key frames (k)");
     if (request.k && *request.k < 2)

@@ -49,7 +49,8 @@ using DefaultKMethod = Amplitude;
 // Everything a selection depends on: K, the interpolation, and every method's own settings.
 struct Params {
   std::optional<int> k;  // exactly this many key frames; unset: methods needing K get the default K
-  eval::Interpolation interpolation = eval::Interpolation::Linear;
+  // Every method's rebuild when set (--interp); unset: each method's own (MethodInfo::interpolation).
+  std::optional<eval::Interpolation> interpolation;
   Methods::Settings settings;
 
   template <class M>
@@ -75,6 +76,9 @@ const MethodInfo* lookup_method(std::string_view id);
 std::size_t method_rank(std::string_view id);
 // "paper", "baseline", "ours" or "bound" for method `id`; "unknown" for a method not in the table.
 std::string_view role_label(std::string_view id);
+// The interpolation method `id` selects and is measured under: params.interpolation when set,
+// else the method's own. std::invalid_argument for an unknown method.
+eval::Interpolation interpolation_for(std::string_view id, const Params& params);
 // Checks every method's settings (validate()), whether or not it runs: std::invalid_argument.
 void validate_settings(const Params& params);
 // Checks that method `id` can run with `params`: known, its settings valid, and every optional

@@ -23,7 +23,8 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
       errors_(record_into_ != nullptr ? static_cast<std::size_t>(input.clip.frames()) : 0),
       tolerance_(tolerance),
       in_cm_(input.clip.skeleton.unit_to_cm > 0.0),
-      height_(input.height > 0.0 ? input.height : motion::skeleton_height(input.clip.skeleton)) {
+      height_(input.height > 0.0 ? input.height : motion::skeleton_height(input.clip.skeleton)),
+      chain_(input.clip.skeleton.joints.size(), 0) {
   const auto joints = static_cast<Eigen::Index>(input.clip.skeleton.joints.size());
   if (input.positions.cols() != 3 * joints)
     throw std::invalid_argument("budget: positions of " + input.clip.source + " have " +
@@ -47,7 +48,7 @@ bool SegmentChecker::feasible(int a, int b) {
   // chain alone rejects them at a fraction of a frame's cost. It only rejects, and only beyond a
   // margin far above rounding, so what passes is judged by the blocked FK that measure() uses.
   if (last_failure_ > a && last_failure_ < b) {
-    interpolator_.frame(last_failure_, row_.data());
+    interpolator_.frame_of_joints(last_failure_, row_.data(), chain_.data());
     const Eigen::Vector3d x = fk_.joint_position(row_.data(), last_failure_joint_);
     const double* original = input_.positions.row(last_failure_).data() + 3 * last_failure_joint_;
     const double d = eval::frame_position_error(x.data(), original, 1).max;
@@ -107,6 +108,9 @@ bool SegmentChecker::within(std::size_t from, int count) {
           last_failure_joint_ = static_cast<int>(j);
         }
       }
+      std::fill(chain_.begin(), chain_.end(), 0);
+      for (int j = last_failure_joint_; j >= 0; j = input_.clip.skeleton.joints[static_cast<std::size_t>(j)].parent)
+        chain_[static_cast<std::size_t>(j)] = 1;
       return false;
     }
   }

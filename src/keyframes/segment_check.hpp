@@ -47,6 +47,7 @@ class SegmentChecker {
   double height_;
   int last_failure_ = -1;
   int last_failure_joint_ = 0;  // the joint furthest off at last_failure_
+  std::vector<char> chain_;     // per joint: on last_failure_joint_'s chain (it or an ancestor)
   long long frames_checked_ = 0;
 };
 

@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "analysis/analyse.hpp"
+#include "eval/metrics.hpp"
 #include "io/bvh.hpp"
+#include "motion/fk.hpp"
 #include "support/rigs.hpp"
 
 namespace {
@@ -70,6 +72,44 @@ TEST(Analyse, MethodsThatNeedKRunAtAmplitudesK) {
     EXPECT_GT(m.metrics.pos_mean_pct, 0.0) << m.method;
     EXPECT_GE(m.metrics.pos_max_pct, m.metrics.pos_mean_pct) << m.method;
   }
+}
+
+// Budget keeps the keys an animation package plays back (cubic curves) unless --interp names one
+// interpolation for all; the paper's comparison stays linear. Each row says which it used, and
+// the stored figures are the ones of that rebuild.
+TEST(Analyse, BudgetRunsUnderCubicByDefaultAndAnExplicitInterpolationAppliesToAll) {
+  const motion::Clip clip = daz_run();
+  const analysis::ClipAnalysis a = analysis::analyse_clip(clip, {});
+  ASSERT_EQ(a.methods.size(), 4u);
+  for (const auto& m : a.methods) EXPECT_EQ(m.params["interp"], m.method == "budget" ? "cubic" : "linear") << m.method;
+  const analysis::MethodResult& cubic = a.methods[3];
+  EXPECT_LE(cubic.metrics.pos_max_pct, 1.0);
+  const motion::Clip analysed = [&] {
+    int first = 0;
+    return analysis::analysed_frames(clip, false, first);
+  }();
+  const eval::Metrics remeasured = eval::measure(analysed, motion::forward_kinematics(analysed), cubic.keyframes,
+                                                 eval::Interpolation::Cubic, a.height);
+  EXPECT_EQ(remeasured.pos_max_pct, cubic.metrics.pos_max_pct);
+  EXPECT_EQ(remeasured.pos_mean_pct, cubic.metrics.pos_mean_pct);
+
+  analysis::AnalysisOptions linear;
+  linear.params.interpolation = eval::Interpolation::Linear;
+  const analysis::ClipAnalysis b = analysis::analyse_clip(clip, linear);
+  for (const auto& m : b.methods) EXPECT_EQ(m.params["interp"], "linear") << m.method;
+  EXPECT_LE(b.methods[3].metrics.pos_max_pct, 1.0);
+  // Curves need far fewer keys than straight lines for the same tolerance.
+  EXPECT_LT(2 * cubic.keyframes.size(), b.methods[3].keyframes.size());
+  // The same methods and settings, rebuilt otherwise: another params key, so an index re-analyses.
+  EXPECT_NE(analysis::params_key({}), analysis::params_key(linear));
+  const nlohmann::json key = nlohmann::json::parse(analysis::params_key({}));
+  EXPECT_EQ(key["settings"]["budget"]["interp"], "cubic");
+  EXPECT_EQ(key["interp"], "linear");
+  EXPECT_FALSE(key["settings"]["nearopt"].contains("interp"));
+  // An all-linear run keeps the key it had before methods had interpolations of their own.
+  const nlohmann::json linear_key = nlohmann::json::parse(analysis::params_key(linear));
+  EXPECT_EQ(linear_key["interp"], "linear");
+  EXPECT_FALSE(linear_key["settings"]["budget"].contains("interp"));
 }
 
 TEST(Analyse, AGivenKIsUsedByEveryMethod) {

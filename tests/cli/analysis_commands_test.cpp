@@ -91,11 +91,16 @@ TEST(ExtractCli, EveryMethodMeasuredUnderCubic) {
       run_cli({"extract", kRun, "--method", "uniform", "--k", "12", "--interp", "cubic", "--json"}).out);
   EXPECT_EQ(linear["keyframes"], cubic["keyframes"]);
   EXPECT_LT(cubic["pos_mean"].get<double>(), linear["pos_mean"].get<double>());
-  // budget keeps fewer keys for the same tolerance.
-  const auto budget_linear = nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--json"}).out);
+  // budget keeps fewer keys for the same tolerance; without --interp it is cubic.
+  const auto budget_linear =
+      nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--interp", "linear", "--json"}).out);
   const auto budget_cubic =
       nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--interp", "cubic", "--json"}).out);
+  const auto budget_own = nlohmann::json::parse(run_cli({"extract", kRun, "--method", "budget", "--json"}).out);
   EXPECT_LT(budget_cubic["k"].get<int>(), budget_linear["k"].get<int>());
+  EXPECT_EQ(budget_own["keyframes"], budget_cubic["keyframes"]);
+  EXPECT_EQ(budget_own["params"]["interp"], "cubic");
+  EXPECT_EQ(budget_linear["params"]["interp"], "linear");
   const auto compare = run_cli({"compare", kRun, "--k", "6", "--interp", "cubic", "--json"});
   ASSERT_EQ(compare.exit_code, 0) << compare.err;
   // Parsed into a local: a range-for over a member of a temporary would read freed memory.

@@ -271,6 +271,42 @@ TEST_F(Library, QueryShowAndExportTheResult) {
   EXPECT_EQ(run("export 05_06 --db '" + db_.string() + "' --method optimal --keyframes '" + kf.string() + "'").code, 1);
 }
 
+// The default index keeps budget's answer under cubic (the others linear), within its tolerance,
+// and every output says so; an explicit --interp rebuilds every method, budget included, with it.
+TEST_F(Library, TheDefaultIndexKeepsBudgetUnderCubicAndSaysSo) {
+  ASSERT_EQ(index().code, 3);
+  const CommandResult show = run("show 05_06 --db '" + db_.string() + "' --json");
+  ASSERT_EQ(show.code, 0) << show.err;
+  const json detail = json::parse(show.out);
+  int checked = 0;
+  for (const auto& m : detail["methods"]) {
+    const bool budget = m["method"] == "budget";
+    EXPECT_EQ(m["interp"], budget ? "cubic" : "linear") << m["method"];
+    EXPECT_EQ(m["params"]["interp"], m["interp"]) << m["method"];
+    if (budget) {
+      EXPECT_LE(m["pos_max_cm"].get<double>(), 1.0);  // 05_06 is in cm (inches × 2.54)
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 1);
+  EXPECT_EQ(detail["params_key"]["settings"]["budget"]["interp"], "cubic");
+  const CommandResult text = run("show 05_06 --db '" + db_.string() + "'");
+  EXPECT_NE(text.out.find("\nbudget (cubic) "), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("amplitude (linear)"), std::string::npos) << text.out;
+  const json summary = json::parse(run("query --summary --db '" + db_.string() + "' --json").out);
+  for (const auto& row : summary["all_types"])
+    EXPECT_EQ(row["interp"], row["method"] == "budget" ? "cubic" : "linear") << row["method"];
+  const CommandResult table = run("query --summary --db '" + db_.string() + "'");
+  EXPECT_NE(table.out.find("budget (cubic)"), std::string::npos) << table.out;
+
+  const fs::path linear_db = root_ / "linear.sqlite";
+  ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + linear_db.string() + "' --interp linear").code, 3);
+  const json linear = json::parse(run("show 05_06 --db '" + linear_db.string() + "' --json").out);
+  for (const auto& m : linear["methods"]) EXPECT_EQ(m["interp"], "linear") << m["method"];
+  const json linear_summary = json::parse(run("query --summary --db '" + linear_db.string() + "' --json").out);
+  for (const auto& row : linear_summary["all_types"]) EXPECT_EQ(row["interp"], "linear") << row["method"];
+}
+
 // One verdict on "changed", the scan's: an AMC's fingerprint takes the later of its own and its
 // skeleton's mtime, so touching the ASF is a change for `export` (a warning) and `browse` (a
 // flag) alike, and the re-index that records the new fingerprint silences both.
