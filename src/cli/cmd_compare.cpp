@@ -237,7 +237,7 @@ void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
   table.print(text);
   std::istringstream lines(text.str());
   for (std::string line; std::getline(lines, line);) std::cout << "  " << line << '\n';
-  std::cout << "  * the best (smallest) value of each column; (cubic): the rebuild where it is not linear\n";
+  std::cout << "  * the best (smallest) value of each column; method/interp where not linear\n";
 }
 
 }  // namespace

@@ -85,7 +85,7 @@ void print_summary(const db::Summary& s, const TableLayout& layout) {
   }
   table.print(std::cout, layout);
   // The columns' names are short; what they mean is said once, under the table.
-  std::cout << "(cubic): the interpolation a method rebuilds with, where it is not linear.\n"
+  std::cout << "budget/cubic: a method and its interpolation, where that is not linear.\n"
                "pos: joint-position error, % of height or cm (clips whose unit is known).\n"
                "p99: a clip's 99th-percentile frame error; max: the worst clip's.\n";
   if (layout.wide)

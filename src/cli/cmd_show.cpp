@@ -128,7 +128,7 @@ void print_detail(const db::ClipDetail& d, const TableLayout& layout) {
                    format_number(eval::known(x.pos_p99_cm), 2)});
   }
   table.print(std::cout, layout);
-  std::cout << "(cubic): the interpolation a method rebuilds with, where it is not linear\n"
+  std::cout << "budget/cubic: a method and its interpolation, where that is not linear\n"
             << "pos: joint-position error, % of height or cm"
             << (layout.wide ? "; p99: the 99th-percentile frame error (nearest rank over the frames' worst joint)\n"
                             : "; --wide: role, rmse, p99, mean cm\n");

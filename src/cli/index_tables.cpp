@@ -151,7 +151,7 @@ std::string stored_interp(const nlohmann::json& params) {
 }
 
 std::string method_interp_cell(const std::string& method, const std::string& interp) {
-  return interp.empty() || interp == "linear" ? method : method + " (" + interp + ")";
+  return interp.empty() || interp == "linear" ? method : method + "/" + interp;
 }
 
 nlohmann::json to_json(const db::SummaryRow& row) {

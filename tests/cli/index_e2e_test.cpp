@@ -291,13 +291,13 @@ TEST_F(Library, TheDefaultIndexKeepsBudgetUnderCubicAndSaysSo) {
   EXPECT_EQ(checked, 1);
   EXPECT_EQ(detail["params_key"]["settings"]["budget"]["interp"], "cubic");
   const CommandResult text = run("show 05_06 --db '" + db_.string() + "'");
-  EXPECT_NE(text.out.find("\nbudget (cubic) "), std::string::npos) << text.out;
-  EXPECT_EQ(text.out.find("amplitude (linear)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\nbudget/cubic "), std::string::npos) << text.out;
+  EXPECT_EQ(text.out.find("amplitude/linear"), std::string::npos) << text.out;
   const json summary = json::parse(run("query --summary --db '" + db_.string() + "' --json").out);
   for (const auto& row : summary["all_types"])
     EXPECT_EQ(row["interp"], row["method"] == "budget" ? "cubic" : "linear") << row["method"];
   const CommandResult table = run("query --summary --db '" + db_.string() + "'");
-  EXPECT_NE(table.out.find("budget (cubic)"), std::string::npos) << table.out;
+  EXPECT_NE(table.out.find("budget/cubic"), std::string::npos) << table.out;
 
   const fs::path linear_db = root_ / "linear.sqlite";
   ASSERT_EQ(run("index '" + lib_.string() + "' --db '" + linear_db.string() + "' --interp linear").code, 3);

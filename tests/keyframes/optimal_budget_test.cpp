@@ -267,7 +267,11 @@ TEST(Budget, ZeroToleranceKeepsEveryFrameOfCurvedMotion) {
 
 TEST(Budget, DefaultsTo1AndANegativeToleranceThrows) {
   const Prepared p(cmu_like_clip(20, 25));
-  EXPECT_EQ(select("budget", p, keyframes::Params{}), select("budget", p, with_budget(1.0)));
+  // Without an interpolation named, budget's own: cubic.
+  EXPECT_EQ(select("budget", p, keyframes::Params{}), select("budget", p, with_budget(1.0, Interpolation::Cubic)));
+  EXPECT_EQ(keyframes::interpolation_for("budget", keyframes::Params{}), Interpolation::Cubic);
+  EXPECT_EQ(keyframes::interpolation_for("budget", with_budget(1.0)), Interpolation::Linear);
+  EXPECT_EQ(keyframes::interpolation_for("nearopt", keyframes::Params{}), Interpolation::Linear);
   keyframes::Params unset;
   unset.of<keyframes::Budget>().budget.reset();
   EXPECT_THROW(select("budget", p, unset), std::invalid_argument);
@@ -328,6 +332,7 @@ motion::Clip real_clip(const char* relative) {
 keyframes::Params budget_pct(double pct) {
   keyframes::Params params;
   params.of<keyframes::Budget>().budget = pct;
+  params.interpolation = Interpolation::Linear;  // what the references below rebuild with
   return params;
 }
 }  // namespace
