@@ -13,6 +13,7 @@
 #include "analysis/record.hpp"
 #include "io/load.hpp"
 #include "keyframes/methods.hpp"
+#include "meta/member_count.hpp"
 #include "motion/fk.hpp"
 #include "support/rigs.hpp"
 
@@ -103,9 +104,9 @@ TEST(MethodTable, IdsAreUniqueAndLookedUpByName) {
 TEST(MethodTable, EverySettingsFieldIsListed) {
   // Compile-time already (MethodTable's static_assert); here the counts themselves.
   EXPECT_TRUE(lists_every_member<Amplitude::Settings>());
-  EXPECT_EQ(detail::member_count<Amplitude::Settings>(), 3u);
-  EXPECT_EQ(detail::member_count<Saliency::Settings>(), 2u);
-  EXPECT_EQ(detail::member_count<Uniform::Settings>(), 0u);
+  EXPECT_EQ(meta::member_count<Amplitude::Settings>(), 3u);
+  EXPECT_EQ(meta::member_count<Saliency::Settings>(), 2u);
+  EXPECT_EQ(meta::member_count<Uniform::Settings>(), 0u);
   EXPECT_FALSE(lists_every_member<Forgotten>());
 }
 
