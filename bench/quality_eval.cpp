@@ -154,6 +154,7 @@ void budget_rows(const Prepared& p, BudgetSummary& s) {
     keyframes::Params params;
     params.of<keyframes::Budget>().budget = tolerance;
     params.of<keyframes::BudgetExact>().budget = tolerance;
+    params.interpolation = eval::Interpolation::Linear;  // the exact minimum below is linear's
     double t_budget = 0;
     const std::vector<int> keys = run("budget", p, params, &t_budget);
     const double start = cpu_seconds();
