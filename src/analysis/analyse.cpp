@@ -152,4 +152,14 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
   return result;
 }
 
+std::string interpolation_name(const nlohmann::json& params) {
+  if (params.is_object())
+    if (const auto it = params.find("interp"); it != params.end() && it->is_string()) return it->get<std::string>();
+  return "linear";
+}
+
+std::string method_with_interpolation(const std::string& method, const std::string& interp) {
+  return interp.empty() || interp == "linear" ? method : method + "/" + interp;
+}
+
 }  // namespace mocapkf::analysis

@@ -60,6 +60,16 @@ std::vector<std::string> methods_selected(const AnalysisOptions& options);
 // each one's revision (MethodInfo::revision), so a changed algorithm re-analyses its clips.
 std::string params_key(const AnalysisOptions& options);
 
+// The interpolation a method result's parameters record (MethodResult::params, as stored in the
+// index): their "interp", or "linear" for parameters without one (rows from before methods
+// recorded it). The name as stored, even one this build does not know: tables show it as it is.
+std::string interpolation_name(const nlohmann::json& params);
+
+// "budget/cubic": a method and its interpolation, as every table and page that shows both names
+// them; a method under linear is its plain name (their notes say so). Two characters shorter than
+// "budget (cubic)", which kept the CLI's clip list within a 76-column terminal.
+std::string method_with_interpolation(const std::string& method, const std::string& interp);
+
 // The clip actually analysed: `clip` without its inserted T-pose frame and blend-in unless
 // keep_tpose. `first_frame` receives the frames left out, `blend_frames` (if given) the blend-in.
 motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames = nullptr);

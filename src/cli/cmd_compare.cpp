@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/analyse.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
@@ -46,7 +47,7 @@ std::string roles_legend(const std::vector<analysis::MethodResult>& methods) {
   std::string out;
   for (const analysis::MethodResult& m : methods)
     out += (out.empty() ? "`" : ", `") + m.method + "` (" + std::string(keyframes::role_label(m.method)) + ", " +
-           stored_interp(m.params) + ")";
+           analysis::interpolation_name(m.params) + ")";
   return out;
 }
 
@@ -226,7 +227,7 @@ void print_table(const std::string& file, const analysis::ClipAnalysis& r) {
                    {"pos mean %h", Align::Right},
                    {"pos max %h", Align::Right}});
   for (const auto& m : r.methods) {
-    std::vector<std::string> row{method_interp_cell(m.method, stored_interp(m.params))};
+    std::vector<std::string> row{analysis::method_with_interpolation(m.method, analysis::interpolation_name(m.params))};
     for (std::size_t c = 0; c < kColumns.size(); ++c) {
       const double v = m.metrics.*kColumns[c];
       row.push_back(format_number(v, 4) + (v == best[c] ? " *" : "  "));
@@ -273,7 +274,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
           for (const auto& m : r.methods) {
             nlohmann::json j = eval::metrics_json(m.metrics);
             j["method"] = m.method;
-            j["interp"] = stored_interp(m.params);
+            j["interp"] = analysis::interpolation_name(m.params);
             methods.push_back(std::move(j));
           }
           std::cout << json_text(nlohmann::json{{"file", file},

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "analysis/analyse.hpp"
 #include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
@@ -43,14 +44,14 @@ using Align = TextTable::Align;
 
 void add_summary_rows(TextTable& table, const std::vector<db::SummaryRow>& rows, const char* type_label) {
   for (const auto& r : rows) {
-    table.add_row({r.motion_type.empty() ? type_label : r.motion_type, method_interp_cell(r.method, r.interp),
-                   std::string(keyframes::role_label(r.method)), format_int(r.clips), format_int(r.frames),
-                   format_span(r.hours * 3600), format_number(r.mean_ratio_pct, 2),
-                   format_number(r.median_ratio_pct, 2), format_number(r.mean_paper_error, 3),
-                   format_number(r.mean_pos_mean_pct, 2), format_number(r.max_pos_max_pct, 2),
-                   format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2),
-                   format_number(r.max_pos_p99_pct, 2), format_number(r.max_pos_p99_cm, 2),
-                   format_number(r.frame_mean_pos_p99_cm, 2), format_number(r.within_1cm_pct, 1)});
+    table.add_row(
+        {r.motion_type.empty() ? type_label : r.motion_type, analysis::method_with_interpolation(r.method, r.interp),
+         std::string(keyframes::role_label(r.method)), format_int(r.clips), format_int(r.frames),
+         format_span(r.hours * 3600), format_number(r.mean_ratio_pct, 2), format_number(r.median_ratio_pct, 2),
+         format_number(r.mean_paper_error, 3), format_number(r.mean_pos_mean_pct, 2),
+         format_number(r.max_pos_max_pct, 2), format_number(r.mean_pos_mean_cm, 2), format_number(r.max_pos_max_cm, 2),
+         format_number(r.max_pos_p99_pct, 2), format_number(r.max_pos_p99_cm, 2),
+         format_number(r.frame_mean_pos_p99_cm, 2), format_number(r.within_1cm_pct, 1)});
   }
 }
 
@@ -122,10 +123,10 @@ void print_clips(const std::vector<db::ClipRow>& clips, const TableLayout& layou
       const eval::Metrics& x = m.metrics;
       std::vector<std::string> row = i == 0 ? head : std::vector<std::string>(4);
       row.insert(row.end(),
-                 {method_interp_cell(m.method, stored_interp(m.params)), std::string(keyframes::role_label(m.method)),
-                  format_int(x.k), format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
-                  format_number(eval::known(x.pos_mean_pct), 2), format_number(eval::known(x.pos_max_pct), 2),
-                  format_number(eval::known(x.pos_mean_cm), 2)});
+                 {analysis::method_with_interpolation(m.method, analysis::interpolation_name(m.params)),
+                  std::string(keyframes::role_label(m.method)), format_int(x.k), format_number(x.ratio_pct, 2),
+                  format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.pos_mean_pct), 2),
+                  format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_mean_cm), 2)});
       table.add_row(std::move(row));
     }
   }

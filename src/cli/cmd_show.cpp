@@ -5,6 +5,7 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/analyse.hpp"
 #include "cli/clip_lookup.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
@@ -120,12 +121,12 @@ void print_detail(const db::ClipDetail& d, const TableLayout& layout) {
                    {"p99 cm", Align::Right, kWide}});
   for (const auto& m : c.methods) {
     const eval::Metrics& x = m.metrics;
-    table.add_row({method_interp_cell(m.method, stored_interp(m.params)), std::string(keyframes::role_label(m.method)),
-                   format_int(x.k), format_number(x.ratio_pct, 2), format_number(eval::known(x.paper_error), 3),
-                   format_number(eval::known(x.paper_rmse), 3), format_number(eval::known(x.pos_mean_pct), 2),
-                   format_number(eval::known(x.pos_max_pct), 2), format_number(eval::known(x.pos_p99_pct), 2),
-                   format_number(eval::known(x.pos_mean_cm), 2), format_number(eval::known(x.pos_max_cm), 2),
-                   format_number(eval::known(x.pos_p99_cm), 2)});
+    table.add_row({analysis::method_with_interpolation(m.method, analysis::interpolation_name(m.params)),
+                   std::string(keyframes::role_label(m.method)), format_int(x.k), format_number(x.ratio_pct, 2),
+                   format_number(eval::known(x.paper_error), 3), format_number(eval::known(x.paper_rmse), 3),
+                   format_number(eval::known(x.pos_mean_pct), 2), format_number(eval::known(x.pos_max_pct), 2),
+                   format_number(eval::known(x.pos_p99_pct), 2), format_number(eval::known(x.pos_mean_cm), 2),
+                   format_number(eval::known(x.pos_max_cm), 2), format_number(eval::known(x.pos_p99_cm), 2)});
   }
   table.print(std::cout, layout);
   std::cout << "budget/cubic: a method and its interpolation, where that is not linear\n"

@@ -1,4 +1,5 @@
 #include "cli/index_tables.hpp"
+#include "analysis/analyse.hpp"
 
 #include "cli/text_output.hpp"
 #include "eval/metrics_json.hpp"
@@ -144,16 +145,6 @@ std::string method_cell(const std::string& method) {
   return method + " (" + std::string(keyframes::role_label(method)) + ")";
 }
 
-std::string stored_interp(const nlohmann::json& params) {
-  if (params.is_object())
-    if (const auto it = params.find("interp"); it != params.end() && it->is_string()) return it->get<std::string>();
-  return "linear";
-}
-
-std::string method_interp_cell(const std::string& method, const std::string& interp) {
-  return interp.empty() || interp == "linear" ? method : method + "/" + interp;
-}
-
 nlohmann::json to_json(const db::SummaryRow& row) {
   nlohmann::json j;
   if (!row.motion_type.empty()) j["motion_type"] = row.motion_type;
@@ -193,7 +184,7 @@ nlohmann::json to_json(const db::MethodStats& m, bool with_frames) {
   nlohmann::json j = eval::metrics_json(m.metrics);
   j["method"] = m.method;
   j["role"] = std::string(keyframes::role_label(m.method));
-  j["interp"] = stored_interp(m.params);
+  j["interp"] = analysis::interpolation_name(m.params);
   if (with_frames) {
     j["params"] = m.params;
     j["keyframes"] = m.frames;

@@ -61,12 +61,6 @@ std::string format_span(double seconds);
 
 // "amplitude (paper)": a method and its role, for text tables.
 std::string method_cell(const std::string& method);
-// The interpolation a stored row was measured under: its params' "interp", linear when it has none.
-std::string stored_interp(const nlohmann::json& params);
-// "budget/cubic": a method and its interpolation, for the tables that show both; a method under
-// linear is its plain name (the tables' notes say so). Two characters shorter than
-// "budget (cubic)", which kept the clip list within a 76-column terminal.
-std::string method_interp_cell(const std::string& method, const std::string& interp);
 
 nlohmann::json to_json(const db::SummaryRow& row);
 nlohmann::json to_json(const db::Summary& summary);

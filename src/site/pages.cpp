@@ -1,5 +1,6 @@
 #include "site/pages.hpp"
 
+#include "analysis/analyse.hpp"
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
 #include "report/left_out.hpp"
@@ -72,6 +73,11 @@ std::string head(const std::string& title, const std::string& prefix) {
 std::string role_badge(const std::string& method) {
   const std::string role(keyframes::role_label(method));
   return "<span class=\"role role-" + role + "\">" + role + "</span>";
+}
+
+// "budget/cubic": the method and the interpolation its row was measured under.
+std::string label(const db::MethodStats& m) {
+  return analysis::method_with_interpolation(m.method, analysis::interpolation_name(m.params));
 }
 
 std::string swatch(const std::string& method) {
@@ -193,7 +199,7 @@ void methods_table_html(std::ostream& h, const ClipPage& page, const SiteModel& 
   for (const std::string& name_m : model.methods) {
     const db::MethodStats* m = find_method(page, name_m);
     if (!m) continue;
-    h << "<tr><td>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method) << "</td><td>"
+    h << "<tr><td>" << swatch(m->method) << html_escape(label(*m)) << ' ' << role_badge(m->method) << "</td><td>"
       << m->metrics.k << "</td>";
     cell(get_ratio(*m), best_ratio, 2);
     cell(get_paper(*m), best_paper, 4);
@@ -220,7 +226,7 @@ void key_poses_html(std::ostream& h, const ClipPage& page, const SiteModel& mode
       o.colour = report::method_colour(m->method);
       o.standalone = false;
       h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->metrics.k
-        << "\"><h3>" << swatch(m->method) << html_escape(m->method) << ' ' << role_badge(m->method)
+        << "\"><h3>" << swatch(m->method) << html_escape(label(*m)) << ' ' << role_badge(m->method)
         << " <span class=\"muted\">K = " << m->metrics.k << "</span></h3><div class=\"scroll\">"
         << report::key_poses_svg(page.assets->parents, poses, camera, o) << "</div></div>\n";
     }
@@ -266,7 +272,8 @@ void player_html(std::ostream& h, const ClipPage& page, const SiteModel& model, 
          "<span id=\"frame\" class=\"counter\">frame –</span></div>\n"
          "<div class=\"controls\"><label>method <select id=\"method\">";
     for (const std::string& name_m : model.methods)
-      if (find_method(page, name_m)) h << "<option>" << html_escape(name_m) << "</option>";
+      if (const db::MethodStats* m = find_method(page, name_m))
+        h << "<option value=\"" << html_escape(name_m) << "\">" << html_escape(label(*m)) << "</option>";
     h << "</select></label><label>curves <select id=\"interp\"></select></label><label>speed <select "
          "id=\"speed\"><option value=\"0.25\">¼×</option><option "
          "value=\"0.5\">½×</option>"
@@ -321,13 +328,18 @@ std::string library_data_js(const SiteModel& model) {
   json lib;
   lib["db"] = model.db_path.string();
   json methods = json::array();
+  std::map<std::string, std::string> interps;  // per method, those of its rows (query --summary's)
+  for (const db::SummaryRow& r : model.summary.all_types) interps[r.method] = r.interp;
   for (const std::string& m : model.methods)
-    methods.push_back(
-        {{"name", m}, {"role", std::string(keyframes::role_label(m))}, {"colour", report::method_colour(m)}});
+    methods.push_back({{"name", m},
+                       {"label", analysis::method_with_interpolation(m, interps[m])},
+                       {"role", std::string(keyframes::role_label(m))},
+                       {"colour", report::method_colour(m)}});
   lib["methods"] = methods;
   auto summary_row = [](const db::SummaryRow& r) {
     return json{{"type", r.motion_type},
                 {"method", r.method},
+                {"label", analysis::method_with_interpolation(r.method, r.interp)},
                 {"clips", r.clips},
                 {"frames", r.frames},
                 {"hours", r.hours},

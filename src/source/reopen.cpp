@@ -71,11 +71,10 @@ Reopened reopen(const db::ClipDetail& clip, const Source& source) {
 
 eval::Interpolation stored_interpolation(const db::MethodStats& method) {
   eval::Interpolation interpolation = eval::Interpolation::Linear;
-  if (!method.params.is_object() || !method.params.contains("interp")) return interpolation;
-  const nlohmann::json& stored = method.params["interp"];
-  if (!stored.is_string() || !eval::parse_interpolation(stored.get<std::string>(), interpolation))
-    throw std::runtime_error("method '" + method.method + "' was indexed with interpolation " + stored.dump() +
-                             ", which this mocapkf does not know");
+  const std::string name = analysis::interpolation_name(method.params);
+  if (!eval::parse_interpolation(name, interpolation))
+    throw std::runtime_error("method '" + method.method + "' was indexed with interpolation \"" + name +
+                             "\", which this mocapkf does not know");
   return interpolation;
 }
 

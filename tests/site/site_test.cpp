@@ -188,6 +188,8 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   for (const auto& m : model.clips[0].detail.clip.methods)
     EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) + "\""),
               std::string::npos);
+  // Each method is named with the interpolation its row was measured under (budget's default is cubic).
+  EXPECT_NE(html.find("budget/cubic"), std::string::npos);
   for (const auto& m : model.clips[0].detail.clip.methods)  // the export commands include the glTF file
     EXPECT_NE(html.find("--gltf clip-" + m.method + ".glb"), std::string::npos) << m.method;
   std::size_t poses = 0;  // one strip per method, one figure per key

@@ -75,7 +75,7 @@
   types.sort();
   var seconds = clips.reduce(function (s, c) { return s + c.seconds; }, 0);
   document.getElementById("lead").textContent = count(clips.length, "clip") + " · " + span(seconds) + " · " +
-      count(types.length, "motion type") + " · methods: " + methods.map(function (m) { return m.name + " (" + m.role + ")"; }).join(", ") +
+      count(types.length, "motion type") + " · methods: " + methods.map(function (m) { return (m.label || m.name) + " (" + m.role + ")"; }).join(", ") +
       " · " + count(L.failures.length, "failure");
 
   function drawChart() {
@@ -84,7 +84,7 @@
     methods.forEach(function (m) {
       var s = el("span");
       s.appendChild(el("span", { "class": "swatch", style: "background:" + m.colour }));
-      s.appendChild(document.createTextNode(m.name + " · " + m.role));
+      s.appendChild(document.createTextNode((m.label || m.name) + " · " + m.role));
       legend.appendChild(s);
     });
     chart.appendChild(legend);
@@ -102,7 +102,7 @@
       methods.forEach(function (m, i) {
         var r = rows.filter(function (x) { return x.method === m.name; })[0];
         var y = 2 + i * (barH + 4);
-        s.appendChild(svg("text", { x: labelW - 4, y: y + barH - 3, "text-anchor": "end", "font-size": 10, fill: "#4b5563" }, m.name));
+        s.appendChild(svg("text", { x: labelW - 4, y: y + barH - 3, "text-anchor": "end", "font-size": 10, fill: "#4b5563" }, m.label || m.name));
         if (!r || r.mean_pct === null) return;
         var w = (W - labelW - 40) * r.mean_pct / max;
         s.appendChild(svg("rect", { x: labelW, y: y, width: Math.max(1, w), height: barH, rx: 2, fill: m.colour,
@@ -129,7 +129,7 @@
       row.appendChild(first);
       var mc = el("td");
       mc.appendChild(el("span", { "class": "swatch", style: "background:" + (m ? m.colour : "#999") }));
-      mc.appendChild(document.createTextNode(r.method));
+      mc.appendChild(document.createTextNode(r.label || r.method));
       row.appendChild(mc);
       row.appendChild(el("td", {}, fmt(r.clips, 0)));
       row.appendChild(el("td", {}, span(r.hours * 3600)));
@@ -154,7 +154,7 @@
     { key: "ratio", label: "ratio %", sort: function (c) { return c.m[primary] ? c.m[primary][1] : -1; }, num: true }
   ];
   methods.forEach(function (m, i) {
-    columns.push({ key: "err-" + m.name, label: m.name + " err %", method: i, num: true,
+    columns.push({ key: "err-" + m.name, label: (m.label || m.name) + " err %", method: i, num: true,
                    sort: function (c) { return c.m[i] && c.m[i][2] !== null ? c.m[i][2] : Infinity; } });
   });
   var state = { type: "", query: [], sort: "trial", asc: true, filtered: clips };
