@@ -9,11 +9,14 @@ namespace mocapkf::eval {
 
 namespace {
 
-// x rounded to the nearest integer (ties to even), for |x| < 2^51: inline, where std::round is a
-// library call on this target (most of a cubic frame's rebuild is these and the Euler angles).
+// std::round(x) (ties away from zero), inline, where std::round is a library call on this target
+// (most of a cubic frame's rebuild is these and the Euler angles). Ties must go as std::round's:
+// a value exactly half a turn from its reference (170 → −170 through 180) keeps the file's branch.
 double round_near(double x) {
   constexpr double kShift = 6755399441055744.0;  // 1.5 · 2^52: adding it leaves no fraction bits
-  return std::abs(x) < 0x1p51 ? (x + kShift) - kShift : x;
+  if (!(std::abs(x) < 0x1p51)) return x;
+  const double nearest = (x + kShift) - kShift;  // ties to even; exact for |x| < 2^51
+  return std::abs(x - nearest) == 0.5 ? x + std::copysign(0.5, x) : nearest;
 }
 
 // `degrees` moved by whole turns to the value nearest `reference`.
