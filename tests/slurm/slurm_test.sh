@@ -98,10 +98,10 @@ done
 [ "$(sinfo -h -n localhost -o %t)" = idle ] || fail "the local Slurm node did not come up: $(sinfo -h -o '%t %E' 2>&1)"
 echo "Slurm up: controller on port $ctld_port, node localhost ($hardware)"
 
-# A synthetic library; 'optimal' (capped at 128-frame segments: exact optimal on these long
+# A synthetic library; 'optimal' (capped at 256-frame segments, enough for every clip at its K: exact optimal on these long
 # synthetic clips takes minutes) makes each shard take a few seconds, so a task can be killed
 # while it runs.
-methods="--methods amplitude,uniform,optimal --max-segment 128"
+methods="--methods amplitude,uniform,optimal --max-segment 256"
 "$bin" synth --data "$repo/tests/data" --out "$work/lib" --clips 40 --frames-total 80000 --asfamc 0.2 --seed 2 >/dev/null
 "$bin" index "$work/lib" --db "$work/one.sqlite" $methods >/dev/null 2>&1 || [ $? -eq 3 ] || fail "one-machine index"
 
