@@ -21,6 +21,7 @@
 #include "keyframes/optimal.hpp"
 #include "motion/fk.hpp"
 #include "support/eval_clips.hpp"
+#include "support/prepared_clip.hpp"
 
 using namespace mocapkf;
 using eval::Interpolation;
@@ -30,19 +31,11 @@ using CK = motion::ChannelKind;
 
 namespace {
 
-struct Prepared {
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  features::FeatureCurve curve;
-  double height;
-  explicit Prepared(motion::Clip c)
-      : clip(std::move(c)),
-        positions(motion::forward_kinematics(clip)),
-        height(motion::skeleton_height(clip.skeleton)) {}
-  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
+struct Prepared : mocapkf::testing::PreparedClip {
+  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), false) {}
   // Eq. 2's numerator (Σ of squared channel errors) as measure() reports it.
   double eq2_sum(const std::vector<int>& keys, Interpolation interp) const {
-    return eval::measure(clip, positions, keys, interp, height).paper_error * clip.frames() * clip.channels();
+    return measure(keys, interp).paper_error * clip.frames() * clip.channels();
   }
 };
 

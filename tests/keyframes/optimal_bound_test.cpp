@@ -14,6 +14,7 @@
 #include "keyframes/methods.hpp"
 #include "motion/fk.hpp"
 #include "support/eval_clips.hpp"
+#include "support/prepared_clip.hpp"
 
 using namespace mocapkf;
 using mocapkf::testing::clip;
@@ -23,20 +24,9 @@ using CK = motion::ChannelKind;
 namespace {
 
 // A clip and everything every method needs (amplitude and saliency read the feature curve).
-struct Prepared {
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  double height;
-  features::FeatureCurve curve;
-  explicit Prepared(motion::Clip c)
-      : clip(std::move(c)),
-        positions(motion::forward_kinematics(clip)),
-        height(motion::skeleton_height(clip.skeleton)),
-        curve(features::compute_curve(clip.skeleton, positions, height)) {}
-  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
-  double eq2(const std::vector<int>& keys) const {
-    return eval::measure(clip, positions, keys, eval::Interpolation::Linear, height).paper_error;
-  }
+struct Prepared : mocapkf::testing::PreparedClip {
+  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), true) {}
+  double eq2(const std::vector<int>& keys) const { return measure(keys).paper_error; }
 };
 
 keyframes::Params with_k(int k, int max_segment = 0) {

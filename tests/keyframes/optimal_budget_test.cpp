@@ -17,6 +17,7 @@
 #include "keyframes/nearopt.hpp"
 #include "motion/fk.hpp"
 #include "support/eval_clips.hpp"
+#include "support/prepared_clip.hpp"
 
 using namespace mocapkf;
 using eval::Interpolation;
@@ -28,19 +29,8 @@ using CK = motion::ChannelKind;
 namespace {
 
 // A clip and everything a selector needs, kept alive together.
-struct Prepared {
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  features::FeatureCurve curve;  // unused by optimal and budget
-  double height;
-  explicit Prepared(motion::Clip c)
-      : clip(std::move(c)),
-        positions(motion::forward_kinematics(clip)),
-        height(motion::skeleton_height(clip.skeleton)) {}
-  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
-  eval::Metrics measure(const std::vector<int>& keys, Interpolation interp = Interpolation::Linear) const {
-    return eval::measure(clip, positions, keys, interp, height);
-  }
+struct Prepared : mocapkf::testing::PreparedClip {
+  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), false) {}  // optimal and budget need no curve
 };
 
 std::vector<int> select(const char* method, const Prepared& p, keyframes::Params params) {
