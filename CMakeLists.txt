@@ -25,6 +25,7 @@ find_package(SQLite3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(TinyGLTF REQUIRED)
+find_package(zstd REQUIRED)
 
 # Warnings and sanitizers for every target of ours, through one interface target.
 add_library(mocapkf_options INTERFACE)

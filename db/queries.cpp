@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <type_traits>
 
+#include "db/assets_row.hpp"
 #include "db/columns.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
@@ -270,15 +271,6 @@ MethodStats read_method(const Statement& s, int first, int analysed_frames, bool
   return m;
 }
 
-template <typename T>
-std::vector<T> parse_array(const std::string& text, const char* column, const std::filesystem::path& db) {
-  try {
-    return nlohmann::json::parse(text).get<std::vector<T>>();
-  } catch (const nlohmann::json::exception& e) {
-    throw DbError(db.string() + ": malformed clip_assets." + column + ": " + e.what());
-  }
-}
-
 }  // namespace
 
 std::vector<IndexReader::TypedPath> IndexReader::typed_paths(std::string_view clip) {
@@ -365,21 +357,7 @@ std::map<std::int64_t, analysis::ClipAssets> IndexReader::all_assets() {
   Statement select(impl_->connection, "SELECT " + select_list(c) + " FROM clip_assets");
   std::map<std::int64_t, analysis::ClipAssets> out;
   while (select.step()) {
-    analysis::ClipAssets a;
-    a.parents = parse_array<int>(select.text(c["parents"]), "parents", db);
-    a.pose_frames = parse_array<int>(select.text(c["pose_frames"]), "pose_frames", db);
-    try {
-      a.poses = analysis::decode_int16(select.text(c["poses"]));
-    } catch (const std::invalid_argument& e) {
-      throw DbError(db.string() + ": malformed clip_assets.poses: " + e.what());
-    }
-    a.curve_frames = parse_array<int>(select.text(c["curve_frames"]), "curve_frames", db);
-    a.curve = parse_array<float>(select.text(c["curve"]), "curve", db);
-    a.candidates = parse_array<int>(select.text(c["candidates"]), "candidates", db);
-    const std::int64_t clip_id = select.int64(c["clip_id"]);
-    if (a.poses.size() != a.pose_frames.size() * 3 * a.parents.size() || a.curve.size() != a.curve_frames.size())
-      throw DbError(db.string() + ": clip_assets row of clip " + std::to_string(clip_id) + " has inconsistent sizes");
-    out.emplace(clip_id, std::move(a));
+    out.emplace(select.int64(c["clip_id"]), read_assets(select, db));
   }
   return out;
 }

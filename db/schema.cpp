@@ -1,10 +1,13 @@
 #include "db/schema.hpp"
 
 #include <algorithm>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "db/assets_row.hpp"
+#include "db/columns.hpp"
 #include "db/transaction.hpp"
 
 namespace mocapkf::db {
@@ -244,9 +247,47 @@ CREATE TABLE IF NOT EXISTS merged_shards (
 )sql";
 }
 
+// The browse assets packed (db/assets_row.hpp): the poses as bone vectors predicted from the
+// previous pose and bit-packed, the curve as quantised int16, the frame lists as packed gaps,
+// each a BLOB instead of base64 or JSON text (about a sixth of the bytes). The table is rebuilt
+// with BLOB columns and every row rewritten by the C++ step, decoded as it was and encoded anew.
+std::string migration_6() {
+  return R"sql(
+CREATE TABLE clip_assets_packed (
+  clip_id      INTEGER PRIMARY KEY REFERENCES clips(id) ON DELETE CASCADE,
+  parents      TEXT NOT NULL,
+  pose_frames  BLOB NOT NULL,
+  poses        BLOB NOT NULL,
+  curve_frames BLOB NOT NULL,
+  curve        BLOB NOT NULL,
+  candidates   BLOB NOT NULL
+);
+)sql";
+}
+
+void migration_6_step(Connection& connection) {
+  {
+    Statement select(connection, "SELECT " + select_list(kClipAssets) + " FROM clip_assets");
+    Statement insert(connection,
+                     insert_sql("clip_assets_packed", std::span<const std::string_view>(kClipAssets.names)));
+    while (select.step()) {
+      bind_assets(insert, select.int64(kClipAssets["clip_id"]), read_assets(select, connection.path()));
+      insert.run();
+    }
+  }
+  connection.exec("DROP TABLE clip_assets; ALTER TABLE clip_assets_packed RENAME TO clip_assets;");
+}
+
+// A migration: its SQL, then (when given) a C++ step that rewrites rows SQL cannot.
+struct Migration {
+  std::string sql;
+  void (*step)(Connection&) = nullptr;
+};
+
 // Append migration N+1 here; never edit a migration that has shipped.
-const std::vector<std::string>& migrations() {
-  static const std::vector<std::string> all{migration_1(), migration_2(), migration_3(), migration_4(), migration_5()};
+const std::vector<Migration>& migrations() {
+  static const std::vector<Migration> all{{migration_1()}, {migration_2()}, {migration_3()},
+                                          {migration_4()}, {migration_5()}, {migration_6(), migration_6_step}};
   return all;
 }
 
@@ -254,7 +295,8 @@ const std::vector<std::string>& migrations() {
 
 int latest_schema_version() { return static_cast<int>(migrations().size()); }
 
-// Migration 5 adds only the shard bookkeeping, which no reader reads.
+// Migration 5 adds only the shard bookkeeping, which no reader reads; migration 6 changes only
+// how clip_assets is encoded, and the reader decodes both encodings (db/assets_row.hpp).
 int oldest_readable_schema_version() { return 4; }
 
 int schema_version(Connection& connection) {
@@ -273,7 +315,9 @@ void migrate(Connection& connection, int target) {
     // A failure rolls back without masking its cause (a full disk, not "cannot rollback").
     Transaction transaction(connection, Transaction::Kind::Immediate);
     if (schema_version(connection) == version) {
-      connection.exec(migrations()[static_cast<std::size_t>(version)]);
+      const Migration& m = migrations()[static_cast<std::size_t>(version)];
+      connection.exec(m.sql);
+      if (m.step) m.step(connection);
       connection.exec("PRAGMA user_version = " + std::to_string(version + 1));
     }
     transaction.commit();

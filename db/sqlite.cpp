@@ -154,6 +154,15 @@ Statement& Statement::bind(int index, std::string_view value) {
   return *this;
 }
 
+Statement& Statement::bind_blob(int index, std::string_view bytes) {
+  // A non-null pointer even for no bytes: sqlite3_bind_blob64 binds NULL for a null pointer.
+  static const char kNone = 0;
+  if (sqlite3_bind_blob64(stmt_, index, bytes.empty() ? &kNone : bytes.data(), bytes.size(), SQLITE_TRANSIENT) !=
+      SQLITE_OK)
+    fail("cannot bind to");
+  return *this;
+}
+
 Statement& Statement::bind_null(int index) {
   if (sqlite3_bind_null(stmt_, index) != SQLITE_OK) fail("cannot bind to");
   return *this;
@@ -203,5 +212,13 @@ std::string Statement::text(int column) const {
   return std::string(reinterpret_cast<const char*>(data),
                      static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)));
 }
+
+std::string Statement::blob(int column) const {
+  const void* data = sqlite3_column_blob(stmt_, column);
+  if (data == nullptr) return {};
+  return std::string(static_cast<const char*>(data), static_cast<std::size_t>(sqlite3_column_bytes(stmt_, column)));
+}
+
+bool Statement::is_blob(int column) const { return sqlite3_column_type(stmt_, column) == SQLITE_BLOB; }
 
 }  // namespace mocapkf::db

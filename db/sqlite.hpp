@@ -39,6 +39,7 @@ class Statement {
   Statement& bind(int index, const char* value) { return bind(index, std::string_view(value)); }
   Statement& bind(int index, const std::string& value) { return bind(index, std::string_view(value)); }
   Statement& bind_null(int index);
+  Statement& bind_blob(int index, std::string_view bytes);  // a BLOB (an empty one is not NULL)
   template <typename T>
   Statement& bind(int index, const std::optional<T>& value) {
     return value ? bind(index, *value) : bind_null(index);
@@ -56,7 +57,9 @@ class Statement {
   int integer(int column) const { return static_cast<int>(int64(column)); }
   double real(int column) const;       // NULL → NaN
   std::string text(int column) const;  // NULL → ""
-  int columns() const;                 // columns in the result
+  std::string blob(int column) const;  // the bytes of any value; NULL → ""
+  bool is_blob(int column) const;
+  int columns() const;  // columns in the result
   std::optional<double> optional_real(int column) const;
 
  private:

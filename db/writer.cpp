@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "db/assets_row.hpp"
 #include "db/columns.hpp"
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
@@ -127,28 +128,8 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
 }
 
 void IndexWriter::Impl::write_assets(std::int64_t clip_id, const analysis::ClipAssets& assets) {
-  std::string curve = "[";
-  char buffer[32];
-  for (std::size_t i = 0; i < assets.curve.size(); ++i) {
-    if (i > 0) curve.push_back(',');
-    // 4 decimals: the curve is in distance units of a skeleton height, drawn a few hundred px tall.
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, assets.curve[i], std::chars_format::fixed, 4);
-    curve.append(buffer, end);
-  }
-  curve.push_back(']');
-  std::string parents, pose_frames, curve_frames, candidates;
-  append_int_array(parents, assets.parents);
-  append_int_array(pose_frames, assets.pose_frames);
-  append_int_array(curve_frames, assets.curve_frames);
-  append_int_array(candidates, assets.candidates);
-  insert_assets.bind(kClipAssets.param("clip_id"), clip_id)
-      .bind(kClipAssets.param("parents"), parents)
-      .bind(kClipAssets.param("pose_frames"), pose_frames)
-      .bind(kClipAssets.param("poses"), analysis::encode_int16(assets.poses))
-      .bind(kClipAssets.param("curve_frames"), curve_frames)
-      .bind(kClipAssets.param("curve"), curve)
-      .bind(kClipAssets.param("candidates"), candidates)
-      .run();
+  bind_assets(insert_assets, clip_id, assets);
+  insert_assets.run();
 }
 
 void IndexWriter::Impl::write_failure(const analysis::ClipRecord& record) {

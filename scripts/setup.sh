@@ -18,6 +18,7 @@ packages=(
   libtbb-dev libeigen3-dev libsqlite3-dev sqlite3 libcli11-dev
   nlohmann-json3-dev
   libtinygltf-dev           # the glTF container of export --gltf
+  libzstd-dev               # the index's key poses (db/assets_row.cpp)
   curl unzip  # scripts/fetch-cmu.sh
 )
 if [ $test -eq 1 ]; then

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 
 namespace mocapkf::analysis {
@@ -29,7 +30,107 @@ constexpr std::array<signed char, 256> kBase64Values = [] {
 
 int base64_value(char c) { return kBase64Values[static_cast<unsigned char>(c)]; }
 
+// Joints in an order that puts every parent before its children (by depth), and each joint's
+// parent, −1 for roots and for parents that are out of range or in a cycle.
+struct JointOrder {
+  std::vector<std::size_t> order;
+  std::vector<int> parent;
+};
+
+JointOrder joint_order(const std::vector<int>& parents) {
+  const std::size_t n = parents.size();
+  JointOrder o;
+  o.parent.assign(n, -1);
+  std::vector<std::size_t> depth(n, 0);
+  for (std::size_t j = 0; j < n; ++j) {
+    std::size_t d = 0;
+    int p = parents[j];
+    while (p >= 0 && static_cast<std::size_t>(p) < n && d <= n) p = parents[static_cast<std::size_t>(p)], ++d;
+    const bool rooted = p < 0 && d <= n;  // the chain ends at a root
+    if (rooted && parents[j] >= 0) o.parent[j] = parents[j];
+    depth[j] = rooted ? d : 0;
+  }
+  o.order.resize(n);
+  for (std::size_t j = 0; j < n; ++j) o.order[j] = j;
+  std::stable_sort(o.order.begin(), o.order.end(), [&](std::size_t a, std::size_t b) { return depth[a] < depth[b]; });
+  return o;
+}
+
 }  // namespace
+
+std::string pack_poses(const std::vector<std::int16_t>& poses, const std::vector<int>& parents, PoseCoding coding) {
+  const std::size_t width = 3 * parents.size();
+  if (width == 0) {
+    if (!poses.empty()) throw std::invalid_argument("pack_poses: poses of a skeleton without joints");
+    return {};
+  }
+  std::vector<std::int64_t> x(poses.begin(), poses.end());
+  if (coding.bones) {
+    const JointOrder o = joint_order(parents);
+    for (std::size_t row = 0; row + width <= poses.size(); row += width)
+      for (std::size_t j = 0; j < parents.size(); ++j)
+        if (o.parent[j] >= 0)
+          for (std::size_t c = 0; c < 3; ++c)
+            x[row + 3 * j + c] -= poses[row + 3 * static_cast<std::size_t>(o.parent[j]) + c];
+  }
+  if (!coding.by_value) return pack_values(x, width, coding.prediction);
+  const std::size_t poses_n = x.size() / width;
+  std::vector<std::int64_t> t(x.size());
+  for (std::size_t p = 0; p < poses_n; ++p)
+    for (std::size_t i = 0; i < width; ++i) t[i * poses_n + p] = x[p * width + i];
+  // Each series as one row of width 1: its first value is predicted from the series before it.
+  return pack_values(t, 1, coding.prediction);
+}
+
+std::vector<std::int16_t> unpack_poses(std::string_view bytes, std::size_t pose_count, const std::vector<int>& parents,
+                                       PoseCoding coding) {
+  const std::size_t width = 3 * parents.size();
+  if (width == 0) {
+    if (pose_count > 0) throw std::invalid_argument("unpack_poses: poses of a skeleton without joints");
+    return {};
+  }
+  // A bone vector is the difference of two int16.
+  std::vector<std::int64_t> x =
+      unpack_values(bytes, pose_count * width, coding.by_value ? 1 : width, coding.prediction, 65535);
+  if (coding.by_value) {
+    std::vector<std::int64_t> t(x.size());
+    for (std::size_t p = 0; p < pose_count; ++p)
+      for (std::size_t i = 0; i < width; ++i) t[p * width + i] = x[i * pose_count + p];
+    x.swap(t);
+  }
+  std::vector<std::int16_t> out(x.size());
+  const JointOrder o = joint_order(parents);
+  for (std::size_t row = 0; row < x.size(); row += width)
+    for (std::size_t j : o.order)
+      for (std::size_t c = 0; c < 3; ++c) {
+        std::int64_t v = x[row + 3 * j + c];
+        if (coding.bones && o.parent[j] >= 0) v += out[row + 3 * static_cast<std::size_t>(o.parent[j]) + c];
+        if (v < -32768 || v > 32767) throw std::invalid_argument("unpack_poses: a value outside int16");
+        out[row + 3 * j + c] = static_cast<std::int16_t>(v);
+      }
+  return out;
+}
+
+std::string pack_curve(const std::vector<float>& curve) {
+  const double limit = kCurveLimit / kCurveStep;
+  std::vector<std::int64_t> q;
+  q.reserve(curve.size());
+  // A non-finite sample (none in practice) is stored as 0.
+  for (float v : curve)
+    q.push_back(std::isfinite(v) ? static_cast<std::int64_t>(std::clamp(std::round(v / kCurveStep), -limit, limit))
+                                 : 0);
+  return pack_values(q, 1, Prediction::Previous);
+}
+
+std::vector<float> unpack_curve(std::string_view bytes, std::size_t count) {
+  const std::vector<std::int64_t> q =
+      unpack_values(bytes, count, 1, Prediction::Previous, static_cast<std::int64_t>(kCurveLimit / kCurveStep));
+  std::vector<float> out;
+  out.reserve(count);
+  // Through double, as the JSON text of older indexes was read: the same float for the same decimals.
+  for (std::int64_t v : q) out.push_back(static_cast<float>(static_cast<double>(v) / 1e4));
+  return out;
+}
 
 ClipAssets make_assets(const motion::Skeleton& skeleton, const motion::ClipPositions& positions,
                        const features::FeatureCurve& curve, const std::vector<std::vector<int>>& frames,

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "analysis/analyse.hpp"
+#include "analysis/pack.hpp"
 #include "eval/reconstruct.hpp"
 #include "motion/fk.hpp"
 #include "source/reopen.hpp"
@@ -32,94 +33,16 @@ void sample_positions(const motion::Skeleton& skeleton, const motion::ChannelMat
   }
 }
 
-constexpr std::size_t kPackBlock = 16;
-
-// Value i's prediction from the two samples before it in the same column.
-template <class T>
-T predicted(const std::vector<T>& x, std::size_t i, std::size_t width) {
-  if (i < width) return 0;
-  if (i < 2 * width) return x[i - width];
-  return 2 * x[i - width] - x[i - 2 * width];
-}
-
-// The values the packing predicts: the positions, or their difference from the reference.
-std::vector<std::int32_t> packed_signal(const std::vector<std::int16_t>& values,
-                                        const std::vector<std::int16_t>* reference) {
-  std::vector<std::int32_t> x(values.begin(), values.end());
-  if (reference)
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] -= (*reference)[i];
-  return x;
-}
-
 }  // namespace
 
 std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t width,
                            const std::vector<std::int16_t>* reference) {
-  if (width == 0 || values.size() % width != 0 || (reference && reference->size() != values.size()))
-    throw std::invalid_argument("pack_positions: values are not whole rows of the reference's size");
-  const std::vector<std::int32_t> x = packed_signal(values, reference);
-  std::string bytes;
-  std::uint64_t buffer = 0;
-  int filled = 0;
-  auto put = [&](std::uint32_t v, int bits) {
-    buffer |= static_cast<std::uint64_t>(v) << filled;
-    filled += bits;
-    while (filled >= 8) bytes.push_back(static_cast<char>(buffer & 0xff)), buffer >>= 8, filled -= 8;
-  };
-  std::uint32_t zig[kPackBlock];
-  for (std::size_t start = 0; start < x.size(); start += kPackBlock) {
-    const std::size_t n = std::min(kPackBlock, x.size() - start);
-    int bits = 0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::int32_t r = x[start + k] - predicted(x, start + k, width);
-      zig[k] = (static_cast<std::uint32_t>(r) << 1) ^ static_cast<std::uint32_t>(r >> 31);
-      while (bits < 31 && (zig[k] >> bits) != 0) ++bits;
-    }
-    put(static_cast<std::uint32_t>(bits), 5);
-    for (std::size_t k = 0; k < n; ++k) put(zig[k], bits);
-  }
-  if (filled > 0) bytes.push_back(static_cast<char>(buffer & 0xff));
-  return analysis::encode_base64(bytes);
+  return analysis::encode_base64(analysis::pack_positions(values, width, reference));
 }
 
 std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t count, std::size_t width,
                                            const std::vector<std::int16_t>* reference) {
-  if (width == 0 || count % width != 0 || (reference && reference->size() != count))
-    throw std::invalid_argument("unpack_positions: count is not whole rows of the reference's size");
-  const std::string bytes = analysis::decode_base64(text);
-  std::size_t at = 0;
-  std::uint64_t buffer = 0;
-  int filled = 0;
-  auto get = [&](int bits) {
-    while (filled < bits) {
-      if (at >= bytes.size()) throw std::invalid_argument("unpack_positions: the text ends early");
-      buffer |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[at++])) << filled;
-      filled += 8;
-    }
-    const auto v = static_cast<std::uint32_t>(buffer & ((std::uint64_t{1} << bits) - 1));
-    buffer >>= bits;
-    filled -= bits;
-    return v;
-  };
-  // 64 bit, and every value checked: crafted text cannot overflow the predictions.
-  std::vector<std::int64_t> x(count);
-  for (std::size_t start = 0; start < count; start += kPackBlock) {
-    const int bits = static_cast<int>(get(5));
-    if (bits > 20) throw std::invalid_argument("unpack_positions: a block wider than 20 bits");
-    for (std::size_t k = start; k < std::min(count, start + kPackBlock); ++k) {
-      const std::uint32_t z = get(bits);
-      const std::int64_t r = static_cast<std::int64_t>(z >> 1) ^ -static_cast<std::int64_t>(z & 1);
-      x[k] = r + predicted(x, k, width);
-      if (x[k] < -65535 || x[k] > 65535) throw std::invalid_argument("unpack_positions: a value outside int16");
-    }
-  }
-  std::vector<std::int16_t> out(count);
-  for (std::size_t i = 0; i < count; ++i) {
-    const std::int64_t v = x[i] + (reference ? (*reference)[i] : 0);
-    if (v < -32768 || v > 32767) throw std::invalid_argument("unpack_positions: a value outside int16");
-    out[i] = static_cast<std::int16_t>(v);
-  }
-  return out;
+  return analysis::unpack_positions(analysis::decode_base64(text), count, width, reference);
 }
 
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera) {

@@ -3,6 +3,7 @@
 // worked out by hand in the comments.
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <unordered_set>
 
@@ -11,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "analysis/assets.hpp"
 #include "db/queries.hpp"
 #include "db/schema.hpp"
 #include "db/shards.hpp"
@@ -105,8 +107,8 @@ TEST(Schema, MigrationsAreIdempotent) {
   { db::IndexWriter w(file); }
   EXPECT_EQ(scalar(file, "PRAGMA user_version"), db::latest_schema_version());
   // 1: the index; 2: clip_assets (browse); 3: p99, within 1 cm; 4: the blend-in count; 5: the
-  // shard bookkeeping
-  EXPECT_EQ(db::latest_schema_version(), 5);
+  // shard bookkeeping; 6: clip_assets packed
+  EXPECT_EQ(db::latest_schema_version(), 6);
   const std::int64_t objects = scalar(file, "SELECT COUNT(*) FROM sqlite_master");
   EXPECT_GE(objects, 10);  // 4 tables, the FTS table and its shadows, 3 triggers, 2 views, indexes
   {
@@ -120,7 +122,7 @@ TEST(Schema, MigrationsAreIdempotent) {
     db::migrate(c);
   }
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM sqlite_master"), objects);
-  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 5);
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 6);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM clips"), 1);
   EXPECT_EQ(text_scalar(file, "PRAGMA journal_mode"), "wal");
 }
@@ -255,7 +257,7 @@ TEST(Schema, Migration5AdoptsTheShardTablesOfASchema4Shard) {
   }
   EXPECT_EQ(scalar(file, "PRAGMA user_version"), 4);
   { db::IndexWriter w(file); }
-  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 5);
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 6);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM shard_runs WHERE host = 'node7' AND complete = 1"), 1);
   EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM merged_shards"), 0);
   const db::IndexFileState state = db::inspect_index_file(file);
@@ -280,6 +282,82 @@ TEST(Schema, Migration5AdoptsTheShardTablesOfASchema4Shard) {
   const db::IndexFileState plain_state = db::inspect_index_file(plain);
   EXPECT_FALSE(plain_state.shard.has_value());
   EXPECT_FALSE(plain_state.merged);
+}
+
+// An index as the schema-5 build wrote it: clip_assets as base64 and JSON text. Readers read it
+// as it is; opening it for writing rewrites every row packed (BLOBs), and every asset decodes as
+// before: the poses and frame lists exactly, the curve within its quantisation step.
+TEST(Schema, Migration6PacksTheAssetsOfASchema5IndexInPlace) {
+  TempDir dir("db_test_migrate6");
+  const auto file = dir / "index.sqlite";
+  analysis::ClipAssets a;
+  a.parents = {-1, 0, 1, 0, 3};
+  a.pose_frames = {0, 7, 19, 40, 41, 300};
+  for (std::size_t p = 0; p < a.pose_frames.size(); ++p)
+    for (std::size_t v = 0; v < 3 * a.parents.size(); ++v)
+      a.poses.push_back(static_cast<std::int16_t>(
+          p + 1 == a.pose_frames.size() ? (v % 2 ? 32767 : -32768) : static_cast<int>(37 * p + 11 * v) % 900 - 450));
+  for (int f = 0; f <= 300; f += 20) a.curve_frames.push_back(f);
+  for (std::size_t i = 0; i < a.curve_frames.size(); ++i) a.curve.push_back(0.25f * static_cast<float>(i % 5) - 0.3f);
+  a.candidates = {20, 140, 280};
+  const auto json = [](const auto& values) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < values.size(); ++i) {
+      if (i > 0) out += ',';
+      out += std::to_string(values[i]);
+    }
+    out += ']';
+    return out;
+  };
+  // The curve as schema 5 wrote it: 4 decimals.
+  std::string curve = "[";
+  for (std::size_t i = 0; i < a.curve.size(); ++i) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%s%.4f", i ? "," : "", static_cast<double>(a.curve[i]));
+    curve += buffer;
+  }
+  curve += "]";
+  old_index(file, 5,
+            "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
+            " first_frame, analysed_frames, approximated_roles, params_key, indexed_at, blend_frames)"
+            " VALUES (1, 'a.bvh', 10, 20, 'bvh', 'walk', 301, 100.0, 70.0, 'cm', 0, 301, '[]', 'key', 'then', 0),"
+            " (2, 'b.bvh', 10, 20, 'bvh', 'walk', 1, 100.0, 70.0, 'cm', 0, 1, '[]', 'key', 'then', 0);"
+            "INSERT INTO clip_assets VALUES (1, '" +
+                json(a.parents) + "', '" + json(a.pose_frames) + "', '" + analysis::encode_int16(a.poses) + "', '" +
+                json(a.curve_frames) + "', '" + curve + "', '" + json(a.candidates) +
+                "'), (2, '[]', '[]', '', '[]', '[]', '[]');");
+  const auto before = db::IndexReader(file).all_assets();  // read as it is, no upgrade needed
+  ASSERT_EQ(before.size(), 2u);
+  EXPECT_EQ(before.at(1).poses, a.poses);
+  EXPECT_EQ(before.at(1).pose_frames, a.pose_frames);
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM clip_assets WHERE typeof(poses) = 'text'"), 2);
+  { db::IndexWriter w(file); }
+  EXPECT_EQ(scalar(file, "PRAGMA user_version"), 6);
+  EXPECT_EQ(scalar(file,
+                   "SELECT COUNT(*) FROM clip_assets WHERE typeof(poses) = 'blob' AND typeof(curve) = 'blob'"
+                   " AND typeof(pose_frames) = 'blob' AND typeof(curve_frames) = 'blob'"
+                   " AND typeof(candidates) = 'blob'"),
+            2);
+  const auto after = db::IndexReader(file).all_assets();
+  ASSERT_EQ(after.size(), 2u);
+  for (const auto& [id, old] : before) {
+    const analysis::ClipAssets& now = after.at(id);
+    EXPECT_EQ(now.parents, old.parents);
+    EXPECT_EQ(now.pose_frames, old.pose_frames);
+    EXPECT_EQ(now.poses, old.poses);
+    EXPECT_EQ(now.curve_frames, old.curve_frames);
+    EXPECT_EQ(now.candidates, old.candidates);
+    EXPECT_EQ(now.curve, old.curve);  // the same 4 decimals, the same floats: the same drawing
+  }
+  EXPECT_EQ(after.at(1).curve.at(1), -0.05f);  // 0.25·1 − 0.3, to 4 decimals
+  // The same clip_assets columns, type for type, as an index made at schema 6; the clip's
+  // fingerprint is kept (the assets are the same, nothing to re-index).
+  const auto fresh = dir / "fresh.sqlite";
+  { db::IndexWriter w(fresh); }
+  const std::string columns =
+      "SELECT p.cid, p.name, p.type, p.\"notnull\", p.pk FROM pragma_table_info('clip_assets') p";
+  EXPECT_EQ(text_rows(file, columns), text_rows(fresh, columns));
+  EXPECT_EQ(db::IndexWriter(file).fingerprints().find("a.bvh")->params_key, "key");
 }
 
 TEST(Schema, RefusesNewerAndForeignDatabases) {
