@@ -1,6 +1,7 @@
 #pragma once
 // A clip_assets row (analysis::ClipAssets) as the index stores it: the poses, curve and frame
-// lists packed as BLOBs (analysis/pack.hpp), the parents as a JSON array. Rows written before
+// lists packed as BLOBs (analysis/assets.hpp, analysis/pack.hpp; the poses then zstd), the
+// parents as a JSON array. Rows written before
 // schema 6 hold base64 and JSON text instead; reading accepts both, so migration 6 and readers of
 // an index not yet migrated share one decoder.
 #include <cstdint>

@@ -278,16 +278,18 @@ void migration_6_step(Connection& connection) {
   connection.exec("DROP TABLE clip_assets; ALTER TABLE clip_assets_packed RENAME TO clip_assets;");
 }
 
-// A migration: its SQL, then (when given) a C++ step that rewrites rows SQL cannot.
+// A migration: its SQL, then (when given) a C++ step that rewrites rows SQL cannot; `vacuum`
+// when it frees most of the file (the pages of the rows it rewrote), which VACUUM gives back.
 struct Migration {
   std::string sql;
   void (*step)(Connection&) = nullptr;
+  bool vacuum = false;
 };
 
 // Append migration N+1 here; never edit a migration that has shipped.
 const std::vector<Migration>& migrations() {
   static const std::vector<Migration> all{{migration_1()}, {migration_2()}, {migration_3()},
-                                          {migration_4()}, {migration_5()}, {migration_6(), migration_6_step}};
+                                          {migration_4()}, {migration_5()}, {migration_6(), migration_6_step, true}};
   return all;
 }
 
@@ -310,6 +312,7 @@ void migrate(Connection& connection, int target) {
   if (version > latest)
     throw DbError(connection.path().string() + ": index schema version " + std::to_string(version) +
                   " is newer than this mocapkf supports (" + std::to_string(latest) + ")");
+  bool vacuum = false;
   for (; version < std::min(target, latest); ++version) {
     // IMMEDIATE takes the write lock first, so two processes cannot apply the same migration.
     // A failure rolls back without masking its cause (a full disk, not "cannot rollback").
@@ -318,10 +321,13 @@ void migrate(Connection& connection, int target) {
       const Migration& m = migrations()[static_cast<std::size_t>(version)];
       connection.exec(m.sql);
       if (m.step) m.step(connection);
+      vacuum = vacuum || m.vacuum;
       connection.exec("PRAGMA user_version = " + std::to_string(version + 1));
     }
     transaction.commit();
   }
+  // Outside any transaction (VACUUM cannot run in one), after the migrations committed.
+  if (vacuum) connection.exec("VACUUM");
 }
 
 void configure(Connection& connection, bool writer) {
