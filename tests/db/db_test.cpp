@@ -368,9 +368,9 @@ TEST(Schema, RefusesNewerAndForeignDatabases) {
     c.exec("CREATE TABLE t(x); PRAGMA user_version = 7");
   }
   EXPECT_EQ(db_error([&] { db::IndexWriter w(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (5)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (6)");
   EXPECT_EQ(db_error([&] { db::IndexReader r(newer); }),
-            newer.string() + ": index schema version 7 is newer than this mocapkf supports (5)");
+            newer.string() + ": index schema version 7 is newer than this mocapkf supports (6)");
   const auto foreign = dir / "foreign.sqlite";
   {
     db::Connection c(foreign, db::Connection::Mode::ReadWriteCreate);
