@@ -88,6 +88,18 @@ std::map<std::string, std::string> site_files(const fs::path& site) {
   return files;
 }
 
+// The files of `site` that are missing, extra or different against `expected`, by name (the
+// pages are too long to print whole).
+std::vector<std::string> differing_files(const std::map<std::string, std::string>& site,
+                                         const std::map<std::string, std::string>& expected) {
+  std::vector<std::string> names;
+  for (const auto& [name, bytes] : expected)
+    if (auto it = site.find(name); it == site.end() || it->second != bytes) names.push_back(name);
+  for (const auto& [name, bytes] : site)
+    if (!expected.contains(name)) names.push_back(name);
+  return names;
+}
+
 TEST(MigratedIndex, ReadsAsItIsThenMigratesOnTheNextIndexRunWithTheSameTablesAndSite) {
   TempDir dir("migrated_index_test");
   const fs::path lib = dir / "lib";
@@ -118,7 +130,7 @@ TEST(MigratedIndex, ReadsAsItIsThenMigratesOnTheNextIndexRunWithTheSameTablesAnd
             scalar(db, "SELECT COUNT(*) FROM clips"));
   // Readers take the old encoding as it is: the same tables, the same site, the file untouched.
   EXPECT_EQ(tables(), new_tables);
-  EXPECT_EQ(browse("site-old"), new_site);
+  EXPECT_EQ(differing_files(browse("site-old"), new_site), std::vector<std::string>{});
   EXPECT_EQ(scalar(db, "PRAGMA user_version"), 5);
 
   // The next index run (nothing changed) migrates in place and analyses nothing again.
@@ -129,7 +141,7 @@ TEST(MigratedIndex, ReadsAsItIsThenMigratesOnTheNextIndexRunWithTheSameTablesAnd
   EXPECT_EQ(scalar(db, "SELECT COUNT(*) FROM clip_assets WHERE typeof(poses) = 'blob' AND typeof(curve) = 'blob'"),
             scalar(db, "SELECT COUNT(*) FROM clips"));
   EXPECT_EQ(tables(), new_tables);
-  EXPECT_EQ(browse("site-migrated"), new_site);
+  EXPECT_EQ(differing_files(browse("site-migrated"), new_site), std::vector<std::string>{});
 }
 
 }  // namespace
