@@ -18,7 +18,7 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
-bin=$(./scripts/build.sh)
+bin=$(./scripts/build.sh --mocapkf-only)  # the binary alone: the tests are not needed here
 lib=${keep:-$(mktemp -d /tmp/mocapkf-browse-lib.XXXXXX)}
 work=$(mktemp -d /tmp/mocapkf-browse-work.XXXXXX)
 trap 'rm -rf "$work"; [ -n "$keep" ] || rm -rf "$lib"' EXIT

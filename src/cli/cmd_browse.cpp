@@ -65,18 +65,21 @@ int run_browse(const BrowseOptions& o) {
   for (const std::string& e : r.playback_errors)
     std::cerr << "mocapkf browse: no playback for " << printable(e) << '\n';
   if (o.json) {
-    std::cout << json_text(nlohmann::json{{"out", o.out},
-                                          {"pages", r.pages},
-                                          {"rendered", r.rendered},
-                                          {"written", r.written},
-                                          {"unchanged", r.unchanged},
-                                          {"removed", r.removed},
-                                          {"playable", r.playable},
-                                          {"missing", missing},
-                                          {"changed", changed},
-                                          {"failures", model.failures.size()},
-                                          {"bytes", r.bytes},
-                                          {"seconds", seconds}})
+    std::cout << json_text(
+                     nlohmann::json{{"out", o.out},
+                                    {"pages", r.pages},
+                                    {"rendered", r.rendered},
+                                    {"written", r.written},
+                                    {"unchanged", r.unchanged},
+                                    {"removed", r.removed},
+                                    {"playable", r.playable},
+                                    {"missing", missing},
+                                    {"changed", changed},
+                                    {"failures", model.failures.size()},
+                                    {"bytes", r.bytes},
+                                    {"bytes_per_clip", r.pages ? r.bytes / static_cast<std::uintmax_t>(r.pages) : 0},
+                                    {"parts", r.parts},
+                                    {"seconds", seconds}})
               << '\n';
   } else {
     std::cerr << "wrote " << o.out << "/index.html: " << r.pages << " clip pages (" << r.written << " written, "

@@ -1,5 +1,7 @@
 #include "site/pages.hpp"
 
+#include "site/key_poses.hpp"
+
 #include "analysis/analyse.hpp"
 #include "eval/metrics_json.hpp"
 #include "keyframes/methods.hpp"
@@ -212,24 +214,23 @@ void methods_table_html(std::ostream& h, const ClipPage& page, const SiteModel& 
        "from the key frames against the original, after forward kinematics.</p></section>\n";
 }
 
-// Key-pose strips, one camera and one scale for the whole clip.
+// Key-pose strips, one camera and one floor for the whole clip: clip.js draws them from the
+// page's MKF_POSES (each pose once, packed), only the figures in view of a long strip.
 void key_poses_html(std::ostream& h, const ClipPage& page, const SiteModel& model, const report::Camera& camera) {
   h << "<section><h2>Key poses</h2>\n";
-  if (page.assets) {
+  const std::string data = key_poses_js(page, camera);
+  if (!data.empty()) {
     for (const std::string& name_m : model.methods) {
       const db::MethodStats* m = find_method(page, name_m);
       if (!m) continue;
-      const std::vector<report::Pose> poses = method_poses(page, m->frames);
-      report::PoseStripOptions o;
-      o.cell = 96;
-      o.columns = static_cast<int>(poses.size());
-      o.colour = report::method_colour(m->method);
-      o.standalone = false;
       h << "<div class=\"strip\" data-method=\"" << html_escape(m->method) << "\" data-k=\"" << m->metrics.k
-        << "\"><h3>" << swatch(m->method) << html_escape(label(*m)) << ' ' << role_badge(m->method)
-        << " <span class=\"muted\">K = " << m->metrics.k << "</span></h3><div class=\"scroll\">"
-        << report::key_poses_svg(page.assets->parents, poses, camera, o) << "</div></div>\n";
+        << "\" data-colour=\"" << report::method_colour(m->method) << "\" data-frames=\"";
+      for (std::size_t i = 0; i < m->frames.size(); ++i) h << (i ? " " : "") << m->frames[i];
+      h << "\"><h3>" << swatch(m->method) << html_escape(label(*m)) << ' ' << role_badge(m->method)
+        << " <span class=\"muted\">K = " << m->metrics.k
+        << "</span></h3><div class=\"scroll strip-view\"><div class=\"track\"><canvas></canvas></div></div></div>\n";
     }
+    h << "<script>" << data << "</script>\n";
   } else {
     h << "<p class=\"muted\">No stored key poses.</p>\n";
   }
@@ -323,7 +324,7 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   return h.str();
 }
 
-std::string library_data_js(const SiteModel& model) {
+std::string library_data_js(const SiteModel& model, const std::map<std::string, std::uintmax_t>& parts) {
   using nlohmann::json;
   json lib;
   lib["db"] = model.db_path.string();
@@ -378,6 +379,7 @@ std::string library_data_js(const SiteModel& model) {
   json failures = json::array();
   for (const db::FailureRow& f : model.failures) failures.push_back({{"path", f.path}, {"error", f.error}});
   lib["failures"] = failures;
+  lib["bytes"] = parts;
   return "window.MKF_LIBRARY = " + text::json_text(lib) + ";\n";
 }
 
@@ -402,6 +404,7 @@ std::string library_page_html(const SiteModel& model) {
        "<p class=\"note\">Click a column to sort; click a clip for its page. Search finds what <code>mocapkf query "
        "--search</code> finds.</p></section>\n"
     << "<section><h2>Failures</h2><div id=\"failures\"></div></section>\n</main>\n"
+    << "<footer class=\"note site-bytes\" id=\"site-bytes\"></footer>\n"
     << "<script src=\"data/library.js\"></script>\n<script src=\"assets/library.js\"></script>\n</body>\n</html>\n";
   return h.str();
 }

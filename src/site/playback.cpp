@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -79,23 +80,33 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   std::string text = "window.MKF_PLAY = " + text::json_text(play);
   text.pop_back();  // the closing brace: the streams follow
   text.append(",\"original\":\"").append(pack_positions(original, width)).append("\"");
-  std::vector<std::int16_t> positions;
-  json interps = json::object(), other_interps = json::object();
-  // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...}.
+  json interps = json::object(), other_interps = json::object(),
+       refs = {{"rebuilt", json::object()}, {"other", json::object()}};
+  std::map<std::string, std::vector<std::int16_t>> own_rebuilds;  // the "other" streams may be coded against them
+  // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...},
+  // each coded alone or as its difference from the original (or, for the other curve, from the
+  // method's own rebuild), whichever packs smallest; refs.<name>.<method> says which.
   auto append_rebuilds = [&](const char* name, auto interpolation_of) {
     text.append(",\"").append(name).append("\":{");
     bool first = true;
     for (const db::MethodStats& m : d.clip.methods) {
       const std::optional<eval::Interpolation> interp = interpolation_of(m);
       if (!interp) continue;
-      positions.clear();
+      std::vector<std::int16_t> positions;
       sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, *interp), step, unit, ox, oz, positions);
+      std::string best = pack_positions(positions, width, &original), ref = "original";
+      auto consider = [&](const std::vector<std::int16_t>* reference, const char* label) {
+        std::string packed = pack_positions(positions, width, reference);
+        if (packed.size() < best.size()) best = std::move(packed), ref = label;
+      };
+      consider(nullptr, "none");
+      const auto own = own_rebuilds.find(m.method);
+      if (own != own_rebuilds.end()) consider(&own->second, "rebuilt");
+      refs[name][m.method] = ref;
       if (!first) text += ',';
-      text.append(text::json_text(json(m.method)))
-          .append(":\"")
-          .append(pack_positions(positions, width, &original))
-          .append("\"");
+      text.append(text::json_text(json(m.method))).append(":\"").append(best).append("\"");
       first = false;
+      if (std::string_view(name) == "rebuilt") own_rebuilds[m.method] = std::move(positions);
     }
     text += '}';
   };
@@ -119,6 +130,8 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
       .append(text::json_text(interps))
       .append(",\"other_interp\":")
       .append(text::json_text(other_interps))
+      .append(",\"refs\":")
+      .append(text::json_text(refs))
       .append(",\"keys\":")
       .append(text::json_text(keys))
       .append("};\n");  // analysed frames; sample i shows analysed frame i·step

@@ -79,7 +79,10 @@ struct WriteReport {
   int removed = 0;                           // pages of clips no longer in the index
   int playable = 0;                          // clips with playback data
   std::vector<std::string> playback_errors;  // "path: error" for sources that failed to load
-  std::uintmax_t bytes = 0;                  // size of the whole site on disk
+  std::uintmax_t bytes = 0;                  // size of the site's files (the sum of `parts`)
+  // Where the bytes go: "clips" (pages), "play", "thumbs", "data", "assets", "index.html",
+  // "site-state.json". The library page's footer shows the same, per clip.
+  std::map<std::string, std::uintmax_t> parts;
 };
 
 // Writes (or updates) the site in `out`. Only pages whose content changed are rewritten.

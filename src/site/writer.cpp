@@ -28,7 +28,7 @@ namespace {
 
 // Bumped when what the pages or the playback data hold changes, so a re-run rewrites every
 // page (the build's version and the embedded CSS/JS are part of every page's key too).
-constexpr std::string_view kLayoutVersion = "3";
+constexpr std::string_view kLayoutVersion = "4";
 // A folder that has it is a site of ours: written before any page (so an interrupted first run
 // still marks the folder as ours) and again, complete, at the end.
 constexpr const char* kStateFile = "site-state.json";
@@ -144,12 +144,17 @@ nlohmann::json read_state(const fs::path& file) {
   return j.is_object() && j.value("layout", "") == kLayoutVersion ? j : nlohmann::json::object();
 }
 
-std::uintmax_t folder_bytes(const fs::path& root) {
-  std::uintmax_t total = 0;
-  std::error_code ec;
-  for (const auto& e : fs::recursive_directory_iterator(root, ec))
-    if (e.is_regular_file(ec)) total += e.file_size(ec);
-  return total;
+// The bytes of every clip's files on disk, by folder (clips, play, thumbs): files of other
+// names there are not the site's.
+std::map<std::string, std::uintmax_t> page_bytes(const SiteModel& model, const fs::path& out) {
+  std::map<std::string, std::uintmax_t> parts{{"clips", 0}, {"play", 0}, {"thumbs", 0}};
+  for (const ClipPage& page : model.clips)
+    for (auto& [folder, ext] : {std::pair{"clips", ".html"}, std::pair{"play", ".js"}, std::pair{"thumbs", ".svg"}}) {
+      std::error_code ec;
+      const std::uintmax_t n = fs::file_size(out / folder / (page.slug + ext), ec);
+      if (!ec) parts[folder] += n;
+    }
+  return parts;
 }
 
 struct PageResult {
@@ -344,10 +349,24 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   WriteReport report;
   const nlohmann::json state = tally(model, results, report);
   report.removed = remove_departed(out, previous, state);
-  write_if_changed(out / "data" / "library.js", library_data_js(model));
-  write_if_changed(out / "index.html", library_page_html(model));
-  write_file(state_file, text::json_text(state));
-  report.bytes = folder_bytes(out);
+  const std::string state_text = text::json_text(state);
+  const std::string index_html = library_page_html(model);
+  report.parts = page_bytes(model, out);
+  report.parts["assets"] = embedded::site_css().size() + embedded::library_js().size() + embedded::clip_js().size();
+  report.parts["index.html"] = index_html.size();
+  report.parts["site-state.json"] = state_text.size();
+  // library.js reports its own size: rendered until that size is the one it states (the
+  // digits settle in a step or two).
+  report.parts["data"] = 0;
+  std::string data = library_data_js(model, report.parts);
+  for (int i = 0; i < 4 && data.size() != report.parts["data"]; ++i) {
+    report.parts["data"] = data.size();
+    data = library_data_js(model, report.parts);
+  }
+  write_if_changed(out / "data" / "library.js", data);
+  write_if_changed(out / "index.html", index_html);
+  write_file(state_file, state_text);
+  for (const auto& [part, bytes] : report.parts) report.bytes += bytes;
   return report;
 }
 

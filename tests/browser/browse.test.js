@@ -56,7 +56,7 @@ async function visit(browser, url, errors) {
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-let browser, site, siteMoved, clips, summary, clipDetail;
+let browser, site, siteMoved, clips, summary, clipDetail, siteBytes;
 const fileUrl = (dir, rel) => "file://" + path.join(dir, rel);
 
 test("library page lists every indexed clip; per-type counts match query --summary", async () => {
@@ -83,6 +83,13 @@ test("library page lists every indexed clip; per-type counts match query --summa
   assert.ok(lastPath.length > 0);
   const chartPanels = await page.$$eval("#chart .panel", (ps) => ps.length);
   assert.equal(chartPanels, Object.keys(expected).length);
+  // The footer: the bytes browse --json reported, per clip and by part.
+  const [footerBytes, footerText] = await page.$eval("#site-bytes", (e) => [Number(e.dataset.bytes), e.textContent]);
+  assert.equal(footerBytes, siteBytes.bytes);
+  const kb = (n) => (n / 1000).toFixed(1) + " KB";
+  assert.ok(footerText.includes(`${kb(siteBytes.bytes / clips.length)} per clip`), footerText);
+  assert.ok(footerText.includes(`playback ${kb(siteBytes.parts.play / clips.length)}`), footerText);
+  assert.equal(siteBytes.bytes_per_clip, Math.floor(siteBytes.bytes / clips.length));
   const failures = await page.$$eval("#failures .failure", (fs) => fs.length);
   assert.equal(failures, json(["query", "--failures", "--db", db]).length);
   assert.deepEqual(errors, []);
@@ -112,15 +119,55 @@ test("type filter shows only that type; description search finds what query --se
   await page.close();
 });
 
-async function checkClipPage(base, errors, expectPlayer) {
-  const page = await visit(browser, base + "/clips/" + clipDetail.slug + ".html", errors);
-  const strips = await page.$$eval(".strip", (ss) => ss.map((s) => [s.dataset.method, Number(s.dataset.k), s.querySelectorAll("g.pose").length]));
+// The key-pose strips, drawn by clip.js on canvases from the page's packed poses: exactly K
+// figures per method, labelled with the file frame and time of each key frame; one camera (the
+// player's); each figure on the floor line; a strip wider than the page draws only the figures
+// in view, and the last ones when scrolled to the end.
+async function checkStrips(page) {
+  const strips = await page.$$eval(".strip", (ss) => ss.map((s) => ({
+    method: s.dataset.method, k: Number(s.dataset.k), figures: Number(s.dataset.figures), labels: s.dataset.labels.split("|") })));
   assert.equal(strips.length, clipDetail.methods.length);
-  for (const [method, k, figures] of strips) {
+  const fps = clipDetail.fps;
+  for (const { method, k, figures, labels } of strips) {
     const m = clipDetail.methods.find((x) => x.method === method);
     assert.equal(k, m.k, method);
     assert.equal(figures, m.k, `${method}: ${figures} stick figures, K = ${m.k}`);
+    assert.deepEqual(labels, m.keyframes_in_file.map((f) => `${f} · ${(f / fps).toFixed(2)} s`), method);
   }
+  const camera = await page.evaluate(() => window.MKF_POSES.camera);
+  const playerCamera = await page.$eval("#player", (p) => [Number(p.dataset.camAx), Number(p.dataset.camAz)]);
+  assert.deepEqual(camera.map((v) => v.toFixed(4)), playerCamera.map((v) => v.toFixed(4)), "one camera");
+  // Floor line and figure: under the first figure, the canvas row of the floor is grey (#ccc)
+  // and the cell above it holds the figure (opaque pixels that are not the floor's).
+  const pixels = await page.$eval(".strip canvas", (c) => {
+    const ctx = c.getContext("2d"), dpr = c.width / c.clientWidth;
+    const floor = ctx.getImageData(Math.round(18 * dpr), Math.round(96 * dpr), 1, 1).data;
+    const cell = ctx.getImageData(Math.round(10 * dpr), 0, Math.round(96 * dpr), Math.round(90 * dpr)).data;
+    let coloured = 0;
+    for (let i = 0; i < cell.length; i += 4) if (cell[i + 3] > 200 && cell[i] !== 204) coloured++;
+    return { floor: Array.from(floor), coloured };
+  });
+  // #ccc, half covered (a 1 px line on a pixel edge): the colour within rounding, some alpha.
+  assert.ok(pixels.floor.slice(0, 3).every((v) => Math.abs(v - 204) <= 2) && pixels.floor[3] > 0,
+            `floor line under the first figure: ${pixels.floor}`);
+  assert.ok(pixels.coloured > 20, `the first figure is drawn (${pixels.coloured} coloured pixels)`);
+  const longest = strips.reduce((a, b) => (b.figures > a.figures ? b : a));
+  const drawn = await page.evaluate((method) => new Promise((resolve) => {
+    const strip = document.querySelector(`.strip[data-method="${method}"]`), view = strip.querySelector(".strip-view");
+    const before = strip.dataset.drawn;
+    view.scrollLeft = view.scrollWidth;
+    view.dispatchEvent(new Event("scroll"));
+    requestAnimationFrame(() => requestAnimationFrame(() => resolve([before, strip.dataset.drawn, view.scrollWidth > view.clientWidth])));
+  }), longest.method);
+  const [lo0, hi0] = drawn[0].split("-").map(Number), [, hi1] = drawn[1].split("-").map(Number);
+  assert.equal(lo0, 0, "the strip starts at its first figure");
+  assert.equal(hi1, longest.figures - 1, "scrolled to the end, the last figure is drawn");
+  if (drawn[2]) assert.ok(hi0 < longest.figures - 1, `only the figures in view are drawn (${drawn[0]} of ${longest.figures})`);
+}
+
+async function checkClipPage(base, errors, expectPlayer) {
+  const page = await visit(browser, base + "/clips/" + clipDetail.slug + ".html", errors);
+  await checkStrips(page);
   assert.ok((await page.$$("svg.curve circle.candidate")).length > 0, "curve with candidates");
   assert.equal((await page.$("#stage")) !== null, expectPlayer);
   assert.equal((await page.$("#no-playback")) !== null, !expectPlayer);
@@ -281,6 +328,7 @@ test("a source file changed since indexing is flagged, and not played", async ()
     assert.equal(report.pages, clips.length);
     const again = JSON.parse(mocapkf(["browse", "--db", db, "--out", site, "--json"]));
     assert.equal(again.written, 0, "a re-run rewrites no unchanged page");
+    siteBytes = again;
     const lib = fs.readFileSync(path.join(site, "data", "library.js"), "utf8");
     const data = JSON.parse(lib.replace(/^window\.MKF_LIBRARY = /, "").replace(/;\s*$/, ""));
     clipDetail.slug = data.clips.find((r) => r[6] === target.path)[0];

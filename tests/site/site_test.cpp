@@ -192,9 +192,41 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_NE(html.find("budget/cubic"), std::string::npos);
   for (const auto& m : model.clips[0].detail.clip.methods)  // the export commands include the glTF file
     EXPECT_NE(html.find("--gltf clip-" + m.method + ".glb"), std::string::npos) << m.method;
-  std::size_t poses = 0;  // one strip per method, one figure per key
-  for (const auto& m : model.clips[0].detail.clip.methods) poses += static_cast<std::size_t>(m.metrics.k);
-  EXPECT_EQ(count_of(html, "class=\"pose\""), poses);
+  // One strip per method holding its key frames; the poses once for the page, packed as the
+  // index packs them, so they decode to the stored poses exactly.
+  for (const auto& m : model.clips[0].detail.clip.methods) {
+    std::string frames;
+    for (int f : m.frames) {
+      if (!frames.empty()) frames += ' ';
+      frames += std::to_string(f);
+    }
+    EXPECT_NE(html.find("data-method=\"" + m.method + "\" data-k=\"" + std::to_string(m.metrics.k) +
+                        "\" data-colour=\"" + report::method_colour(m.method) + "\" data-frames=\"" + frames + "\""),
+              std::string::npos)
+        << m.method;
+  }
+  EXPECT_EQ(count_of(html, "window.MKF_POSES = "), 1u);
+  const std::size_t poses_at = html.find("\"poses\":\"") + 9;
+  const analysis::ClipAssets& assets = *model.clips[0].assets;
+  EXPECT_EQ(analysis::unpack_poses(analysis::decode_base64(html.substr(poses_at, html.find('"', poses_at) - poses_at)),
+                                   assets.pose_frames.size(), assets.parents),
+            assets.poses);
+  // Where the bytes go: every part is the size of its files on disk, and they add up.
+  auto size_of = [&](const std::filesystem::path& rel) { return std::filesystem::file_size(out / rel); };
+  const std::string slug = model.clips[0].slug;
+  EXPECT_EQ(first.parts.at("clips"), size_of("clips/" + slug + ".html"));
+  EXPECT_EQ(first.parts.at("play"), size_of("play/" + slug + ".js"));
+  EXPECT_EQ(first.parts.at("thumbs"), size_of("thumbs/" + slug + ".svg"));
+  EXPECT_EQ(first.parts.at("data"), size_of("data/library.js"));  // it states its own size
+  EXPECT_EQ(first.parts.at("index.html"), size_of("index.html"));
+  EXPECT_EQ(first.parts.at("site-state.json"), size_of("site-state.json"));
+  EXPECT_EQ(first.parts.at("assets"),
+            size_of("assets/site.css") + size_of("assets/library.js") + size_of("assets/clip.js"));
+  std::uintmax_t sum = 0;
+  for (const auto& [part, bytes] : first.parts) sum += bytes;
+  EXPECT_EQ(first.bytes, sum);
+  EXPECT_NE(testing::read_file(out / "data" / "library.js").find("\"data\":" + std::to_string(first.parts.at("data"))),
+            std::string::npos);
   EXPECT_EQ(first.rendered, 1);
   const site::WriteReport second = site::write_site(model, out, {});
   EXPECT_EQ(second.rendered, 0);  // decided from the inputs: nothing drawn

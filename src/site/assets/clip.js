@@ -3,6 +3,7 @@
 (function () {
   "use strict";
   window.MKF_UNPACK = unpack;  // for the browser test
+  if (window.MKF_POSES) drawStrips(window.MKF_POSES);
   var root = document.getElementById("player");
   if (!root || !root.getAttribute("data-play")) return;
   var script = document.createElement("script");
@@ -16,10 +17,113 @@
   };
   document.head.appendChild(script);
 
-  // The inverse of site::pack_positions (src/site/playback.hpp): `count` values in rows of
+  // The key poses of MKF_POSES (analysis::pack_poses: bone vectors, each coordinate's series in
+  // turn, linear prediction) as joint positions, one Int32Array row of 3J values per pose.
+  function decodePoses(D) {
+    var J = D.parents.length, W = 3 * J, P = D.frames.length;
+    var v = unpack(D.poses, P * W, 1, null, true), order = [], depth = [];
+    for (var j = 0; j < J; j++) {  // parents before children, as pack_poses orders them
+      var d = 0, p = D.parents[j];
+      while (p >= 0 && d <= J) { p = D.parents[p]; d++; }
+      depth.push(d);
+      order.push(j);
+    }
+    order.sort(function (a, b) { return depth[a] - depth[b] || a - b; });
+    var poses = [];
+    for (var k = 0; k < P; k++) {
+      var row = new Int32Array(W);
+      order.forEach(function (j) {
+        var parent = D.parents[j];
+        for (var c = 0; c < 3; c++) row[3 * j + c] = v[(3 * j + c) * P + k] + (parent >= 0 ? row[3 * parent + c] : 0);
+      });
+      poses.push(row);
+    }
+    return poses;
+  }
+
+  // Each .strip: exactly its method's key poses (data-frames, analysed frames), labelled with
+  // the file frame and time, drawn as in report::key_poses_svg: one camera and one floor (the
+  // lowest point of any pose of the clip) for every strip, each figure centred on its root. A
+  // long strip scrolls as a timeline; only the figures in view are drawn.
+  function drawStrips(D) {
+    var poses = decodePoses(D), J = D.parents.length, U = D.units_per_height, index = {};
+    D.frames.forEach(function (f, i) { index[f] = i; });
+    var floor = Infinity, top = -Infinity;
+    poses.forEach(function (row) {
+      for (var j = 0; j < J; j++) { floor = Math.min(floor, row[3 * j + 1]); top = Math.max(top, row[3 * j + 1]); }
+    });
+    var cell = 96, labelH = 30, margin = 10, scale = cell * 0.85 / Math.max(U, top - floor);
+    var ax = D.camera[0], az = D.camera[1], dpr = window.devicePixelRatio || 1;
+    document.querySelectorAll(".strip").forEach(function (strip) {
+      var figures = [];
+      (strip.getAttribute("data-frames") || "").split(" ").forEach(function (t) {
+        if (t === "" || !(Number(t) in index)) return;
+        var fileFrame = Number(t) + D.first_frame;
+        figures.push({ pose: poses[index[Number(t)]], label: fileFrame + " · " + (fileFrame / D.fps).toFixed(2) + " s" });
+      });
+      strip.setAttribute("data-labels", figures.map(function (f) { return f.label; }).join("|"));  // for tests
+      strip.setAttribute("data-figures", String(figures.length));
+      var view = strip.querySelector(".strip-view"), track = strip.querySelector(".track");
+      var canvas = strip.querySelector("canvas"), colour = strip.getAttribute("data-colour") || "#333";
+      var fullW = figures.length * cell + 2 * margin, fullH = cell + labelH;
+      track.style.width = fullW + "px";
+      track.style.height = fullH + "px";
+      function draw() {
+        var w = Math.min(fullW, view.clientWidth || fullW), left = Math.min(view.scrollLeft, fullW - w);
+        if (canvas.width !== Math.round(w * dpr)) {
+          canvas.width = Math.round(w * dpr);
+          canvas.height = Math.round(fullH * dpr);
+          canvas.style.width = w + "px";
+          canvas.style.height = fullH + "px";
+        }
+        var ctx = canvas.getContext("2d");
+        ctx.setTransform(dpr, 0, 0, dpr, -left * dpr, 0);
+        ctx.clearRect(left, 0, w, fullH);
+        var first = Math.max(0, Math.floor((left - margin) / cell)), last = Math.min(figures.length - 1, Math.floor((left + w - margin) / cell));
+        ctx.font = "11px system-ui, sans-serif";
+        ctx.textAlign = "center";
+        ctx.lineCap = "round";
+        for (var i = first; i <= last; i++) {
+          var row = figures[i].pose, ox = margin + i * cell + cell / 2, oy = cell;
+          var cx = ax * row[0] + az * row[2];
+          ctx.strokeStyle = "#ccc";
+          ctx.lineWidth = 1;
+          ctx.beginPath();
+          ctx.moveTo(ox - cell / 2 + 6, oy);
+          ctx.lineTo(ox + cell / 2 - 6, oy);
+          ctx.stroke();
+          ctx.strokeStyle = colour;
+          ctx.lineWidth = Math.max(1, cell / 60);
+          ctx.beginPath();
+          for (var j = 0; j < J; j++) {
+            var p = D.parents[j];
+            if (p < 0) continue;
+            ctx.moveTo(ox + (ax * row[3 * p] + az * row[3 * p + 2] - cx) * scale, oy - (row[3 * p + 1] - floor) * scale);
+            ctx.lineTo(ox + (ax * row[3 * j] + az * row[3 * j + 2] - cx) * scale, oy - (row[3 * j + 1] - floor) * scale);
+          }
+          ctx.stroke();
+          ctx.fillStyle = "#444";
+          ctx.fillText(figures[i].label, ox, oy + 17);
+        }
+        strip.setAttribute("data-drawn", figures.length ? first + "-" + last : "");
+      }
+      var pending = false;
+      function redraw() {
+        if (pending) return;
+        pending = true;
+        window.requestAnimationFrame(function () { pending = false; draw(); });
+      }
+      view.addEventListener("scroll", redraw);
+      window.addEventListener("resize", redraw);
+      draw();
+    });
+  }
+
+  // The inverse of analysis::pack_positions (src/analysis/pack.hpp): `count` values in rows of
   // `width`, each predicted from the two rows before it (minus `reference`, when given), the
-  // zigzag residuals bit-packed in blocks of 16 behind a 5-bit width.
-  function unpack(b64, count, width, reference) {
+  // zigzag residuals bit-packed in blocks of 16 behind a 5-bit width. `wide`: values are not
+  // int16 (bone vectors), so they come back as an Int32Array.
+  function unpack(b64, count, width, reference, wide) {
     var bin = atob(b64), at = 0, buffer = 0, filled = 0, x = new Int32Array(count);
     function get(bits) {
       while (filled < bits) {
@@ -39,6 +143,7 @@
         x[i] = r + (i < width ? 0 : i < 2 * width ? x[i - width] : 2 * x[i - width] - x[i - 2 * width]);
       }
     }
+    if (wide) return x;
     var out = new Int16Array(count);
     for (var k = 0; k < count; k++) out[k] = x[k] + (reference ? reference[k] : 0);
     return out;
@@ -48,9 +153,14 @@
   // own interpolation, and the same keys rebuilt with the other one (linear ↔ cubic).
   function decode(P) {
     var W = 3 * P.parents.length, N = P.frames;
-    var original = unpack(P.original, N * W, W), rebuilt = {}, other = {};
-    for (var m in P.rebuilt) rebuilt[m] = unpack(P.rebuilt[m], N * W, W, original);
-    for (var o in P.other || {}) other[o] = unpack(P.other[o], N * W, W, original);
+    var original = unpack(P.original, N * W, W), rebuilt = {}, other = {}, refs = P.refs || {};
+    // Each stream alone, or against the original or (the other curve) the method's own rebuild.
+    function reference(kind, m) {
+      var r = (refs[kind] || {})[m] || "original";
+      return r === "none" ? null : r === "rebuilt" ? rebuilt[m] : original;
+    }
+    for (var m in P.rebuilt) rebuilt[m] = unpack(P.rebuilt[m], N * W, W, reference("rebuilt", m));
+    for (var o in P.other || {}) other[o] = unpack(P.other[o], N * W, W, reference("other", o));
     return { original: original, rebuilt: rebuilt, other: other };
   }
 

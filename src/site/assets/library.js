@@ -249,6 +249,23 @@
     failures.appendChild(el("div", { "class": "failure" }, f.error.indexOf(f.path) === 0 ? f.error : f.path + ": " + f.error));
   });
 
+  // ---- Footer: the site's bytes per clip and where they go -------------------------------------
+  var bytes = L.bytes || {}, names = { clips: "clip pages", play: "playback", thumbs: "thumbnails", data: "library data",
+                                       assets: "scripts and style", "index.html": "this page", "site-state.json": "re-run state" };
+  var total = 0, parts = [];
+  for (var part in bytes) total += bytes[part];
+  function kb(n) { return (n / 1000).toFixed(1) + " KB"; }
+  var perClip = Math.max(1, clips.length);
+  Object.keys(bytes).sort(function (a, b) { return bytes[b] - bytes[a]; }).forEach(function (part) {
+    parts.push((names[part] || part) + " " + kb(bytes[part] / perClip));
+  });
+  var footer = document.getElementById("site-bytes");
+  if (footer && total > 0) {
+    footer.textContent = "This site: " + (total / 1e6).toFixed(1) + " MB, " + kb(total / perClip) + " per clip (" +
+        parts.join(", ") + ").";
+    footer.setAttribute("data-bytes", String(total));
+  }
+
   drawChart();
   drawTable();
   update();
