@@ -1,6 +1,8 @@
 #include "site/playback.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -8,6 +10,7 @@
 
 #include "analysis/analyse.hpp"
 #include "analysis/pack.hpp"
+#include "eval/interpolator.hpp"
 #include "eval/reconstruct.hpp"
 #include "motion/fk.hpp"
 #include "source/reopen.hpp"
@@ -32,6 +35,54 @@ void sample_positions(const motion::Skeleton& skeleton, const motion::ChannelMat
       out.push_back(q((p(2, j) - oz) / unit));
     }
   }
+}
+
+// Rows 0, step, 2·step, ... of the clip rebuilt from `keys`: the values eval::reconstruct gives at
+// those rows (the same Interpolator, segment by segment), without rebuilding the rows the player
+// never shows. `shared`: the clip's KeyValues for this interpolation, made once for every method.
+motion::ChannelMatrix sampled_rebuild(const motion::Clip& clip, const std::vector<int>& keys, int step,
+                                      const eval::KeyValues& shared) {
+  const int frames = clip.frames();
+  if (keys.empty() || keys.front() != 0 || keys.back() != frames - 1 || !std::is_sorted(keys.begin(), keys.end())) {
+    // Not keys reconstruct() accepts: let it say why.
+    const motion::ChannelMatrix all = eval::reconstruct(clip, keys, shared.interpolation, &shared);
+    motion::ChannelMatrix out((all.rows() + step - 1) / step, all.cols());
+    for (Eigen::Index i = 0; i < out.rows(); ++i) out.row(i) = all.row(i * step);
+    return out;
+  }
+  eval::Interpolator interpolator(clip, shared.interpolation, &shared);
+  const motion::ChannelMatrix& unwrapped = interpolator.unwrapped();
+  motion::ChannelMatrix out((frames + step - 1) / step, unwrapped.cols());
+  std::size_t k = 0;                  // keys[k] ≤ t < keys[k + 1] (or t is the last key)
+  std::size_t segment = keys.size();  // the segment the interpolator holds
+  for (Eigen::Index i = 0; i < out.rows(); ++i) {
+    const int t = static_cast<int>(i) * step;
+    while (k + 1 < keys.size() && keys[k + 1] <= t) ++k;
+    if (keys[k] == t) {
+      out.row(i) = unwrapped.row(t);
+      continue;
+    }
+    if (segment != k) interpolator.set_segment(keys[k], keys[k + 1]), segment = k;
+    interpolator.frame(t, out.row(i).data());
+  }
+  return out;
+}
+
+// About the bits pack_positions spends on `values` (minus `reference`, when given): the sum
+// of its linear-prediction residuals' bit widths, so that a reference is chosen without packing
+// each candidate.
+std::uint64_t residual_bits(const std::vector<std::int16_t>& values, std::size_t width,
+                            const std::vector<std::int16_t>* reference) {
+  auto at = [&](std::size_t i) { return std::int64_t{values[i]} - (reference ? (*reference)[i] : 0); };
+  std::uint64_t bits = 0;
+  // Every fourth row from the third on (each predicted from the two rows before it): an
+  // estimate, a quarter of the work.
+  for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width)
+    for (std::size_t i = row; i < row + width; ++i) {
+      const std::int64_t r = at(i) - (2 * at(i - width) - at(i - 2 * width));
+      bits += static_cast<std::uint64_t>(std::bit_width(static_cast<std::uint64_t>(r < 0 ? -2 * r - 1 : 2 * r)));
+    }
+  return bits;
 }
 
 }  // namespace
@@ -82,6 +133,7 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   text.append(",\"original\":\"").append(pack_positions(original, width)).append("\"");
   json interps = json::object(), other_interps = json::object(),
        refs = {{"rebuilt", json::object()}, {"other", json::object()}};
+  std::array<std::optional<eval::KeyValues>, 4> key_values;       // per interpolation, shared by the methods
   std::map<std::string, std::vector<std::int16_t>> own_rebuilds;  // the "other" streams may be coded against them
   // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...},
   // each coded alone or as its difference from the original (or, for the other curve, from the
@@ -92,19 +144,26 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
     for (const db::MethodStats& m : d.clip.methods) {
       const std::optional<eval::Interpolation> interp = interpolation_of(m);
       if (!interp) continue;
+      std::optional<eval::KeyValues>& values = key_values[static_cast<std::size_t>(*interp)];
+      if (!values) values.emplace(clip, *interp);
       std::vector<std::int16_t> positions;
-      sample_positions(clip.skeleton, eval::reconstruct(clip, m.frames, *interp), step, unit, ox, oz, positions);
-      std::string best = pack_positions(positions, width, &original), ref = "original";
+      sample_positions(clip.skeleton, sampled_rebuild(clip, m.frames, step, *values), 1, unit, ox, oz, positions);
+      const std::vector<std::int16_t>* best = &original;
+      std::string ref = "original";
+      std::uint64_t best_bits = residual_bits(positions, width, best);
       auto consider = [&](const std::vector<std::int16_t>* reference, const char* label) {
-        std::string packed = pack_positions(positions, width, reference);
-        if (packed.size() < best.size()) best = std::move(packed), ref = label;
+        if (const std::uint64_t bits = residual_bits(positions, width, reference); bits < best_bits)
+          best_bits = bits, best = reference, ref = label;
       };
       consider(nullptr, "none");
       const auto own = own_rebuilds.find(m.method);
       if (own != own_rebuilds.end()) consider(&own->second, "rebuilt");
       refs[name][m.method] = ref;
       if (!first) text += ',';
-      text.append(text::json_text(json(m.method))).append(":\"").append(best).append("\"");
+      text.append(text::json_text(json(m.method)))
+          .append(":\"")
+          .append(pack_positions(positions, width, best))
+          .append("\"");
       first = false;
       if (std::string_view(name) == "rebuilt") own_rebuilds[m.method] = std::move(positions);
     }

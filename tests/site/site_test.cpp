@@ -1,6 +1,9 @@
 // The browse data path: what index time stores for browsing (clip_assets), how it is read back,
 // the shared drawing's camera, and the site writer's incremental re-runs.
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -13,6 +16,7 @@
 #include "db/writer.hpp"
 #include "eval/reconstruct.hpp"
 #include "io/load.hpp"
+#include "motion/fk.hpp"
 #include "report/svg.hpp"
 #include "site/pages.hpp"
 #include "site/playback.hpp"
@@ -270,15 +274,49 @@ TEST_F(SiteFromIndex, ThePlayerHoldsEachMethodsOwnRebuildAndTheOtherCurveAtTheSa
   const int step = play["step"].get<int>();
   const std::vector<std::int16_t> original =
       site::unpack_positions(play["original"].get<std::string>(), frames * width, width);
+  // What every stream must hold: the FK positions of every step-th row, quantised as the poses
+  // are (height / 1000, horizontally from the first frame's root), of the motion that
+  // eval::reconstruct rebuilds from all frames.
+  const source::Reopened reopened = source::reopen(page.detail, {{}, page.source, page.asf, page.source_state});
+  const motion::Clip& clip = reopened.analysed;
+  const double unit = motion::skeleton_height(clip.skeleton) / analysis::kPoseUnitsPerHeight;
+  motion::ForwardKinematics fk(clip.skeleton);
+  motion::FramePositions p(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
+  fk.frame(clip.values.row(0).data(), p);
+  const double ox = p(0, 0), oz = p(2, 0);
+  auto expected_positions = [&](const motion::ChannelMatrix& values) {
+    std::vector<std::int16_t> out;
+    auto q = [](double v) { return static_cast<std::int16_t>(std::clamp(std::round(v), -32767.0, 32767.0)); };
+    for (Eigen::Index t = 0; t < values.rows(); t += step) {
+      fk.frame(values.row(t).data(), p);
+      for (Eigen::Index j = 0; j < p.cols(); ++j)
+        out.insert(out.end(), {q((p(0, j) - ox) / unit), q(p(1, j) / unit), q((p(2, j) - oz) / unit)});
+    }
+    return out;
+  };
+  EXPECT_EQ(original, expected_positions(clip.values));
+  // Each rebuild is coded alone, against the original or against the method's own rebuild.
+  std::map<std::string, std::vector<std::int16_t>> own_rebuilds;
+  auto decoded = [&](const char* kind, const std::string& method) {
+    const std::string ref = play["refs"][kind][method].get<std::string>();
+    const std::vector<std::int16_t>* reference = ref == "none"      ? nullptr
+                                                 : ref == "rebuilt" ? &own_rebuilds.at(method)
+                                                                    : &original;
+    EXPECT_TRUE(ref == "none" || ref == "original" || (ref == "rebuilt" && std::string(kind) == "other")) << ref;
+    return site::unpack_positions(play[kind][method].get<std::string>(), frames * width, width, reference);
+  };
   ASSERT_FALSE(page.detail.clip.methods.empty());
   for (const db::MethodStats& m : page.detail.clip.methods) {
-    const std::string own(eval::to_string(source::stored_interpolation(m)));
+    const eval::Interpolation own_interp = source::stored_interpolation(m);
+    const std::string own(eval::to_string(own_interp));
     EXPECT_EQ(play["interp"][m.method], own) << m.method;
     EXPECT_EQ(play["other_interp"][m.method], own == "cubic" ? "linear" : "cubic") << m.method;
-    const auto rebuilt =
-        site::unpack_positions(play["rebuilt"][m.method].get<std::string>(), frames * width, width, &original);
-    const auto other =
-        site::unpack_positions(play["other"][m.method].get<std::string>(), frames * width, width, &original);
+    const auto rebuilt = own_rebuilds[m.method] = decoded("rebuilt", m.method);
+    const auto other = decoded("other", m.method);
+    EXPECT_EQ(rebuilt, expected_positions(eval::reconstruct(clip, m.frames, own_interp))) << m.method;
+    EXPECT_EQ(other, expected_positions(eval::reconstruct(
+                         clip, m.frames, own == "cubic" ? eval::Interpolation::Linear : eval::Interpolation::Cubic)))
+        << m.method;
     // Both curves pass through the keys: at a key frame that is sampled, both are the original.
     int sampled_keys = 0;
     for (int k : m.frames) {
