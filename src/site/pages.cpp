@@ -324,7 +324,7 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   return h.str();
 }
 
-std::string library_data_js(const SiteModel& model, const std::map<std::string, std::uintmax_t>& parts) {
+std::string library_data_js(const SiteModel& model) {
   using nlohmann::json;
   json lib;
   lib["db"] = model.db_path.string();
@@ -379,8 +379,11 @@ std::string library_data_js(const SiteModel& model, const std::map<std::string, 
   json failures = json::array();
   for (const db::FailureRow& f : model.failures) failures.push_back({{"path", f.path}, {"error", f.error}});
   lib["failures"] = failures;
-  lib["bytes"] = parts;
   return "window.MKF_LIBRARY = " + text::json_text(lib) + ";\n";
+}
+
+std::string site_bytes_js(const std::map<std::string, std::uintmax_t>& parts) {
+  return "window.MKF_BYTES = " + text::json_text(nlohmann::json(parts)) + ";\n";
 }
 
 std::string library_page_html(const SiteModel& model) {
@@ -405,7 +408,8 @@ std::string library_page_html(const SiteModel& model) {
        "--search</code> finds.</p></section>\n"
     << "<section><h2>Failures</h2><div id=\"failures\"></div></section>\n</main>\n"
     << "<footer class=\"note site-bytes\" id=\"site-bytes\"></footer>\n"
-    << "<script src=\"data/library.js\"></script>\n<script src=\"assets/library.js\"></script>\n</body>\n</html>\n";
+    << "<script src=\"data/library.js\"></script>\n<script src=\"data/bytes.js\"></script>\n"
+    << "<script src=\"assets/library.js\"></script>\n</body>\n</html>\n";
   return h.str();
 }
 

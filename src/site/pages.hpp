@@ -19,9 +19,11 @@ report::Camera clip_camera(const ClipPage& page);
 std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note);
 // thumbs/<slug>.svg: a few of the paper's (or the first) method's key poses, small.
 std::string thumbnail_svg(const ClipPage& page, const SiteModel& model);
-// data/library.js: every clip row, the summary and the failures, as `window.MKF_LIBRARY = {...}`,
-// and `parts`, the site's bytes by part (WriteReport::parts) for the page's footer.
-std::string library_data_js(const SiteModel& model, const std::map<std::string, std::uintmax_t>& parts = {});
+// data/library.js: every clip row, the summary and the failures, as `window.MKF_LIBRARY = {...}`.
+std::string library_data_js(const SiteModel& model);
+// data/bytes.js: the site's bytes by part (WriteReport::parts), as `window.MKF_BYTES = {...}`, for
+// the library page's footer. A file of its own, so library.js depends on the index alone.
+std::string site_bytes_js(const std::map<std::string, std::uintmax_t>& parts);
 // index.html
 std::string library_page_html(const SiteModel& model);
 

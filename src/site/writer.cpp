@@ -315,7 +315,7 @@ std::string folder_refusal(const SiteModel& model, const fs::path& out, bool for
   if (!force)
     return out.string() + " holds files that are not a mocapkf site (it has no " + kStateFile +
            "); choose another folder, or pass --force to write the site beside them";
-  std::vector<fs::path> ours = {out / "index.html", out / "data" / "library.js"};
+  std::vector<fs::path> ours = {out / "index.html", out / "data" / "library.js", out / "data" / "bytes.js"};
   for (const char* asset : {"site.css", "library.js", "clip.js"}) ours.push_back(out / "assets" / asset);
   for (const ClipPage& page : model.clips) {
     ours.push_back(out / "clips" / (page.slug + ".html"));
@@ -355,15 +355,17 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   report.parts["assets"] = embedded::site_css().size() + embedded::library_js().size() + embedded::clip_js().size();
   report.parts["index.html"] = index_html.size();
   report.parts["site-state.json"] = state_text.size();
-  // library.js reports its own size: rendered until that size is the one it states (the
-  // digits settle in a step or two).
-  report.parts["data"] = 0;
-  std::string data = library_data_js(model, report.parts);
-  for (int i = 0; i < 4 && data.size() != report.parts["data"]; ++i) {
-    report.parts["data"] = data.size();
-    data = library_data_js(model, report.parts);
+  const std::string data = library_data_js(model);
+  // bytes.js counts itself in "data": rendered until the size it states is its own and
+  // library.js's (the digits settle in a step or two).
+  report.parts["data"] = data.size();
+  std::string bytes = site_bytes_js(report.parts);
+  for (int i = 0; i < 4 && data.size() + bytes.size() != report.parts["data"]; ++i) {
+    report.parts["data"] = data.size() + bytes.size();
+    bytes = site_bytes_js(report.parts);
   }
   write_if_changed(out / "data" / "library.js", data);
+  write_if_changed(out / "data" / "bytes.js", bytes);
   write_if_changed(out / "index.html", index_html);
   write_file(state_file, state_text);
   for (const auto& [part, bytes] : report.parts) report.bytes += bytes;

@@ -33,6 +33,7 @@ function scaledSite(site, dir, n) {
   fs.mkdirSync(path.join(dir, "data"), { recursive: true });
   fs.cpSync(path.join(site, "assets"), path.join(dir, "assets"), { recursive: true });
   fs.copyFileSync(path.join(site, "index.html"), path.join(dir, "index.html"));
+  fs.copyFileSync(path.join(site, "data", "bytes.js"), path.join(dir, "data", "bytes.js"));  // the footer's (the site's own)
   for (const sub of ["thumbs", "clips", "play"])
     if (fs.existsSync(path.join(site, sub))) fs.symlinkSync(path.resolve(site, sub), path.join(dir, sub));
   fs.writeFileSync(path.join(dir, "data", "library.js"), PREFIX + JSON.stringify({ ...lib, clips: rows }) + ";\n");

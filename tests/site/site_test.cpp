@@ -221,7 +221,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_EQ(first.parts.at("clips"), size_of("clips/" + slug + ".html"));
   EXPECT_EQ(first.parts.at("play"), size_of("play/" + slug + ".js"));
   EXPECT_EQ(first.parts.at("thumbs"), size_of("thumbs/" + slug + ".svg"));
-  EXPECT_EQ(first.parts.at("data"), size_of("data/library.js"));  // it states its own size
+  EXPECT_EQ(first.parts.at("data"), size_of("data/library.js") + size_of("data/bytes.js"));  // it counts itself
   EXPECT_EQ(first.parts.at("index.html"), size_of("index.html"));
   EXPECT_EQ(first.parts.at("site-state.json"), size_of("site-state.json"));
   EXPECT_EQ(first.parts.at("assets"),
@@ -229,7 +229,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   std::uintmax_t sum = 0;
   for (const auto& [part, bytes] : first.parts) sum += bytes;
   EXPECT_EQ(first.bytes, sum);
-  EXPECT_NE(testing::read_file(out / "data" / "library.js").find("\"data\":" + std::to_string(first.parts.at("data"))),
+  EXPECT_NE(testing::read_file(out / "data" / "bytes.js").find("\"data\":" + std::to_string(first.parts.at("data"))),
             std::string::npos);
   EXPECT_EQ(first.rendered, 1);
   const site::WriteReport second = site::write_site(model, out, {});

@@ -250,7 +250,7 @@
   });
 
   // ---- Footer: the site's bytes per clip and where they go -------------------------------------
-  var bytes = L.bytes || {}, names = { clips: "clip pages", play: "playback", thumbs: "thumbnails", data: "library data",
+  var bytes = window.MKF_BYTES || {}, names = { clips: "clip pages", play: "playback", thumbs: "thumbnails", data: "library data",
                                        assets: "scripts and style", "index.html": "this page", "site-state.json": "re-run state" };
   var total = 0, parts = [];
   for (var part in bytes) total += bytes[part];
