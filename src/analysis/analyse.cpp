@@ -48,9 +48,7 @@ std::string params_key(const AnalysisOptions& options) {
   // so an all-linear run keeps the key it had before methods had interpolations of their own.
   const eval::Interpolation run_interpolation = p.interpolation.value_or(eval::Interpolation::Linear);
   key["interp"] = std::string(eval::to_string(run_interpolation));
-  key["lowess_span_fraction"] = options.curve.lowess_span_fraction;
-  key["lowess_min_span"] = options.curve.lowess_min_span;
-  key["keep_tpose"] = options.keep_tpose;
+  AnalysisOptions::keyed_fields(options, [&](auto field) { key[std::string(field.key)] = field.value; });
   nlohmann::json& settings = key["settings"] = nlohmann::json::object();
   for (const std::string& m : methods_selected(options)) {
     settings[m] = keyframes::parameters_json(m, p);

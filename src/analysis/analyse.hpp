@@ -10,6 +10,7 @@
 #include "eval/metrics.hpp"
 #include "features/curve.hpp"
 #include "keyframes/methods.hpp"
+#include "meta/option_field.hpp"
 #include "motion/clip.hpp"
 
 namespace mocapkf::analysis {
@@ -22,6 +23,14 @@ struct AnalysisOptions {
   features::CurveOptions curve;
   bool keep_tpose = false;  // analyse an inserted T-pose frame 0 too
   bool keep_curve = false;  // keep FeatureCurve::distances etc. (plots); else summary only
+
+  // The options params_key holds under their own names, besides the methods, K, the
+  // interpolation and the methods' settings: every curve option, and keep_tpose.
+  template <class O, class F>
+  static constexpr void keyed_fields(O& o, F&& f) {
+    features::CurveOptions::fields(o.curve, f);
+    f(meta::OptionField{"keep_tpose", o.keep_tpose, "analyse an inserted T-pose frame 0 too"});
+  }
 };
 
 struct MethodResult {

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "meta/member_count.hpp"
+#include "meta/option_field.hpp"
 #include "motion/fk.hpp"
 #include "motion/skeleton.hpp"
 
@@ -13,7 +15,16 @@ namespace mocapkf::features {
 struct CurveOptions {
   double lowess_span_fraction = 0.05;  // Lowess span as a share of the clip's frames ...
   int lowess_min_span = 5;             // ... but never fewer frames than this
+
+  // Every member with its name in the params key (analysis::params_key goes through it); a member
+  // missing here does not compile.
+  template <class S, class F>
+  static constexpr void fields(S& s, F&& f) {
+    f(meta::OptionField{"lowess_span_fraction", s.lowess_span_fraction, "Lowess span as a share of the clip"});
+    f(meta::OptionField{"lowess_min_span", s.lowess_min_span, "Lowess span at least, frames"});
+  }
 };
+static_assert(meta::lists_every_member<CurveOptions>(), "CurveOptions::fields must list every member");
 
 struct FeatureCurve {
   Eigen::MatrixXd distances;                    // 9 × T, d1..d9 divided by the skeleton height

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "analysis/analyse.hpp"
@@ -154,6 +155,51 @@ TEST(Analyse, RejectsAnUnknownMethodAndAClipTooShortToAnalyse) {
   EXPECT_THROW(analysis::analyse_clip(daz_run(), options), std::invalid_argument);
   // other/testA.bvh has a single frame.
   EXPECT_THROW(analysis::analyse_clip(io::read_bvh(kData + "/other/testA.bvh"), {}), std::runtime_error);
+}
+
+// The params key of the default options and of non-default curve options, as written before the
+// curve options had a field table: an index written then must not re-analyse its clips.
+TEST(ParamsKey, StaysByteIdenticalForTheDefaultsAndForChangedCurveOptions) {
+  analysis::AnalysisOptions options;
+  EXPECT_EQ(analysis::params_key(options),
+            R"({"interp":"linear","k":null,"keep_tpose":false,"lowess_min_span":5,"lowess_span_fraction":0.05,)"
+            R"("methods":["amplitude","uniform","nearopt","budget"],"revisions":{"budget":2},)"
+            R"("settings":{"amplitude":{"k":null,"min_gap_s":0.05,"s":1.0,"tau":0.5},)"
+            R"("budget":{"budget":1.0,"interp":"cubic"},"nearopt":{"k":null,"position_cost":false},)"
+            R"("uniform":{"k":null}}})");
+  options.curve.lowess_span_fraction = 0.125;
+  options.curve.lowess_min_span = 9;
+  options.keep_tpose = true;
+  options.methods = {"uniform", "optimal"};
+  options.params.k = 12;
+  EXPECT_EQ(analysis::params_key(options),
+            R"({"interp":"linear","k":12,"keep_tpose":true,"lowess_min_span":9,"lowess_span_fraction":0.125,)"
+            R"("methods":["uniform","optimal"],"settings":{"optimal":{"k":12,"max_segment":0},"uniform":{"k":12}}})");
+}
+
+// Every option the table lists reaches the key under its own name, and changing it changes the
+// key (that the table lists every member of CurveOptions is checked when it compiles).
+TEST(ParamsKey, HoldsEveryKeyedOptionUnderItsName) {
+  const analysis::AnalysisOptions defaults;
+  const nlohmann::json key = nlohmann::json::parse(analysis::params_key(defaults));
+  std::vector<std::string> listed;
+  analysis::AnalysisOptions::keyed_fields(defaults, [&](auto field) {
+    const std::string name(field.key);
+    listed.push_back(name);
+    ASSERT_TRUE(key.contains(name)) << name;
+    EXPECT_EQ(key[name], nlohmann::json(field.value)) << name;
+    analysis::AnalysisOptions changed = defaults;
+    analysis::AnalysisOptions::keyed_fields(changed, [&](auto other) {
+      if (other.key != field.key) return;
+      using T = std::remove_cvref_t<decltype(other.value)>;
+      if constexpr (std::is_same_v<T, bool>)
+        other.value = !other.value;
+      else
+        other.value = static_cast<T>(other.value * 2);
+    });
+    EXPECT_NE(nlohmann::json::parse(analysis::params_key(changed))[name], key[name]) << name;
+  });
+  EXPECT_EQ(listed, (std::vector<std::string>{"lowess_span_fraction", "lowess_min_span", "keep_tpose"}));
 }
 
 }  // namespace
