@@ -15,35 +15,15 @@
 #include "io/load.hpp"
 #include "keyframes/exact.hpp"
 #include "keyframes/methods.hpp"
+#include "support/report.hpp"
 
 using namespace mocapkf;
 
 namespace {
 
-struct Prepared {
-  std::string name;
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  double height = 0;
-  features::FeatureCurve curve;  // unused by budget
-  Prepared(std::string n, motion::Clip c) : name(std::move(n)), clip(std::move(c)) {
-    positions = motion::forward_kinematics(clip);
-    height = motion::skeleton_height(clip.skeleton);
-  }
-  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
-};
-
-// CPU time of this (single-threaded) process: on a shared, loaded machine wall time says little.
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+using bench::cpu_seconds;
+using bench::quantile;
+using Prepared = bench::NamedClip;
 
 struct Summary {
   std::vector<double> over_linear[2], over_exact[2];  // per tolerance (1, 0.5)
@@ -97,7 +77,7 @@ int main(int argc, char** argv) {
       const std::string path = argv[arg];
       int first = 0;
       rows(Prepared(path.substr(path.find_last_of('/') + 1),
-                    analysis::analysed_frames(io::load_clip(path), false, first)),
+                    analysis::analysed_frames(io::load_clip(path), false, first), false),
            s);
     }
     const char* names[2] = {"1", "0.5"};

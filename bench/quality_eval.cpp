@@ -33,39 +33,15 @@
 #include "keyframes/hermite_cost.hpp"
 #include "keyframes/methods.hpp"
 #include "keyframes/nearopt.hpp"
+#include "support/report.hpp"
 
 using namespace mocapkf;
 
 namespace {
 
-struct Prepared {
-  std::string name;
-  motion::Clip clip;
-  motion::ClipPositions positions;
-  double height = 0;
-  features::FeatureCurve curve;
-  Prepared(std::string n, motion::Clip c) : name(std::move(n)), clip(std::move(c)) {
-    positions = motion::forward_kinematics(clip);
-    height = motion::skeleton_height(clip.skeleton);
-    curve = features::compute_curve(clip.skeleton, positions, height);
-  }
-  keyframes::SelectionInput input() const { return {clip, positions, curve, height}; }
-  eval::Metrics measure(const std::vector<int>& keys, eval::Interpolation interp = eval::Interpolation::Linear) const {
-    return eval::measure(clip, positions, keys, interp, height);
-  }
-};
-
-// CPU time of this (single-threaded) process: on a shared, loaded machine wall time says little.
-double cpu_seconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const double at = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(at));
-  const auto hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (at - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
+using bench::cpu_seconds;
+using bench::quantile;
+using Prepared = bench::NamedClip;
 
 std::vector<int> run(const char* method, const Prepared& p, keyframes::Params params, double* seconds) {
   const double start = cpu_seconds();
@@ -362,8 +338,8 @@ void cubic_summary(const CubicSummary& s) {
 
 Prepared load(const std::string& path) {
   int first = 0;
-  return Prepared(path.substr(path.find_last_of('/') + 1),
-                  analysis::analysed_frames(io::load_clip(path), false, first));
+  return Prepared(path.substr(path.find_last_of('/') + 1), analysis::analysed_frames(io::load_clip(path), false, first),
+                  true);
 }
 
 // One channel of a clip over frames [first, last]: the original, and the linear and cubic
@@ -473,21 +449,25 @@ int main(int argc, char** argv) {
       BudgetSummary b;
       select_header();
       for (int i = 0; i < n; ++i)
-        select_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), 0, s);
+        select_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i), true),
+                   0, s);
       select_summary(s);
       budget_header();
       for (int i = 0; i < n; ++i)
-        budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), b);
+        budget_rows(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i), true),
+                    b);
       budget_summary(b);
       ChannelSummary c;
       channel_header();
       for (int i = 0; i < n; ++i)
-        channel_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), c);
+        channel_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i), true),
+                    c);
       channel_summary(c);
       CubicSummary q;
       cubic_header();
       for (int i = 0; i < n; ++i)
-        cubic_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i)), q);
+        cubic_row(Prepared("synthetic-" + std::to_string(i), mocapkf::testing::cmu_like_clip(frames, 100 + i), true),
+                  q);
       cubic_summary(q);
       return 0;
     }

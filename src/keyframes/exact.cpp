@@ -48,45 +48,54 @@ std::vector<int> fewest_keys(const SelectionInput& input, eval::Interpolation in
   return keys;
 }
 
-std::vector<int> least_position_error_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
-                                           int max_segment) {
-  const motion::Clip& clip = input.clip;
+namespace {
+
+// What both exact DPs below share: their checks (K ≥ 2; K − 1 segments of at most max_segment
+// frames cover the clip; errors named `who`), and the optimal DP over segments whose cost is
+// Σ frame_cost(t, row) over their inner frames t, `row` the frame rebuilt by `interpolator`.
+template <class FrameCost>
+std::vector<int> least_rebuild_cost_keys(const char* who, const motion::Clip& clip, int k, int max_segment,
+                                         eval::Interpolator& interpolator, FrameCost&& frame_cost) {
   const int frames = clip.frames();
   if (k >= frames) return all_frames(frames);
-  if (k < 2) throw std::invalid_argument("least_position_error_keys: K must be at least 2");
+  if (k < 2) throw std::invalid_argument(std::string(who) + ": K must be at least 2");
   const int longest = std::min(max_segment > 0 ? max_segment : frames - 1, frames - 1);
   if (static_cast<long long>(k - 1) * longest < frames - 1)
-    throw std::invalid_argument("least_position_error_keys: segments of " + std::to_string(longest) +
+    throw std::invalid_argument(std::string(who) + ": segments of " + std::to_string(longest) +
                                 " frames cannot cover the clip with K = " + std::to_string(k));
-  eval::Interpolator interpolator(clip, interpolation);
-  motion::ForwardKinematics fk(clip.skeleton);
-  motion::FramePositions positions(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
   std::vector<double> row(static_cast<std::size_t>(clip.channels()));
-  auto segment_error = [&](int a, int b) {
+  auto segment_cost = [&](int a, int b) {
     interpolator.set_segment(a, b);
     double sum = 0.0;
     for (int t = a + 1; t < b; ++t) {
       interpolator.frame(t, row.data());
-      fk.frame(row.data(), positions);
-      sum += eval::frame_position_error(positions, input.positions.row(t).data()).sum;
+      sum += frame_cost(t, row);
     }
     return sum;
   };
   return least_cost_keys(frames, k, longest, [&](int a, std::vector<double>& cost) {
-    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_error(a, a + static_cast<int>(len));
+    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_cost(a, a + static_cast<int>(len));
   });
+}
+
+}  // namespace
+
+std::vector<int> least_position_error_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
+                                           int max_segment) {
+  const motion::Clip& clip = input.clip;
+  eval::Interpolator interpolator(clip, interpolation);
+  motion::ForwardKinematics fk(clip.skeleton);
+  motion::FramePositions positions(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
+  return least_rebuild_cost_keys("least_position_error_keys", clip, k, max_segment, interpolator,
+                                 [&](int t, const std::vector<double>& row) {
+                                   fk.frame(row.data(), positions);
+                                   return eval::frame_position_error(positions, input.positions.row(t).data()).sum;
+                                 });
 }
 
 std::vector<int> least_eq2_keys(const SelectionInput& input, eval::Interpolation interpolation, int k,
                                 int max_segment) {
   const motion::Clip& clip = input.clip;
-  const int frames = clip.frames();
-  if (k >= frames) return all_frames(frames);
-  if (k < 2) throw std::invalid_argument("least_eq2_keys: K must be at least 2");
-  const int longest = std::min(max_segment > 0 ? max_segment : frames - 1, frames - 1);
-  if (static_cast<long long>(k - 1) * longest < frames - 1)
-    throw std::invalid_argument("least_eq2_keys: segments of " + std::to_string(longest) +
-                                " frames cannot cover the clip with K = " + std::to_string(k));
   eval::check_channel_columns(clip);
   const bool wrap = interpolation != eval::Interpolation::Raw;
   std::vector<char> rotation(static_cast<std::size_t>(clip.channels()), 0);
@@ -94,24 +103,17 @@ std::vector<int> least_eq2_keys(const SelectionInput& input, eval::Interpolation
     for (std::size_t c = 0; c < joint.channels.size(); ++c)
       rotation[static_cast<std::size_t>(joint.first_channel) + c] = wrap && motion::is_rotation(joint.channels[c]);
   eval::Interpolator interpolator(clip, interpolation, input.key_values);
-  std::vector<double> row(static_cast<std::size_t>(clip.channels()));
-  auto segment_error = [&](int a, int b) {
-    interpolator.set_segment(a, b);
-    double sum = 0.0;
-    for (int t = a + 1; t < b; ++t) {
-      interpolator.frame(t, row.data());
-      const double* original = clip.values.row(t).data();
-      for (std::size_t c = 0; c < row.size(); ++c) {
-        const double d = row[c] - original[c];
-        const double e = rotation[c] ? eval::wrap_degrees(d) : d;
-        sum += e * e;
-      }
-    }
-    return sum;
-  };
-  return least_cost_keys(frames, k, longest, [&](int a, std::vector<double>& cost) {
-    for (std::size_t len = 1; len < cost.size(); ++len) cost[len] = segment_error(a, a + static_cast<int>(len));
-  });
+  return least_rebuild_cost_keys("least_eq2_keys", clip, k, max_segment, interpolator,
+                                 [&](int t, const std::vector<double>& row) {
+                                   const double* original = clip.values.row(t).data();
+                                   double sum = 0.0;
+                                   for (std::size_t c = 0; c < row.size(); ++c) {
+                                     const double d = row[c] - original[c];
+                                     const double e = rotation[c] ? eval::wrap_degrees(d) : d;
+                                     sum += e * e;
+                                   }
+                                   return sum;
+                                 });
 }
 
 }  // namespace mocapkf::keyframes::exact
