@@ -9,7 +9,8 @@
 #   scripts/bench-scale.sh [--scale N] [--clips C] [--keep DIR] [--threads T] [--links] [--runs R]
 # --clips C   the base library's clips (default 2534, CMU's count; frames 1,677 a clip as CMU's)
 # --scale N   the large library holds N × C clips (default 10: 25,340 clips, ~32 GB of BVH)
-# --keep DIR  keeps both libraries in DIR for the next run (synthesis is the slowest step)
+# --keep DIR  keeps both libraries in DIR for the next run (synthesis is slow), and this run's
+#             indexes, sites and timings in DIR/work
 # --links     the large library is N hard-linked copies of the base library's files instead of
 #             distinct ones (N times less disk; the page cache then holds every file, so reading
 #             is faster than with distinct files, and the changed 1 % are unlinked copies)
@@ -39,10 +40,15 @@ done
 
 bin=${MOCAPKF_BIN:-$(./scripts/build.sh)}
 . scripts/lib/synth-library.sh
-root=${keep:-$(mktemp -d /tmp/mocapkf-scale-lib.XXXXXX)}
-work=$(mktemp -d /tmp/mocapkf-scale-work.XXXXXX)
-trap 'rm -rf "$work"; [ -n "$keep" ] || rm -rf "$root"' EXIT
-mkdir -p "$root"
+if [ -n "$keep" ]; then
+  # The libraries stay for the next run, and so do this run's indexes and sites (DIR/work), so
+  # that a later build can be measured on them without indexing again.
+  root=$keep work=$keep/work
+  rm -rf "$work"; mkdir -p "$work"
+else
+  root=$(mktemp -d /tmp/mocapkf-scale-lib.XXXXXX) work=$(mktemp -d /tmp/mocapkf-scale-work.XXXXXX)
+  trap 'rm -rf "$work" "$root"' EXIT
+fi
 
 frames_per_clip=1677 # CMU: 4,250,000 frames over 2,534 clips
 big=$((clips * scale))
