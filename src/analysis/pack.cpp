@@ -1,6 +1,7 @@
 #include "analysis/pack.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <stdexcept>
 
 namespace mocapkf::analysis {
@@ -14,13 +15,6 @@ std::int64_t predicted(const std::int64_t* x, std::size_t i, std::size_t width, 
   if (i < width) return 0;
   if (prediction == Prediction::Previous || i < 2 * width) return x[i - width];
   return 2 * x[i - width] - x[i - 2 * width];
-}
-
-// Bits needed for `v` (0 for 0).
-int bit_width(std::uint64_t v) {
-  int bits = 0;
-  while (bits < 64 && (v >> bits) != 0) ++bits;
-  return bits;
 }
 
 }  // namespace
@@ -39,12 +33,13 @@ std::string pack_values(std::span<const std::int64_t> x, std::size_t width, Pred
   std::uint64_t zig[kPackBlock];
   for (std::size_t start = 0; start < x.size(); start += kPackBlock) {
     const std::size_t n = std::min(kPackBlock, x.size() - start);
-    int bits = 0;
+    std::uint64_t any = 0;  // the widest value's bits: the width of their OR
     for (std::size_t k = 0; k < n; ++k) {
       const std::int64_t r = x[start + k] - predicted(x.data(), start + k, width, prediction);
       zig[k] = (static_cast<std::uint64_t>(r) << 1) ^ static_cast<std::uint64_t>(r >> 63);
-      bits = std::max(bits, bit_width(zig[k]));
+      any |= zig[k];
     }
+    const int bits = std::bit_width(any);
     if (bits > 31) throw std::invalid_argument("pack_values: a residual wider than 31 bits");
     put(static_cast<std::uint64_t>(bits), 5);
     for (std::size_t k = 0; k < n; ++k) put(zig[k], bits);
@@ -72,7 +67,7 @@ std::vector<std::int64_t> unpack_values(std::string_view bytes, std::size_t coun
   };
   // A residual is at most 2·limit + 2·limit away from a Linear prediction: the widest block
   // an encoding of such values has.
-  const int max_bits = bit_width(static_cast<std::uint64_t>(8 * limit + 1));
+  const int max_bits = std::bit_width(static_cast<std::uint64_t>(8 * limit + 1));
   // Every value checked: crafted bytes cannot overflow the predictions.
   std::vector<std::int64_t> x(count);
   for (std::size_t start = 0; start < count; start += kPackBlock) {
