@@ -268,7 +268,7 @@ void Interpolator::frame(int t, double* out) const {
     return;
   }
   if (interpolation_ == Interpolation::Cubic) {
-    cubic_frame(t, out, nullptr);
+    cubic_frame(t, out, nullptr, nullptr, false);
     return;
   }
   const double w = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
@@ -287,14 +287,43 @@ void Interpolator::frame(int t, double* out) const {
   }
 }
 
+void Interpolator::frame(int t, double* out, double* quaternions, bool with_angles) const {
+  if (interpolation_ != Interpolation::Cubic) {
+    frame(t, out);
+    return;
+  }
+  if (t != a_ && t != b_) {
+    cubic_frame(t, out, nullptr, quaternions, with_angles);
+    return;
+  }
+  // A key: its stored values, and its rotations as the tracks hold them (the sign of a
+  // quaternion does not change its rotation).
+  const double* values = values_->row(t).data();
+  std::copy(values, values + values_->cols(), out);
+  const double* rotations = rotations_->row(t).data();
+  std::copy(rotations, rotations + rotations_->cols(), quaternions);
+}
+
+std::vector<int> Interpolator::quaternion_joints(std::size_t joints) const {
+  if (interpolation_ != Interpolation::Cubic) return std::vector<int>(joints, -1);
+  return quaternion_columns(tracks_, joints);
+}
+
+void Interpolator::frame_of_joints(int t, double* out, double* quaternions, const char* joints) const {
+  if (interpolation_ == Interpolation::Cubic && t != a_ && t != b_)
+    cubic_frame(t, out, joints, quaternions, false);
+  else
+    frame(t, out, quaternions);
+}
+
 void Interpolator::frame_of_joints(int t, double* out, const char* joints) const {
   if (interpolation_ == Interpolation::Cubic && t != a_ && t != b_)
-    cubic_frame(t, out, joints);
+    cubic_frame(t, out, joints, nullptr, false);
   else
     frame(t, out);
 }
 
-void Interpolator::cubic_frame(int t, double* out, const char* joints) const {
+void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const {
   const std::size_t channels = channel_m0_.size();
   const double s = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
   const HermiteBasis h = hermite_basis(s);
@@ -326,6 +355,10 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints) const {
       continue;
     }
     const double inverse = 1.0 / std::sqrt(norm);
+    if (quaternions != nullptr) {
+      for (int i = 0; i < 4; ++i) quaternions[track.first + i] = q[static_cast<std::size_t>(i)] * inverse;
+      if (!with_angles) continue;
+    }
     Eigen::Quaterniond rotation;
     rotation.coeffs() << q[0] * inverse, q[1] * inverse, q[2] * inverse, q[3] * inverse;
     set_euler(track, rotation, out);

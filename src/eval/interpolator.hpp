@@ -44,10 +44,19 @@ class Interpolator {
   void estimate_segment(int a, int b);
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
+  // Cubic: frame t with each quaternion track's rotation (unit, at its `first` in a row of
+  // rotations()'s width) into `quaternions` instead of Euler angles into `out`: those tracks'
+  // channels in `out` are left unfinished. For FK straight from the quaternions
+  // (motion::ForwardKinematics with quaternion_joints()), which skips the angles and back.
+  // `with_angles`: `out` gets those angles as well, as frame(t, out) gives them. Other
+  // interpolations: frame(t, out), `quaternions` untouched.
+  void frame(int t, double* out, double* quaternions, bool with_angles = false) const;
   // The same values as frame() for the channels of the joints with joints[j] != 0 (the others
   // are left unfinished): cubic rebuilds a rotation track only for its joint, the dearest part of
   // a frame, so a check of one joint's chain pays for that chain alone.
   void frame_of_joints(int t, double* out, const char* joints) const;
+  // The same as frame(t, out, quaternions) for those joints.
+  void frame_of_joints(int t, double* out, double* quaternions, const char* joints) const;
 
   // The clip's values with rotation channels unwrapped along time (Raw: as stored): what a key frame holds.
   const motion::ChannelMatrix& unwrapped() const { return *values_; }
@@ -71,6 +80,9 @@ class Interpolator {
   CubicSegment cubic_segment() const;
   // The rotation tracks rebuilt on a sphere: slerp's quaternions, or cubic's quaternion and axis tracks.
   const std::vector<RotationTrack>& tracks() const { return tracks_; }
+  // Per joint, the first component of its quaternion track in a row of rotations(), or −1 (cubic;
+  // all −1 otherwise): the joints frame(t, out, quaternions) gives as quaternions.
+  std::vector<int> quaternion_joints(std::size_t joints) const;
 
  private:
   void set_slerp_segment();
@@ -80,7 +92,9 @@ class Interpolator {
   void finish_cubic_segment();
   // Adds (sign +1) or removes (−1) frames from … to of the moments about estimate_a_.
   void move_moments(int from, int to, double sign);
-  void cubic_frame(int t, double* out, const char* joints) const;
+  // `joints`: as frame_of_joints (nullptr: all); `quaternions`: as frame(t, out, quaternions,
+  // with_angles) (nullptr: Euler angles into `out`).
+  void cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const;
 
   Interpolation interpolation_;
   std::optional<KeyValues> owned_;          // when no shared KeyValues fits

@@ -8,6 +8,8 @@
 #include "eval/angles.hpp"
 #include "eval/keys.hpp"
 #include "eval/position_error.hpp"
+#include "eval/reconstruct.hpp"
+#include "eval/rotation_tracks.hpp"
 
 namespace mocapkf::eval {
 
@@ -62,7 +64,10 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.k = static_cast<int>(keys.size());
   m.ratio_pct = 100.0 * m.k / frames;
 
-  const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation, shared);
+  // Cubic: FK from the rebuilt quaternions, as the budget checker judges them (the same bits).
+  const bool cubic = interpolation == Interpolation::Cubic;
+  motion::ChannelMatrix quaternions;
+  const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation, shared, cubic ? &quaternions : nullptr);
   m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
   m.paper_rmse = std::sqrt(m.paper_error);
 
@@ -84,15 +89,26 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
       }
   if (left > 0) {
     // The rows left, in frame order: the whole rebuild when nothing was recorded (no copy).
-    motion::ChannelMatrix compact;
+    motion::ChannelMatrix compact, compact_quaternions;
     if (left < frames) {
       compact.resize(left, rebuilt.cols());
+      compact_quaternions.resize(cubic ? left : 0, quaternions.cols());
       for (int t = 0, r = 0; t < frames; ++t)
-        if (!recorded[static_cast<std::size_t>(t)]) compact.row(r++) = rebuilt.row(t);
+        if (!recorded[static_cast<std::size_t>(t)]) {
+          if (cubic) compact_quaternions.row(r) = quaternions.row(t);
+          compact.row(r++) = rebuilt.row(t);
+        }
     }
-    motion::ForwardKinematics fk(clip.skeleton);
     motion::ClipPositions rebuilt_positions;
-    fk.clip(left < frames ? compact : rebuilt, rebuilt_positions);
+    if (cubic) {
+      motion::ForwardKinematics fk(
+          clip.skeleton, quaternion_columns(rotation_tracks(clip.skeleton, true), clip.skeleton.joints.size()),
+          static_cast<std::size_t>(quaternions.cols()));
+      fk.clip(left < frames ? compact : rebuilt, left < frames ? compact_quaternions : quaternions, rebuilt_positions);
+    } else {
+      motion::ForwardKinematics fk(clip.skeleton);
+      fk.clip(left < frames ? compact : rebuilt, rebuilt_positions);
+    }
     for (int t = 0, r = 0; t < frames; ++t)
       if (!recorded[static_cast<std::size_t>(t)])
         errors[static_cast<std::size_t>(t)] =

@@ -22,8 +22,11 @@ bool parse_interpolation(std::string_view text, Interpolation& out);
 // two keys a cubic Hermite curve with tangents fitted by least squares to the segment's frames,
 // on each joint's quaternion (normalised) and per position channel (eval/hermite.hpp). `shared`: the
 // clip's KeyValues for this interpolation if the caller has them (eval/interpolator.hpp).
+// `quaternions`, when given and the interpolation is cubic, receives every frame's quaternion
+// tracks as well (T rows of Interpolator::rotations()'s width, Interpolator::frame with quaternions):
+// what FK from quaternions takes, as the budget checker runs it.
 struct KeyValues;
 motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<int>& keys, Interpolation interpolation,
-                                  const KeyValues* shared = nullptr);
+                                  const KeyValues* shared = nullptr, motion::ChannelMatrix* quaternions = nullptr);
 
 }  // namespace mocapkf::eval

@@ -48,6 +48,14 @@ int track_components(const std::vector<RotationTrack>& tracks) {
   return tracks.empty() ? 0 : tracks.back().first + tracks.back().size();
 }
 
+std::vector<int> quaternion_columns(const std::vector<RotationTrack>& tracks, std::size_t joints) {
+  std::vector<int> first(joints, -1);
+  for (const RotationTrack& track : tracks)
+    if (track.kind == RotationTrack::Kind::Quaternion && static_cast<std::size_t>(track.joint) < joints)
+      first[static_cast<std::size_t>(track.joint)] = track.first;
+  return first;
+}
+
 void track_rotation(const RotationTrack& track, const double* row, double* out) {
   if (track.kind == RotationTrack::Kind::Axis) {
     const double half = 0.5 * motion::deg_to_rad(row[track.columns[0]]);

@@ -34,6 +34,10 @@ int track_components(const std::vector<RotationTrack>& tracks);
 motion::ChannelMatrix rotation_track_values(const std::vector<RotationTrack>& tracks,
                                             const motion::ChannelMatrix& values);
 
+// Per joint of `joints`, the first column of its Quaternion track in the track values, or −1:
+// what motion::ForwardKinematics takes to run FK from those quaternions.
+std::vector<int> quaternion_columns(const std::vector<RotationTrack>& tracks, std::size_t joints);
+
 // Track `track`'s rotation at one row of values, as its components (size() of them into out).
 void track_rotation(const RotationTrack& track, const double* row, double* out);
 

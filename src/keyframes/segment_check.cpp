@@ -14,8 +14,10 @@ SegmentChecker::SegmentChecker(const SelectionInput& input, eval::Interpolation 
     : input_(input),
       interpolation_(interpolation),
       interpolator_(input.clip, interpolation, input.key_values),
-      fk_(input.clip.skeleton),
+      fk_(input.clip.skeleton, interpolator_.quaternion_joints(input.clip.skeleton.joints.size()),
+          static_cast<std::size_t>(interpolator_.rotations().cols())),
       rows_(static_cast<std::size_t>(kLanes * input.clip.channels()), 0.0),
+      quaternions_(static_cast<std::size_t>(kLanes * interpolator_.rotations().cols()), 0.0),
       positions_(static_cast<std::size_t>(kLanes * 3) * input.clip.skeleton.joints.size()),
       queued_(static_cast<std::size_t>(input.clip.frames()), 0),
       row_(static_cast<std::size_t>(input.clip.channels())),
@@ -48,8 +50,10 @@ bool SegmentChecker::feasible(int a, int b) {
   // chain alone rejects them at a fraction of a frame's cost. It only rejects, and only beyond a
   // margin far above rounding, so what passes is judged by the blocked FK that measure() uses.
   if (last_failure_ > a && last_failure_ < b) {
-    interpolator_.frame_of_joints(last_failure_, row_.data(), chain_.data());
-    const Eigen::Vector3d x = fk_.joint_position(row_.data(), last_failure_joint_);
+    // Cubic: from the quaternions, as within() judges (rounding aside, which the margin covers).
+    interpolator_.frame_of_joints(last_failure_, row_.data(), quaternions_.data(), chain_.data());
+    const Eigen::Vector3d x =
+        fk_.joint_position(row_.data(), cubic ? quaternions_.data() : nullptr, last_failure_joint_);
     const double* original = input_.positions.row(last_failure_).data() + 3 * last_failure_joint_;
     const double d = eval::frame_position_error(x.data(), original, 1).max;
     if (in_unit(d) > tolerance_ + (cubic ? 1e-6 : 1e-9) * (1.0 + tolerance_)) return false;
@@ -85,11 +89,21 @@ bool SegmentChecker::within(std::size_t from, int count) {
   frames_checked_ += count;
   const std::size_t channels = static_cast<std::size_t>(input_.clip.channels());
   const std::size_t joints = input_.clip.skeleton.joints.size();
-  // Lanes past `count` keep whatever they held: finite values, computed and ignored.
-  for (int i = 0; i < count; ++i)
-    interpolator_.frame(frames_[from + static_cast<std::size_t>(i)],
-                        rows_.data() + static_cast<std::size_t>(i) * channels);
-  fk_.lanes(rows_.data(), positions_.data());
+  // Lanes past `count` keep whatever they held: finite values, computed and ignored. Cubic: FK
+  // from the rebuilt quaternions, as measure() does.
+  if (interpolation_ == eval::Interpolation::Cubic) {
+    const auto width = static_cast<std::size_t>(interpolator_.rotations().cols());
+    for (int i = 0; i < count; ++i)
+      interpolator_.frame(frames_[from + static_cast<std::size_t>(i)],
+                          rows_.data() + static_cast<std::size_t>(i) * channels,
+                          quaternions_.data() + static_cast<std::size_t>(i) * width);
+    fk_.lanes(rows_.data(), quaternions_.data(), positions_.data());
+  } else {
+    for (int i = 0; i < count; ++i)
+      interpolator_.frame(frames_[from + static_cast<std::size_t>(i)],
+                          rows_.data() + static_cast<std::size_t>(i) * channels);
+    fk_.lanes(rows_.data(), positions_.data());
+  }
   for (int i = 0; i < count; ++i) {
     const int t = frames_[from + static_cast<std::size_t>(i)];
     const double* rebuilt = positions_.data() + static_cast<std::size_t>(i) * 3 * joints;

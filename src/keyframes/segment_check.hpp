@@ -35,11 +35,12 @@ class SegmentChecker {
   eval::Interpolation interpolation_;
   eval::Interpolator interpolator_;
   motion::ForwardKinematics fk_;
-  std::vector<double> rows_;       // kLanes frames of channel values
-  std::vector<double> positions_;  // their joint positions, kLanes rows of 3J
-  std::vector<int> frames_;        // the current segment's frames in checking order
-  std::vector<char> queued_;       // per frame of the clip: already in frames_
-  std::vector<double> row_;        // one frame's values for the quick rejection
+  std::vector<double> rows_;         // kLanes frames of channel values
+  std::vector<double> quaternions_;  // cubic: their quaternion tracks, kLanes rows (FK takes them as they are)
+  std::vector<double> positions_;    // their joint positions, kLanes rows of 3J
+  std::vector<int> frames_;          // the current segment's frames in checking order
+  std::vector<char> queued_;         // per frame of the clip: already in frames_
+  std::vector<double> row_;          // one frame's values for the quick rejection
   eval::SegmentErrors* record_into_;
   std::vector<eval::FrameError> errors_;  // per frame of the clip: its error in the current check
   double tolerance_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "motion/fast_trig.hpp"
 
@@ -77,9 +79,27 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
     slot_of_joint_.push_back(static_cast<int>(slot_column_.size()));
     for (int r = 0; r < p.rotations; ++r) slot_column_.push_back(p.rotation_column[static_cast<std::size_t>(r)]);
   }
+  slot_quaternion_.assign(slot_column_.size(), 0);
+}
+
+ForwardKinematics::ForwardKinematics(const Skeleton& skeleton, const std::vector<int>& quaternion_first,
+                                     std::size_t width)
+    : ForwardKinematics(skeleton) {
+  quaternion_width_ = width;
+  for (std::size_t j = 0; j < plan_.size() && j < quaternion_first.size(); ++j) {
+    JointPlan& p = plan_[j];
+    // Three rotations make a whole quaternion; fewer keep their angles.
+    if (quaternion_first[j] < 0 || p.rotations != 3) continue;
+    p.quaternion = quaternion_first[j];
+    for (int r = 0; r < p.rotations; ++r) slot_quaternion_[static_cast<std::size_t>(slot_of_joint_[j] + r)] = 1;
+  }
 }
 
 Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, int joint) {
+  return joint_position(frame_values, nullptr, joint);
+}
+
+Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, const double* quaternion_row, int joint) {
   chain_.clear();
   for (int j = joint; j >= 0; j = plan_[static_cast<std::size_t>(j)].parent) chain_.push_back(j);
   Eigen::Matrix3d g = Eigen::Matrix3d::Identity();
@@ -98,9 +118,14 @@ Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, in
       if (p.has_axis) g = g * p.axis;
     }
     if (*it == joint) break;  // its own rotation moves only its children
-    for (int r = 0; r < p.rotations; ++r)
-      rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
-                     frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
+    if (quaternion_row != nullptr && p.quaternion >= 0) {
+      const double* q = quaternion_row + p.quaternion;
+      g = g * Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+    } else {
+      for (int r = 0; r < p.rotations; ++r)
+        rotate_columns(g, p.rotation_axis[static_cast<std::size_t>(r)],
+                       frame_values[p.rotation_column[static_cast<std::size_t>(r)]]);
+    }
     if (p.has_axis) g = g * p.axis.transpose();
   }
   return x;
@@ -164,8 +189,9 @@ constexpr std::size_t kQuad = 4;
 }  // namespace
 
 template <std::size_t B>
-[[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns, int n,
-                                                            BlockWorkspace& ws, double* out) {
+[[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns,
+                                                            const double* quaternions, int n, BlockWorkspace& ws,
+                                                            double* out) {
   static_assert(B % kQuad == 0, "a block is whole quads of frames");
   // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
   double* const rotation = ws.rotation.data();
@@ -174,17 +200,20 @@ template <std::size_t B>
   const std::size_t frames = static_cast<std::size_t>(n);
   const std::size_t filled = (frames + kQuad - 1) / kQuad * kQuad;
 
-  // Every angle of the block at once: one vectorised sincos pass.
+  // Every angle of the block at once: one vectorised sincos pass (none for a joint given as a quaternion).
   for (std::size_t k = 0; k < slot_column_.size(); ++k) {
+    if (quaternions != nullptr && slot_quaternion_[k]) continue;
     for (std::size_t i = 0; i < frames; ++i)
       ws.angle[k * B + i] = rows[i * columns + static_cast<std::size_t>(slot_column_[k])];
     for (std::size_t i = frames; i < filled; ++i) ws.angle[k * B + i] = 0.0;
   }
-  for (std::size_t k = 0; k < slot_column_.size(); ++k)
+  for (std::size_t k = 0; k < slot_column_.size(); ++k) {
+    if (quaternions != nullptr && slot_quaternion_[k]) continue;
     for (std::size_t i = 0; i < filled; ++i) {
       const std::size_t u = k * B + i;
       sincos_degrees(ws.angle[u], ws.sin[u], ws.cos[u]);
     }
+  }
 
   double translation[3][B];
   for (std::size_t j = 0; j < plan_.size(); ++j) {
@@ -234,8 +263,35 @@ template <std::size_t B>
     // first rotation reads the parent's rotation directly, so nothing is copied but the column
     // it leaves alone.
     const double* source = (p.parent < 0 || p.has_axis) ? g : rotation + static_cast<std::size_t>(p.parent) * 9 * B;
-    if (source != g && p.rotations == 0) std::copy(source, source + 9 * B, g);
-    for (int r = 0; r < p.rotations; ++r) {
+    if (quaternions != nullptr && p.quaternion >= 0) {
+      // g ← source · M(q), M the rotation matrix of the unit quaternion (x, y, z, w); padding
+      // frames take the identity.
+      double q[4][B];
+      for (std::size_t i = 0; i < frames; ++i)
+        for (std::size_t k = 0; k < 4; ++k)
+          q[k][i] = quaternions[i * quaternion_width_ + static_cast<std::size_t>(p.quaternion) + k];
+      for (std::size_t i = frames; i < filled; ++i) {
+        q[0][i] = q[1][i] = q[2][i] = 0.0;
+        q[3][i] = 1.0;
+      }
+#pragma GCC unroll 4
+      for (std::size_t i = 0; i < filled; i += kQuad) {
+        const Quad x = load(&q[0][i]), y = load(&q[1][i]), z = load(&q[2][i]), w = load(&q[3][i]);
+        const Quad one = splat(1.0), two = splat(2.0);
+        // M(row, column), column-major as the workspace stores rotations.
+        const Quad m[9] = {one - two * (y * y + z * z), two * (x * y + z * w),       two * (x * z - y * w),
+                           two * (x * y - z * w),       one - two * (x * x + z * z), two * (y * z + x * w),
+                           two * (x * z + y * w),       two * (y * z - x * w),       one - two * (x * x + y * y)};
+        Quad f[9];
+        for (std::size_t e = 0; e < 9; ++e) f[e] = load(source + e * B + i);
+        for (std::size_t b = 0; b < 3; ++b)
+          for (std::size_t a = 0; a < 3; ++a)
+            store(g + (3 * b + a) * B + i, f[a] * m[3 * b] + f[3 + a] * m[3 * b + 1] + f[6 + a] * m[3 * b + 2]);
+      }
+    } else if (source != g && p.rotations == 0) {
+      std::copy(source, source + 9 * B, g);
+    }
+    for (int r = 0; r < p.rotations && !(quaternions != nullptr && p.quaternion >= 0); ++r) {
       const std::size_t slot = static_cast<std::size_t>(slot_of_joint_[j] + r);
       const double* s = &ws.sin[slot * B];
       const double* c = &ws.cos[slot * B];
@@ -282,6 +338,18 @@ template <std::size_t B>
 }
 
 void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positions) {
+  clip_rows(values, nullptr, positions);
+}
+
+void ForwardKinematics::clip(const ChannelMatrix& values, const ChannelMatrix& quaternions, ClipPositions& positions) {
+  if (quaternions.rows() != values.rows() || static_cast<std::size_t>(quaternions.cols()) != quaternion_width_)
+    throw std::invalid_argument("forward kinematics: " + std::to_string(quaternions.rows()) + " × " +
+                                std::to_string(quaternions.cols()) + " quaternion values for " +
+                                std::to_string(values.rows()) + " frames of " + std::to_string(quaternion_width_));
+  clip_rows(values, quaternions.data(), positions);
+}
+
+void ForwardKinematics::clip_rows(const ChannelMatrix& values, const double* quaternions, ClipPositions& positions) {
   const Eigen::Index joints = joint_count();
   positions.resize(values.rows(), 3 * joints);
   const auto columns = static_cast<std::size_t>(values.cols());
@@ -291,10 +359,14 @@ void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positio
   const std::size_t per_frame = sizeof(double) * (12 * plan_.size() + 3 * slot_column_.size());
   if (per_frame * kBlock > kMaxBlockWorkspaceBytes) {
     std::vector<double> rows(kLanes * columns), out(kLanes * 3 * plan_.size());
+    std::vector<double> quaternion_rows(quaternions != nullptr ? kLanes * quaternion_width_ : 0);
     for (Eigen::Index first = 0; first < values.rows(); first += kLanes) {
       const auto n = static_cast<std::size_t>(std::min<Eigen::Index>(kLanes, values.rows() - first));
       std::copy_n(values.data() + static_cast<std::size_t>(first) * columns, n * columns, rows.data());
-      lanes(rows.data(), out.data());
+      if (quaternions != nullptr)
+        std::copy_n(quaternions + static_cast<std::size_t>(first) * quaternion_width_, n * quaternion_width_,
+                    quaternion_rows.data());
+      lanes_block(rows.data(), columns, quaternions != nullptr ? quaternion_rows.data() : nullptr, out.data());
       std::copy_n(out.data(), n * 3 * plan_.size(), positions.row(first).data());
     }
     return;
@@ -302,10 +374,15 @@ void ForwardKinematics::clip(const ChannelMatrix& values, ClipPositions& positio
   clip_workspace_.resize(plan_.size(), slot_column_.size(), kBlock);
   for (Eigen::Index first = 0; first < values.rows(); first += kBlock)
     clip_block(values.data() + static_cast<std::size_t>(first) * columns, columns,
+               quaternions != nullptr ? quaternions + static_cast<std::size_t>(first) * quaternion_width_ : nullptr,
                static_cast<int>(std::min<Eigen::Index>(kBlock, values.rows() - first)), positions.row(first).data());
 }
 
-void ForwardKinematics::lanes(const double* rows, double* out) { lanes_block(rows, channels_, out); }
+void ForwardKinematics::lanes(const double* rows, double* out) { lanes_block(rows, channels_, nullptr, out); }
+
+void ForwardKinematics::lanes(const double* rows, const double* quaternion_rows, double* out) {
+  lanes_block(rows, channels_, quaternion_rows, out);
+}
 
 // The two entry points of the blocked kernel, each compiled for AVX2 and for the x86-64 baseline
 // and picked at load time (like sincos_degrees): the kernel is inlined into both, so a lane of
@@ -313,20 +390,22 @@ void ForwardKinematics::lanes(const double* rows, double* out) { lanes_block(row
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void ForwardKinematics::clip_block(const double* rows, std::size_t columns, int n, double* out) {
-  block<kBlock>(rows, columns, n, clip_workspace_, out);
+void ForwardKinematics::clip_block(const double* rows, std::size_t columns, const double* quaternions, int n,
+                                   double* out) {
+  block<kBlock>(rows, columns, quaternions, n, clip_workspace_, out);
 }
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, double* out) {
+void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, const double* quaternions,
+                                    double* out) {
   // Sized on first use; judged by the positions, which every joint has (a skeleton with no
   // rotation channel has no angles, so their size cannot tell).
   if (lanes_workspace_.position.size() != plan_.size() * 3 * kLanes)
     lanes_workspace_.resize(plan_.size(), slot_column_.size(), kLanes);
   // n is the constant kLanes here: every loop over the frames has a fixed trip count.
-  block<kLanes>(rows, columns, kLanes, lanes_workspace_, out);
+  block<kLanes>(rows, columns, quaternions, kLanes, lanes_workspace_, out);
 }
 
 ClipPositions forward_kinematics(const Clip& clip) {

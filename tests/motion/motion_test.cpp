@@ -422,3 +422,74 @@ TEST(Clip, InsertedPoseJumpBlendHeldAndSlowStarts) {
   const Clip fast = chain_clip(200, [](int t, int c) { return t == 0 ? 0.0 : (t % 2 ? 40.0 : -40.0) + c; });
   EXPECT_LE(detect_inserted_pose(fast).skipped(), 1);
 }
+
+TEST(ForwardKinematicsClip, QuaternionJointsGiveTheAnglesPositionsAndLanesTheirBits) {
+  // Root and a bone-axis joint given as quaternions (x, y, z, w at columns 0 and 4 of 9), a
+  // 1-dof joint by its angle: the positions are those of the angles to rounding, and lanes()
+  // gives each frame the bits clip() gives it, as measure() and the budget checker need.
+  Skeleton s;
+  s.joints.push_back(
+      make_joint("Root", -1, v(0.5, 1, 0),
+                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
+  s.joints.push_back(make_joint("A", 0, v(0, 2, 0.5), {CK::Xrotation, CK::Yrotation, CK::Zrotation}));
+  s.joints.back().axis = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()));
+  s.joints.push_back(make_joint("B", 1, v(1, 0, 0), {CK::Zrotation}));
+  Joint tip = make_joint("B_End", 2, v(0, -3, 0), {});
+  tip.end_site = true;
+  s.joints.push_back(tip);
+  s.assign_channel_columns();
+  const int frames = 297;  // a partial last block
+  ChannelMatrix values(frames, s.channel_count());
+  for (int t = 0; t < frames; ++t)
+    for (int c = 0; c < s.channel_count(); ++c) values(t, c) = 170.0 * std::sin(0.37 * t + 1.3 * c);
+  ChannelMatrix quaternions = ChannelMatrix::Zero(frames, 9);
+  const std::vector<int> first{0, 4, -1, -1};
+  for (int t = 0; t < frames; ++t)
+    for (int j = 0; j < 2; ++j) {
+      const Joint& joint = s.joints[static_cast<std::size_t>(j)];
+      EulerOrder order;
+      Eigen::Vector3d radians;
+      for (int i = 0; i < 3; ++i) {
+        const std::uint8_t index = joint.rotation_order[static_cast<std::size_t>(i)];
+        order.axes[static_cast<std::size_t>(i)] = axis_of(joint.channels[index]);
+        radians[i] = deg_to_rad(values(t, joint.first_channel + index));
+      }
+      const Eigen::Quaterniond q = euler_to_quaternion(radians, order);
+      // Either sign: the rotation is the same.
+      for (int k = 0; k < 4; ++k)
+        quaternions(t, first[static_cast<std::size_t>(j)] + k) = (t % 2 ? -1 : 1) * q.coeffs()[k];
+    }
+  ClipPositions from_angles, from_quaternions;
+  ForwardKinematics(s).clip(values, from_angles);
+  ForwardKinematics fk(s, first, 9);
+  fk.clip(values, quaternions, from_quaternions);
+  ASSERT_EQ(from_quaternions.rows(), frames);
+  EXPECT_LT((from_quaternions - from_angles).cwiseAbs().maxCoeff(), 1e-12);
+  // The angles of the quaternion joints are not read: garbage there changes nothing.
+  ChannelMatrix scrambled = values;
+  for (int t = 0; t < frames; ++t)
+    for (int c = 3; c < 9; ++c) scrambled(t, c) = 1e3 * t;
+  ClipPositions from_scrambled;
+  fk.clip(scrambled, quaternions, from_scrambled);
+  EXPECT_EQ(from_scrambled, from_quaternions);
+
+  const int lanes = ForwardKinematics::kLanes;
+  const auto channels = static_cast<std::size_t>(s.channel_count());
+  std::vector<double> rows(lanes * channels), q(lanes * 9), out(static_cast<std::size_t>(lanes) * from_angles.cols());
+  for (int start : {0, 61, frames - lanes}) {
+    for (int i = 0; i < lanes; ++i) {
+      for (std::size_t c = 0; c < channels; ++c)
+        rows[i * channels + c] = values(start + i, static_cast<Eigen::Index>(c));
+      for (std::size_t c = 0; c < 9; ++c) q[i * 9 + c] = quaternions(start + i, static_cast<Eigen::Index>(c));
+    }
+    fk.lanes(rows.data(), q.data(), out.data());
+    for (int i = 0; i < lanes; ++i)
+      for (Eigen::Index c = 0; c < from_angles.cols(); ++c)
+        EXPECT_EQ(out[static_cast<std::size_t>(i * from_angles.cols() + c)], from_quaternions(start + i, c))
+            << "frame " << start + i << " column " << c;
+    for (int j = 0; j < 4; ++j)
+      EXPECT_TRUE(fk.joint_position(rows.data(), q.data(), j)
+                      .isApprox(from_angles.block(start, 3 * j, 1, 3).transpose(), 1e-12))
+          << "frame " << start << " joint " << j;
+  }
+}
