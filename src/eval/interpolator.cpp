@@ -90,6 +90,12 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
     channel_m1_.resize(channels);
     for (std::vector<double>* v : {&rotation_p0_, &rotation_p1_, &rotation_m0_, &rotation_m1_}) v->resize(components);
     moments_.resize(4 * (channels + components));
+    std::vector<char> in_quaternion(channels, 0);
+    for (const RotationTrack& track : tracks_)
+      if (track.kind == RotationTrack::Kind::Quaternion)
+        for (const int c : track.columns) in_quaternion[static_cast<std::size_t>(c)] = 1;
+    for (std::size_t c = 0; c < channels; ++c)
+      if (!in_quaternion[c]) angle_free_channels_.push_back(static_cast<int>(c));
   }
 }
 
@@ -329,7 +335,12 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
   const HermiteBasis h = hermite_basis(s);
   const double* ra = values_->row(a_).data();
   const double* rb = values_->row(b_).data();
-  for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+  if (quaternions != nullptr && !with_angles) {
+    // A quaternion track's channels would only pick its Euler triple: not needed here.
+    for (const int c : angle_free_channels_) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+  } else {
+    for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+  }
   for (const RotationTrack& track : tracks_) {
     if (joints != nullptr && joints[track.joint] == 0) continue;
     std::array<double, 4> q{};

@@ -115,6 +115,7 @@ class Interpolator {
   // estimate_segment: the moments Σ (t − estimate_a_)^j · y_t (j = 0 … 3) of frames
   // estimate_a_ + 1 … estimate_b_ − 1, per value column then rotation component (4 · (C + R)).
   std::vector<double> moments_;
+  std::vector<int> angle_free_channels_;  // cubic: the channels no quaternion track holds
   int estimate_a_ = -1;
   int estimate_b_ = -1;
   int estimate_updates_ = 0;  // since the moments were last summed afresh
