@@ -1,6 +1,5 @@
 #include "db/assets_row.hpp"
 
-#include <charconv>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -10,20 +9,15 @@
 
 #include "analysis/pack.hpp"
 #include "db/columns.hpp"
+#include "text/int_array_json.hpp"
 
 namespace mocapkf::db {
 
 namespace {
 
 std::string int_array_json(const std::vector<int>& values) {
-  std::string out = "[";
-  char buffer[16];
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out.push_back(',');
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
-    out.append(buffer, end);
-  }
-  out.push_back(']');
+  std::string out;
+  text::write_int_array_json(out, values);
   return out;
 }
 

@@ -1,6 +1,5 @@
 #include "db/writer.hpp"
 
-#include <charconv>
 #include <stdexcept>
 #include <vector>
 
@@ -9,6 +8,7 @@
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 #include "db/transaction.hpp"
+#include "text/int_array_json.hpp"
 #include "text/json_text.hpp"
 
 namespace mocapkf::db {
@@ -19,19 +19,6 @@ constexpr std::string_view kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 
 std::string with_now(std::string_view before, std::string_view after) {
   return std::string(before) + std::string(kNow) + std::string(after);
-}
-
-// Key-frame indices as a compact JSON array, "[0,17,42]".
-void append_int_array(std::string& out, const std::vector<int>& values) {
-  out.clear();
-  out.push_back('[');
-  char buffer[16];
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out.push_back(',');
-    const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
-    out.append(buffer, end);
-  }
-  out.push_back(']');
 }
 
 std::optional<std::string> non_empty(const std::string& s) {
@@ -114,7 +101,7 @@ void IndexWriter::Impl::write_clip(const analysis::ClipRecord& record) {
 
   for (const analysis::MethodResult& method : a.methods) {
     const eval::Metrics& x = method.metrics;
-    append_int_array(frames_json, method.keyframes);
+    text::write_int_array_json(frames_json, method.keyframes);
     insert_keyframes.bind(kKeyframes.param("clip_id"), clip_id)
         .bind(kKeyframes.param("method"), method.method)
         .bind(kKeyframes.param("params"), text::json_text(method.params))
