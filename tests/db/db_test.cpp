@@ -3,7 +3,6 @@
 // worked out by hand in the comments.
 #include <cmath>
 #include <csignal>
-#include <cstdio>
 #include <cstdlib>
 #include <unordered_set>
 
@@ -21,6 +20,7 @@
 #include "db/writer.hpp"
 #include "labels/labels.hpp"
 #include "support/db_fixtures.hpp"
+#include "support/schema5_text.hpp"
 
 namespace db = mocapkf::db;
 namespace analysis = mocapkf::analysis;
@@ -300,23 +300,8 @@ TEST(Schema, Migration6PacksTheAssetsOfASchema5IndexInPlace) {
   for (int f = 0; f <= 300; f += 20) a.curve_frames.push_back(f);
   for (std::size_t i = 0; i < a.curve_frames.size(); ++i) a.curve.push_back(0.25f * static_cast<float>(i % 5) - 0.3f);
   a.candidates = {20, 140, 280};
-  const auto json = [](const auto& values) {
-    std::string out = "[";
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      if (i > 0) out += ',';
-      out += std::to_string(values[i]);
-    }
-    out += ']';
-    return out;
-  };
-  // The curve as schema 5 wrote it: 4 decimals.
-  std::string curve = "[";
-  for (std::size_t i = 0; i < a.curve.size(); ++i) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%s%.4f", i ? "," : "", static_cast<double>(a.curve[i]));
-    curve += buffer;
-  }
-  curve += "]";
+  const auto json = [](const auto& values) { return mocapkf::testing::schema5_list(values); };
+  const std::string curve = mocapkf::testing::schema5_curve(a.curve);
   old_index(file, 5,
             "INSERT INTO clips (id, path, size, mtime_ns, format, motion_type, frames, fps, height, length_unit,"
             " first_frame, analysed_frames, approximated_roles, params_key, indexed_at, blend_frames)"

@@ -1,7 +1,6 @@
 // An index written before schema 6 (clip_assets as base64 and JSON text), as a user upgrading
 // would have it: `query` and `browse` read it as it is, the next `index` run migrates it in place,
 // and every table and every file of the site stays what an index made by this build gives.
-#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -14,6 +13,7 @@
 #include "db/schema.hpp"
 #include "db/sqlite.hpp"
 #include "support/cli.hpp"
+#include "support/schema5_text.hpp"
 #include "support/test_support.hpp"
 
 namespace mocapkf {
@@ -23,29 +23,6 @@ namespace fs = std::filesystem;
 using testing::read_file;
 using testing::run_cli;
 using testing::TempDir;
-
-template <typename T>
-std::string json_list(const std::vector<T>& values) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < values.size(); ++i) {
-    if (i > 0) out += ',';
-    out += std::to_string(values[i]);
-  }
-  out += ']';
-  return out;
-}
-
-// The curve as the schema-5 build wrote it: JSON numbers with 4 decimals.
-std::string old_curve(const std::vector<float>& curve) {
-  std::string out = "[";
-  for (std::size_t i = 0; i < curve.size(); ++i) {
-    char buffer[32];
-    std::snprintf(buffer, sizeof buffer, "%s%.4f", i ? "," : "", static_cast<double>(curve[i]));
-    out += buffer;
-  }
-  out += ']';
-  return out;
-}
 
 // Rewrites `file`'s clip_assets the way schema 5 stored them (its table, its text encodings)
 // and marks the file schema 5: what an index from the build before the packing looks like.
@@ -62,12 +39,12 @@ void downgrade_to_schema_5(const fs::path& file) {
   for (const auto& [id, a] : assets) {
     insert.reset();
     insert.bind(1, id)
-        .bind(2, json_list(a.parents))
-        .bind(3, json_list(a.pose_frames))
+        .bind(2, testing::schema5_list(a.parents))
+        .bind(3, testing::schema5_list(a.pose_frames))
         .bind(4, analysis::encode_int16(a.poses))
-        .bind(5, json_list(a.curve_frames))
-        .bind(6, old_curve(a.curve))
-        .bind(7, json_list(a.candidates));
+        .bind(5, testing::schema5_list(a.curve_frames))
+        .bind(6, testing::schema5_curve(a.curve))
+        .bind(7, testing::schema5_list(a.candidates));
     insert.run();
   }
   c.exec("PRAGMA user_version = 5");
