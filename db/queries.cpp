@@ -362,6 +362,19 @@ std::map<std::int64_t, analysis::ClipAssets> IndexReader::all_assets() {
   return out;
 }
 
+std::map<std::int64_t, analysis::ClipAssets> IndexReader::assets_of(std::span<const std::int64_t> clip_ids) {
+  const std::filesystem::path& db = impl_->connection.path();
+  constexpr const auto& c = kClipAssets;
+  Statement select(impl_->connection, "SELECT " + select_list(c) + " FROM clip_assets WHERE clip_id = ?1");
+  std::map<std::int64_t, analysis::ClipAssets> out;
+  for (const std::int64_t id : clip_ids) {
+    select.bind(1, id);
+    if (select.step()) out.emplace(id, read_assets(select, db));
+    select.reset();
+  }
+  return out;
+}
+
 std::vector<FailureRow> IndexReader::failures() {
   Statement select(impl_->connection, "SELECT " + select_list(kFailures) + " FROM failures ORDER BY path");
   std::vector<FailureRow> out;

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -137,6 +138,9 @@ class IndexReader {
   // Every clip's stored key poses and curve (clip_assets), by clip id. Clips indexed before
   // schema 2 have no entry.
   std::map<std::int64_t, analysis::ClipAssets> all_assets();
+  // The stored assets of the clips `clip_ids` names, by clip id (those without a row have no
+  // entry): a batch at a time, so that a reader of every clip holds only a batch in memory.
+  std::map<std::int64_t, analysis::ClipAssets> assets_of(std::span<const std::int64_t> clip_ids);
   std::vector<FailureRow> failures();
   // The motion types the index's clips have, sorted.
   std::vector<std::string> motion_types();

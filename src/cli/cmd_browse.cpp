@@ -44,7 +44,7 @@ int run_browse(const BrowseOptions& o) {
   write_options.force = o.force;
   site::WriteReport r;
   try {
-    r = site::write_site(model, o.out, write_options);
+    r = site::write_site(model, reader, o.out, write_options);
   } catch (const site::FolderRefused& e) {
     std::cerr << "mocapkf browse: " << e.what() << '\n';
     return kExitInputFailed;

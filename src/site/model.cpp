@@ -30,7 +30,6 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
   model.summary = reader.summary();
   db::order_methods(model.summary);  // the panels', the CLI's and the table's one order
   model.failures = reader.failures();
-  model.assets = reader.all_assets();
   std::map<std::int64_t, nlohmann::json> runs;
   std::set<std::string> methods;
   for (db::ClipDetail& d : reader.all_clips()) {
@@ -51,8 +50,6 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
       if (page.cm_per_unit == 0.0 && std::isfinite(x.pos_mean_cm) && x.pos_mean > 0)
         page.cm_per_unit = x.pos_mean_cm / x.pos_mean;
     }
-    const auto a = model.assets.find(d.clip.id);
-    page.assets = a == model.assets.end() ? nullptr : &a->second;
     page.detail = std::move(d);
     model.clips.push_back(std::move(page));
   }

@@ -26,7 +26,10 @@ using source::to_string;
 
 struct ClipPage {
   db::ClipDetail detail;
-  const analysis::ClipAssets* assets = nullptr;     // null: indexed before schema 2
+  // The stored key poses and curve. Null in the model: write_site reads them from the index a
+  // batch of clips at a time and points each page it renders at them; null there too for a
+  // clip indexed before schema 2.
+  const analysis::ClipAssets* assets = nullptr;
   std::string slug;                                 // file name stem of its page, from the path (stable across merges)
   std::filesystem::path source;                     // the library file (absolute), empty when no root is known
   std::filesystem::path asf;                        // its ASF, for AMC
@@ -40,15 +43,15 @@ struct SiteModel {
   std::vector<std::string> methods;  // every method the index holds, paper first, then baselines, ours
   db::Summary summary;
   std::vector<db::FailureRow> failures;
-  std::vector<ClipPage> clips;                          // ordered by path
-  std::map<std::int64_t, analysis::ClipAssets> assets;  // owned here; ClipPage points in
+  std::vector<ClipPage> clips;  // ordered by path
 };
 
 struct ModelOptions {
   std::optional<std::filesystem::path> library;  // overrides the root each run recorded
 };
 
-// Reads everything the site shows. Throws db::DbError (missing index, old schema, ...).
+// Reads everything the site shows but the clips' assets (write_site reads those a batch at a
+// time). Throws db::DbError (missing index, old schema, ...).
 SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_path, const ModelOptions& options);
 
 // A file-name-safe, collision-free stem for a clip path ("cmu/01_01.bvh" → "cmu_01_01.bvh-1a2b3c4d").
@@ -58,6 +61,9 @@ struct WriteOptions {
   int threads = 0;           // 0: all cores
   double playback_fps = 30;  // the player's frames per second at most (samples of the file's frames)
   bool force = false;        // write into a folder that holds other files (never over one of them)
+  // Clips whose assets are read from the index at a time. A few batches are in memory at once
+  // (one being read, the others rendered), so memory does not grow with the library.
+  int batch = 16;
 };
 
 // Why the site may not be written into `out`, or "" when it may. A folder that is missing, empty
@@ -86,8 +92,11 @@ struct WriteReport {
 };
 
 // Writes (or updates) the site in `out`. Only pages whose content changed are rewritten.
-// Throws FolderRefused when folder_refusal refuses `out`, and std::runtime_error naming the file
-// when something cannot be written.
-WriteReport write_site(const SiteModel& model, const std::filesystem::path& out, const WriteOptions& options);
+// `reader` is the index the model was built from; the clips' assets are read from it as the
+// pages are written. Throws FolderRefused when folder_refusal refuses `out`, db::DbError when an
+// asset row cannot be read, and std::runtime_error naming the file when something cannot be
+// written.
+WriteReport write_site(const SiteModel& model, db::IndexReader& reader, const std::filesystem::path& out,
+                       const WriteOptions& options);
 
 }  // namespace mocapkf::site

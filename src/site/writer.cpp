@@ -1,11 +1,13 @@
+#include <algorithm>
 #include <atomic>
 #include <bit>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 #include <mutex>
 #include <sstream>
 
-#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/task_arena.h>
 
 #include "eval/metrics_json.hpp"
@@ -250,24 +252,56 @@ PageResult write_page(const ClipPage& page, const SiteModel& model, const fs::pa
   return r;
 }
 
-// write_page for every clip, on `threads` workers; the first write failure is thrown after all ran.
-std::vector<PageResult> write_pages(const SiteModel& model, const fs::path& out, const WriteOptions& options,
-                                    const PreviousState& previous) {
+// write_page for every clip, on `threads` workers; the first write failure is thrown after all
+// ran. The assets are read a batch of clips at a time by one serial stage (the reader is
+// single-threaded) while the other workers render the batches read before, and each batch is
+// dropped once its pages are written: at most a few batches are in memory, whatever the
+// library's size.
+std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& reader, const fs::path& out,
+                                    const WriteOptions& options, const PreviousState& previous) {
   const std::string build = build_key();
   std::vector<PageResult> results(model.clips.size());
   const int threads = options.threads > 0 ? options.threads : oneapi::tbb::this_task_arena::max_concurrency();
-  oneapi::tbb::task_arena arena(threads);
+  const std::size_t batch = static_cast<std::size_t>(std::max(1, options.batch));
+  struct Batch {
+    std::size_t begin = 0, end = 0;  // model.clips[begin, end)
+    std::map<std::int64_t, analysis::ClipAssets> assets;
+  };
+  std::size_t next = 0;
   std::mutex failure_mutex;
   std::string first_failure;
-  arena.execute([&] {
-    oneapi::tbb::parallel_for(std::size_t{0}, model.clips.size(), [&](std::size_t i) {
+  auto read = [&](oneapi::tbb::flow_control& control) -> std::shared_ptr<Batch> {
+    if (next >= model.clips.size()) {
+      control.stop();
+      return nullptr;
+    }
+    auto b = std::make_shared<Batch>();
+    b->begin = next;
+    b->end = next = std::min(model.clips.size(), next + batch);
+    std::vector<std::int64_t> ids;
+    for (std::size_t i = b->begin; i < b->end; ++i) ids.push_back(model.clips[i].detail.clip.id);
+    b->assets = reader.assets_of(ids);
+    return b;
+  };
+  auto render = [&](const std::shared_ptr<Batch>& b) {
+    for (std::size_t i = b->begin; i < b->end; ++i) {
+      ClipPage page = model.clips[i];
+      const auto a = b->assets.find(page.detail.clip.id);
+      page.assets = a == b->assets.end() ? nullptr : &a->second;
       try {
-        results[i] = write_page(model.clips[i], model, out, options, previous, build);
+        results[i] = write_page(page, model, out, options, previous, build);
       } catch (const std::exception& e) {  // a write failure: reported after the loop
         std::lock_guard lock(failure_mutex);
         if (first_failure.empty()) first_failure = e.what();
       }
-    });
+    }
+  };
+  oneapi::tbb::task_arena arena(threads);
+  arena.execute([&] {
+    oneapi::tbb::parallel_pipeline(
+        static_cast<std::size_t>(2 * threads),
+        oneapi::tbb::make_filter<void, std::shared_ptr<Batch>>(oneapi::tbb::filter_mode::serial_in_order, read) &
+            oneapi::tbb::make_filter<std::shared_ptr<Batch>, void>(oneapi::tbb::filter_mode::parallel, render));
   });
   if (!first_failure.empty()) throw std::runtime_error(first_failure);
   return results;
@@ -335,7 +369,8 @@ std::string folder_refusal(const SiteModel& model, const fs::path& out, bool for
          ", which the site would replace; choose another folder";
 }
 
-WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteOptions& options) {
+WriteReport write_site(const SiteModel& model, db::IndexReader& reader, const fs::path& out,
+                       const WriteOptions& options) {
   if (const std::string refusal = folder_refusal(model, out, options.force); !refusal.empty())
     throw FolderRefused(refusal);
   write_assets(out);
@@ -345,7 +380,7 @@ WriteReport write_site(const SiteModel& model, const fs::path& out, const WriteO
   if (!fs::exists(state_file, ec))
     write_file(state_file,
                text::json_text(nlohmann::json{{"layout", kLayoutVersion}, {"pages", nlohmann::json::object()}}));
-  const std::vector<PageResult> results = write_pages(model, out, options, previous);
+  const std::vector<PageResult> results = write_pages(model, reader, out, options, previous);
   WriteReport report;
   const nlohmann::json state = tally(model, results, report);
   report.removed = remove_departed(out, previous, state);

@@ -185,7 +185,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   ASSERT_EQ(model.clips.size(), 1u);
   EXPECT_EQ(model.clips[0].source_state, site::SourceState::Available);
   const std::filesystem::path out = dir / "site";
-  const site::WriteReport first = site::write_site(model, out, {});
+  const site::WriteReport first = site::write_site(model, reader, out, {});
   EXPECT_EQ(first.written, 1);
   EXPECT_EQ(first.playable, 1);
   const std::string html = testing::read_file(out / "clips" / (model.clips[0].slug + ".html"));
@@ -211,7 +211,9 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   }
   EXPECT_EQ(count_of(html, "window.MKF_POSES = "), 1u);
   const std::size_t poses_at = html.find("\"poses\":\"") + 9;
-  const analysis::ClipAssets& assets = *model.clips[0].assets;
+  const auto stored = reader.all_assets();
+  ASSERT_EQ(stored.size(), 1u);
+  const analysis::ClipAssets& assets = stored.begin()->second;
   EXPECT_EQ(analysis::unpack_poses(analysis::decode_base64(html.substr(poses_at, html.find('"', poses_at) - poses_at)),
                                    assets.pose_frames.size(), assets.parents),
             assets.poses);
@@ -232,20 +234,20 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_NE(testing::read_file(out / "data" / "bytes.js").find("\"data\":" + std::to_string(first.parts.at("data"))),
             std::string::npos);
   EXPECT_EQ(first.rendered, 1);
-  const site::WriteReport second = site::write_site(model, out, {});
+  const site::WriteReport second = site::write_site(model, reader, out, {});
   EXPECT_EQ(second.rendered, 0);  // decided from the inputs: nothing drawn
   EXPECT_EQ(second.written, 0);
   EXPECT_EQ(second.unchanged, 1);
   EXPECT_EQ(second.playable, 1);
   // A page whose file went away is rendered again, and only that one.
   std::filesystem::remove(out / "clips" / (model.clips[0].slug + ".html"));
-  const site::WriteReport again = site::write_site(model, out, {});
+  const site::WriteReport again = site::write_site(model, reader, out, {});
   EXPECT_EQ(again.rendered, 1);
   EXPECT_EQ(again.written, 1);
   // A changed index row (here: the description) renders the page again.
   site::SiteModel relabelled = site::build_model(reader, db_path, {});
   relabelled.clips[0].detail.clip.description = "a new description";
-  const site::WriteReport fourth = site::write_site(relabelled, out, {});
+  const site::WriteReport fourth = site::write_site(relabelled, reader, out, {});
   EXPECT_EQ(fourth.rendered, 1);
   EXPECT_EQ(fourth.written, 1);
   EXPECT_NE(testing::read_file(out / "clips" / (model.clips[0].slug + ".html")).find("a new description"),
@@ -254,7 +256,7 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   std::ofstream(source, std::ios::app) << "\n";  // the file changes after indexing
   site::SiteModel changed = site::build_model(reader, db_path, {});
   EXPECT_EQ(changed.clips[0].source_state, site::SourceState::Changed);
-  const site::WriteReport third = site::write_site(changed, out, {});
+  const site::WriteReport third = site::write_site(changed, reader, out, {});
   EXPECT_EQ(third.written, 1);
   EXPECT_EQ(third.playable, 0);
   EXPECT_NE(testing::read_file(out / "clips" / (changed.clips[0].slug + ".html")).find("id=\"source-changed\""),
@@ -265,7 +267,9 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
 TEST_F(SiteFromIndex, ThePlayerHoldsEachMethodsOwnRebuildAndTheOtherCurveAtTheSameKeys) {
   db::IndexReader reader(db_path);
   const site::SiteModel model = site::build_model(reader, db_path, {});
-  const site::ClipPage& page = model.clips[0];
+  const auto stored = reader.all_assets();
+  site::ClipPage page = model.clips[0];
+  page.assets = &stored.at(page.detail.clip.id);  // as write_site points a page at its batch's assets
   std::string js = site::playback_js(page, 30, site::clip_camera(page));
   const std::string prefix = "window.MKF_PLAY = ";
   ASSERT_EQ(js.rfind(prefix, 0), 0u);
@@ -341,13 +345,13 @@ TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
   const auto write = [](const std::filesystem::path& p, const char* text) { std::ofstream(p) << text; };
   write(out / "index.html", "my own page");
   write(out / "notes.txt", "keep me");
-  const auto refused = testing::error_of<site::FolderRefused>([&] { site::write_site(model, out, {}); });
+  const auto refused = testing::error_of<site::FolderRefused>([&] { site::write_site(model, reader, out, {}); });
   EXPECT_NE(std::string(refused.what()).find("not a mocapkf site (it has no site-state.json)"), std::string::npos)
       << refused.what();
   // With force, the site may go beside other files, but never over one: index.html is taken.
   site::WriteOptions force;
   force.force = true;
-  const auto taken = testing::error_of<site::FolderRefused>([&] { site::write_site(model, out, force); });
+  const auto taken = testing::error_of<site::FolderRefused>([&] { site::write_site(model, reader, out, force); });
   EXPECT_NE(std::string(taken.what()).find((out / "index.html").string() + ", which the site would replace"),
             std::string::npos)
       << taken.what();
@@ -356,15 +360,85 @@ TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
   EXPECT_FALSE(std::filesystem::exists(out / "site-state.json"));
   // Beside other files and with nothing in the way, force writes it; from then on the folder is ours.
   std::filesystem::rename(out / "index.html", out / "index.old");
-  EXPECT_EQ(site::write_site(model, out, force).written, 1);
+  EXPECT_EQ(site::write_site(model, reader, out, force).written, 1);
   EXPECT_EQ(site::folder_refusal(model, out, false), "");
-  EXPECT_EQ(site::write_site(model, out, {}).written, 0);
+  EXPECT_EQ(site::write_site(model, reader, out, {}).written, 0);
   EXPECT_EQ(testing::read_file(out / "notes.txt"), "keep me");
   EXPECT_EQ(testing::read_file(out / "index.old"), "my own page");
   // An empty or missing folder needs nothing.
   EXPECT_EQ(site::folder_refusal(model, dir / "nowhere", false), "");
   std::filesystem::create_directories(dir / "empty");
   EXPECT_EQ(site::folder_refusal(model, dir / "empty", false), "");
+}
+
+// Three clips of different skeletons and lengths in one index, for the batched reads of assets.
+class SiteOfThreeClips : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    db::IndexWriter writer(db_path);
+    writer.begin_run({{"dir", (dir / "lib").string()}}, 3);
+    for (const char* name : {"cmu_daz/09_06.bvh", "cmu_daz/02_03.bvh", "other/sinusoidal.bvh"}) {
+      std::filesystem::create_directories((dir / "lib" / name).parent_path());
+      const std::filesystem::path file =
+          dir.copy(std::filesystem::path(MOCAPKF_TEST_DATA) / name, "lib/" + std::string(name));
+      const motion::Clip clip = io::load_clip(file);
+      analysis::ClipRecord r;
+      r.meta.path = name;
+      r.meta.size = static_cast<std::int64_t>(std::filesystem::file_size(file));
+      r.meta.mtime_ns = batch::unix_ns(std::filesystem::last_write_time(file));
+      r.meta.format = "bvh";
+      r.meta.motion_type = "unknown";
+      r.meta.frames = clip.frames();
+      r.meta.fps = clip.fps();
+      r.params_key = "{}";
+      r.analysis = analysis::analyse_clip(clip, analysis::AnalysisOptions{});
+      writer.write(r);
+    }
+    writer.finish_run({3, 3, 0, 0});
+  }
+  TempDir dir{"mocapkf_site3"};
+  std::filesystem::path db_path = dir / "i.sqlite";
+};
+
+TEST_F(SiteOfThreeClips, ASiteReadInBatchesOfOneIsTheSiteReadInOneBatch) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  ASSERT_EQ(model.clips.size(), 3u);
+  site::WriteOptions one_by_one, all_at_once;
+  one_by_one.batch = 1;
+  one_by_one.threads = 2;
+  all_at_once.batch = 1000;
+  const site::WriteReport a = site::write_site(model, reader, dir / "a", one_by_one);
+  const site::WriteReport b = site::write_site(model, reader, dir / "b", all_at_once);
+  EXPECT_EQ(a.written, 3);
+  EXPECT_EQ(b.written, 3);
+  EXPECT_EQ(a.parts, b.parts);
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(dir / "a")) {
+    if (!entry.is_regular_file()) continue;
+    const std::filesystem::path rel = std::filesystem::relative(entry.path(), dir / "a");
+    EXPECT_EQ(testing::read_file(entry.path()), testing::read_file(dir / "b" / rel)) << rel;
+    ++files;
+  }
+  EXPECT_EQ(files, 3u * 3u + 7u);  // page, thumbnail, playback per clip; index, data ×2, assets ×3, state
+  // Each page was drawn from its own clip's assets: the page rendered from all_assets() is the same.
+  const auto stored = reader.all_assets();
+  ASSERT_EQ(stored.size(), 3u);
+  for (site::ClipPage page : model.clips) {
+    page.assets = &stored.at(page.detail.clip.id);
+    EXPECT_EQ(testing::read_file(dir / "a" / "clips" / (page.slug + ".html")),
+              site::clip_page_html(page, model, true, ""))
+        << page.detail.clip.path;
+    EXPECT_EQ(testing::read_file(dir / "a" / "thumbs" / (page.slug + ".svg")), site::thumbnail_svg(page, model));
+  }
+  // assets_of gives what all_assets gives, for the ids it is asked for (an unknown id has no entry).
+  const std::vector<std::int64_t> ids{model.clips[2].detail.clip.id, model.clips[0].detail.clip.id, 999999};
+  const auto some = reader.assets_of(ids);
+  ASSERT_EQ(some.size(), 2u);
+  for (const std::int64_t id : {ids[0], ids[1]}) {
+    EXPECT_EQ(some.at(id).poses, stored.at(id).poses);
+    EXPECT_EQ(some.at(id).curve_frames, stored.at(id).curve_frames);
+  }
 }
 
 TEST(Site, SlugsAreFileNameSafeAndDistinct) {
