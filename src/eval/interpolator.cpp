@@ -54,6 +54,15 @@ void set_euler(const RotationTrack& s, const Eigen::Quaterniond& q, double* out)
   for (int i = 0; i < 3; ++i) out[s.columns[static_cast<std::size_t>(i)]] = best[i];
 }
 
+// y0 += w0 · v and y1 += w1 · v over n values: one frame's share of the tangents' weighted sums.
+inline void add_weighted(double w0, double w1, const double* __restrict v, std::size_t n, double* __restrict y0,
+                         double* __restrict y1) {
+  for (std::size_t c = 0; c < n; ++c) {
+    y0[c] += w0 * v[c];
+    y1[c] += w1 * v[c];
+  }
+}
+
 bool fits(const KeyValues* shared, const motion::Clip& clip, Interpolation interpolation) {
   return shared && shared->interpolation == interpolation && shared->values.rows() == clip.values.rows() &&
          shared->values.cols() == clip.values.cols();
@@ -96,6 +105,13 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
         for (const int c : track.columns) in_quaternion[static_cast<std::size_t>(c)] = 1;
     for (std::size_t c = 0; c < channels; ++c)
       if (!in_quaternion[c]) angle_free_channels_.push_back(static_cast<int>(c));
+    joint_count_ = clip.skeleton.joints.size();
+    channel_joint_.assign(channels, 0);
+    for (std::size_t j = 0; j < joint_count_; ++j) {
+      const motion::Joint& joint = clip.skeleton.joints[j];
+      for (std::size_t c = 0; c < joint.channels.size(); ++c)
+        channel_joint_[static_cast<std::size_t>(joint.first_channel) + c] = static_cast<int>(j);
+    }
   }
 }
 
@@ -132,35 +148,30 @@ void Interpolator::set_cubic_segment() {
   for (int t = a_ + 1; t < b_; ++t) {
     const double w0 = weights_.w0()[t - a_ - 1];
     const double w1 = weights_.w1()[t - a_ - 1];
-    const double* __restrict v = values_->row(t).data();
-    double* __restrict y0 = channel_m0_.data();
-    double* __restrict y1 = channel_m1_.data();
-    for (std::size_t c = 0; c < channels; ++c) {
-      y0[c] += w0 * v[c];
-      y1[c] += w1 * v[c];
-    }
-    const double* __restrict r = rotations_->row(t).data();
-    double* __restrict z0 = rotation_m0_.data();
-    double* __restrict z1 = rotation_m1_.data();
-    for (std::size_t k = 0; k < components; ++k) {
-      z0[k] += w0 * r[k];
-      z1[k] += w1 * r[k];
-    }
+    add_weighted(w0, w1, values_->row(t).data(), channels, channel_m0_.data(), channel_m1_.data());
+    add_weighted(w0, w1, rotations_->row(t).data(), components, rotation_m0_.data(), rotation_m1_.data());
   }
   finish_cubic_segment();
 }
 
-void Interpolator::finish_cubic_segment() {
+void Interpolator::finish_cubic_segment(bool estimated) {
   const std::size_t channels = channel_m0_.size();
   const std::size_t components = rotation_m0_.size();
   const double* va = values_->row(a_).data();
   const double* vb = values_->row(b_).data();
-  for (std::size_t c = 0; c < channels; ++c)
+  auto channel = [&](std::size_t c) {
     weights_.tangents(va[c], vb[c], channel_m0_[c], channel_m1_[c], channel_m0_[c], channel_m1_[c]);
+  };
+  if (estimated)
+    for (const int c : estimate_channels_) channel(static_cast<std::size_t>(c));
+  else
+    for (std::size_t c = 0; c < channels; ++c) channel(c);
   if (components == 0) return;
   const double* ra = rotations_->row(a_).data();
   const double* rb = rotations_->row(b_).data();
-  for (const RotationTrack& track : tracks_) {
+  const std::size_t tracks = estimated ? estimate_tracks_.size() : tracks_.size();
+  for (std::size_t i = 0; i < tracks; ++i) {
+    const RotationTrack& track = tracks_[estimated ? static_cast<std::size_t>(estimate_tracks_[i]) : i];
     // The second key on the first one's side: the interior frames follow the first key's side
     // (rotations_ is continuous in time), so the fit sees one smooth curve.
     double dot = 0.0;
@@ -176,6 +187,30 @@ void Interpolator::finish_cubic_segment() {
   }
 }
 
+bool Interpolator::select_estimate_columns(const char* joints) {
+  const bool all = joints == nullptr;
+  if (estimate_selected_ && all == estimate_all_ &&
+      (all || std::equal(estimate_joints_.begin(), estimate_joints_.end(), joints)))
+    return false;
+  estimate_selected_ = true;
+  estimate_all_ = all;
+  if (all)
+    estimate_joints_.clear();
+  else
+    estimate_joints_.assign(joints, joints + joint_count_);
+  estimate_channels_.clear();
+  for (std::size_t c = 0; c < channel_joint_.size(); ++c)
+    if (all || joints[channel_joint_[c]] != 0) estimate_channels_.push_back(static_cast<int>(c));
+  estimate_tracks_.clear();
+  estimate_components_.clear();
+  for (std::size_t i = 0; i < tracks_.size(); ++i)
+    if (all || joints[tracks_[i].joint] != 0) {
+      estimate_tracks_.push_back(static_cast<int>(i));
+      for (int k = 0; k < tracks_[i].size(); ++k) estimate_components_.push_back(tracks_[i].first + k);
+    }
+  return true;
+}
+
 void Interpolator::move_moments(int from, int to, double sign) {
   const std::size_t channels = channel_m0_.size();
   const std::size_t width = channels + rotation_m0_.size();
@@ -187,32 +222,35 @@ void Interpolator::move_moments(int from, int to, double sign) {
     const double p = t - estimate_a_;
     const double w[4] = {sign, sign * p, sign * p * p, sign * p * p * p};
     const double* v = values_->row(t).data();
-    for (std::size_t c = 0; c < channels; ++c) {
+    for (const int c : estimate_channels_) {
       m0[c] += w[0] * v[c];
       m1[c] += w[1] * v[c];
       m2[c] += w[2] * v[c];
       m3[c] += w[3] * v[c];
     }
     const double* r = rotations_->row(t).data();
-    for (std::size_t k = channels; k < width; ++k) {
-      m0[k] += w[0] * r[k - channels];
-      m1[k] += w[1] * r[k - channels];
-      m2[k] += w[2] * r[k - channels];
-      m3[k] += w[3] * r[k - channels];
+    for (const int i : estimate_components_) {
+      const std::size_t k = channels + static_cast<std::size_t>(i);
+      m0[k] += w[0] * r[i];
+      m1[k] += w[1] * r[i];
+      m2[k] += w[2] * r[i];
+      m3[k] += w[3] * r[i];
     }
   }
 }
 
-void Interpolator::estimate_segment(int a, int b) {
+void Interpolator::estimate_segment(int a, int b, const char* joints) {
   const std::size_t channels = channel_m0_.size();
   const std::size_t width = channels + rotation_m0_.size();
   double* m0 = moments_.data();
   double* m1 = m0 + width;
   double* m2 = m1 + width;
   double* m3 = m2 + width;
+  // Only the columns the caller reads: most of a cubic check's quick rejection is one joint's chain.
+  const bool new_columns = select_estimate_columns(joints);
   // Carried over while that moves fewer frames than summing afresh, and at most 64 times in a
   // row, so the rounding of the differences stays far below the checker's margin.
-  const bool carry = estimate_a_ >= 0 && estimate_a_ < estimate_b_ &&
+  const bool carry = !new_columns && estimate_a_ >= 0 && estimate_a_ < estimate_b_ &&
                      std::abs(a - estimate_a_) + std::abs(b - estimate_b_) < b - a && estimate_updates_ < 64;
   if (!carry) {
     std::fill(moments_.begin(), moments_.end(), 0.0);
@@ -225,12 +263,14 @@ void Interpolator::estimate_segment(int a, int b) {
   if (a != estimate_a_) {
     // About the new anchor: t − a = (t − estimate_a_) + d.
     const double d = estimate_a_ - a;
-    for (std::size_t k = 0; k < width; ++k) {
+    auto shift = [&](std::size_t k) {
       const double j0 = m0[k], j1 = m1[k], j2 = m2[k];
       m3[k] += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
       m2[k] += 2.0 * d * j1 + d * d * j0;
       m1[k] += d * j0;
-    }
+    };
+    for (const int c : estimate_channels_) shift(static_cast<std::size_t>(c));
+    for (const int i : estimate_components_) shift(channels + static_cast<std::size_t>(i));
   }
   const int old_first = estimate_a_ + 1, old_last = estimate_b_ - 1;
   estimate_a_ = a;
@@ -245,18 +285,17 @@ void Interpolator::estimate_segment(int a, int b) {
   weights_.set_length(b - a);
   const std::array<double, 3>& p0 = weights_.poly0();
   const std::array<double, 3>& p1 = weights_.poly1();
-  for (std::size_t k = 0; k < width; ++k) {
-    const double y0 = p0[0] * m1[k] + p0[1] * m2[k] + p0[2] * m3[k];
-    const double y1 = p1[0] * m1[k] + p1[1] * m2[k] + p1[2] * m3[k];
-    if (k < channels) {
-      channel_m0_[k] = y0;
-      channel_m1_[k] = y1;
-    } else {
-      rotation_m0_[k - channels] = y0;
-      rotation_m1_[k - channels] = y1;
-    }
-  }
-  finish_cubic_segment();
+  auto sums = [&](std::size_t k, double& y0, double& y1) {
+    y0 = p0[0] * m1[k] + p0[1] * m2[k] + p0[2] * m3[k];
+    y1 = p1[0] * m1[k] + p1[1] * m2[k] + p1[2] * m3[k];
+  };
+  for (const int c : estimate_channels_)
+    sums(static_cast<std::size_t>(c), channel_m0_[static_cast<std::size_t>(c)],
+         channel_m1_[static_cast<std::size_t>(c)]);
+  for (const int i : estimate_components_)
+    sums(channels + static_cast<std::size_t>(i), rotation_m0_[static_cast<std::size_t>(i)],
+         rotation_m1_[static_cast<std::size_t>(i)]);
+  finish_cubic_segment(true);
 }
 
 Interpolator::CubicSegment Interpolator::cubic_segment() const {
@@ -335,11 +374,14 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
   const HermiteBasis h = hermite_basis(s);
   const double* ra = values_->row(a_).data();
   const double* rb = values_->row(b_).data();
+  auto flagged = [&](std::size_t c) { return joints == nullptr || joints[channel_joint_[c]] != 0; };
   if (quaternions != nullptr && !with_angles) {
     // A quaternion track's channels would only pick its Euler triple: not needed here.
-    for (const int c : angle_free_channels_) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+    for (const int c : angle_free_channels_)
+      if (flagged(static_cast<std::size_t>(c))) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
   } else {
-    for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+    for (std::size_t c = 0; c < channels; ++c)
+      if (flagged(c)) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
   }
   for (const RotationTrack& track : tracks_) {
     if (joints != nullptr && joints[track.joint] == 0) continue;

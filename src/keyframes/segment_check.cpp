@@ -41,9 +41,10 @@ bool SegmentChecker::feasible(int a, int b) {
   if (b - a < 2) return true;
   const bool cubic = interpolation_ == eval::Interpolation::Cubic;
   // Cubic's fit is O(b − a) per segment: the quick rejection below runs on tangents carried over
-  // from the last check (estimate_segment, equal up to rounding), hence its wider margin.
+  // from the last check (estimate_segment, equal up to rounding), hence its wider margin, and
+  // only of the failing joint's chain, all it reads.
   if (cubic && last_failure_ > a && last_failure_ < b)
-    interpolator_.estimate_segment(a, b);
+    interpolator_.estimate_segment(a, b, chain_.data());
   else
     interpolator_.set_segment(a, b);
   // Most checks fail, and at the frame and joint that broke the last one: FK of that joint's

@@ -318,3 +318,47 @@ TEST(CubicRebuild, EstimatedSegmentsEqualTheFitUpToRounding) {
   EXPECT_LT(worst, 1e-8) << "degrees or file units";
   EXPECT_GT(worst, 0.0) << "summed differently, so not the same bits (why it only rejects)";
 }
+
+TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
+  // The quick rejection estimates only the failing joint's chain; the chain changes now and then,
+  // and the moments must not carry over stale columns when it does.
+  const motion::Clip c = cmu_like_clip(600, 11);
+  const std::size_t joints = c.skeleton.joints.size();
+  eval::Interpolator fresh(c, Interpolation::Cubic);
+  eval::Interpolator carried(c, Interpolation::Cubic);
+  std::mt19937 rng(5);
+  std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size());
+  std::vector<char> chain(joints, 0);
+  int a = 10, b = 30;
+  double worst = 0.0;
+  int compared = 0;
+  for (int step = 0; step < 400; ++step) {
+    if (step % 37 == 0) {  // another joint's chain
+      std::fill(chain.begin(), chain.end(), 0);
+      for (int j = static_cast<int>(rng() % joints); j >= 0; j = c.skeleton.joints[static_cast<std::size_t>(j)].parent)
+        chain[static_cast<std::size_t>(j)] = 1;
+    }
+    if (step % 2 == 0)
+      b = std::min(599, a + std::max(2, (b - a) * 3 / 2));
+    else
+      a = std::min(b - 2, a + static_cast<int>(rng() % 9));
+    if (b >= 590) a = static_cast<int>(rng() % 300), b = a + 2 + static_cast<int>(rng() % 50);
+    fresh.set_segment(a, b);
+    carried.estimate_segment(a, b, chain.data());
+    for (int t = a + 1; t < b; t += std::max(1, (b - a) / 5)) {
+      fresh.frame(t, x.data());
+      carried.frame_of_joints(t, y.data(), chain.data());
+      for (std::size_t j = 0; j < joints; ++j) {
+        if (chain[j] == 0) continue;
+        const motion::Joint& joint = c.skeleton.joints[j];
+        for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+          const std::size_t i = static_cast<std::size_t>(joint.first_channel) + k;
+          worst = std::max(worst, std::abs(x[i] - y[i]));
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(worst, 1e-8) << "degrees or file units";
+}
