@@ -351,6 +351,39 @@ std::vector<ClipDetail> IndexReader::all_clips() {
   return out;
 }
 
+void IndexReader::for_each_clip(const std::function<void(ClipDetail&)>& visit) {
+  Statement clips(impl_->connection, "SELECT " + select_list(kClips) + " FROM clips ORDER BY path");
+  Statement methods(impl_->connection,
+                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
+  while (clips.step()) {
+    ClipDetail d = read_detail(clips);
+    methods.bind(1, d.clip.id);
+    while (methods.step())
+      d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
+    methods.reset();
+    visit(d);
+  }
+}
+
+std::vector<ClipDetail> IndexReader::clips_of(std::span<const std::int64_t> clip_ids) {
+  Statement clips(impl_->connection, "SELECT " + select_list(kClips) + " FROM clips WHERE id = ?1");
+  Statement methods(impl_->connection,
+                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
+  std::vector<ClipDetail> out;
+  for (const std::int64_t id : clip_ids) {
+    clips.bind(1, id);
+    if (clips.step()) {
+      ClipDetail& d = out.emplace_back(read_detail(clips));
+      methods.bind(1, id);
+      while (methods.step())
+        d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
+      methods.reset();
+    }
+    clips.reset();
+  }
+  return out;
+}
+
 std::map<std::int64_t, analysis::ClipAssets> IndexReader::all_assets() {
   const std::filesystem::path& db = impl_->connection.path();
   constexpr const auto& c = kClipAssets;

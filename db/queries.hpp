@@ -3,6 +3,7 @@
 // failures. Returns plain structs; printing is the CLI's job.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -135,6 +136,12 @@ class IndexReader {
   std::vector<ClipDetail> find_clips(std::string_view clip);
   // Every clip with each method's key frames and params, ordered by path (what `browse` shows).
   std::vector<ClipDetail> all_clips();
+  // The same clips, one at a time (ordered by path), so that a reader of a large index keeps
+  // only what it needs of each.
+  void for_each_clip(const std::function<void(ClipDetail&)>& visit);
+  // The clips `clip_ids` names, as all_clips gives them, in that order (an id with no clip is
+  // left out): a batch at a time.
+  std::vector<ClipDetail> clips_of(std::span<const std::int64_t> clip_ids);
   // Every clip's stored key poses and curve (clip_assets), by clip id. Clips indexed before
   // schema 2 have no entry.
   std::map<std::int64_t, analysis::ClipAssets> all_assets();

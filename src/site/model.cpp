@@ -24,23 +24,38 @@ std::string slug_of(const std::string& path) {
   return stem + "-" + hex;
 }
 
+namespace {
+
+// What only a clip's page shows, left out of the model's copy (write_site reads it again).
+void keep_library_parts(db::ClipDetail& d) {
+  d.params_key = {};
+  d.approximated_roles = {};
+  for (db::MethodStats& m : d.clip.methods) {
+    m.params = nullptr;
+    m.frames = {};
+  }
+}
+
+}  // namespace
+
 SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_path, const ModelOptions& options) {
   SiteModel model;
   model.db_path = db_path;
   model.summary = reader.summary();
   db::order_methods(model.summary);  // the panels', the CLI's and the table's one order
   model.failures = reader.failures();
-  std::map<std::int64_t, nlohmann::json> runs;
   std::set<std::string> methods;
-  for (db::ClipDetail& d : reader.all_clips()) {
+  const nlohmann::json no_run;
+  reader.for_each_clip([&](db::ClipDetail& d) {
     ClipPage page;
     page.slug = slug_of(d.clip.path);
+    const nlohmann::json* run = &no_run;
     if (d.run_id) {
-      auto it = runs.find(*d.run_id);
-      if (it == runs.end()) it = runs.emplace(*d.run_id, reader.run_params(*d.run_id)).first;
-      page.run_params = it->second;
+      auto it = model.run_params.find(*d.run_id);
+      if (it == model.run_params.end()) it = model.run_params.emplace(*d.run_id, reader.run_params(*d.run_id)).first;
+      run = &it->second;
     }
-    const source::Source found = source::locate(d, page.run_params, options.library);
+    const source::Source found = source::locate(d, *run, options.library);
     page.source = found.file;
     page.asf = found.asf;
     page.source_state = found.state;
@@ -50,9 +65,10 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
       if (page.cm_per_unit == 0.0 && std::isfinite(x.pos_mean_cm) && x.pos_mean > 0)
         page.cm_per_unit = x.pos_mean_cm / x.pos_mean;
     }
+    keep_library_parts(d);
     page.detail = std::move(d);
     model.clips.push_back(std::move(page));
-  }
+  });
   model.methods.assign(methods.begin(), methods.end());
   // In the method table's order (methods it does not know last), as every table shows them.
   std::stable_sort(model.methods.begin(), model.methods.end(), [](const std::string& a, const std::string& b) {

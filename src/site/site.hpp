@@ -25,6 +25,10 @@ using source::SourceState;
 using source::to_string;
 
 struct ClipPage {
+  // In the model only what the library page lists: the clip's row and each method's metrics
+  // (no key frames, no parameters, no params key), so that the model stays small at any library
+  // size. write_site reads the whole detail from the index a batch of clips at a time, with the
+  // assets, for the pages it writes.
   db::ClipDetail detail;
   // The stored key poses and curve. Null in the model: write_site reads them from the index a
   // batch of clips at a time and points each page it renders at them; null there too for a
@@ -34,7 +38,7 @@ struct ClipPage {
   std::filesystem::path source;                     // the library file (absolute), empty when no root is known
   std::filesystem::path asf;                        // its ASF, for AMC
   SourceState source_state = SourceState::Missing;  // source::locate's verdict
-  nlohmann::json run_params;                        // the parameters of the run that indexed it
+  nlohmann::json run_params;                        // the parameters of the run that indexed it (null in the model)
   double cm_per_unit = 0.0;                         // from the stored metrics; 0 when the unit is unknown
 };
 
@@ -43,15 +47,17 @@ struct SiteModel {
   std::vector<std::string> methods;  // every method the index holds, paper first, then baselines, ours
   db::Summary summary;
   std::vector<db::FailureRow> failures;
-  std::vector<ClipPage> clips;  // ordered by path
+  std::vector<ClipPage> clips;                        // ordered by path
+  std::map<std::int64_t, nlohmann::json> run_params;  // by run id: the parameters of each run (once, not per clip)
 };
 
 struct ModelOptions {
   std::optional<std::filesystem::path> library;  // overrides the root each run recorded
 };
 
-// Reads everything the site shows but the clips' assets (write_site reads those a batch at a
-// time). Throws db::DbError (missing index, old schema, ...).
+// Reads what the site shows of every clip but what only its page shows (the key frames, the
+// parameters and the assets: write_site reads those a batch at a time). Throws db::DbError
+// (missing index, old schema, ...).
 SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_path, const ModelOptions& options);
 
 // A file-name-safe, collision-free stem for a clip path ("cmu/01_01.bvh" → "cmu_01_01.bvh-1a2b3c4d").

@@ -10,6 +10,7 @@
 #include <oneapi/tbb/parallel_pipeline.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
 #include "site/pages.hpp"
 #include "site/playback.hpp"
@@ -253,10 +254,10 @@ PageResult write_page(const ClipPage& page, const SiteModel& model, const fs::pa
 }
 
 // write_page for every clip, on `threads` workers; the first write failure is thrown after all
-// ran. The assets are read a batch of clips at a time by one serial stage (the reader is
-// single-threaded) while the other workers render the batches read before, and each batch is
-// dropped once its pages are written: at most a few batches are in memory, whatever the
-// library's size.
+// ran. The clips' whole details and assets are read a batch of clips at a time by one serial
+// stage (the reader is single-threaded) while the other workers render the batches read before,
+// and each batch is dropped once its pages are written: at most a few batches are in memory,
+// whatever the library's size.
 std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& reader, const fs::path& out,
                                     const WriteOptions& options, const PreviousState& previous) {
   const std::string build = build_key();
@@ -264,7 +265,8 @@ std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& rea
   const int threads = options.threads > 0 ? options.threads : oneapi::tbb::this_task_arena::max_concurrency();
   const std::size_t batch = static_cast<std::size_t>(std::max(1, options.batch));
   struct Batch {
-    std::size_t begin = 0, end = 0;  // model.clips[begin, end)
+    std::size_t begin = 0, end = 0;       // model.clips[begin, end)
+    std::vector<db::ClipDetail> details;  // in the order of the clips
     std::map<std::int64_t, analysis::ClipAssets> assets;
   };
   std::size_t next = 0;
@@ -280,12 +282,19 @@ std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& rea
     b->end = next = std::min(model.clips.size(), next + batch);
     std::vector<std::int64_t> ids;
     for (std::size_t i = b->begin; i < b->end; ++i) ids.push_back(model.clips[i].detail.clip.id);
+    b->details = reader.clips_of(ids);
     b->assets = reader.assets_of(ids);
+    if (b->details.size() != ids.size())
+      throw db::DbError(model.db_path.string() + ": clips left the index while the site was written");
     return b;
   };
   auto render = [&](const std::shared_ptr<Batch>& b) {
     for (std::size_t i = b->begin; i < b->end; ++i) {
       ClipPage page = model.clips[i];
+      page.detail = std::move(b->details[i - b->begin]);
+      if (page.detail.run_id)
+        if (const auto run = model.run_params.find(*page.detail.run_id); run != model.run_params.end())
+          page.run_params = run->second;
       const auto a = b->assets.find(page.detail.clip.id);
       page.assets = a == b->assets.end() ? nullptr : &a->second;
       try {

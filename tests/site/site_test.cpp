@@ -35,6 +35,17 @@ std::size_t count_of(const std::string& text, const std::string& what) {
   return n;
 }
 
+// A model's page as write_site renders it: its whole detail, its run's parameters and its assets.
+site::ClipPage full_page(const site::SiteModel& model, db::IndexReader& reader, std::size_t i,
+                         const analysis::ClipAssets* assets) {
+  site::ClipPage page = model.clips[i];
+  const std::vector<std::int64_t> id{page.detail.clip.id};
+  page.detail = reader.clips_of(id).at(0);
+  if (page.detail.run_id) page.run_params = model.run_params.at(*page.detail.run_id);
+  page.assets = assets;
+  return page;
+}
+
 TEST(Assets, Int16Base64MatchesHandEncodedBytes) {
   // 00 00 | 01 00 | ff ff | ff 7f | 00 80, base64 by hand (and by Python's base64 module).
   const std::vector<std::int16_t> values{0, 1, -1, 32767, -32768};
@@ -196,9 +207,12 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_NE(html.find("budget/cubic"), std::string::npos);
   for (const auto& m : model.clips[0].detail.clip.methods)  // the export commands include the glTF file
     EXPECT_NE(html.find("--gltf clip-" + m.method + ".glb"), std::string::npos) << m.method;
-  // One strip per method holding its key frames; the poses once for the page, packed as the
-  // index packs them, so they decode to the stored poses exactly.
-  for (const auto& m : model.clips[0].detail.clip.methods) {
+  // One strip per method holding its key frames (the index's: the model keeps none); the poses
+  // once for the page, packed as the index packs them, so they decode to the stored poses exactly.
+  const std::vector<db::ClipDetail> stored_clips = reader.all_clips();
+  ASSERT_EQ(stored_clips.size(), 1u);
+  for (const auto& m : stored_clips[0].clip.methods) {
+    ASSERT_FALSE(m.frames.empty());
     std::string frames;
     for (int f : m.frames) {
       if (!frames.empty()) frames += ' ';
@@ -245,8 +259,11 @@ TEST_F(SiteFromIndex, ReRunRewritesOnlyChangedPagesAndFlagsAChangedSource) {
   EXPECT_EQ(again.rendered, 1);
   EXPECT_EQ(again.written, 1);
   // A changed index row (here: the description) renders the page again.
-  site::SiteModel relabelled = site::build_model(reader, db_path, {});
-  relabelled.clips[0].detail.clip.description = "a new description";
+  {
+    db::Connection c(db_path, db::Connection::Mode::ReadWriteCreate);
+    c.exec("UPDATE clips SET description = 'a new description'");
+  }
+  const site::SiteModel relabelled = site::build_model(reader, db_path, {});
   const site::WriteReport fourth = site::write_site(relabelled, reader, out, {});
   EXPECT_EQ(fourth.rendered, 1);
   EXPECT_EQ(fourth.written, 1);
@@ -268,8 +285,7 @@ TEST_F(SiteFromIndex, ThePlayerHoldsEachMethodsOwnRebuildAndTheOtherCurveAtTheSa
   db::IndexReader reader(db_path);
   const site::SiteModel model = site::build_model(reader, db_path, {});
   const auto stored = reader.all_assets();
-  site::ClipPage page = model.clips[0];
-  page.assets = &stored.at(page.detail.clip.id);  // as write_site points a page at its batch's assets
+  const site::ClipPage page = full_page(model, reader, 0, &stored.at(model.clips[0].detail.clip.id));
   std::string js = site::playback_js(page, 30, site::clip_camera(page));
   const std::string prefix = "window.MKF_PLAY = ";
   ASSERT_EQ(js.rfind(prefix, 0), 0u);
@@ -424,8 +440,8 @@ TEST_F(SiteOfThreeClips, ASiteReadInBatchesOfOneIsTheSiteReadInOneBatch) {
   // Each page was drawn from its own clip's assets: the page rendered from all_assets() is the same.
   const auto stored = reader.all_assets();
   ASSERT_EQ(stored.size(), 3u);
-  for (site::ClipPage page : model.clips) {
-    page.assets = &stored.at(page.detail.clip.id);
+  for (std::size_t i = 0; i < model.clips.size(); ++i) {
+    const site::ClipPage page = full_page(model, reader, i, &stored.at(model.clips[i].detail.clip.id));
     EXPECT_EQ(testing::read_file(dir / "a" / "clips" / (page.slug + ".html")),
               site::clip_page_html(page, model, true, ""))
         << page.detail.clip.path;
