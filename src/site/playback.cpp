@@ -20,50 +20,73 @@ namespace mocapkf::site {
 
 namespace {
 
-// Positions of `values`' rows t = 0, step, 2·step, ... in the assets' units (height / 1000, the
-// horizontal origin at the first frame's root), appended to `out`.
-void sample_positions(const motion::Skeleton& skeleton, const motion::ChannelMatrix& values, int step, double unit,
-                      double ox, double oz, std::vector<std::int16_t>& out) {
-  motion::ForwardKinematics fk(skeleton);
-  motion::FramePositions p(3, static_cast<Eigen::Index>(skeleton.joints.size()));
+// Positions of every row of `values` in the assets' units (height / 1000, the horizontal origin
+// at the first frame's root), appended to `out`. FK goes a block of rows at a time
+// (ForwardKinematics::clip, as eval::measure runs it), with the quaternion joints' rotations
+// from `quaternions` when given: a cubic rebuild's own rotations, without Euler angles and back.
+void quantised_positions(motion::ForwardKinematics& fk, const motion::ChannelMatrix& values,
+                         const motion::ChannelMatrix* quaternions, double unit, double ox, double oz,
+                         std::vector<std::int16_t>& out) {
+  motion::ClipPositions p;
+  if (quaternions)
+    fk.clip(values, *quaternions, p);
+  else
+    fk.clip(values, p);
   auto q = [](double v) { return static_cast<std::int16_t>(std::clamp(std::round(v), -32767.0, 32767.0)); };
-  for (Eigen::Index t = 0; t < values.rows(); t += step) {
-    fk.frame(values.row(t).data(), p);
-    for (Eigen::Index j = 0; j < p.cols(); ++j) {
-      out.push_back(q((p(0, j) - ox) / unit));
-      out.push_back(q(p(1, j) / unit));
-      out.push_back(q((p(2, j) - oz) / unit));
+  out.reserve(out.size() + static_cast<std::size_t>(p.size()));
+  for (Eigen::Index t = 0; t < p.rows(); ++t) {
+    const double* row = p.row(t).data();
+    for (Eigen::Index j = 0; j < p.cols(); j += 3) {
+      out.push_back(q((row[j] - ox) / unit));
+      out.push_back(q(row[j + 1] / unit));
+      out.push_back(q((row[j + 2] - oz) / unit));
     }
   }
 }
 
-// Rows 0, step, 2·step, ... of the clip rebuilt from `keys`: the values eval::reconstruct gives at
-// those rows (the same Interpolator, segment by segment), without rebuilding the rows the player
-// never shows. `shared`: the clip's KeyValues for this interpolation, made once for every method.
-motion::ChannelMatrix sampled_rebuild(const motion::Clip& clip, const std::vector<int>& keys, int step,
-                                      const eval::KeyValues& shared) {
+// Rows 0, step, 2·step, ... of the clip rebuilt from some keys.
+struct SampledRebuild {
+  motion::ChannelMatrix values;
+  // Cubic: the rows' quaternion tracks (what eval::reconstruct's `quaternions` holds at those
+  // rows) and, per joint, its first column there or −1 (what ForwardKinematics takes); empty
+  // otherwise. The channels of those joints' rotations in `values` are left unfinished.
+  motion::ChannelMatrix quaternions;
+  std::vector<int> quaternion_joints;
+};
+
+// The rows eval::reconstruct gives at rows 0, step, 2·step, ... (the same Interpolator, segment by
+// segment), without rebuilding the rows the player never shows. `shared`: the clip's KeyValues
+// for this interpolation, made once for every method.
+SampledRebuild sampled_rebuild(const motion::Clip& clip, const std::vector<int>& keys, int step,
+                               const eval::KeyValues& shared) {
   const int frames = clip.frames();
-  if (keys.empty() || keys.front() != 0 || keys.back() != frames - 1 || !std::is_sorted(keys.begin(), keys.end())) {
-    // Not keys reconstruct() accepts: let it say why.
-    const motion::ChannelMatrix all = eval::reconstruct(clip, keys, shared.interpolation, &shared);
-    motion::ChannelMatrix out((all.rows() + step - 1) / step, all.cols());
-    for (Eigen::Index i = 0; i < out.rows(); ++i) out.row(i) = all.row(i * step);
-    return out;
-  }
+  if (keys.empty() || keys.front() != 0 || keys.back() != frames - 1 || !std::is_sorted(keys.begin(), keys.end()))
+    eval::reconstruct(clip, keys, shared.interpolation, &shared);  // not keys it accepts: it says why
+  const bool cubic = shared.interpolation == eval::Interpolation::Cubic;
   eval::Interpolator interpolator(clip, shared.interpolation, &shared);
   const motion::ChannelMatrix& unwrapped = interpolator.unwrapped();
-  motion::ChannelMatrix out((frames + step - 1) / step, unwrapped.cols());
+  const Eigen::Index rows = (frames + step - 1) / step;
+  SampledRebuild out;
+  out.values.resize(rows, unwrapped.cols());
+  if (cubic) {
+    out.quaternions.resize(rows, interpolator.rotations().cols());
+    out.quaternion_joints = interpolator.quaternion_joints(clip.skeleton.joints.size());
+  }
   std::size_t k = 0;                  // keys[k] ≤ t < keys[k + 1] (or t is the last key)
   std::size_t segment = keys.size();  // the segment the interpolator holds
-  for (Eigen::Index i = 0; i < out.rows(); ++i) {
+  for (Eigen::Index i = 0; i < rows; ++i) {
     const int t = static_cast<int>(i) * step;
     while (k + 1 < keys.size() && keys[k + 1] <= t) ++k;
-    if (keys[k] == t) {
-      out.row(i) = unwrapped.row(t);
+    if (keys[k] == t) {  // a key: its own values and rotations, as reconstruct copies them
+      out.values.row(i) = unwrapped.row(t);
+      if (cubic) out.quaternions.row(i) = interpolator.rotations().row(t);
       continue;
     }
     if (segment != k) interpolator.set_segment(keys[k], keys[k + 1]), segment = k;
-    interpolator.frame(t, out.row(i).data());
+    if (cubic)
+      interpolator.frame(t, out.values.row(i).data(), out.quaternions.row(i).data());
+    else
+      interpolator.frame(t, out.values.row(i).data());
   }
   return out;
 }
@@ -107,8 +130,9 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   const int step = std::max(1, static_cast<int>(std::ceil(fps / std::max(1.0, max_fps) - 1e-9)));
   const double height = motion::skeleton_height(clip.skeleton);
   const double unit = height > 0 ? height / analysis::kPoseUnitsPerHeight : 1.0;
+  motion::ForwardKinematics fk(clip.skeleton);
   motion::FramePositions root(3, static_cast<Eigen::Index>(clip.skeleton.joints.size()));
-  motion::ForwardKinematics(clip.skeleton).frame(clip.values.row(0).data(), root);
+  fk.frame(clip.values.row(0).data(), root);
   const double ox = root(0, 0), oz = root(2, 0);
 
   json play;
@@ -124,7 +148,11 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   play["encoding"] = "pack16";  // pack_positions; the rebuilt motions against the original
   const std::size_t width = 3 * clip.skeleton.joints.size();
   std::vector<std::int16_t> original;
-  sample_positions(clip.skeleton, clip.values, step, unit, ox, oz, original);
+  {
+    motion::ChannelMatrix rows((clip.frames() + step - 1) / step, clip.values.cols());
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) rows.row(i) = clip.values.row(i * step);
+    quantised_positions(fk, rows, nullptr, unit, ox, oz, original);
+  }
   json keys = json::object();
   // The packed streams are base64 (nothing to escape), so they are written as they are rather
   // than through the JSON serialiser, which escaped every character of them.
@@ -147,7 +175,14 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
       std::optional<eval::KeyValues>& values = key_values[static_cast<std::size_t>(*interp)];
       if (!values) values.emplace(clip, *interp);
       std::vector<std::int16_t> positions;
-      sample_positions(clip.skeleton, sampled_rebuild(clip, m.frames, step, *values), 1, unit, ox, oz, positions);
+      const SampledRebuild rebuilt = sampled_rebuild(clip, m.frames, step, *values);
+      if (rebuilt.quaternion_joints.empty()) {
+        quantised_positions(fk, rebuilt.values, nullptr, unit, ox, oz, positions);
+      } else {
+        motion::ForwardKinematics from_quaternions(clip.skeleton, rebuilt.quaternion_joints,
+                                                   static_cast<std::size_t>(rebuilt.quaternions.cols()));
+        quantised_positions(from_quaternions, rebuilt.values, &rebuilt.quaternions, unit, ox, oz, positions);
+      }
       const std::vector<std::int16_t>* best = &original;
       std::string ref = "original";
       std::uint64_t best_bits = residual_bits(positions, width, best);
