@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Times `mocapkf browse` on the CMU-sized synthetic library (as scripts/bench.sh makes it): the
-# first run and a re-run with nothing changed (each --runs times, fresh site for every first run),
+# first run and a re-run with nothing changed (each --runs times, fresh site for every first run;
+# wall, CPU and peak RSS),
 # the site's size by folder, the index's growth, and in Chromium the library and clip page load
 # times, the library page at 25,000 rows (load, filter, search, sort, scroll) and the player's fps.
 #   scripts/bench_browse.sh [--small] [--keep DIR] [--threads N] [--runs N]
@@ -28,8 +29,8 @@ db="$lib/.bench-index.sqlite"   # not a .bvh/.amc: the walk leaves it alone
 "$bin" index "$lib" --db "$db" --threads "$threads" >/dev/null 2>&1 || true
 echo "load average: $(cut -d' ' -f1-3 /proc/loadavg) on $(nproc) cores"
 echo "index: $(stat -c %s "$db") bytes; clip_assets $(sqlite3 "$db" "SELECT SUM(length(parents)+length(pose_frames)+length(poses)+length(curve_frames)+length(curve)+length(candidates)) FROM clip_assets") bytes over $(sqlite3 "$db" "SELECT COUNT(*) FROM clip_assets") clips (poses $(sqlite3 "$db" "SELECT SUM(length(poses)) FROM clip_assets"))"
-timed() {  # wall and CPU seconds of one browse run, then its JSON report
-  /usr/bin/time -f '%e s wall, %U s user, %S s sys' "$bin" browse --db "$db" --out "$work/site" --threads "$threads" --json 2>"$work/time"
+timed() {  # wall and CPU seconds and peak RSS of one browse run, then its JSON report
+  /usr/bin/time -f '%e s wall, %U s user, %S s sys, %M KB peak RSS' "$bin" browse --db "$db" --out "$work/site" --threads "$threads" --json 2>"$work/time"
   echo "  $(tail -1 "$work/time")"
 }
 for i in $(seq "$runs"); do
