@@ -237,25 +237,41 @@ void key_poses_html(std::ostream& h, const ClipPage& page, const SiteModel& mode
   h << "</section>\n";
 }
 
-// The feature curve (Fig. 2): the primary method's key frames as asterisks, every method's as ticks.
+// The feature curve (Fig. 2): the primary method's key frames as asterisks, every method's as
+// ticks, drawn by clip.js on a canvas from MKF_CURVE (the stored curve, a few KB) instead of the
+// page carrying the plot as SVG (about four times that).
 void feature_curve_html(std::ostream& h, const ClipPage& page, const SiteModel& model) {
   const db::ClipDetail& d = page.detail;
-  const double fps = d.clip.fps > 0 ? d.clip.fps : 1.0;
   h << "<section><h2>Feature curve</h2>\n";
-  if (page.assets && page.assets->curve.size() >= 2) {
-    report::CurveData curve;
-    curve.frames = page.assets->curve_frames;
-    curve.smoothed.assign(page.assets->curve.begin(), page.assets->curve.end());
-    curve.candidates = page.assets->candidates;
-    curve.analysed_frames = d.analysed_frames;
-    curve.explained_variance = d.explained_variance;
-    std::vector<report::KeyMarks> marks;
+  if (page.assets && page.assets->curve.size() >= 2 && page.assets->curve.size() == page.assets->curve_frames.size()) {
+    const analysis::ClipAssets& a = *page.assets;
+    // Frames as gaps and values as steps of the stored quantum (analysis::kCurveStep), each as
+    // its difference from the one before: short integers, and the values the index holds.
+    std::vector<int> gaps, steps;
+    int previous_frame = 0;
+    long previous_step = 0;
+    for (std::size_t i = 0; i < a.curve.size(); ++i) {
+      gaps.push_back(a.curve_frames[i] - previous_frame);
+      previous_frame = a.curve_frames[i];
+      const long step = std::lround(a.curve[i] / analysis::kCurveStep);
+      steps.push_back(static_cast<int>(step - previous_step));
+      previous_step = step;
+    }
+    nlohmann::json marks = nlohmann::json::array();
     for (const std::string& name_m : model.methods)
-      if (const db::MethodStats* m = find_method(page, name_m)) marks.push_back({m->method, m->frames});
-    report::CurvePlotOptions o;
-    o.standalone = false;
-    o.first_frame = d.clip.first_frame;  // file frames, as the pose strips and the player number them
-    h << "<div class=\"scroll\">" << report::feature_curve_svg(curve, marks, 1.0 / fps, o) << "</div>\n";
+      if (const db::MethodStats* m = find_method(page, name_m))
+        marks.push_back({{"method", m->method}, {"colour", report::method_colour(m->method)}, {"frames", m->frames}});
+    const nlohmann::json data{{"frame_gaps", gaps},
+                              {"values", steps},
+                              {"step", analysis::kCurveStep},
+                              {"candidates", a.candidates},
+                              {"analysed_frames", d.analysed_frames},
+                              {"explained_variance", d.explained_variance},
+                              {"first_frame", d.clip.first_frame},
+                              {"fps", d.clip.fps > 0 ? d.clip.fps : 1.0},
+                              {"marks", marks}};
+    h << "<div class=\"scroll\"><canvas class=\"curve\" id=\"curve\"></canvas></div>\n<script>window.MKF_CURVE = "
+      << text::json_text(data) << ";</script>\n";
   } else {
     h << "<p class=\"muted\">No stored curve.</p>\n";
   }

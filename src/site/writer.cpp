@@ -31,7 +31,7 @@ namespace {
 
 // Bumped when what the pages or the playback data hold changes, so a re-run rewrites every
 // page (the build's version and the embedded CSS/JS are part of every page's key too).
-constexpr std::string_view kLayoutVersion = "4";
+constexpr std::string_view kLayoutVersion = "5";
 // A folder that has it is a site of ours: written before any page (so an interrupted first run
 // still marks the folder as ours) and again, complete, at the end.
 constexpr const char* kStateFile = "site-state.json";

@@ -168,7 +168,16 @@ async function checkStrips(page) {
 async function checkClipPage(base, errors, expectPlayer) {
   const page = await visit(browser, base + "/clips/" + clipDetail.slug + ".html", errors);
   await checkStrips(page);
-  assert.ok((await page.$$("svg.curve circle.candidate")).length > 0, "curve with candidates");
+  // The feature curve, drawn on its canvas from the page's MKF_CURVE: candidates, and ink of the
+  // curve's colour (#1f77b4) inside the plot.
+  const [candidates, curveInk] = await page.$eval("canvas#curve", (c) => {
+    const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+    let ink = 0;
+    for (let i = 0; i < d.length; i += 4) if (Math.abs(d[i] - 31) < 40 && Math.abs(d[i + 1] - 119) < 40 && d[i + 2] > 140) ++ink;
+    return [Number(c.dataset.candidates), ink];
+  });
+  assert.ok(candidates > 0, "curve with candidates");
+  assert.ok(curveInk > 100, `the curve is drawn (${curveInk} pixels of its colour)`);
   assert.equal((await page.$("#stage")) !== null, expectPlayer);
   assert.equal((await page.$("#no-playback")) !== null, !expectPlayer);
   return page;

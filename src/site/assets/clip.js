@@ -4,6 +4,7 @@
   "use strict";
   window.MKF_UNPACK = unpack;  // for the browser test
   if (window.MKF_POSES) drawStrips(window.MKF_POSES);
+  if (window.MKF_CURVE) drawCurve(window.MKF_CURVE);
   var root = document.getElementById("player");
   if (!root || !root.getAttribute("data-play")) return;
   var script = document.createElement("script");
@@ -16,6 +17,128 @@
     root.insertBefore(p, root.firstChild);
   };
   document.head.appendChild(script);
+
+  // The feature curve of MKF_CURVE, laid out as report::feature_curve_svg lays out `mocapkf
+  // plot`'s: the smoothed curve, its candidates (circles), the first method's key frames
+  // (asterisks), the axes in file frames, a legend, and a row of ticks per method.
+  function niceStep(span, count) {
+    if (!(span > 0)) return 1;
+    var raw = span / count, magnitude = Math.pow(10, Math.floor(Math.log10(raw))), r = raw / magnitude;
+    return (r < 1.5 ? 1 : r < 3.5 ? 2 : r < 7.5 ? 5 : 10) * magnitude;
+  }
+  function drawCurve(C) {
+    var canvas = document.getElementById("curve");
+    if (!canvas) return;
+    var frames = [], values = [], f = 0, v = 0;
+    C.frame_gaps.forEach(function (g) { f += g; frames.push(f); });
+    C.values.forEach(function (d) { v += d; values.push(v * C.step); });
+    var marks = C.marks, rows = marks.length > 1 ? marks.length : 0, W = 960, mainH = 300, rowH = 16;
+    var rowsTop = 60 + mainH + 44, H = rowsTop + (rows ? rows * rowH + 14 : 0) + 20;
+    var dpr = window.devicePixelRatio || 1;
+    canvas.width = Math.round(W * dpr);
+    canvas.height = Math.round(H * dpr);
+    canvas.style.width = W + "px";
+    canvas.style.height = H + "px";
+    canvas.setAttribute("data-candidates", C.candidates.length);  // for tests
+    var g = canvas.getContext("2d");
+    g.scale(dpr, dpr);
+    g.fillStyle = "#fff";
+    g.fillRect(0, 0, W, H);
+    var last = Math.max(1, frames[frames.length - 1]), lo = Infinity, hi = -Infinity;
+    values.forEach(function (x) { lo = Math.min(lo, x); hi = Math.max(hi, x); });
+    if (!(hi > lo)) { lo -= 1; hi += 1; }
+    var pad = 0.06 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    var left = 70, top = 60, width = W - 100, height = mainH, font = "system-ui, -apple-system, 'Segoe UI', sans-serif";
+    function px(fr) { return left + fr / last * width; }
+    function py(val) { return top + height - (val - lo) / (hi - lo) * height; }
+    function valueAt(fr) {  // linear between samples
+      var a = 0, b = frames.length - 1;
+      if (fr <= frames[0]) return values[0];
+      if (fr >= frames[b]) return values[b];
+      while (b - a > 1) { var mid = (a + b) >> 1; if (frames[mid] <= fr) a = mid; else b = mid; }
+      var w = (fr - frames[a]) / (frames[b] - frames[a]);
+      return values[a] * (1 - w) + values[b] * w;
+    }
+    function text(s, x, y, size, align, colour) {
+      g.font = size + "px " + font;
+      g.textAlign = align;
+      g.fillStyle = colour || "#000";
+      g.fillText(s, x, y);
+    }
+    function line(x0, y0, x1, y1, colour, lw) {
+      g.beginPath();
+      g.moveTo(x0, y0);
+      g.lineTo(x1, y1);
+      g.strokeStyle = colour;
+      g.lineWidth = lw || 1;
+      g.stroke();
+    }
+    function asterisk(x, y, r, colour) {
+      for (var i = 0; i < 3; ++i) {
+        var a = i * Math.PI / 3 + Math.PI / 2;
+        line(x - r * Math.cos(a), y - r * Math.sin(a), x + r * Math.cos(a), y + r * Math.sin(a), colour, 1.8);
+      }
+    }
+    function circle(x, y, colour, lw) {
+      g.beginPath();
+      g.arc(x, y, 5, 0, 2 * Math.PI);
+      g.strokeStyle = colour;
+      g.lineWidth = lw;
+      g.stroke();
+    }
+    var primary = marks.length ? marks[0] : null, keyColour = primary ? primary.colour : "#d62728";
+    var k = primary ? primary.frames.length : 0, n = C.analysed_frames;
+    text((primary ? primary.method + ": " + k + " key frames of " + n + " (" + (n > 0 ? 100 * k / n : 0).toFixed(2) +
+          " %), " : "") + C.candidates.length + " candidates; PC1 explains " + (100 * C.explained_variance).toFixed(1) +
+         " %", W / 2, 44, 12, "center", "#555");
+    g.strokeStyle = "#444";
+    g.lineWidth = 1;
+    g.strokeRect(left, top, width, height);
+    var xs = niceStep(last, 10);
+    for (var t = 0; t <= last + 1e-9; t += xs) {
+      line(px(t), top + height, px(t), top + height + 4, "#444");
+      text(String(Math.round(t) + C.first_frame), px(t), top + height + 16, 11, "center");
+    }
+    text((C.first_frame > 0 ? "file frame (" : "frame (") + C.fps.toFixed(0) + " fps; " + (last / C.fps).toFixed(2) +
+         " s)", left + width / 2, top + height + 32, 12, "center");
+    var ys = niceStep(hi - lo, 5);
+    for (var y = Math.ceil(lo / ys) * ys; y <= hi + 1e-12; y += ys) {
+      line(left - 4, py(y), left, py(y), "#444");
+      text(y.toFixed(ys < 0.1 ? 2 : 1), left - 7, py(y) + 4, 11, "right");
+    }
+    g.save();
+    g.translate(18, top + height / 2);
+    g.rotate(-Math.PI / 2);
+    text("feature curve c(t)", 0, 0, 12, "center");
+    g.restore();
+    g.beginPath();
+    frames.forEach(function (fr, i) { if (i) g.lineTo(px(fr), py(values[i])); else g.moveTo(px(fr), py(values[i])); });
+    g.strokeStyle = "#1f77b4";
+    g.lineWidth = 1.8;
+    g.stroke();
+    C.candidates.forEach(function (fr) { circle(px(fr), py(valueAt(fr)), "#1f3fb4", 1.4); });
+    if (primary) primary.frames.forEach(function (fr) { asterisk(px(fr), py(valueAt(fr)), 6, keyColour); });
+    var lx = left + width - 190, ly = top + 12;  // the legend, top right inside the panel
+    g.fillStyle = "rgba(255,255,255,0.85)";
+    g.fillRect(lx - 8, ly - 4, 190, 58);
+    g.strokeStyle = "#ccc";
+    g.lineWidth = 1;
+    g.strokeRect(lx - 8, ly - 4, 190, 58);
+    line(lx, ly + 8, lx + 22, ly + 8, "#1f77b4", 1.8);
+    text("Lowess-smoothed curve", lx + 30, ly + 12, 12, "left");
+    circle(lx + 11, ly + 24, "#1f3fb4", 1);
+    text("candidates (extrema)", lx + 30, ly + 28, 12, "left");
+    asterisk(lx + 11, ly + 40, 6, keyColour);
+    text("key frames" + (primary ? " (" + primary.method + ")" : ""), lx + 30, ly + 44, 12, "left");
+    for (var r = 0; r < rows; ++r) {  // where each method put its key frames, on the same axis
+      var m = marks[r], ry = rowsTop + r * rowH;
+      text(m.method, left - 7, ry + 11, 11, "right", m.colour);
+      line(left, ry + 7, left + width, ry + 7, "#eee");
+      m.frames.forEach(function (fr) { line(px(fr), ry + 1, px(fr), ry + 13, m.colour, 2); });
+    }
+  }
 
   // The key poses of MKF_POSES (analysis::pack_poses: bone vectors, each coordinate's series in
   // turn, linear prediction) as joint positions, one Int32Array row of 3J values per pose.
