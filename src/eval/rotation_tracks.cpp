@@ -1,8 +1,25 @@
 #include "eval/rotation_tracks.hpp"
 
+#include <algorithm>
 #include <cmath>
 
+#include "motion/fast_trig.hpp"
+
 namespace mocapkf::eval {
+
+namespace {
+
+// Half angles (degrees) up to this go through motion::sincos_degrees, well inside its stated range.
+constexpr double kFastHalfAngleLimit = 1e5;
+
+// The rotation about `axis` whose half angle has sine `s` and cosine `c`.
+Eigen::Quaterniond axis_half_quaternion(motion::Axis axis, double s, double c) {
+  Eigen::Quaterniond q(c, 0.0, 0.0, 0.0);
+  q.vec()[static_cast<int>(axis)] = s;
+  return q;
+}
+
+}  // namespace
 
 std::vector<RotationTrack> rotation_tracks(const motion::Skeleton& skeleton, bool with_axes) {
   std::vector<RotationTrack> tracks;
@@ -72,11 +89,46 @@ void track_rotation(const RotationTrack& track, const double* row, double* out) 
 motion::ChannelMatrix rotation_track_values(const std::vector<RotationTrack>& tracks,
                                             const motion::ChannelMatrix& values) {
   motion::ChannelMatrix out(values.rows(), track_components(tracks));
+  // A frame's half angles of every track, then their sines and cosines in one branch-free loop
+  // (motion::sincos_degrees, as FK takes them): libm's sincos, one call per angle, was most of
+  // this function's time, which is a cubic analysis's fixed cost per frame.
+  std::vector<int> columns;  // per half angle, its value column, track by track
+  for (const RotationTrack& track : tracks)
+    for (int i = 0; i < (track.kind == RotationTrack::Kind::Axis ? 1 : 3); ++i)
+      columns.push_back(track.columns[static_cast<std::size_t>(i)]);
+  const std::size_t angles = columns.size();
+  std::vector<double> half(angles), sin(angles), cos(angles);
   for (Eigen::Index t = 0; t < values.rows(); ++t) {
+    const double* values_row = values.row(t).data();
+    double largest = 0.0;
+    for (std::size_t i = 0; i < angles; ++i) {
+      half[i] = 0.5 * values_row[columns[i]];
+      largest = std::max(largest, std::abs(half[i]));
+    }
+    if (largest < kFastHalfAngleLimit) {
+      for (std::size_t i = 0; i < angles; ++i) motion::sincos_degrees(half[i], sin[i], cos[i]);
+    } else {  // beyond the fast reduction's range (or not finite): libm's
+      for (std::size_t i = 0; i < angles; ++i) {
+        const double radians = motion::deg_to_rad(half[i]);
+        sin[i] = std::sin(radians);
+        cos[i] = std::cos(radians);
+      }
+    }
     double* row = out.row(t).data();
+    std::size_t angle = 0;
     for (const RotationTrack& track : tracks) {
       double* q = row + track.first;
-      track_rotation(track, values.row(t).data(), q);
+      if (track.kind == RotationTrack::Kind::Axis) {
+        q[0] = cos[angle];
+        q[1] = sin[angle];
+        ++angle;
+      } else {
+        const Eigen::Quaterniond r = axis_half_quaternion(track.order.axes[0], sin[angle], cos[angle]) *
+                                     axis_half_quaternion(track.order.axes[1], sin[angle + 1], cos[angle + 1]) *
+                                     axis_half_quaternion(track.order.axes[2], sin[angle + 2], cos[angle + 2]);
+        for (int i = 0; i < 4; ++i) q[i] = r.coeffs()[i];
+        angle += 3;
+      }
       if (t == 0) continue;
       const double* previous = q - out.cols();
       double dot = 0.0;

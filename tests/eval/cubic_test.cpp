@@ -13,6 +13,7 @@
 #include "eval/interpolator.hpp"
 #include "eval/metrics.hpp"
 #include "eval/reconstruct.hpp"
+#include "eval/rotation_tracks.hpp"
 #include "motion/fk.hpp"
 #include "motion/rotation.hpp"
 #include "support/eval_clips.hpp"
@@ -188,6 +189,47 @@ TEST(CubicRebuild, RotationsAreTheNormalisedHermiteOfTheQuaternions) {
   const motion::ClipPositions p = motion::forward_kinematics(c);
   EXPECT_LT(eval::measure(c, p, keys, Interpolation::Cubic, 18.0).pos_max_cm,
             0.25 * eval::measure(c, p, keys, Interpolation::Slerp, 18.0).pos_max_cm);
+}
+
+TEST(RotationTracks, ValuesAreEachFramesRotationOnThePreviousFramesSide) {
+  // The track values take their sines and cosines from motion::sincos_degrees (libm's beyond
+  // 1e5 degrees): the same rotations as track_rotation's libm ones to rounding, every frame on
+  // the previous one's side of the sphere. Angles from small to a spinning joint's many turns.
+  const int frames = 40;
+  motion::ChannelMatrix v(frames, 4);
+  for (int t = 0; t < frames; ++t)
+    v.row(t) << 170.0 * std::sin(0.4 * t) + 37.0 * t, 25.0 * t - 400.0, -90.0 + 1e-7 * t,
+        t == 30 ? 3.0e6 : 1000.0 * std::sin(0.3 * t) - 7.5 * t * t;
+  const motion::Clip c = clip({joint("root", -1, {0, 0, 0}, {CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+                               joint("elbow", 0, {0, 10, 0}, {CK::Xrotation}), joint("tip", 1, {0, 8, 0}, {})},
+                              v, 1.0);
+  const std::vector<eval::RotationTrack> tracks = eval::rotation_tracks(c.skeleton, true);
+  ASSERT_EQ(tracks.size(), 2u);
+  const motion::ChannelMatrix r = eval::rotation_track_values(tracks, v);
+  ASSERT_EQ(r.cols(), 6);
+  double worst = 0.0;
+  for (int t = 0; t < frames; ++t)
+    for (const eval::RotationTrack& track : tracks) {
+      std::array<double, 4> expected{};
+      eval::track_rotation(track, v.row(t).data(), expected.data());
+      double dot = 0.0, norm = 0.0;
+      for (int i = 0; i < track.size(); ++i) {
+        dot += expected[static_cast<std::size_t>(i)] * r(t, track.first + i);
+        norm += r(t, track.first + i) * r(t, track.first + i);
+      }
+      EXPECT_NEAR(norm, 1.0, 1e-15) << t;
+      const double sign = dot < 0.0 ? -1.0 : 1.0;
+      for (int i = 0; i < track.size(); ++i)
+        worst = std::max(worst, std::abs(sign * r(t, track.first + i) - expected[static_cast<std::size_t>(i)]));
+      if (t > 0) {
+        double previous = 0.0;
+        for (int i = 0; i < track.size(); ++i) previous += r(t, track.first + i) * r(t - 1, track.first + i);
+        EXPECT_GE(previous, 0.0) << t;
+      }
+    }
+  // The reference's own rounding: it turns up to ~12,000 degrees into radians before libm.
+  EXPECT_LT(worst, 2e-14);
+  EXPECT_GT(worst, 0.0) << "not libm's sines, so not its bits";
 }
 
 TEST(CubicCurves, KeyQuaternionsChainOnThePreviousKeysSide) {
