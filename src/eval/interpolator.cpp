@@ -115,6 +115,12 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
   }
 }
 
+TangentWeights& Interpolator::weights(int length) {
+  TangentWeights& w = weight_cache_[static_cast<std::size_t>(length) % weight_cache_.size()];
+  w.set_length(length);  // nothing when it holds this length already
+  return w;
+}
+
 void Interpolator::set_segment(int a, int b) {
   a_ = a;
   b_ = b;
@@ -137,7 +143,7 @@ void Interpolator::set_slerp_segment() {
 }
 
 void Interpolator::set_cubic_segment() {
-  weights_.set_length(b_ - a_);
+  weights_ = &weights(b_ - a_);
   const std::size_t channels = channel_m0_.size();
   const std::size_t components = rotation_m0_.size();
   // The weighted sums of the interior frames, row by row (rows are contiguous).
@@ -146,8 +152,8 @@ void Interpolator::set_cubic_segment() {
   std::fill(rotation_m0_.begin(), rotation_m0_.end(), 0.0);
   std::fill(rotation_m1_.begin(), rotation_m1_.end(), 0.0);
   for (int t = a_ + 1; t < b_; ++t) {
-    const double w0 = weights_.w0()[t - a_ - 1];
-    const double w1 = weights_.w1()[t - a_ - 1];
+    const double w0 = weights_->w0()[t - a_ - 1];
+    const double w1 = weights_->w1()[t - a_ - 1];
     add_weighted(w0, w1, values_->row(t).data(), channels, channel_m0_.data(), channel_m1_.data());
     add_weighted(w0, w1, rotations_->row(t).data(), components, rotation_m0_.data(), rotation_m1_.data());
   }
@@ -160,7 +166,7 @@ void Interpolator::finish_cubic_segment(bool estimated) {
   const double* va = values_->row(a_).data();
   const double* vb = values_->row(b_).data();
   auto channel = [&](std::size_t c) {
-    weights_.tangents(va[c], vb[c], channel_m0_[c], channel_m1_[c], channel_m0_[c], channel_m1_[c]);
+    weights_->tangents(va[c], vb[c], channel_m0_[c], channel_m1_[c], channel_m0_[c], channel_m1_[c]);
   };
   if (estimated)
     for (const int c : estimate_channels_) channel(static_cast<std::size_t>(c));
@@ -181,8 +187,8 @@ void Interpolator::finish_cubic_segment(bool estimated) {
       const auto k = static_cast<std::size_t>(track.first + i);
       rotation_p0_[k] = ra[k];
       rotation_p1_[k] = sign * rb[k];
-      weights_.tangents(rotation_p0_[k], rotation_p1_[k], rotation_m0_[k], rotation_m1_[k], rotation_m0_[k],
-                        rotation_m1_[k]);
+      weights_->tangents(rotation_p0_[k], rotation_p1_[k], rotation_m0_[k], rotation_m1_[k], rotation_m0_[k],
+                         rotation_m1_[k]);
     }
   }
 }
@@ -282,9 +288,9 @@ void Interpolator::estimate_segment(int a, int b, const char* joints) {
   if (b - 1 < old_last) move_moments(std::max(b, old_first), old_last, -1.0);
   a_ = a;
   b_ = b;
-  weights_.set_length(b - a);
-  const std::array<double, 3>& p0 = weights_.poly0();
-  const std::array<double, 3>& p1 = weights_.poly1();
+  weights_ = &weights(b - a);
+  const std::array<double, 3>& p0 = weights_->poly0();
+  const std::array<double, 3>& p1 = weights_->poly1();
   auto sums = [&](std::size_t k, double& y0, double& y1) {
     y0 = p0[0] * m1[k] + p0[1] * m2[k] + p0[2] * m3[k];
     y1 = p1[0] * m1[k] + p1[1] * m2[k] + p1[2] * m3[k];
@@ -379,42 +385,70 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
     // A quaternion track's channels would only pick its Euler triple: not needed here.
     for (const int c : angle_free_channels_)
       if (flagged(static_cast<std::size_t>(c))) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
+  } else if (joints == nullptr) {
+    for (std::size_t c = 0; c < channels; ++c) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
   } else {
     for (std::size_t c = 0; c < channels; ++c)
       if (flagged(c)) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);
   }
-  for (const RotationTrack& track : tracks_) {
-    if (joints != nullptr && joints[track.joint] == 0) continue;
-    std::array<double, 4> q{};
+  const double* p0 = rotation_p0_.data();
+  const double* m0 = rotation_m0_.data();
+  const double* p1 = rotation_p1_.data();
+  const double* m1 = rotation_m1_.data();
+  // One track from its components' curve values q (size() of them; overwritten by the chord when
+  // the curve passes through zero): its rotation, normalised, as angles and/or a quaternion.
+  auto finish = [&](const RotationTrack& track, double* q) {
     double norm = 0.0;
-    for (int i = 0; i < track.size(); ++i) {
-      const auto k = static_cast<std::size_t>(track.first + i);
-      q[static_cast<std::size_t>(i)] = hermite(h, rotation_p0_[k], rotation_m0_[k], rotation_p1_[k], rotation_m1_[k]);
-      norm += q[static_cast<std::size_t>(i)] * q[static_cast<std::size_t>(i)];
-    }
+    for (int i = 0; i < track.size(); ++i) norm += q[i] * q[i];
     if (!(norm > 1e-24)) {
       // Tangents so wild the curve passes through zero: the chord instead (the keys are on one
       // side, so it is at least 1/√2 long).
       norm = 0.0;
       for (int i = 0; i < track.size(); ++i) {
         const auto k = static_cast<std::size_t>(track.first + i);
-        q[static_cast<std::size_t>(i)] = (1.0 - s) * rotation_p0_[k] + s * rotation_p1_[k];
-        norm += q[static_cast<std::size_t>(i)] * q[static_cast<std::size_t>(i)];
+        q[i] = (1.0 - s) * p0[k] + s * p1[k];
+        norm += q[i] * q[i];
       }
     }
     if (track.kind == RotationTrack::Kind::Axis) {
       const double degrees = motion::rad_to_deg(2.0 * std::atan2(q[1], q[0]));
       out[track.columns[0]] = nearest_turn(degrees, out[track.columns[0]]);
-      continue;
+      return;
     }
     const double inverse = 1.0 / std::sqrt(norm);
     if (quaternions != nullptr) {
-      for (int i = 0; i < 4; ++i) quaternions[track.first + i] = q[static_cast<std::size_t>(i)] * inverse;
-      if (!with_angles) continue;
+      for (int i = 0; i < 4; ++i) quaternions[track.first + i] = q[i] * inverse;
+      if (!with_angles) return;
     }
     Eigen::Quaterniond rotation;
     rotation.coeffs() << q[0] * inverse, q[1] * inverse, q[2] * inverse, q[3] * inverse;
     set_euler(track, rotation, out);
+  };
+  if (joints != nullptr) {
+    for (const RotationTrack& track : tracks_) {
+      if (joints[track.joint] == 0) continue;
+      std::array<double, 4> q{};
+      for (int i = 0; i < track.size(); ++i) {
+        const auto k = static_cast<std::size_t>(track.first + i);
+        q[static_cast<std::size_t>(i)] = hermite(h, p0[k], m0[k], p1[k], m1[k]);
+      }
+      finish(track, q.data());
+    }
+    return;
+  }
+  // Every track: the curves of a run of whole tracks' components in one loop (it vectorises; the
+  // tracks' components lie one after another), then each track of the run.
+  constexpr std::size_t kRun = 128;
+  std::array<double, kRun> curve;
+  for (std::size_t i = 0; i < tracks_.size();) {
+    const auto begin = static_cast<std::size_t>(tracks_[i].first);
+    std::size_t next = i;
+    while (next < tracks_.size() &&
+           static_cast<std::size_t>(tracks_[next].first + tracks_[next].size()) - begin <= kRun)
+      ++next;
+    const auto end = static_cast<std::size_t>(tracks_[next - 1].first + tracks_[next - 1].size());
+    for (std::size_t k = begin; k < end; ++k) curve[k - begin] = hermite(h, p0[k], m0[k], p1[k], m1[k]);
+    for (; i < next; ++i) finish(tracks_[i], curve.data() + (static_cast<std::size_t>(tracks_[i].first) - begin));
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // One frame rebuilt from the two key frames around it; shared by reconstruct(), measure() and the
 // budget selector so all three see bit-identical values.
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -116,7 +117,11 @@ class Interpolator {
   std::vector<double> arc_, arc_sin_;
   // Cubic: the least-squares weights of the current length, the channels' tangents (C each) and
   // the rotation tracks' key components and tangents (R each).
-  TangentWeights weights_;
+  TangentWeights& weights(int length);       // the cache's weights for this length, made if not held
+  const TangentWeights* weights_ = nullptr;  // the current segment's
+  // Weights by length, direct-mapped: budget's checks come back to the same few lengths, and
+  // making them is O(length).
+  std::array<TangentWeights, 32> weight_cache_;
   std::vector<double> channel_m0_, channel_m1_;
   std::vector<double> rotation_p0_, rotation_p1_, rotation_m0_, rotation_m1_;
   // estimate_segment: the moments Σ (t − estimate_a_)^j · y_t (j = 0 … 3) of frames
