@@ -83,6 +83,9 @@ test("library page lists every indexed clip; per-type counts match query --summa
   assert.ok(lastPath.length > 0);
   const chartPanels = await page.$$eval("#chart .panel", (ps) => ps.length);
   assert.equal(chartPanels, Object.keys(expected).length);
+  // Each panel is headed by its type and clip count, as `query --summary` counts them ("1 clip").
+  const headings = await page.$$eval("#chart .panel h4", (hs) => hs.map((h) => h.textContent));
+  assert.deepEqual(headings.sort(), Object.entries(expected).map(([t, n]) => `${t} · ${n} clip${n === 1 ? "" : "s"}`).sort());
   // The footer: the bytes browse --json reported, per clip and by part.
   const [footerBytes, footerText] = await page.$eval("#site-bytes", (e) => [Number(e.dataset.bytes), e.textContent]);
   assert.equal(footerBytes, siteBytes.bytes);

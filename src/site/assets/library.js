@@ -96,7 +96,7 @@
       var rows = L.summary.filter(function (r) { return r.type === type; });
       var best = Math.min.apply(null, rows.map(function (r) { return r.mean_pct === null ? Infinity : r.mean_pct; }));
       var panel = el("div", { "class": "panel", "data-type": type });
-      panel.appendChild(el("h4", {}, type + " · " + countByType[type] + " clips"));
+      panel.appendChild(el("h4", {}, type + " · " + count(countByType[type], "clip")));
       var H = methods.length * (barH + 4) + 4;
       var s = svg("svg", { width: W, height: H, viewBox: "0 0 " + W + " " + H });
       methods.forEach(function (m, i) {
