@@ -6,6 +6,7 @@
 #include <string>
 
 #include "eval/angles.hpp"
+#include "eval/interpolator.hpp"
 #include "eval/keys.hpp"
 #include "eval/position_error.hpp"
 #include "eval/reconstruct.hpp"
@@ -64,13 +65,6 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
   m.k = static_cast<int>(keys.size());
   m.ratio_pct = 100.0 * m.k / frames;
 
-  // Cubic: FK from the rebuilt quaternions, as the budget checker judges them (the same bits).
-  const bool cubic = interpolation == Interpolation::Cubic;
-  motion::ChannelMatrix quaternions;
-  const motion::ChannelMatrix rebuilt = reconstruct(clip, keys, interpolation, shared, cubic ? &quaternions : nullptr);
-  m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
-  m.paper_rmse = std::sqrt(m.paper_error);
-
   // Each frame's error, from `known` where its segment was recorded, else from FK of the rows
   // left, in one blocked pass (faster per frame than skipping the key frames one at a time, whose
   // error is zero anyway: a key is the stored frame up to whole turns). The buffers keep their
@@ -87,15 +81,30 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
         std::fill(recorded.begin() + keys[i - 1] + 1, recorded.begin() + keys[i], 1);
         left -= keys[i] - keys[i - 1] - 1;
       }
+
+  // Cubic: FK from the rebuilt quaternions, as the budget checker judges them (the same bits).
+  // When only the keys are left (budget's sets: every segment was recorded), their quaternions
+  // are the shared key values' rows, and the rebuild need not keep every frame's.
+  const bool cubic = interpolation == Interpolation::Cubic;
+  const bool keys_from_shared = cubic && left == static_cast<int>(keys.size()) && shared != nullptr &&
+                                shared->interpolation == interpolation && shared->values.rows() == frames &&
+                                shared->values.cols() == clip.values.cols();
+  motion::ChannelMatrix quaternions;
+  const motion::ChannelMatrix rebuilt =
+      reconstruct(clip, keys, interpolation, shared, cubic && !keys_from_shared ? &quaternions : nullptr);
+  m.paper_error = paper_error(clip, rebuilt, interpolation != Interpolation::Raw);
+  m.paper_rmse = std::sqrt(m.paper_error);
+  const motion::ChannelMatrix& rotations = keys_from_shared ? shared->rotations : quaternions;
+
   if (left > 0) {
     // The rows left, in frame order: the whole rebuild when nothing was recorded (no copy).
     motion::ChannelMatrix compact, compact_quaternions;
     if (left < frames) {
       compact.resize(left, rebuilt.cols());
-      compact_quaternions.resize(cubic ? left : 0, quaternions.cols());
+      compact_quaternions.resize(cubic ? left : 0, rotations.cols());
       for (int t = 0, r = 0; t < frames; ++t)
         if (!recorded[static_cast<std::size_t>(t)]) {
-          if (cubic) compact_quaternions.row(r) = quaternions.row(t);
+          if (cubic) compact_quaternions.row(r) = rotations.row(t);
           compact.row(r++) = rebuilt.row(t);
         }
     }
@@ -103,8 +112,8 @@ Metrics measure(const motion::Clip& clip, const motion::ClipPositions& original_
     if (cubic) {
       motion::ForwardKinematics fk(
           clip.skeleton, quaternion_columns(rotation_tracks(clip.skeleton, true), clip.skeleton.joints.size()),
-          static_cast<std::size_t>(quaternions.cols()));
-      fk.clip(left < frames ? compact : rebuilt, left < frames ? compact_quaternions : quaternions, rebuilt_positions);
+          static_cast<std::size_t>(rotations.cols()));
+      fk.clip(left < frames ? compact : rebuilt, left < frames ? compact_quaternions : rotations, rebuilt_positions);
     } else {
       motion::ForwardKinematics fk(clip.skeleton);
       fk.clip(left < frames ? compact : rebuilt, rebuilt_positions);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "eval/interpolator.hpp"
 #include "eval/metrics.hpp"
 #include "eval/segment_errors.hpp"
 #include "io/load.hpp"
@@ -55,7 +56,8 @@ struct Fixture {
 
 TEST(MeasureWithSegmentErrors, BudgetsRecordedSegmentsGiveTheSameBitsAsFkOfTheRebuild) {
   const Fixture f;
-  for (const Interpolation interp : {Interpolation::Linear, Interpolation::Raw, Interpolation::Slerp}) {
+  for (const Interpolation interp :
+       {Interpolation::Linear, Interpolation::Raw, Interpolation::Slerp, Interpolation::Cubic}) {
     SCOPED_TRACE(std::string(eval::to_string(interp)));
     SegmentErrors recorded(interp);
     keyframes::SelectionInput input{f.clip, f.positions, f.curve, f.height, nullptr, &recorded};
@@ -72,6 +74,10 @@ TEST(MeasureWithSegmentErrors, BudgetsRecordedSegmentsGiveTheSameBitsAsFkOfTheRe
     const eval::Metrics plain = eval::measure(f.clip, f.positions, keys, interp, f.height);
     const eval::Metrics reused = eval::measure(f.clip, f.positions, keys, interp, f.height, nullptr, &recorded);
     expect_same_metrics(plain, reused);
+    // With the clip's key values shared as well (the index's way): under cubic only the keys are
+    // left for FK, and their quaternions come from the shared values instead of the rebuild.
+    const eval::KeyValues shared(f.clip, interp);
+    expect_same_metrics(plain, eval::measure(f.clip, f.positions, keys, interp, f.height, &shared, &recorded));
     EXPECT_LE(reused.pos_max_cm, 1.0);
   }
 }
