@@ -16,6 +16,7 @@
 #include <string>
 
 #include "keyframes/budget.hpp"
+#include "keyframes/budget_repair.hpp"
 #include "keyframes/segment_check.hpp"
 
 namespace mocapkf::keyframes {
@@ -91,7 +92,7 @@ std::vector<int> Budget::select(const SelectionInput& input, const Request& requ
     reach = best;
   }
   keys.push_back(last);
-  return keys;
+  return repair_keys(input, request.interpolation, *settings.budget, keys);
 }
 
 }  // namespace mocapkf::keyframes

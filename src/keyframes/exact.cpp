@@ -17,34 +17,59 @@
 
 namespace mocapkf::keyframes::exact {
 
+std::vector<int> shortest_key_path(SegmentChecker& checker, const std::vector<int>& candidates,
+                                   const std::vector<std::size_t>& last_end, int give_up) {
+  const std::size_t n = candidates.size();
+  if (n == 0 || last_end.size() != n)
+    throw std::invalid_argument("shortest_key_path: " + std::to_string(n) + " candidates with " +
+                                std::to_string(last_end.size()) + " segment ends");
+  constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  // Breadth first: every candidate gets the fewest keys that reach it the first time a segment
+  // reaches it, so later starts skip it.
+  std::vector<std::size_t> parent(n, kNone);
+  std::vector<std::size_t> layer{0}, next;
+  parent[0] = 0;
+  while (parent[n - 1] == kNone) {
+    if (layer.empty()) return {};
+    next.clear();
+    for (const std::size_t i : layer) {
+      int misses = 0;
+      for (std::size_t j = i + 1; j <= std::min(n - 1, last_end[i]); ++j) {
+        if (parent[j] != kNone) continue;
+        if (!checker.feasible(candidates[i], candidates[j])) {
+          if (++misses == give_up) break;
+          continue;
+        }
+        misses = 0;
+        parent[j] = i;
+        next.push_back(j);
+      }
+    }
+    std::sort(next.begin(), next.end());
+    layer.swap(next);
+  }
+  std::vector<int> keys;
+  for (std::size_t j = n - 1; j != 0; j = parent[j]) keys.push_back(candidates[j]);
+  keys.push_back(candidates[0]);
+  std::reverse(keys.begin(), keys.end());
+  return keys;
+}
+
 std::vector<int> fewest_keys(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
                              int max_segment, long long* frames_checked) {
   const int frames = input.clip.frames();
   if (frames == 1) return {0};
   const int longest = max_segment > 0 ? std::min(max_segment, frames - 1) : frames - 1;
   SegmentChecker checker(input, interpolation, tolerance);
-  // Breadth first: every frame gets the fewest keys that reach it the first time a segment
-  // reaches it, so later starts skip it. Segments of length 1 always pass, so the end is reached.
-  std::vector<int> parent(static_cast<std::size_t>(frames), -1);
-  std::vector<int> layer{0}, next;
-  parent[0] = 0;
-  while (parent[static_cast<std::size_t>(frames - 1)] < 0) {
-    next.clear();
-    for (int a : layer)
-      for (int b = a + 1; b <= std::min(frames - 1, a + longest); ++b) {
-        if (parent[static_cast<std::size_t>(b)] >= 0) continue;
-        if (!checker.feasible(a, b)) continue;
-        parent[static_cast<std::size_t>(b)] = a;
-        next.push_back(b);
-      }
-    std::sort(next.begin(), next.end());
-    layer.swap(next);
+  // Every frame a candidate; segments of length 1 always pass, so the end is reached.
+  std::vector<int> candidates(static_cast<std::size_t>(frames));
+  std::vector<std::size_t> last_end(candidates.size());
+  for (int t = 0; t < frames; ++t) {
+    candidates[static_cast<std::size_t>(t)] = t;
+    last_end[static_cast<std::size_t>(t)] = static_cast<std::size_t>(std::min(frames - 1, t + longest));
   }
+  std::vector<int> keys = shortest_key_path(checker, candidates, last_end);
   if (frames_checked) *frames_checked = checker.frames_checked();
-  std::vector<int> keys;
-  for (int b = frames - 1; b != 0; b = parent[static_cast<std::size_t>(b)]) keys.push_back(b);
-  keys.push_back(0);
-  std::reverse(keys.begin(), keys.end());
   return keys;
 }
 

@@ -6,6 +6,7 @@
 
 #include "keyframes/budget.hpp"
 #include "keyframes/method.hpp"
+#include "keyframes/segment_check.hpp"
 
 namespace mocapkf::keyframes {
 
@@ -33,6 +34,15 @@ struct BudgetExact {
 }  // namespace mocapkf::keyframes
 
 namespace mocapkf::keyframes::exact {
+
+// The fewest key frames from candidates.front() to candidates.back() (ascending frames) through
+// segments [candidates[i], candidates[j]] with i < j ≤ last_end[i] that `checker` accepts:
+// breadth first, each candidate taken by the first layer that reaches it (the earliest start
+// in that layer). Empty when no such path exists. Every segment of the answer was checked.
+// `give_up` > 0 stops a start's scan after that many infeasible ends in a row (ends reached
+// already are skipped, not counted): a bound on the work, no longer the exact shortest path.
+std::vector<int> shortest_key_path(SegmentChecker& checker, const std::vector<int>& candidates,
+                                   const std::vector<std::size_t>& last_end, int give_up = 0);
 
 // The fewest key frames keeping every joint within `tolerance` (cm when the unit is known, else
 // % of height): breadth-first search over the segments [a, b] with b − a ≤ max_segment (0: any
