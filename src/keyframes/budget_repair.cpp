@@ -4,10 +4,10 @@
 // key greedy places short of such a gap can cost a key later. Where K is small that one key is
 // more than the 5 % the budget promises; the exact shortest path finds it, at O(T²) checks.
 // Scanning each start's ends only up to a run of infeasible ones bounds that at O(T · give_up):
-// on the 12 short CMU cases where greedy was over the exact minimum, give_up 16 found the exact
-// minimum every time (8 missed one, 4 missed four), at 5–10× greedy's CPU time, so it runs only
-// where one key counts. Where two do, the search near greedy's keys (2–3× greedy's time) finds
-// most of them.
+// on 6 short CMU clips at 1 and 0.5 (12 cases, greedy over the minimum in 8), give_up 16 found
+// the exact minimum in all 12 (8 in 11, 4 in 5) at 5–10× greedy's CPU time, so it runs only
+// where one key counts. Where two do, the search near greedy's keys (2–3× greedy's time; alone
+// it found 6 of the 12) is enough.
 #include "keyframes/budget_repair.hpp"
 
 #include <algorithm>
