@@ -127,22 +127,28 @@ TEST(Svg, SideCameraLooksAcrossTheDirectionOfTravel) {
   EXPECT_EQ(count_of(svg, "class=\"pose\""), 5u);
 }
 
+// The row `index` writes for the BVH file `file` at library path `path`, analysed with the defaults.
+analysis::ClipRecord analysed_record(const std::filesystem::path& file, const std::string& path) {
+  const motion::Clip clip = io::load_clip(file);
+  analysis::ClipRecord r;
+  r.meta.path = path;
+  r.meta.size = static_cast<std::int64_t>(std::filesystem::file_size(file));
+  r.meta.mtime_ns = batch::unix_ns(std::filesystem::last_write_time(file));
+  r.meta.format = "bvh";
+  r.meta.motion_type = "unknown";
+  r.meta.frames = clip.frames();
+  r.meta.fps = clip.fps();
+  r.params_key = "{}";
+  r.analysis = analysis::analyse_clip(clip, analysis::AnalysisOptions{});
+  return r;
+}
+
 class SiteFromIndex : public ::testing::Test {
  protected:
   void SetUp() override {
     std::filesystem::create_directories(dir / "lib");
     source = dir.copy(std::filesystem::path(MOCAPKF_TEST_DATA) / "cmu_daz" / "09_06.bvh", "lib/clip.bvh");
-    const motion::Clip clip = io::load_clip(source);
-    analysis::ClipRecord r;
-    r.meta.path = "clip.bvh";
-    r.meta.size = static_cast<std::int64_t>(std::filesystem::file_size(source));
-    r.meta.mtime_ns = batch::unix_ns(std::filesystem::last_write_time(source));
-    r.meta.format = "bvh";
-    r.meta.motion_type = "unknown";
-    r.meta.frames = clip.frames();
-    r.meta.fps = clip.fps();
-    r.params_key = "{}";
-    r.analysis = analysis::analyse_clip(clip, analysis::AnalysisOptions{});
+    const analysis::ClipRecord r = analysed_record(source, "clip.bvh");
     expected = r.analysis->assets;
     db::IndexWriter writer(db_path);
     writer.begin_run({{"dir", (dir / "lib").string()}}, 1);
@@ -397,18 +403,7 @@ class SiteOfThreeClips : public ::testing::Test {
       std::filesystem::create_directories((dir / "lib" / name).parent_path());
       const std::filesystem::path file =
           dir.copy(std::filesystem::path(MOCAPKF_TEST_DATA) / name, "lib/" + std::string(name));
-      const motion::Clip clip = io::load_clip(file);
-      analysis::ClipRecord r;
-      r.meta.path = name;
-      r.meta.size = static_cast<std::int64_t>(std::filesystem::file_size(file));
-      r.meta.mtime_ns = batch::unix_ns(std::filesystem::last_write_time(file));
-      r.meta.format = "bvh";
-      r.meta.motion_type = "unknown";
-      r.meta.frames = clip.frames();
-      r.meta.fps = clip.fps();
-      r.params_key = "{}";
-      r.analysis = analysis::analyse_clip(clip, analysis::AnalysisOptions{});
-      writer.write(r);
+      writer.write(analysed_record(file, name));
     }
     writer.finish_run({3, 3, 0, 0});
   }
