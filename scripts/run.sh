@@ -23,7 +23,7 @@ echo "Next, try:"
 echo "  $mocapkf query --failures --db $qdb                  # the broken files and what is wrong with each"
 echo "  $mocapkf query --search 'jump*' --db $qdb            # clips by description (FTS5)"
 echo "  $mocapkf show cmu_mb/01_01.bvh --db $qdb              # one clip: its key frames and errors per method"
-echo "  $mocapkf export cmu_mb/01_01.bvh --db $qdb --gltf 01_01-keys.glb"
+echo "  $mocapkf export cmu_mb/01_01.bvh --db $qdb --method budget --gltf 01_01.glb   # its budget keys with their cubic curves, for Blender or three.js"
 # Only what this binary can do: browse is listed once the subcommand exists.
 if "$bin" browse --help >/dev/null 2>&1; then
   echo "  $mocapkf browse --db $qdb --out site/                # a static site of the index"
