@@ -271,6 +271,19 @@ MethodStats read_method(const Statement& s, int first, int analysed_frames, bool
   return m;
 }
 
+// One clip's keyframes rows in method order: the statement, prepared once and bound per clip by
+// read_methods.
+std::string methods_of_clip_sql() {
+  return "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method";
+}
+
+// Appends clip d's methods, with their key frames, read through a methods_of_clip_sql() statement.
+void read_methods(Statement& methods, ClipDetail& d, const std::filesystem::path& db) {
+  methods.bind(1, d.clip.id);
+  while (methods.step()) d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, db));
+  methods.reset();
+}
+
 }  // namespace
 
 std::vector<IndexReader::TypedPath> IndexReader::typed_paths(std::string_view clip) {
@@ -323,14 +336,8 @@ std::vector<ClipDetail> IndexReader::find_clips(std::string_view clip) {
     loose.bind(1, clip);
     read_details(loose, out);
   }
-  Statement methods(impl_->connection,
-                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
-  for (ClipDetail& d : out) {
-    methods.bind(1, d.clip.id);
-    while (methods.step())
-      d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
-    methods.reset();
-  }
+  Statement methods(impl_->connection, methods_of_clip_sql());
+  for (ClipDetail& d : out) read_methods(methods, d, impl_->connection.path());
   return out;
 }
 
@@ -353,32 +360,21 @@ std::vector<ClipDetail> IndexReader::all_clips() {
 
 void IndexReader::for_each_clip(const std::function<void(ClipDetail&)>& visit) {
   Statement clips(impl_->connection, "SELECT " + select_list(kClips) + " FROM clips ORDER BY path");
-  Statement methods(impl_->connection,
-                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
+  Statement methods(impl_->connection, methods_of_clip_sql());
   while (clips.step()) {
     ClipDetail d = read_detail(clips);
-    methods.bind(1, d.clip.id);
-    while (methods.step())
-      d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
-    methods.reset();
+    read_methods(methods, d, impl_->connection.path());
     visit(d);
   }
 }
 
 std::vector<ClipDetail> IndexReader::clips_of(std::span<const std::int64_t> clip_ids) {
   Statement clips(impl_->connection, "SELECT " + select_list(kClips) + " FROM clips WHERE id = ?1");
-  Statement methods(impl_->connection,
-                    "SELECT " + select_list(kKeyframes) + " FROM keyframes WHERE clip_id = ?1 ORDER BY method");
+  Statement methods(impl_->connection, methods_of_clip_sql());
   std::vector<ClipDetail> out;
   for (const std::int64_t id : clip_ids) {
     clips.bind(1, id);
-    if (clips.step()) {
-      ClipDetail& d = out.emplace_back(read_detail(clips));
-      methods.bind(1, id);
-      while (methods.step())
-        d.clip.methods.push_back(read_method(methods, 0, d.analysed_frames, true, impl_->connection.path()));
-      methods.reset();
-    }
+    if (clips.step()) read_methods(methods, out.emplace_back(read_detail(clips)), impl_->connection.path());
     clips.reset();
   }
   return out;
