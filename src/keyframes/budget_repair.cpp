@@ -3,7 +3,8 @@
 // segments of 7 frames and of 15 can be feasible and every length between them not, and the
 // key greedy places short of such a gap can cost a key later. Where K is small that one key is
 // more than the 5 % the budget promises; the exact shortest path finds it, at O(T²) checks.
-// Scanning each start's ends only up to a run of infeasible ones bounds that at O(T · give_up):
+// Scanning each start's ends only up to a run of infeasible ones bounds that at about T · give_up
+// checks where long segments fail (not on slow clips, whose long ends are feasible):
 // on 6 short CMU clips at 1 and 0.5 (12 cases, greedy over the minimum in 8), give_up 16 found
 // the exact minimum in all 12 (8 in 11, 4 in 5) at 5–10× greedy's CPU time, so it runs only
 // where one key counts. Where two do, the search near greedy's keys (2–3× greedy's time; alone

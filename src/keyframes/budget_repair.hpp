@@ -11,7 +11,9 @@ namespace mocapkf::keyframes {
 struct RepairLimits {
   // Greedy answers of at most this many keys (one key over is more than 5 %), in clips of at most
   // max_frames: the search over every frame, each start's scan stopped after give_up infeasible
-  // ends in a row (O(T · give_up) checks).
+  // ends in a row (about T · give_up checks on an active clip; a slow one, whose ends are feasible
+  // up to twice greedy's longest segment, pays for each: up to 11× greedy's time at 3,000 frames,
+  // docs/animation.md).
   int scan_keys = 20;
   int max_frames = 3000;
   int give_up = 16;
