@@ -1,17 +1,12 @@
 // End-to-end: an index built with the writer API, read back by the real `mocapkf query` and
 // `mocapkf show` (MOCAPKF_BINARY, run through popen): output, JSON and exit codes.
-#include <array>
-#include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
-
-#include <sys/wait.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include "db/writer.hpp"
+#include "support/cli.hpp"
 #include "support/db_fixtures.hpp"
 
 namespace db = mocapkf::db;
@@ -23,30 +18,11 @@ using mocapkf::testing::TempDir;
 
 namespace {
 
-struct Output {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
+using Output = mocapkf::testing::CliResult;
 
-// Runs `mocapkf ARGS` in `cwd`, capturing stdout and stderr.
+// Runs `mocapkf ARGS` in `cwd` (the index a test finds by default is the folder's own).
 Output run_mocapkf(const std::string& args, const std::filesystem::path& cwd) {
-  const auto err_file = cwd / "stderr.txt";
-  const std::string command =
-      "cd '" + cwd.string() + "' && '" MOCAPKF_BINARY "' " + args + " 2>'" + err_file.string() + "'";
-  Output run;
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = ::pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream in(err_file);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  run.err = ss.str();
-  return run;
+  return mocapkf::testing::run_cli_line(args, "cd " + mocapkf::testing::shell_quoted(cwd.string()) + " && ");
 }
 
 bool contains(const std::string& haystack, const std::string& needle) {
