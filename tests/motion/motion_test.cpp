@@ -209,7 +209,10 @@ TEST_F(ArmChain, HeightIsTheVerticalExtentOfTheRestPose) {
   EXPECT_DOUBLE_EQ(skeleton_height(s), 3.5);  // the tip points along +X: no extra height
 }
 
-TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
+namespace {
+
+// A hips + 4-joint chain clip whose rotation channels follow `value(t, c)`.
+Clip chain_clip(int frames, const std::function<double(int, int)>& value) {
   Clip clip;
   Skeleton& s = clip.skeleton;
   s.joints.push_back(
@@ -221,9 +224,16 @@ TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
     s.joints.push_back(make_joint(name, j - 1, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
   }
   s.assign_channel_columns();
-  clip.values = ChannelMatrix::Zero(5, s.channel_count());
-  for (int t = 1; t < 5; ++t)
-    for (int c = 3; c < s.channel_count(); ++c) clip.values(t, c) = 20.0 + t + c;
+  clip.values = ChannelMatrix::Zero(frames, s.channel_count());
+  for (int t = 0; t < frames; ++t)
+    for (int c = 3; c < s.channel_count(); ++c) clip.values(t, c) = value(t, c);
+  return clip;
+}
+
+}  // namespace
+
+TEST(Clip, InsertedTposeIsDetectedOnlyWhenFrameZeroIsARestPose) {
+  Clip clip = chain_clip(5, [](int t, int c) { return t == 0 ? 0.0 : 20.0 + t + c; });
   EXPECT_TRUE(has_inserted_tpose(clip));
   clip.values(0, 4) = 17.0;  // one leg at 17° in the T-pose, as cgspeed MB files have: still a T-pose
   EXPECT_TRUE(has_inserted_tpose(clip));
@@ -376,25 +386,6 @@ TEST(ForwardKinematicsClip, OneJointsChainGivesItsPosition) {
 }
 
 namespace {
-
-// A hips + 4-joint chain clip whose rotation channels follow `value(t, c)`.
-Clip chain_clip(int frames, const std::function<double(int, int)>& value) {
-  Clip clip;
-  Skeleton& s = clip.skeleton;
-  s.joints.push_back(
-      make_joint("Hips", -1, v(0, 0, 0),
-                 {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Xrotation, CK::Yrotation}));
-  for (int j = 1; j <= 4; ++j) {
-    std::string name = "J";
-    name += std::to_string(j);
-    s.joints.push_back(make_joint(name, j - 1, v(0, 1, 0), {CK::Zrotation, CK::Xrotation, CK::Yrotation}));
-  }
-  s.assign_channel_columns();
-  clip.values = ChannelMatrix::Zero(frames, s.channel_count());
-  for (int t = 0; t < frames; ++t)
-    for (int c = 3; c < s.channel_count(); ++c) clip.values(t, c) = value(t, c);
-  return clip;
-}
 
 double motion_value(int t, int c) { return 30.0 + c + 5.0 * std::sin(0.05 * t + c); }
 
