@@ -1,6 +1,11 @@
 #pragma once
 // Degree arithmetic for rotation channels: wrapping differences and unwrapping curves in time.
+#include <cmath>
+
+#include <Eigen/Dense>
+
 #include "motion/clip.hpp"
+#include "motion/rotation.hpp"
 
 namespace mocapkf::eval {
 
@@ -14,6 +19,48 @@ inline double wrap_degrees(double degrees) {
   n += n < x ? 1.0 : 0.0;            // → ceiling (branch-free, so loops over it vectorise)
   return degrees - 360.0 * n;
 }
+
+// std::atan2(y, x) to within about 2 ulp (a rational approximation on reduced arguments, no
+// libm call and no table), for the Euler angles of every rebuilt frame: libm's atan2 was most of
+// a cubic rebuild's angles. Signed zeros and the quadrants as std::atan2; not for NaN or infinities.
+inline double atan2_fast(double y, double x) {
+  // Cephes' atan: on |u| <= 0.66 atan(u) = u + u · z · P(z) / Q(z), z = u², to about 1e-16; above
+  // 0.66 (up to 1) through atan(t) = π/4 + atan((t − 1) / (t + 1)). The quotient of the smaller
+  // magnitude by the larger is in [0, 1]; π/2 − r and π − r undo the swap and the sign of x, with
+  // the low bits of π/4 (kMoreBits) carried as Cephes does.
+  using motion::kPi;
+  constexpr double kMoreBits = 6.123233995736765886130e-17;  // π/2 − double(π/2)
+  const double ax = std::abs(x);
+  const double ay = std::abs(y);
+  const bool swapped = ay > ax;
+  const double small = swapped ? ax : ay;
+  const double large = swapped ? ay : ax;
+  const double t = large > 0.0 ? small / large : 0.0;
+  const bool high = t > 0.66;
+  const double u = high ? (t - 1.0) / (t + 1.0) : t;
+  const double z = u * u;
+  const double p =
+      (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
+       1.228866684490136173410e2) *
+          z -
+      6.485021904942025371773e1;
+  const double q =
+      ((((z + 2.485846490142306297962e1) * z + 1.650270098316988542046e2) * z + 4.328810604912902668951e2) * z +
+       4.853903996359136964868e2) *
+          z +
+      1.945506571482613964425e2;
+  double r = u * (z * p / q) + u;
+  if (high) r = (r + 0.5 * kMoreBits) + kPi / 4;
+  if (swapped) r = (kMoreBits - r) + kPi / 2;
+  if (x < 0.0 || (x == 0.0 && std::signbit(x))) r = (2.0 * kMoreBits - r) + kPi;
+  return std::copysign(r, y);
+}
+
+// The Euler angles (radians) of the unit quaternion with coefficients `xyzw` (Eigen's coeffs()
+// order) for `order`: motion::quaternion_to_euler's convention and branches (t1 from asin or acos
+// as there, gimbal lock alike, the same rotation matrix bit for bit), within a few ulp of it
+// (atan2_fast).
+Eigen::Vector3d quaternion_to_euler_fast(const double* xyzw, motion::EulerOrder order);
 
 // Throws std::invalid_argument unless the skeleton's channel lists cover exactly the clip's columns.
 void check_channel_columns(const motion::Clip& clip);

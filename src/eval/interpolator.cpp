@@ -29,7 +29,7 @@ double nearest_turn(double degrees, double reference) {
 // t2 + π) for Tait-Bryan orders, (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole
 // turns nearest the estimate, keep the closer, so the curve stays on the branch the file's curves use.
 void set_euler(const RotationTrack& s, const Eigen::Quaterniond& q, double* out) {
-  const Eigen::Vector3d e = motion::quaternion_to_euler(q, s.order);
+  const Eigen::Vector3d e = quaternion_to_euler_fast(q.coeffs().data(), s.order);
   const bool proper = s.order.axes[0] == s.order.axes[2];
   const std::array<Eigen::Vector3d, 2> candidates{
       Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),

@@ -1,7 +1,9 @@
 // Reconstruction and metrics, against answers worked out by hand on hand-made clips, and on fixtures.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 #include "analysis/analyse.hpp"
@@ -12,6 +14,7 @@
 #include "io/bvh.hpp"
 #include "io/load.hpp"
 #include "motion/fk.hpp"
+#include "motion/rotation.hpp"
 #include "support/eval_clips.hpp"
 
 using namespace mocapkf;
@@ -52,6 +55,62 @@ TEST(Angles, WrapAndUnwrap) {
   for (int t = 0; t < 5; ++t) {
     EXPECT_DOUBLE_EQ(u(t, 0), v(t, 0)) << "position channels are never unwrapped, frame " << t;
     EXPECT_DOUBLE_EQ(u(t, 1), expected[static_cast<std::size_t>(t)]) << "frame " << t;
+  }
+}
+
+// atan2_fast against libm on every quadrant, the axes, signed zeros and extreme ratios: within
+// 4 ulp of the angle (the rebuilt frames' Euler angles depend on it).
+TEST(Angles, Atan2FastAgreesWithLibm) {
+  const double pi = motion::kPi;
+  EXPECT_EQ(eval::atan2_fast(0.0, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(eval::atan2_fast(0.0, -1.0), pi);
+  EXPECT_DOUBLE_EQ(eval::atan2_fast(-0.0, -1.0), -pi);
+  EXPECT_TRUE(std::signbit(eval::atan2_fast(-0.0, 1.0)));
+  EXPECT_DOUBLE_EQ(eval::atan2_fast(1.0, 0.0), pi / 2);
+  EXPECT_DOUBLE_EQ(eval::atan2_fast(-1.0, 0.0), -pi / 2);
+  EXPECT_DOUBLE_EQ(eval::atan2_fast(1.0, -0.0), pi / 2);
+  EXPECT_EQ(eval::atan2_fast(0.0, 0.0), 0.0);
+  double worst = 0.0;
+  auto check = [&](double y, double x) {
+    const double expected = std::atan2(y, x);
+    const double got = eval::atan2_fast(y, x);
+    const double ulp = std::nextafter(std::abs(expected), 10.0) - std::abs(expected);
+    worst = std::max(worst, std::abs(got - expected) / ulp);
+    EXPECT_LE(std::abs(got - expected), 4.0 * ulp) << "atan2(" << y << ", " << x << ")";
+  };
+  for (int i = -2000; i <= 2000; ++i) {
+    const double angle = pi * i / 2000.0;
+    check(std::sin(angle), std::cos(angle));
+    check(3.5 * std::sin(angle), 3.5 * std::cos(angle));
+  }
+  // Around the reduction's switch (0.66) and the swap (1), and far from both.
+  for (const double t : {0.66, std::nextafter(0.66, 1.0), std::nextafter(0.66, 0.0), 1.0, std::nextafter(1.0, 2.0),
+                         1e-8, 1e-300, 1e8, 1e300})
+    for (const double sy : {1.0, -1.0})
+      for (const double sx : {1.0, -1.0}) {
+        check(sy * t, sx);
+        check(sy, sx * t);
+      }
+  EXPECT_LT(worst, 4.0);
+}
+
+// The Euler angles of a unit quaternion, for every order, within 1e-14 rad (6e-13 degrees) of
+// motion::quaternion_to_euler, gimbal lock included.
+TEST(Angles, QuaternionToEulerFastAgreesWithMotion) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> angle(-motion::kPi, motion::kPi);
+  for (const motion::EulerOrder& order : motion::all_euler_orders()) {
+    const bool proper = order.axes[0] == order.axes[2];
+    for (int n = 0; n < 3000; ++n) {
+      Eigen::Vector3d a(angle(random), angle(random) / (proper ? 1.0 : 2.0), angle(random));
+      if (n % 500 == 0) a[1] = proper ? 0.0 : motion::kPi / 2;  // gimbal lock
+      Eigen::Quaterniond q = motion::euler_to_quaternion(a, order);
+      if (n % 2 == 1) q.coeffs() = -q.coeffs();  // the other sign of the same rotation
+      const Eigen::Vector3d expected = motion::quaternion_to_euler(q, order);
+      const Eigen::Vector3d got = eval::quaternion_to_euler_fast(q.coeffs().data(), order);
+      for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(got[i], expected[i], 1e-14) << motion::to_string(order) << " sample " << n << " angle " << i;
+    }
   }
 }
 
