@@ -6,18 +6,13 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "analysis/pack.hpp"
+
 namespace mocapkf::analysis {
 
 namespace {
 
 constexpr std::string_view kBase64 = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-
-std::int16_t quantise(double value) {
-  // NaN (a pose whose FK overflowed) would pass the clamp, and casting it is undefined: 0.
-  const double q = std::round(value);
-  if (std::isnan(q)) return 0;
-  return static_cast<std::int16_t>(std::clamp(q, -32767.0, 32767.0));
-}
 
 // Value of each base64 character, −1 for the others (a table: decoding reads every pose of the index).
 constexpr std::array<signed char, 256> kBase64Values = [] {
@@ -153,9 +148,9 @@ ClipAssets make_assets(const motion::Skeleton& skeleton, const motion::ClipPosit
   a.poses.reserve(a.pose_frames.size() * static_cast<std::size_t>(3 * joints));
   for (int f : a.pose_frames)
     for (int j = 0; j < joints; ++j) {
-      a.poses.push_back(quantise((positions(f, 3 * j) - ox) / unit));
-      a.poses.push_back(quantise(positions(f, 3 * j + 1) / unit));
-      a.poses.push_back(quantise((positions(f, 3 * j + 2) - oz) / unit));
+      a.poses.push_back(quantise_int16((positions(f, 3 * j) - ox) / unit));
+      a.poses.push_back(quantise_int16(positions(f, 3 * j + 1) / unit));
+      a.poses.push_back(quantise_int16((positions(f, 3 * j + 2) - oz) / unit));
     }
 
   const int n = static_cast<int>(curve.smoothed.size());
@@ -185,13 +180,23 @@ std::vector<double> pose_in_heights(const ClipAssets& assets, std::size_t index)
 }
 
 std::string encode_base64(std::string_view bytes) {
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (std::size_t i = 0; i < bytes.size(); i += 3) {
-    const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-    std::uint32_t chunk = 0;
-    for (std::size_t k = 0; k < 3; ++k) chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (std::size_t k = 0; k < 4; ++k) out.push_back(k <= n ? kBase64[(chunk >> (18 - 6 * k)) & 63] : '=');
+  std::string out((bytes.size() + 2) / 3 * 4, '=');
+  const auto* in = reinterpret_cast<const unsigned char*>(bytes.data());
+  char* o = out.data();
+  const std::size_t whole = bytes.size() / 3 * 3;
+  // Whole groups of 3 bytes without a per-byte test (a site's playback is megabytes of them).
+  for (std::size_t i = 0; i < whole; i += 3, o += 4) {
+    const std::uint32_t chunk = (std::uint32_t{in[i]} << 16) | (std::uint32_t{in[i + 1]} << 8) | in[i + 2];
+    o[0] = kBase64[chunk >> 18];
+    o[1] = kBase64[(chunk >> 12) & 63];
+    o[2] = kBase64[(chunk >> 6) & 63];
+    o[3] = kBase64[chunk & 63];
+  }
+  if (const std::size_t n = bytes.size() - whole; n > 0) {  // 1 or 2 bytes left: '=' pads the group
+    const std::uint32_t chunk = (std::uint32_t{in[whole]} << 16) | (n == 2 ? std::uint32_t{in[whole + 1]} << 8 : 0u);
+    o[0] = kBase64[chunk >> 18];
+    o[1] = kBase64[(chunk >> 12) & 63];
+    if (n == 2) o[2] = kBase64[(chunk >> 6) & 63];
   }
   return out;
 }

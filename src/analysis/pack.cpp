@@ -10,6 +10,58 @@ namespace {
 
 constexpr std::size_t kPackBlock = 16;
 
+// Bits appended LSB first into bytes reserved beforehand (at least 4 beyond the last bit):
+// a 32-bit word is stored at a time rather than a byte per loop turn.
+class BitWriter {
+ public:
+  explicit BitWriter(char* out) : out_(out) {}
+  void put(std::uint64_t v, int bits) {  // v < 2^bits, bits ≤ 32
+    buffer_ |= v << filled_;
+    filled_ += bits;
+    if (filled_ >= 32) {
+      const auto word = static_cast<std::uint32_t>(buffer_);
+      for (int b = 0; b < 4; ++b) out_[b] = static_cast<char>((word >> (8 * b)) & 0xff);  // one store, little-endian
+      out_ += 4;
+      buffer_ >>= 32;
+      filled_ -= 32;
+    }
+  }
+  // Writes the last partial bytes; returns the end of the bits.
+  char* finish() {
+    for (; filled_ > 0; filled_ -= 8, buffer_ >>= 8) *out_++ = static_cast<char>(buffer_ & 0xff);
+    filled_ = 0;
+    return out_;
+  }
+
+ private:
+  char* out_;
+  std::uint64_t buffer_ = 0;
+  int filled_ = 0;  // < 32 between calls
+};
+
+std::uint64_t zigzag(std::int64_t r) {
+  return (static_cast<std::uint64_t>(r) << 1) ^ static_cast<std::uint64_t>(r >> 63);
+}
+
+// The blocks of `zig` (zigzag residuals): per 16 values a 5-bit width, then each in that width.
+// `max_bits` bounds the residuals' width, so the output's size is known beforehand.
+template <class Zig>
+std::string pack_zigzags(const Zig* zig, std::size_t n, int max_bits) {
+  std::string bytes((n * static_cast<std::size_t>(max_bits) + (n / kPackBlock + 1) * 5) / 8 + 8, '\0');
+  BitWriter out(bytes.data());
+  for (std::size_t start = 0; start < n; start += kPackBlock) {
+    const std::size_t m = std::min(kPackBlock, n - start);
+    std::uint64_t any = 0;  // the widest value's bits: the width of their OR
+    for (std::size_t k = 0; k < m; ++k) any |= zig[start + k];
+    const int bits = std::bit_width(any);
+    if (bits > 31) throw std::invalid_argument("pack_values: a residual wider than 31 bits");
+    out.put(static_cast<std::uint64_t>(bits), 5);
+    for (std::size_t k = 0; k < m; ++k) out.put(zig[start + k], bits);
+  }
+  bytes.resize(static_cast<std::size_t>(out.finish() - bytes.data()));
+  return bytes;
+}
+
 // Value i's prediction from the samples before it in the same column.
 std::int64_t predicted(const std::int64_t* x, std::size_t i, std::size_t width, Prediction prediction) {
   if (i < width) return 0;
@@ -21,31 +73,13 @@ std::int64_t predicted(const std::int64_t* x, std::size_t i, std::size_t width, 
 
 std::string pack_values(std::span<const std::int64_t> x, std::size_t width, Prediction prediction) {
   if (width == 0 || x.size() % width != 0) throw std::invalid_argument("pack_values: values are not whole rows");
-  std::string bytes;
-  bytes.reserve(x.size());
-  std::uint64_t buffer = 0;
-  int filled = 0;
-  auto put = [&](std::uint64_t v, int bits) {
-    buffer |= v << filled;
-    filled += bits;
-    while (filled >= 8) bytes.push_back(static_cast<char>(buffer & 0xff)), buffer >>= 8, filled -= 8;
-  };
-  std::uint64_t zig[kPackBlock];
-  for (std::size_t start = 0; start < x.size(); start += kPackBlock) {
-    const std::size_t n = std::min(kPackBlock, x.size() - start);
-    std::uint64_t any = 0;  // the widest value's bits: the width of their OR
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::int64_t r = x[start + k] - predicted(x.data(), start + k, width, prediction);
-      zig[k] = (static_cast<std::uint64_t>(r) << 1) ^ static_cast<std::uint64_t>(r >> 63);
-      any |= zig[k];
-    }
-    const int bits = std::bit_width(any);
-    if (bits > 31) throw std::invalid_argument("pack_values: a residual wider than 31 bits");
-    put(static_cast<std::uint64_t>(bits), 5);
-    for (std::size_t k = 0; k < n; ++k) put(zig[k], bits);
+  std::vector<std::uint64_t> zig(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const std::uint64_t z = zigzag(x[i] - predicted(x.data(), i, width, prediction));
+    // Wider than 31 bits: keep it so that pack_zigzags refuses it (its block's width says so).
+    zig[i] = z >> 32 ? std::uint64_t{1} << 32 : z;
   }
-  if (filled > 0) bytes.push_back(static_cast<char>(buffer & 0xff));
-  return bytes;
+  return pack_zigzags(zig.data(), zig.size(), 33);
 }
 
 std::vector<std::int64_t> unpack_values(std::string_view bytes, std::size_t count, std::size_t width,
@@ -87,10 +121,23 @@ std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t 
                            const std::vector<std::int16_t>* reference) {
   if (width == 0 || values.size() % width != 0 || (reference && reference->size() != values.size()))
     throw std::invalid_argument("pack_positions: values are not whole rows of the reference's size");
-  std::vector<std::int64_t> x(values.begin(), values.end());
+  // pack_values(values − reference, Linear) without its int64 copies and per-value branches: the
+  // differences lie within ±65535, so a Linear residual within ±4·65535 and its zigzag in 19 bits.
+  const std::size_t n = values.size();
+  std::vector<std::int32_t> x(n);
   if (reference)
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] -= (*reference)[i];
-  return pack_values(x, width, Prediction::Linear);
+    for (std::size_t i = 0; i < n; ++i) x[i] = std::int32_t{values[i]} - (*reference)[i];
+  else
+    for (std::size_t i = 0; i < n; ++i) x[i] = values[i];
+  std::vector<std::uint32_t> zig(n);
+  auto put = [&](std::size_t i, std::int32_t r) {
+    zig[i] = (static_cast<std::uint32_t>(r) << 1) ^ static_cast<std::uint32_t>(r >> 31);
+  };
+  const std::size_t first = std::min(n, width), second = std::min(n, 2 * width);
+  for (std::size_t i = 0; i < first; ++i) put(i, x[i]);
+  for (std::size_t i = first; i < second; ++i) put(i, x[i] - x[i - width]);
+  for (std::size_t i = second; i < n; ++i) put(i, x[i] - 2 * x[i - width] + x[i - 2 * width]);
+  return pack_zigzags(zig.data(), n, 19);
 }
 
 std::vector<std::int16_t> unpack_positions(std::string_view bytes, std::size_t count, std::size_t width,

@@ -33,6 +33,18 @@ std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t 
 std::vector<std::int16_t> unpack_positions(std::string_view bytes, std::size_t count, std::size_t width,
                                            const std::vector<std::int16_t>* reference = nullptr);
 
+// A value in whole steps for int16 data: std::round's rule (the nearest integer, halves away
+// from zero), clamped to ±32767; NaN is 0. Inline and without a libm call because playback
+// quantises every joint coordinate of every rebuilt row: for |v| ≤ 32767, adding the largest
+// double below 0.5 (with v's sign) and truncating gives std::round(v) bit for bit (the sum
+// reaches the next integer exactly when v's fraction is ≥ 0.5; 0.5 itself would carry
+// 0.49999999999999994 over).
+inline std::int16_t quantise_int16(double v) {
+  if (!(v == v)) return 0;
+  const double c = v < -32767.0 ? -32767.0 : v > 32767.0 ? 32767.0 : v;
+  return static_cast<std::int16_t>(static_cast<int>(c + (c < 0 ? -0.49999999999999994 : 0.49999999999999994)));
+}
+
 // A sorted (or any) list of non-negative ints, self-delimiting: its length as a LEB128 varint,
 // then pack_values of the list with Previous prediction (so a sorted list costs its gaps).
 std::string pack_int_list(const std::vector<int>& values);

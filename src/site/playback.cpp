@@ -32,14 +32,15 @@ void quantised_positions(motion::ForwardKinematics& fk, const motion::ChannelMat
     fk.clip(values, *quaternions, p);
   else
     fk.clip(values, p);
-  auto q = [](double v) { return static_cast<std::int16_t>(std::clamp(std::round(v), -32767.0, 32767.0)); };
-  out.reserve(out.size() + static_cast<std::size_t>(p.size()));
+  const std::size_t at = out.size();
+  out.resize(at + static_cast<std::size_t>(p.size()));
+  std::int16_t* o = out.data() + at;
   for (Eigen::Index t = 0; t < p.rows(); ++t) {
     const double* row = p.row(t).data();
-    for (Eigen::Index j = 0; j < p.cols(); j += 3) {
-      out.push_back(q((row[j] - ox) / unit));
-      out.push_back(q(row[j + 1] / unit));
-      out.push_back(q((row[j + 2] - oz) / unit));
+    for (Eigen::Index j = 0; j < p.cols(); j += 3, o += 3) {
+      o[0] = analysis::quantise_int16((row[j] - ox) / unit);
+      o[1] = analysis::quantise_int16(row[j + 1] / unit);
+      o[2] = analysis::quantise_int16((row[j + 2] - oz) / unit);
     }
   }
 }
@@ -93,18 +94,25 @@ SampledRebuild sampled_rebuild(const motion::Clip& clip, const std::vector<int>&
 
 // About the bits pack_positions spends on `values` (minus `reference`, when given): the sum
 // of its linear-prediction residuals' bit widths, so that a reference is chosen without packing
-// each candidate.
+// each candidate. Every fourth row from the third on (each predicted from the two rows before
+// it): an estimate, a quarter of the work.
 std::uint64_t residual_bits(const std::vector<std::int16_t>& values, std::size_t width,
                             const std::vector<std::int16_t>* reference) {
-  auto at = [&](std::size_t i) { return std::int64_t{values[i]} - (reference ? (*reference)[i] : 0); };
   std::uint64_t bits = 0;
-  // Every fourth row from the third on (each predicted from the two rows before it): an
-  // estimate, a quarter of the work.
-  for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width)
-    for (std::size_t i = row; i < row + width; ++i) {
-      const std::int64_t r = at(i) - (2 * at(i - width) - at(i - 2 * width));
-      bits += static_cast<std::uint64_t>(std::bit_width(static_cast<std::uint64_t>(r < 0 ? -2 * r - 1 : 2 * r)));
+  auto add = [&](std::int32_t e) {
+    bits += static_cast<std::uint64_t>(
+        std::bit_width((static_cast<std::uint32_t>(e) << 1) ^ static_cast<std::uint32_t>(e >> 31)));
+  };
+  for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width) {
+    const std::int16_t* v = values.data() + row;
+    if (reference) {
+      const std::int16_t* r = reference->data() + row;
+      for (std::size_t i = 0; i < width; ++i)
+        add((v[i] - r[i]) - 2 * (v[i - width] - r[i - width]) + (v[i - 2 * width] - r[i - 2 * width]));
+    } else {
+      for (std::size_t i = 0; i < width; ++i) add(v[i] - 2 * v[i - width] + v[i - 2 * width]);
     }
+  }
   return bits;
 }
 

@@ -1,6 +1,8 @@
 // The packed encodings of the index's browse assets (analysis/pack.hpp, analysis/assets.hpp):
 // hand-encoded bytes, exact round trips of poses, the curve's stated quantisation bound.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -104,6 +106,84 @@ TEST(Pack, CurveComesBackWithinHalfItsStep) {
   EXPECT_EQ(analysis::unpack_curve(analysis::pack_curve({0.1234f, -2.5f, 1e9f}), 3),
             (std::vector<float>{0.1234f, -2.5f, static_cast<float>(analysis::kCurveLimit)}));
   EXPECT_THROW(analysis::unpack_curve("", 2), std::invalid_argument);
+}
+
+TEST(Pack, QuantiseRoundsAsStdRoundDoes) {
+  // std::round's rule (halves away from zero), then the clamp: on every half-way point, its two
+  // neighbouring doubles and the integers of a range wider than int16, and on random values.
+  auto expected = [](double v) { return static_cast<std::int16_t>(std::clamp(std::round(v), -32767.0, 32767.0)); };
+  std::vector<double> values = {0.0,
+                                -0.0,
+                                0.49999999999999994,
+                                -0.49999999999999994,
+                                0.5,
+                                -0.5,
+                                1e300,
+                                -1e300,
+                                std::numeric_limits<double>::infinity(),
+                                -std::numeric_limits<double>::infinity(),
+                                std::numeric_limits<double>::denorm_min()};
+  for (int k = -33000; k <= 33000; ++k)
+    for (const double v : {static_cast<double>(k), k + 0.5}) {
+      values.push_back(v);
+      values.push_back(std::nextafter(v, -1e9));
+      values.push_back(std::nextafter(v, 1e9));
+    }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> any(-40000.0, 40000.0);
+  for (int i = 0; i < 200000; ++i) values.push_back(any(rng));
+  std::size_t wrong = 0;
+  for (const double v : values) wrong += analysis::quantise_int16(v) != expected(v);
+  EXPECT_EQ(wrong, 0u);
+  EXPECT_EQ(analysis::quantise_int16(2.5), 3);
+  EXPECT_EQ(analysis::quantise_int16(-2.5), -3);
+  EXPECT_EQ(analysis::quantise_int16(std::nextafter(2.5, 0.0)), 2);
+  EXPECT_EQ(analysis::quantise_int16(40000.0), 32767);
+  EXPECT_EQ(analysis::quantise_int16(-40000.0), -32767);
+  EXPECT_EQ(analysis::quantise_int16(std::nan("")), 0);  // a pose whose FK overflowed
+}
+
+TEST(Pack, PositionsAreTheGeneralPackingOfTheirDifferences) {
+  // pack_positions' own loop against pack_values of values − reference (Linear), over the whole
+  // int16 range (the widest residuals, 19 bits) and short inputs of one or two rows.
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> any(-32768, 32767);
+  for (const std::size_t rows : {0u, 1u, 2u, 3u, 40u})
+    for (const std::size_t width : {1u, 3u, 7u}) {
+      std::vector<std::int16_t> values(rows * width), reference(rows * width);
+      for (std::size_t i = 0; i < values.size(); ++i) {
+        values[i] = static_cast<std::int16_t>(i % 5 == 0 ? (i % 2 ? 32767 : -32768) : any(rng));
+        reference[i] = static_cast<std::int16_t>(i % 5 == 0 ? (i % 2 ? -32768 : 32767) : any(rng));
+      }
+      std::vector<std::int64_t> alone(values.begin(), values.end()), difference(values.size());
+      for (std::size_t i = 0; i < values.size(); ++i) difference[i] = std::int64_t{values[i]} - reference[i];
+      EXPECT_EQ(analysis::pack_positions(values, width),
+                analysis::pack_values(alone, width, analysis::Prediction::Linear));
+      EXPECT_EQ(analysis::pack_positions(values, width, &reference),
+                analysis::pack_values(difference, width, analysis::Prediction::Linear));
+      EXPECT_EQ(analysis::unpack_positions(analysis::pack_positions(values, width, &reference), values.size(), width,
+                                           &reference),
+                values);
+    }
+}
+
+TEST(Pack, Base64MatchesTheStandardsVectors) {
+  // RFC 4648's test vectors: every length of a last partial group.
+  const std::vector<std::pair<std::string, std::string>> vectors = {{"", ""},
+                                                                    {"f", "Zg=="},
+                                                                    {"fo", "Zm8="},
+                                                                    {"foo", "Zm9v"},
+                                                                    {"foob", "Zm9vYg=="},
+                                                                    {"fooba", "Zm9vYmE="},
+                                                                    {"foobar", "Zm9vYmFy"}};
+  for (const auto& [bytes, text] : vectors) {
+    EXPECT_EQ(analysis::encode_base64(bytes), text);
+    EXPECT_EQ(analysis::decode_base64(text), bytes);
+  }
+  std::string all;
+  for (int c = 0; c < 256; ++c) all.push_back(static_cast<char>(c));
+  EXPECT_EQ(analysis::decode_base64(analysis::encode_base64(all)), all);
+  EXPECT_EQ(analysis::encode_base64(std::string("\xff\xfe", 2)), "//4=");
 }
 
 }  // namespace
