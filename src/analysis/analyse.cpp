@@ -91,9 +91,12 @@ ClipAnalysis analyse_clip(const motion::Clip& input, const AnalysisOptions& opti
     const eval::Interpolation interpolation = keyframes::interpolation_for(name, options.params);
     for (const auto& r : rebuilds)
       if (r->key_values.interpolation == interpolation) return *r;
-    auto r = std::unique_ptr<Rebuild>(new Rebuild{eval::KeyValues(clip, interpolation),
-                                                  eval::SegmentErrors(interpolation),
-                                                  {clip, positions, curve, result.height, nullptr, nullptr}});
+    // The unwrapped values of an interpolation already made are this one's too (eval::KeyValues).
+    auto r = std::unique_ptr<Rebuild>(
+        new Rebuild{rebuilds.empty() ? eval::KeyValues(clip, interpolation)
+                                     : eval::KeyValues(clip, interpolation, rebuilds.front()->key_values),
+                    eval::SegmentErrors(interpolation),
+                    {clip, positions, curve, result.height, nullptr, nullptr}});
     r->selection.key_values = &r->key_values;
     r->selection.segment_errors = &r->segment_errors;
     rebuilds.push_back(std::move(r));

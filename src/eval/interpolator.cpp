@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "eval/angles.hpp"
+#include "motion/target_clones.hpp"
 
 namespace mocapkf::eval {
 
@@ -77,6 +78,23 @@ KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_)
                     ? rotation_track_values(rotation_tracks(clip.skeleton, true), values)
                     : motion::ChannelMatrix()) {}
 
+namespace {
+// The rows are the clip's and the unwrapping is the same: then `other`'s values are this one's.
+bool unwrapped_alike(const motion::Clip& clip, Interpolation interpolation, const KeyValues& other) {
+  return interpolation != Interpolation::Raw && other.interpolation != Interpolation::Raw &&
+         other.values.rows() == clip.values.rows() && other.values.cols() == clip.values.cols();
+}
+}  // namespace
+
+KeyValues::KeyValues(const motion::Clip& clip, Interpolation interpolation_, const KeyValues& other)
+    : interpolation(interpolation_),
+      values(unwrapped_alike(clip, interpolation_, other) ? other.values
+             : interpolation_ == Interpolation::Raw       ? clip.values
+                                                          : unwrap_rotation_channels(clip)),
+      rotations(interpolation_ == Interpolation::Cubic
+                    ? rotation_track_values(rotation_tracks(clip.skeleton, true), values)
+                    : motion::ChannelMatrix()) {}
+
 Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation, const KeyValues* shared)
     : interpolation_(interpolation) {
   if (!fits(shared, clip, interpolation)) {
@@ -142,6 +160,7 @@ void Interpolator::set_slerp_segment() {
   }
 }
 
+MOCAPKF_AVX2_CLONES
 void Interpolator::set_cubic_segment() {
   weights_ = &weights(b_ - a_);
   const std::size_t channels = channel_m0_.size();
@@ -160,6 +179,7 @@ void Interpolator::set_cubic_segment() {
   finish_cubic_segment();
 }
 
+MOCAPKF_AVX2_CLONES
 void Interpolator::finish_cubic_segment(bool estimated) {
   const std::size_t channels = channel_m0_.size();
   const std::size_t components = rotation_m0_.size();
@@ -374,6 +394,7 @@ void Interpolator::frame_of_joints(int t, double* out, const char* joints) const
     frame(t, out);
 }
 
+MOCAPKF_AVX2_CLONES
 void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const {
   const std::size_t channels = channel_m0_.size();
   const double s = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);

@@ -19,6 +19,9 @@ namespace mocapkf::eval {
 // per clip and hands it to every method that rebuilds the clip (SelectionInput::key_values).
 struct KeyValues {
   KeyValues(const motion::Clip& clip, Interpolation interpolation);
+  // The same, taking the values from `other` (the same clip's, for another interpolation) when
+  // both are unwrapped (neither Raw): one unwrapping per clip for the linear and cubic methods.
+  KeyValues(const motion::Clip& clip, Interpolation interpolation, const KeyValues& other);
   Interpolation interpolation;
   motion::ChannelMatrix values;
   // Cubic: every frame's rotation tracks (rotation_track_values of rotation_tracks(skeleton, true)),

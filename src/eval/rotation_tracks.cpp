@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "motion/fast_trig.hpp"
+#include "motion/target_clones.hpp"
 
 namespace mocapkf::eval {
 
@@ -86,6 +87,7 @@ void track_rotation(const RotationTrack& track, const double* row, double* out) 
   for (int i = 0; i < 4; ++i) out[i] = q.coeffs()[i];
 }
 
+MOCAPKF_AVX2_CLONES
 motion::ChannelMatrix rotation_track_values(const std::vector<RotationTrack>& tracks,
                                             const motion::ChannelMatrix& values) {
   motion::ChannelMatrix out(values.rows(), track_components(tracks));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "motion/fast_trig.hpp"
+#include "motion/target_clones.hpp"
 
 namespace mocapkf::motion {
 
@@ -387,19 +388,14 @@ void ForwardKinematics::lanes(const double* rows, const double* quaternion_rows,
 // The two entry points of the blocked kernel, each compiled for AVX2 and for the x86-64 baseline
 // and picked at load time (like sincos_degrees): the kernel is inlined into both, so a lane of
 // lanes() and a row of clip() go through the same instructions' arithmetic.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
+MOCAPKF_AVX2_CLONES
 void ForwardKinematics::clip_block(const double* rows, std::size_t columns, const double* quaternions, int n,
                                    double* out) {
   block<kBlock>(rows, columns, quaternions, n, clip_workspace_, out);
 }
 
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, const double* quaternions,
-                                    double* out) {
+MOCAPKF_AVX2_CLONES
+void ForwardKinematics::lanes_block(const double* rows, std::size_t columns, const double* quaternions, double* out) {
   // Sized on first use; judged by the positions, which every joint has (a skeleton with no
   // rotation channel has no angles, so their size cannot tell).
   if (lanes_workspace_.position.size() != plan_.size() * 3 * kLanes)
