@@ -87,6 +87,14 @@ std::optional<std::string> not_regular_reason(const std::filesystem::path& path)
   return std::string(std::strerror(error));
 }
 
+void prefetch_file(const std::filesystem::path& path) {
+  // O_NONBLOCK: a FIFO in the file's place does not block the open; only a regular file is advised.
+  const Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
+  struct stat st {};
+  if (fd.get() < 0 || ::fstat(fd.get(), &st) != 0 || !S_ISREG(st.st_mode)) return;
+  ::posix_fadvise(fd.get(), 0, 0, POSIX_FADV_WILLNEED);
+}
+
 std::string read_text_file(const std::filesystem::path& path, std::uint64_t max_bytes) {
   // Checked before the open, so a FIFO or device is never opened at all ...
   if (const auto reason = not_regular_reason(path)) fail_unreadable(path, *reason);

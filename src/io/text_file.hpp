@@ -23,6 +23,12 @@ std::optional<std::string> not_regular_reason(const std::filesystem::path& path)
 // sparse or binary file costs 4 KiB, not its size.
 std::string read_text_file(const std::filesystem::path& path, std::uint64_t max_bytes);
 
+// Asks the kernel to start reading a regular file into the page cache now (posix_fadvise
+// WILLNEED), so that a later read_text_file of it finds its bytes there instead of waiting for
+// the disk: a caller that knows which files come next overlaps their reading with other work.
+// Does nothing for anything else or on any error (the later read reports it).
+void prefetch_file(const std::filesystem::path& path);
+
 // Lets `write` fill a temporary file next to `path`, then renames it over `path` (atomic: never
 // half a file; a symlink at `path` is replaced, not followed). Throws std::runtime_error naming
 // the file and the system's reason (a full disk says so) when the bytes do not reach it.

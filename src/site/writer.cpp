@@ -12,6 +12,7 @@
 
 #include "db/sqlite.hpp"
 #include "eval/metrics_json.hpp"
+#include "io/text_file.hpp"
 #include "site/pages.hpp"
 #include "site/playback.hpp"
 #include "site/site.hpp"
@@ -281,7 +282,17 @@ std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& rea
     b->begin = next;
     b->end = next = std::min(model.clips.size(), next + batch);
     std::vector<std::int64_t> ids;
-    for (std::size_t i = b->begin; i < b->end; ++i) ids.push_back(model.clips[i].detail.clip.id);
+    for (std::size_t i = b->begin; i < b->end; ++i) {
+      const ClipPage& page = model.clips[i];
+      ids.push_back(page.detail.clip.id);
+      // The source files whose playback will be made: the kernel reads them while the workers
+      // render the batches before (a first run from a cold cache waited for the disk).
+      if (page.source_state == SourceState::Available &&
+          previous.entry(page.slug, "play") != playback_key(page, options.playback_fps)) {
+        io::prefetch_file(page.source);
+        if (!page.asf.empty()) io::prefetch_file(page.asf);
+      }
+    }
     b->details = reader.clips_of(ids);
     b->assets = reader.assets_of(ids);
     if (b->details.size() != ids.size())

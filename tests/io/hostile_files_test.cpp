@@ -61,6 +61,25 @@ TEST(SpecialFiles, AFifoIsRefusedWithoutBlocking) {
   EXPECT_NE(std::string(e.what()).find("FIFO (named pipe), not a regular file"), std::string::npos) << e.what();
 }
 
+TEST(SpecialFiles, PrefetchingTouchesOnlyRegularFilesAndNeverBlocks) {
+  // browse prefetches the next clips' files: a FIFO, a device, a folder or a missing name in
+  // their place must not block it or throw (the read that follows reports them), and a regular
+  // file reads the same afterwards.
+  TempDir dir;
+  ASSERT_EQ(::mkfifo((dir / "f.bvh").c_str(), 0600), 0);
+  fs::create_symlink("/dev/zero", dir / "z.bvh");
+  fs::copy_file(kData / "cmu_mb/01_01.bvh", dir / "a.bvh");
+  const auto start = std::chrono::steady_clock::now();
+  for (const char* name : {"f.bvh", "z.bvh", "missing.bvh", "", "a.bvh"})
+    EXPECT_NO_THROW(io::prefetch_file(dir / name));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  std::ifstream in(kData / "cmu_mb/01_01.bvh", std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  EXPECT_EQ(io::read_text_file(dir / "a.bvh", 1u << 30), bytes.str());
+  EXPECT_EQ(load_error(dir / "f.bvh").kind(), Kind::Unreadable);
+}
+
 TEST(SpecialFiles, ALinkToDevZeroIsACharacterDevice) {
   TempDir dir;
   fs::create_symlink("/dev/zero", dir / "z.bvh");
