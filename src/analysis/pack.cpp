@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstring>
 #include <stdexcept>
 
 namespace mocapkf::analysis {
@@ -10,33 +11,31 @@ namespace {
 
 constexpr std::size_t kPackBlock = 16;
 
-// Bits appended LSB first into bytes reserved beforehand (at least 4 beyond the last bit):
-// a 32-bit word is stored at a time rather than a byte per loop turn.
+// Bits appended LSB first into bytes reserved beforehand (at least 8 beyond the last bit):
+// the buffer's 8 bytes are stored after every value and the whole bytes stepped over, which
+// has no branch to mispredict (a value's width varies from block to block).
 class BitWriter {
  public:
   explicit BitWriter(char* out) : out_(out) {}
   void put(std::uint64_t v, int bits) {  // v < 2^bits, bits ≤ 32
     buffer_ |= v << filled_;
     filled_ += bits;
-    if (filled_ >= 32) {
-      const auto word = static_cast<std::uint32_t>(buffer_);
-      for (int b = 0; b < 4; ++b) out_[b] = static_cast<char>((word >> (8 * b)) & 0xff);  // one store, little-endian
-      out_ += 4;
-      buffer_ >>= 32;
-      filled_ -= 32;
-    }
+    if constexpr (std::endian::native == std::endian::little)
+      std::memcpy(out_, &buffer_, sizeof buffer_);
+    else
+      for (int b = 0; b < 8; ++b) out_[b] = static_cast<char>((buffer_ >> (8 * b)) & 0xff);
+    const int bytes = filled_ >> 3;  // at most 4: filled_ ≤ 7 + 32
+    out_ += bytes;
+    buffer_ >>= 8 * bytes;
+    filled_ &= 7;
   }
-  // Writes the last partial bytes; returns the end of the bits.
-  char* finish() {
-    for (; filled_ > 0; filled_ -= 8, buffer_ >>= 8) *out_++ = static_cast<char>(buffer_ & 0xff);
-    filled_ = 0;
-    return out_;
-  }
+  // The end of the bits (their last byte, when partial, is already stored).
+  char* finish() const { return out_ + (filled_ > 0 ? 1 : 0); }
 
  private:
   char* out_;
   std::uint64_t buffer_ = 0;
-  int filled_ = 0;  // < 32 between calls
+  int filled_ = 0;  // < 8 between calls
 };
 
 std::uint64_t zigzag(std::int64_t r) {

@@ -4,6 +4,7 @@
 // residuals are zigzag-coded and bit-packed in blocks of 16 (a 5-bit width, then that many bits
 // per value, LSB first). The output is raw bytes: the index stores them as BLOBs, the site as
 // base64 (site/playback.hpp; clip.js's MKF_UNPACK decodes Prediction::Linear).
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -38,11 +39,11 @@ std::vector<std::int16_t> unpack_positions(std::string_view bytes, std::size_t c
 // quantises every joint coordinate of every rebuilt row: for |v| ≤ 32767, adding the largest
 // double below 0.5 (with v's sign) and truncating gives std::round(v) bit for bit (the sum
 // reaches the next integer exactly when v's fraction is ≥ 0.5; 0.5 itself would carry
-// 0.49999999999999994 over).
+// 0.49999999999999994 over). The sign by copysign, not a branch: x and z change sign often.
 inline std::int16_t quantise_int16(double v) {
   if (!(v == v)) return 0;
   const double c = v < -32767.0 ? -32767.0 : v > 32767.0 ? 32767.0 : v;
-  return static_cast<std::int16_t>(static_cast<int>(c + (c < 0 ? -0.49999999999999994 : 0.49999999999999994)));
+  return static_cast<std::int16_t>(static_cast<int>(c + std::copysign(0.49999999999999994, c)));  // no branch
 }
 
 // A sorted (or any) list of non-negative ints, self-delimiting: its length as a LEB128 varint,

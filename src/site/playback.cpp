@@ -100,8 +100,10 @@ std::uint64_t residual_bits(const std::vector<std::int16_t>& values, std::size_t
                             const std::vector<std::int16_t>* reference) {
   std::uint64_t bits = 0;
   auto add = [&](std::int32_t e) {
-    bits += static_cast<std::uint64_t>(
-        std::bit_width((static_cast<std::uint32_t>(e) << 1) ^ static_cast<std::uint32_t>(e >> 31)));
+    const std::uint64_t zigzag = (static_cast<std::uint32_t>(e) << 1) ^ static_cast<std::uint32_t>(e >> 31);
+    // bit_width(z) as bit_width(2z + 1) − 1: never of 0, so without a branch for it (a zero
+    // residual is common and unpredictable).
+    bits += static_cast<std::uint64_t>(std::bit_width((zigzag << 1) | 1) - 1);
   };
   for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width) {
     const std::int16_t* v = values.data() + row;
