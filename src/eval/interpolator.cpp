@@ -32,25 +32,26 @@ double nearest_turn(double degrees, double reference) {
 void set_euler(const RotationTrack& s, const Eigen::Quaterniond& q, double* out) {
   const Eigen::Vector3d e = quaternion_to_euler_fast(q.coeffs().data(), s.order);
   const bool proper = s.order.axes[0] == s.order.axes[2];
-  const std::array<Eigen::Vector3d, 2> candidates{
-      Eigen::Vector3d(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2])),
-      Eigen::Vector3d(motion::rad_to_deg(e[0]) + 180.0,
-                      proper ? -motion::rad_to_deg(e[1]) : 180.0 - motion::rad_to_deg(e[1]),
-                      motion::rad_to_deg(e[2]) + 180.0)};
-  Eigen::Vector3d best;
-  double best_distance = 0.0;
-  for (std::size_t k = 0; k < candidates.size(); ++k) {
-    Eigen::Vector3d v;
+  const Eigen::Vector3d first(motion::rad_to_deg(e[0]), motion::rad_to_deg(e[1]), motion::rad_to_deg(e[2]));
+  // One triple in whole turns nearest the estimate, and its squared distance from it.
+  auto nearest = [&](const Eigen::Vector3d& angles, Eigen::Vector3d& v) {
     double distance = 0.0;
     for (int i = 0; i < 3; ++i) {
       const double estimate = out[s.columns[static_cast<std::size_t>(i)]];
-      v[i] = nearest_turn(candidates[k][i], estimate);
+      v[i] = nearest_turn(angles[i], estimate);
       distance += (v[i] - estimate) * (v[i] - estimate);
     }
-    if (k == 0 || distance < best_distance) {
-      best = v;
-      best_distance = distance;
-    }
+    return distance;
+  };
+  Eigen::Vector3d best;
+  const double best_distance = nearest(first, best);
+  // Each angle is within 180° of its estimate, and the second triple's first and last are half
+  // a turn from the first's: when the first's are both within 90° (distance below 90²), the
+  // second's are both beyond 90° (distance above 2 · 90²), so it cannot be closer.
+  if (!(best_distance < 90.0 * 90.0)) {
+    const Eigen::Vector3d second(first[0] + 180.0, proper ? -first[1] : 180.0 - first[1], first[2] + 180.0);
+    Eigen::Vector3d v;
+    if (nearest(second, v) < best_distance) best = v;
   }
   for (int i = 0; i < 3; ++i) out[s.columns[static_cast<std::size_t>(i)]] = best[i];
 }
@@ -123,6 +124,8 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
         for (const int c : track.columns) in_quaternion[static_cast<std::size_t>(c)] = 1;
     for (std::size_t c = 0; c < channels; ++c)
       if (!in_quaternion[c]) angle_free_channels_.push_back(static_cast<int>(c));
+    angle_free_.assign(channels, 0);
+    for (const int c : angle_free_channels_) angle_free_[static_cast<std::size_t>(c)] = 1;
     joint_count_ = clip.skeleton.joints.size();
     channel_joint_.assign(channels, 0);
     for (std::size_t j = 0; j < joint_count_; ++j) {
@@ -213,20 +216,22 @@ void Interpolator::finish_cubic_segment(bool estimated) {
   }
 }
 
-bool Interpolator::select_estimate_columns(const char* joints) {
+bool Interpolator::select_estimate_columns(const char* joints, bool for_quaternions) {
   const bool all = joints == nullptr;
-  if (estimate_selected_ && all == estimate_all_ &&
+  if (estimate_selected_ && all == estimate_all_ && for_quaternions == estimate_for_quaternions_ &&
       (all || std::equal(estimate_joints_.begin(), estimate_joints_.end(), joints)))
     return false;
   estimate_selected_ = true;
   estimate_all_ = all;
+  estimate_for_quaternions_ = for_quaternions;
   if (all)
     estimate_joints_.clear();
   else
     estimate_joints_.assign(joints, joints + joint_count_);
   estimate_channels_.clear();
   for (std::size_t c = 0; c < channel_joint_.size(); ++c)
-    if (all || joints[channel_joint_[c]] != 0) estimate_channels_.push_back(static_cast<int>(c));
+    if ((all || joints[channel_joint_[c]] != 0) && (!for_quaternions || angle_free_[c] != 0))
+      estimate_channels_.push_back(static_cast<int>(c));
   estimate_tracks_.clear();
   estimate_components_.clear();
   for (std::size_t i = 0; i < tracks_.size(); ++i)
@@ -265,7 +270,7 @@ void Interpolator::move_moments(int from, int to, double sign) {
   }
 }
 
-void Interpolator::estimate_segment(int a, int b, const char* joints) {
+void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_quaternions) {
   const std::size_t channels = channel_m0_.size();
   const std::size_t width = channels + rotation_m0_.size();
   double* m0 = moments_.data();
@@ -273,7 +278,7 @@ void Interpolator::estimate_segment(int a, int b, const char* joints) {
   double* m2 = m1 + width;
   double* m3 = m2 + width;
   // Only the columns the caller reads: most of a cubic check's quick rejection is one joint's chain.
-  const bool new_columns = select_estimate_columns(joints);
+  const bool new_columns = select_estimate_columns(joints, for_quaternions);
   // Carried over while that moves fewer frames than summing afresh, and at most 64 times in a
   // row, so the rounding of the differences stays far below the checker's margin.
   const bool carry = !new_columns && estimate_a_ >= 0 && estimate_a_ < estimate_b_ &&

@@ -47,8 +47,10 @@ class Interpolator {
   // to reject a segment beyond a margin far above that (SegmentChecker); never to accept one.
   // `joints` (one flag per joint, or nullptr: all): only the curves of the flagged joints'
   // channels and rotation tracks, what frame_of_joints with the same flags reads; the others are
-  // left unfinished. The moments carry over only between calls with the same flags.
-  void estimate_segment(int a, int b, const char* joints = nullptr);
+  // left unfinished. `for_quaternions`: only what frame_of_joints with quaternions reads (not
+  // the curves of the channels a quaternion track holds). The moments carry over only between
+  // calls with the same flags.
+  void estimate_segment(int a, int b, const char* joints = nullptr, bool for_quaternions = false);
   // Frame t (a ≤ t ≤ b) of the current segment into `out` (C values). Allocates nothing.
   void frame(int t, double* out) const;
   // Cubic: frame t with each quaternion track's rotation (unit, at its `first` in a row of
@@ -102,7 +104,7 @@ class Interpolator {
   // estimate's columns.
   void move_moments(int from, int to, double sign);
   // The estimate's columns for `joints` (as estimate_segment); false when they are the last call's.
-  bool select_estimate_columns(const char* joints);
+  bool select_estimate_columns(const char* joints, bool for_quaternions);
   // `joints`: as frame_of_joints (nullptr: all); `quaternions`: as frame(t, out, quaternions,
   // with_angles) (nullptr: Euler angles into `out`).
   void cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const;
@@ -131,14 +133,16 @@ class Interpolator {
   // estimate_a_ + 1 … estimate_b_ − 1, per value column then rotation component (4 · (C + R)).
   std::vector<double> moments_;
   std::vector<int> angle_free_channels_;  // cubic: the channels no quaternion track holds
+  std::vector<char> angle_free_;          // per channel: in angle_free_channels_
   std::vector<int> channel_joint_;        // per channel, its joint
   std::size_t joint_count_ = 0;
   // estimate_segment's flags (empty: all joints), their channels, their tracks' components (in
   // rows of rotations()) and their tracks (indices into tracks_).
   std::vector<char> estimate_joints_;
   std::vector<int> estimate_channels_, estimate_components_, estimate_tracks_;
-  bool estimate_all_ = false;       // estimate_joints_ meant every joint
-  bool estimate_selected_ = false;  // the columns above were chosen at least once
+  bool estimate_all_ = false;              // estimate_joints_ meant every joint
+  bool estimate_for_quaternions_ = false;  // and no channel a quaternion track holds
+  bool estimate_selected_ = false;         // the columns above were chosen at least once
   int estimate_a_ = -1;
   int estimate_b_ = -1;
   int estimate_updates_ = 0;  // since the moments were last summed afresh

@@ -44,7 +44,7 @@ bool SegmentChecker::feasible(int a, int b) {
   // from the last check (estimate_segment, equal up to rounding), hence its wider margin, and
   // only of the failing joint's chain, all it reads.
   if (cubic && last_failure_ > a && last_failure_ < b)
-    interpolator_.estimate_segment(a, b, chain_.data());
+    interpolator_.estimate_segment(a, b, chain_.data(), true);
   else
     interpolator_.set_segment(a, b);
   // Most checks fail, and at the frame and joint that broke the last one: FK of that joint's

@@ -404,3 +404,69 @@ TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
   EXPECT_GT(compared, 1000);
   EXPECT_LT(worst, 1e-8) << "degrees or file units";
 }
+
+TEST(CubicRebuild, EstimatedChainsForQuaternionsGiveTheSameBits) {
+  // The checker's quick rejection rebuilds its chain as quaternions: estimating only what that
+  // reads (no curves of the channels a quaternion track holds) must give those values bit for
+  // bit, and the estimate must still follow the fit.
+  const motion::Clip c = cmu_like_clip(600, 13);
+  const std::size_t joints = c.skeleton.joints.size();
+  const std::vector<eval::RotationTrack> tracks = eval::rotation_tracks(c.skeleton, true);
+  std::vector<char> in_quaternion(static_cast<std::size_t>(c.channels()), 0);
+  for (const eval::RotationTrack& track : tracks)
+    if (track.kind == eval::RotationTrack::Kind::Quaternion)
+      for (const int column : track.columns) in_quaternion[static_cast<std::size_t>(column)] = 1;
+  eval::Interpolator fresh(c, Interpolation::Cubic);
+  eval::Interpolator every(c, Interpolation::Cubic);
+  eval::Interpolator lean(c, Interpolation::Cubic);
+  const auto width = static_cast<std::size_t>(fresh.rotations().cols());
+  std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size()), z(x.size());
+  std::vector<double> qx(width), qy(width), qz(width);
+  std::vector<char> chain(joints, 0);
+  std::mt19937 rng(9);
+  int a = 10, b = 30, compared = 0;
+  double worst = 0.0;
+  for (int step = 0; step < 300; ++step) {
+    if (step % 29 == 0) {
+      std::fill(chain.begin(), chain.end(), 0);
+      for (int j = static_cast<int>(rng() % joints); j >= 0; j = c.skeleton.joints[static_cast<std::size_t>(j)].parent)
+        chain[static_cast<std::size_t>(j)] = 1;
+    }
+    if (step % 2 == 0)
+      b = std::min(599, a + std::max(2, (b - a) * 3 / 2));
+    else
+      a = std::min(b - 2, a + static_cast<int>(rng() % 9));
+    if (b >= 590) a = static_cast<int>(rng() % 300), b = a + 2 + static_cast<int>(rng() % 50);
+    fresh.set_segment(a, b);
+    every.estimate_segment(a, b, chain.data());
+    lean.estimate_segment(a, b, chain.data(), true);
+    for (int t = a + 1; t < b; t += std::max(1, (b - a) / 5)) {
+      fresh.frame(t, x.data(), qx.data());
+      every.frame_of_joints(t, y.data(), qy.data(), chain.data());
+      lean.frame_of_joints(t, z.data(), qz.data(), chain.data());
+      for (const eval::RotationTrack& track : tracks) {
+        if (chain[static_cast<std::size_t>(track.joint)] == 0 || track.kind != eval::RotationTrack::Kind::Quaternion)
+          continue;
+        for (int k = track.first; k < track.first + track.size(); ++k) {
+          const auto i = static_cast<std::size_t>(k);
+          EXPECT_EQ(qz[i], qy[i]) << "frame " << t << " component " << k;
+          worst = std::max(worst, std::abs(qx[i] - qz[i]));
+          ++compared;
+        }
+      }
+      for (std::size_t j = 0; j < joints; ++j) {
+        if (chain[j] == 0) continue;
+        const motion::Joint& joint = c.skeleton.joints[j];
+        for (std::size_t k = 0; k < joint.channels.size(); ++k) {
+          const std::size_t i = static_cast<std::size_t>(joint.first_channel) + k;
+          if (in_quaternion[i]) continue;
+          EXPECT_EQ(z[i], y[i]) << "frame " << t << " channel " << i;
+          worst = std::max(worst, std::abs(x[i] - z[i]));
+          ++compared;
+        }
+      }
+    }
+  }
+  EXPECT_GT(compared, 1000);
+  EXPECT_LT(worst, 1e-8);
+}
