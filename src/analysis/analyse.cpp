@@ -4,6 +4,7 @@
 #include <memory>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "eval/interpolator.hpp"
 #include "motion/fk.hpp"
@@ -11,14 +12,31 @@
 
 namespace mocapkf::analysis {
 
-motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames) {
+namespace {
+
+// The frames analysed_frames() leaves out at the start (its `first_frame`).
+int frames_left_out(const motion::Clip& clip, bool keep_tpose, int* blend_frames) {
   const motion::InsertedPose inserted = keep_tpose ? motion::InsertedPose{} : motion::detect_inserted_pose(clip);
-  first_frame = inserted.skipped();
   if (blend_frames) *blend_frames = inserted.blend_frames;
-  if (first_frame == 0) return clip;
+  return inserted.skipped();
+}
+
+motion::Clip frames_from(const motion::Clip& clip, int first_frame) {
   std::vector<int> rest(static_cast<std::size_t>(clip.frames() - first_frame));
   std::iota(rest.begin(), rest.end(), first_frame);
   return motion::select_frames(clip, rest);
+}
+
+}  // namespace
+
+motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames) {
+  first_frame = frames_left_out(clip, keep_tpose, blend_frames);
+  return first_frame == 0 ? clip : frames_from(clip, first_frame);
+}
+
+motion::Clip analysed_frames(motion::Clip&& clip, bool keep_tpose, int& first_frame, int* blend_frames) {
+  first_frame = frames_left_out(clip, keep_tpose, blend_frames);
+  return first_frame == 0 ? std::move(clip) : frames_from(clip, first_frame);
 }
 
 namespace {

@@ -82,5 +82,7 @@ std::string method_with_interpolation(const std::string& method, const std::stri
 // The clip actually analysed: `clip` without its inserted T-pose frame and blend-in unless
 // keep_tpose. `first_frame` receives the frames left out, `blend_frames` (if given) the blend-in.
 motion::Clip analysed_frames(const motion::Clip& clip, bool keep_tpose, int& first_frame, int* blend_frames = nullptr);
+// The same, taking `clip` over instead of copying it when nothing is left out.
+motion::Clip analysed_frames(motion::Clip&& clip, bool keep_tpose, int& first_frame, int* blend_frames = nullptr);
 
 }  // namespace mocapkf::analysis

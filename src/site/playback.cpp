@@ -133,7 +133,8 @@ std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t co
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera) {
   using nlohmann::json;
   const db::ClipDetail& d = page.detail;
-  const source::Reopened reopened = source::reopen(d, {{}, page.source, page.asf, page.source_state});
+  const source::Reopened reopened =
+      source::reopen(d, {{}, page.source, page.asf, page.source_state}, source::Keep::AnalysedOnly);
   const motion::Clip& clip = reopened.analysed;
   const int first_frame = reopened.first_frame;
   const double fps = clip.fps() > 0 ? clip.fps() : 1.0;

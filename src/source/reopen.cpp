@@ -1,6 +1,7 @@
 #include "source/reopen.hpp"
 
 #include <string>
+#include <utility>
 
 #include "analysis/analyse.hpp"
 #include "batch/scan.hpp"
@@ -55,12 +56,17 @@ Source locate(const db::ClipDetail& clip, const nlohmann::json& run_params, cons
   return source;
 }
 
-Reopened reopen(const db::ClipDetail& clip, const Source& source) {
+Reopened reopen(const db::ClipDetail& clip, const Source& source, Keep keep) {
   io::LoadOptions load;
   if (!source.asf.empty()) load.asf = source.asf;
   Reopened r;
-  r.file = io::load_clip(source.file, load);
-  r.analysed = analysis::analysed_frames(r.file, kept_tpose(clip), r.first_frame);
+  motion::Clip file = io::load_clip(source.file, load);
+  if (keep == Keep::AnalysedOnly) {
+    r.analysed = analysis::analysed_frames(std::move(file), kept_tpose(clip), r.first_frame);
+  } else {
+    r.analysed = analysis::analysed_frames(file, kept_tpose(clip), r.first_frame);
+    r.file = std::move(file);
+  }
   if (r.first_frame != clip.clip.first_frame || r.analysed.frames() != clip.analysed_frames)
     throw SourceMismatch(source.file.string() + ": has " + std::to_string(r.analysed.frames()) +
                          " frames to analyse from frame " + std::to_string(r.first_frame) + ", the index has " +

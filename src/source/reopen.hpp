@@ -43,7 +43,7 @@ class SourceMismatch : public std::runtime_error {
 };
 
 struct Reopened {
-  motion::Clip file;      // every frame of the file
+  motion::Clip file;      // every frame of the file (empty when reopened with Keep::AnalysedOnly)
   motion::Clip analysed;  // the frames the index analysed: the file without what it left out
   int first_frame = 0;    // frames left out at the start: key frame i is frame first_frame + i of `file`
 };
@@ -51,7 +51,10 @@ struct Reopened {
 // Loads `source` (it throws what io::load_clip throws) and rebuilds the analysed frames with the
 // T-pose rule of the clip's stored params key (its "keep_tpose"). Throws SourceMismatch, naming
 // the file, when they do not start at the indexed first frame or are not as many as the index has.
-Reopened reopen(const db::ClipDetail& clip, const Source& source);
+// Keep::AnalysedOnly leaves `file` empty: playback reads only the analysed frames, and a clip
+// with nothing left out then costs no copy of its values.
+enum class Keep { FileAndAnalysed, AnalysedOnly };
+Reopened reopen(const db::ClipDetail& clip, const Source& source, Keep keep = Keep::FileAndAnalysed);
 
 // The interpolation `method`'s reconstruction used: its stored "interp", linear when there is
 // none. Throws std::runtime_error naming the method for one this build does not know.
