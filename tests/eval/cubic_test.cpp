@@ -361,21 +361,20 @@ TEST(CubicRebuild, EstimatedSegmentsEqualTheFitUpToRounding) {
   EXPECT_GT(worst, 0.0) << "summed differently, so not the same bits (why it only rejects)";
 }
 
-TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
-  // The quick rejection estimates only the failing joint's chain; the chain changes now and then,
-  // and the moments must not carry over stale columns when it does.
-  const motion::Clip c = cmu_like_clip(600, 11);
+namespace {
+
+// Segments as the checker moves them while its failing chain changes now and then: every
+// `chain_every` steps `chain` becomes a random joint's chain (it and its ancestors), then the
+// end grows by half or the start moves up, restarting early when the end nears the clip's.
+// `visit(a, b)` runs once per step.
+template <class Visit>
+void walk_chain_segments(const motion::Clip& c, unsigned seed, int steps, int chain_every, std::vector<char>& chain,
+                         Visit visit) {
   const std::size_t joints = c.skeleton.joints.size();
-  eval::Interpolator fresh(c, Interpolation::Cubic);
-  eval::Interpolator carried(c, Interpolation::Cubic);
-  std::mt19937 rng(5);
-  std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size());
-  std::vector<char> chain(joints, 0);
+  std::mt19937 rng(seed);
   int a = 10, b = 30;
-  double worst = 0.0;
-  int compared = 0;
-  for (int step = 0; step < 400; ++step) {
-    if (step % 37 == 0) {  // another joint's chain
+  for (int step = 0; step < steps; ++step) {
+    if (step % chain_every == 0) {
       std::fill(chain.begin(), chain.end(), 0);
       for (int j = static_cast<int>(rng() % joints); j >= 0; j = c.skeleton.joints[static_cast<std::size_t>(j)].parent)
         chain[static_cast<std::size_t>(j)] = 1;
@@ -385,6 +384,24 @@ TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
     else
       a = std::min(b - 2, a + static_cast<int>(rng() % 9));
     if (b >= 590) a = static_cast<int>(rng() % 300), b = a + 2 + static_cast<int>(rng() % 50);
+    visit(a, b);
+  }
+}
+
+}  // namespace
+
+TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
+  // The quick rejection estimates only the failing joint's chain; the chain changes now and then,
+  // and the moments must not carry over stale columns when it does.
+  const motion::Clip c = cmu_like_clip(600, 11);
+  const std::size_t joints = c.skeleton.joints.size();
+  eval::Interpolator fresh(c, Interpolation::Cubic);
+  eval::Interpolator carried(c, Interpolation::Cubic);
+  std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size());
+  std::vector<char> chain(joints, 0);
+  double worst = 0.0;
+  int compared = 0;
+  walk_chain_segments(c, 5, 400, 37, chain, [&](int a, int b) {
     fresh.set_segment(a, b);
     carried.estimate_segment(a, b, chain.data());
     for (int t = a + 1; t < b; t += std::max(1, (b - a) / 5)) {
@@ -400,7 +417,7 @@ TEST(CubicRebuild, EstimatedChainsEqualTheFitUpToRounding) {
         }
       }
     }
-  }
+  });
   EXPECT_GT(compared, 1000);
   EXPECT_LT(worst, 1e-8) << "degrees or file units";
 }
@@ -423,20 +440,9 @@ TEST(CubicRebuild, EstimatedChainsForQuaternionsGiveTheSameBits) {
   std::vector<double> x(static_cast<std::size_t>(c.channels())), y(x.size()), z(x.size());
   std::vector<double> qx(width), qy(width), qz(width);
   std::vector<char> chain(joints, 0);
-  std::mt19937 rng(9);
-  int a = 10, b = 30, compared = 0;
+  int compared = 0;
   double worst = 0.0;
-  for (int step = 0; step < 300; ++step) {
-    if (step % 29 == 0) {
-      std::fill(chain.begin(), chain.end(), 0);
-      for (int j = static_cast<int>(rng() % joints); j >= 0; j = c.skeleton.joints[static_cast<std::size_t>(j)].parent)
-        chain[static_cast<std::size_t>(j)] = 1;
-    }
-    if (step % 2 == 0)
-      b = std::min(599, a + std::max(2, (b - a) * 3 / 2));
-    else
-      a = std::min(b - 2, a + static_cast<int>(rng() % 9));
-    if (b >= 590) a = static_cast<int>(rng() % 300), b = a + 2 + static_cast<int>(rng() % 50);
+  walk_chain_segments(c, 9, 300, 29, chain, [&](int a, int b) {
     fresh.set_segment(a, b);
     every.estimate_segment(a, b, chain.data());
     lean.estimate_segment(a, b, chain.data(), true);
@@ -466,7 +472,7 @@ TEST(CubicRebuild, EstimatedChainsForQuaternionsGiveTheSameBits) {
         }
       }
     }
-  }
+  });
   EXPECT_GT(compared, 1000);
   EXPECT_LT(worst, 1e-8);
 }
