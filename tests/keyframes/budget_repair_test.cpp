@@ -25,14 +25,7 @@ using CK = motion::ChannelKind;
 
 namespace {
 
-struct Prepared : mocapkf::testing::PreparedClip {
-  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), false) {}
-  // The tolerance's own measure: cm when the unit is known, else % of height.
-  double worst(const std::vector<int>& keys, Interpolation interp) const {
-    const eval::Metrics m = measure(keys, interp);
-    return clip.skeleton.unit_to_cm > 0.0 ? m.pos_max_cm : m.pos_max_pct;
-  }
-};
+using Prepared = mocapkf::testing::PreparedClip;
 
 keyframes::Params with_budget(double budget, Interpolation interp) {
   keyframes::Params params;

@@ -32,7 +32,7 @@ using CK = motion::ChannelKind;
 namespace {
 
 struct Prepared : mocapkf::testing::PreparedClip {
-  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), false) {}
+  using PreparedClip::PreparedClip;
   // Eq. 2's numerator (Σ of squared channel errors) as measure() reports it.
   double eq2_sum(const std::vector<int>& keys, Interpolation interp) const {
     return measure(keys, interp).paper_error * clip.frames() * clip.channels();

@@ -28,10 +28,7 @@ using CK = motion::ChannelKind;
 
 namespace {
 
-// A clip and everything a selector needs, kept alive together.
-struct Prepared : mocapkf::testing::PreparedClip {
-  explicit Prepared(motion::Clip c) : PreparedClip(std::move(c), false) {}  // optimal and budget need no curve
-};
+using Prepared = mocapkf::testing::PreparedClip;  // optimal and budget need no curve
 
 std::vector<int> select(const char* method, const Prepared& p, keyframes::Params params) {
   return keyframes::select(method, p.input(), params);
