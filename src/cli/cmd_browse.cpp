@@ -1,9 +1,11 @@
 // mocapkf browse --db F --out DIR: a static web site of the index (see docs/browse.md).
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <optional>
 
+#include "cli/analysis_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/exit_policy.hpp"
 #include "cli/index_tables.hpp"
@@ -22,9 +24,31 @@ struct BrowseOptions {
   std::optional<std::string> library;
   int threads = 0;
   double playback_fps = 30;
+  std::optional<std::string> player_methods;  // "a,b", "none"; unset: every method of the index
+  std::string player_curves = "both";
   bool force = false;
   bool json = false;
 };
+
+// --player-methods as the site's PlayerOptions: "none" is the original only; any other name
+// must be a method of the index. An error names the option, the method and the valid ones.
+std::optional<std::vector<std::string>> player_methods(const BrowseOptions& o, const site::SiteModel& model,
+                                                       std::string& error) {
+  if (!o.player_methods) return std::nullopt;
+  const std::vector<std::string> names = split_methods(*o.player_methods);
+  std::string valid;
+  for (const std::string& m : model.methods) valid += (valid.empty() ? "" : ", ") + m;
+  valid = "the index's methods are " + (valid.empty() ? std::string("none") : valid) + "; or none";
+  if (names.size() == 1 && names[0] == "none") return std::vector<std::string>{};
+  if (names.empty()) error = "--player-methods: no method given (" + valid + ")";
+  for (const std::string& m : names)
+    if (error.empty() && std::find(model.methods.begin(), model.methods.end(), m) == model.methods.end())
+      error = "--player-methods: " +
+              (m == "none" ? std::string("none cannot be combined with methods")
+                           : "'" + m + "' is not a method of this index") +
+              " (" + valid + ")";
+  return names;
+}
 
 int run_browse(const BrowseOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -39,6 +63,13 @@ int run_browse(const BrowseOptions& o) {
   }
   const site::SiteModel model = site::build_model(reader, o.db, model_options);
   site::WriteOptions write_options;
+  std::string player_error;
+  write_options.player.methods = player_methods(o, model, player_error);
+  if (!player_error.empty()) {
+    std::cerr << "mocapkf browse: " << printable(player_error) << '\n';
+    return kExitUsage;
+  }
+  write_options.player.other_curves = o.player_curves == "both";
   write_options.threads = o.threads;
   write_options.playback_fps = o.playback_fps;
   write_options.force = o.force;
@@ -65,21 +96,24 @@ int run_browse(const BrowseOptions& o) {
   for (const std::string& e : r.playback_errors)
     std::cerr << "mocapkf browse: no playback for " << printable(e) << '\n';
   if (o.json) {
-    std::cout << json_text(
-                     nlohmann::json{{"out", o.out},
-                                    {"pages", r.pages},
-                                    {"rendered", r.rendered},
-                                    {"written", r.written},
-                                    {"unchanged", r.unchanged},
-                                    {"removed", r.removed},
-                                    {"playable", r.playable},
-                                    {"missing", missing},
-                                    {"changed", changed},
-                                    {"failures", model.failures.size()},
-                                    {"bytes", r.bytes},
-                                    {"bytes_per_clip", r.pages ? r.bytes / static_cast<std::uintmax_t>(r.pages) : 0},
-                                    {"parts", r.parts},
-                                    {"seconds", seconds}})
+    std::cout << json_text(nlohmann::json{
+                     {"out", o.out},
+                     {"pages", r.pages},
+                     {"rendered", r.rendered},
+                     {"written", r.written},
+                     {"unchanged", r.unchanged},
+                     {"removed", r.removed},
+                     {"playable", r.playable},
+                     {"missing", missing},
+                     {"changed", changed},
+                     {"failures", model.failures.size()},
+                     {"player_methods", write_options.player.methods ? nlohmann::json(*write_options.player.methods)
+                                                                     : nlohmann::json(model.methods)},
+                     {"player_curves", o.player_curves},
+                     {"bytes", r.bytes},
+                     {"bytes_per_clip", r.pages ? r.bytes / static_cast<std::uintmax_t>(r.pages) : 0},
+                     {"parts", r.parts},
+                     {"seconds", seconds}})
               << '\n';
   } else {
     std::cerr << "wrote " << o.out << "/index.html: " << r.pages << " clip pages (" << r.written << " written, "
@@ -104,6 +138,14 @@ void add_browse_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--playback-fps", o->playback_fps, "The player's frame rate at most (frames are sampled)")
       ->check(CLI::Range(1.0, 1000.0))
+      ->capture_default_str();
+  cmd->add_option("--player-methods", o->player_methods,
+                  "The methods whose rebuilds the player carries, comma-separated (default: every method of the "
+                  "index; none: the original motion only). Only play/ shrinks: pages, strips and tables keep every "
+                  "method");
+  cmd->add_option("--player-curves", o->player_curves,
+                  "both: each rebuild under its own curve and the other (linear/cubic switch); own: its own only")
+      ->check(CLI::IsMember({"both", "own"}))
       ->capture_default_str();
   cmd->add_flag("--force", o->force,
                 "Write into a folder that holds other files (never over, nor deleting, a file the site did not write)");

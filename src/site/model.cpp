@@ -24,6 +24,21 @@ std::string slug_of(const std::string& path) {
   return stem + "-" + hex;
 }
 
+bool PlayerOptions::carries(const std::string& method) const {
+  return !methods || std::find(methods->begin(), methods->end(), method) != methods->end();
+}
+
+std::vector<std::string> PlayerOptions::carried(const ClipPage& page) const {
+  std::vector<std::string> out;
+  for (const db::MethodStats& m : page.detail.clip.methods)
+    if (carries(m.method)) out.push_back(m.method);
+  return out;
+}
+
+bool PlayerOptions::full_for(const ClipPage& page) const {
+  return other_curves && carried(page).size() == page.detail.clip.methods.size();
+}
+
 namespace {
 
 // What only a clip's page shows, left out of the model's copy (write_site reads it again).

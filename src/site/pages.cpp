@@ -278,8 +278,38 @@ void feature_curve_html(std::ostream& h, const ClipPage& page, const SiteModel& 
   h << "</section>\n";
 }
 
+// "a, b and c"
+std::string listed(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+// What a lighter player leaves out (`browse --player-methods`, `--player-curves own`), said
+// under it: the rest of the page still shows every method.
+void player_scope_html(std::ostream& h, const ClipPage& page, const PlayerOptions& player) {
+  if (player.full_for(page)) return;
+  const std::vector<std::string> carried = player.carried(page);
+  std::vector<std::string> left_out;
+  for (const db::MethodStats& m : page.detail.clip.methods)
+    if (!player.carries(m.method)) left_out.push_back(m.method);
+  h << "<p class=\"muted\" id=\"player-scope\">";
+  if (carried.empty())
+    h << "This site's player shows the original motion only (<code>--player-methods none</code>).";
+  else if (!left_out.empty())
+    h << "This site's player carries the rebuilds of " << html_escape(listed(carried))
+      << " only (<code>--player-methods"
+      << "</code>); " << html_escape(listed(left_out)) << (left_out.size() == 1 ? " is" : " are")
+      << " in the tables, strips and curve above.";
+  if (!carried.empty() && !player.other_curves)
+    h << (left_out.empty() ? "" : " ")
+      << "Each rebuild is shown with its own curve only (<code>--player-curves own</code>): no curves switch.";
+  h << "</p>\n";
+}
+
 void player_html(std::ostream& h, const ClipPage& page, const SiteModel& model, const report::Camera& camera,
-                 bool playable, const std::string& play_note) {
+                 bool playable, const std::string& play_note, const PlayerOptions& player) {
   h << "<section><h2>Player</h2>\n<div id=\"player\" class=\"player\"";
   if (playable) h << " data-play=\"../play/" << page.slug << ".js\"";
   h << " data-cam-ax=\"" << fixed(camera.ax, 4) << "\" data-cam-az=\"" << fixed(camera.az, 4) << "\">\n";
@@ -287,20 +317,29 @@ void player_html(std::ostream& h, const ClipPage& page, const SiteModel& model, 
     h << "<div class=\"controls\"><button id=\"play\" type=\"button\">▶ play</button>"
          "<input id=\"scrub\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" aria-label=\"frame\">"
          "<span id=\"frame\" class=\"counter\">frame –</span></div>\n"
-         "<div class=\"controls\"><label>method <select id=\"method\">";
-    for (const std::string& name_m : model.methods)
-      if (const db::MethodStats* m = find_method(page, name_m))
-        h << "<option value=\"" << html_escape(name_m) << "\">" << html_escape(label(*m)) << "</option>";
-    h << "</select></label><label>curves <select id=\"interp\"></select></label><label>speed <select "
+         "<div class=\"controls\">";
+    const bool any = !player.carried(page).empty();
+    if (any) {
+      h << "<label>method <select id=\"method\">";
+      for (const std::string& name_m : model.methods)
+        if (const db::MethodStats* m = find_method(page, name_m); m && player.carries(name_m))
+          h << "<option value=\"" << html_escape(name_m) << "\">" << html_escape(label(*m)) << "</option>";
+      h << "</select></label>";
+      if (player.other_curves) h << "<label>curves <select id=\"interp\"></select></label>";
+    }
+    h << "<label>speed <select "
          "id=\"speed\"><option value=\"0.25\">¼×</option><option "
          "value=\"0.5\">½×</option>"
          "<option value=\"1\" selected>1×</option><option value=\"2\">2×</option></select></label>"
          "<label><input id=\"overlay\" type=\"checkbox\"> overlay</label><span id=\"error\" "
          "class=\"counter\"></span></div>\n"
          "<canvas id=\"stage\" width=\"960\" height=\"360\"></canvas>\n<div id=\"timeline\" class=\"timeline\"></div>\n"
-         "<p class=\"legend\"><span class=\"swatch\" style=\"background:#333\"></span>original "
-         "<span class=\"swatch\" id=\"rebuilt-swatch\"></span><span id=\"rebuilt-name\">rebuilt</span> "
-         "· key frames marked on the timeline</p>\n";
+         "<p class=\"legend\"><span class=\"swatch\" style=\"background:#333\"></span>original ";
+    if (any)
+      h << "<span class=\"swatch\" id=\"rebuilt-swatch\"></span><span id=\"rebuilt-name\">rebuilt</span> "
+           "· key frames marked on the timeline";
+    h << "</p>\n";
+    player_scope_html(h, page, player);
   } else {
     h << "<p class=\"flag\" id=\"no-playback\">Playback is not available: " << html_escape(play_note) << "</p>\n";
   }
@@ -325,7 +364,8 @@ void export_commands_html(std::ostream& h, const ClipPage& page, const SiteModel
 
 }  // namespace
 
-std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note) {
+std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note,
+                           const PlayerOptions& player) {
   const db::ClipRow& c = page.detail.clip;
   const report::Camera camera = clip_camera(page);
   std::ostringstream h;
@@ -334,7 +374,7 @@ std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool pl
   methods_table_html(h, page, model);
   key_poses_html(h, page, model, camera);
   feature_curve_html(h, page, model);
-  player_html(h, page, model, camera, playable, play_note);
+  player_html(h, page, model, camera, playable, play_note, player);
   export_commands_html(h, page, model);
   h << "</main>\n<script src=\"../assets/clip.js\"></script>\n</body>\n</html>\n";
   return h.str();

@@ -15,8 +15,10 @@ std::vector<report::Pose> method_poses(const ClipPage& page, const std::vector<i
 // The one camera of a clip: from every stored pose.
 report::Camera clip_camera(const ClipPage& page);
 
-// clips/<slug>.html. `playable`: playback data was written to play/<slug>.js.
-std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note);
+// clips/<slug>.html. `playable`: playback data was written to play/<slug>.js, carrying what
+// `player` says (the player's menus offer that and the page says what it leaves out).
+std::string clip_page_html(const ClipPage& page, const SiteModel& model, bool playable, const std::string& play_note,
+                           const PlayerOptions& player = {});
 // thumbs/<slug>.svg: a few of the paper's (or the first) method's key poses, small.
 std::string thumbnail_svg(const ClipPage& page, const SiteModel& model);
 // data/library.js: every clip row, the summary and the failures, as `window.MKF_LIBRARY = {...}`.

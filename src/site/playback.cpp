@@ -130,7 +130,8 @@ std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t co
   return analysis::unpack_positions(analysis::decode_base64(text), count, width, reference);
 }
 
-std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera) {
+std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera,
+                        const PlayerOptions& player) {
   using nlohmann::json;
   const db::ClipDetail& d = page.detail;
   const source::Reopened reopened =
@@ -170,8 +171,8 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   std::string text = "window.MKF_PLAY = " + text::json_text(play);
   text.pop_back();  // the closing brace: the streams follow
   text.append(",\"original\":\"").append(pack_positions(original, width)).append("\"");
-  json interps = json::object(), other_interps = json::object(),
-       refs = {{"rebuilt", json::object()}, {"other", json::object()}};
+  json interps = json::object(), other_interps = json::object(), refs = {{"rebuilt", json::object()}};
+  if (player.other_curves) refs["other"] = json::object();
   std::array<std::optional<eval::KeyValues>, 4> key_values;       // per interpolation, shared by the methods
   std::map<std::string, std::vector<std::int16_t>> own_rebuilds;  // the "other" streams may be coded against them
   // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...},
@@ -181,6 +182,7 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
     text.append(",\"").append(name).append("\":{");
     bool first = true;
     for (const db::MethodStats& m : d.clip.methods) {
+      if (!player.carries(m.method)) continue;
       const std::optional<eval::Interpolation> interp = interpolation_of(m);
       if (!interp) continue;
       std::optional<eval::KeyValues>& values = key_values[static_cast<std::size_t>(*interp)];
@@ -223,19 +225,18 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   });
   // The same keys under the other kind of curve, for the player's switch: straight segments
   // against fitted cubics.
-  append_rebuilds("other", [&](const db::MethodStats& m) -> std::optional<eval::Interpolation> {
-    const eval::Interpolation own = source::stored_interpolation(m);
-    if (own == eval::Interpolation::Raw) return std::nullopt;
-    const eval::Interpolation other =
-        own == eval::Interpolation::Cubic ? eval::Interpolation::Linear : eval::Interpolation::Cubic;
-    other_interps[m.method] = std::string(eval::to_string(other));
-    return other;
-  });
-  text.append(",\"interp\":")
-      .append(text::json_text(interps))
-      .append(",\"other_interp\":")
-      .append(text::json_text(other_interps))
-      .append(",\"refs\":")
+  if (player.other_curves)
+    append_rebuilds("other", [&](const db::MethodStats& m) -> std::optional<eval::Interpolation> {
+      const eval::Interpolation own = source::stored_interpolation(m);
+      if (own == eval::Interpolation::Raw) return std::nullopt;
+      const eval::Interpolation other =
+          own == eval::Interpolation::Cubic ? eval::Interpolation::Linear : eval::Interpolation::Cubic;
+      other_interps[m.method] = std::string(eval::to_string(other));
+      return other;
+    });
+  text.append(",\"interp\":").append(text::json_text(interps));
+  if (player.other_curves) text.append(",\"other_interp\":").append(text::json_text(other_interps));
+  text.append(",\"refs\":")
       .append(text::json_text(refs))
       .append(",\"keys\":")
       .append(text::json_text(keys))

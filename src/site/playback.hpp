@@ -11,9 +11,11 @@
 
 namespace mocapkf::site {
 
-// play/<slug>.js: `window.MKF_PLAY = {...}`. Throws std::runtime_error when the source cannot be
-// read or no longer matches the index (frame count).
-std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera);
+// play/<slug>.js: `window.MKF_PLAY = {...}`: the original motion and the rebuilds `player`
+// carries. Throws std::runtime_error when the source cannot be read or no longer matches the
+// index (frame count).
+std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera,
+                        const PlayerOptions& player = {});
 
 // The player's encoding of quantised positions: analysis::pack_positions (Linear prediction,
 // minus `reference` when given) as base64 text, which clip.js decodes (MKF_UNPACK).

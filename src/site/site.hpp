@@ -63,10 +63,24 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
 // A file-name-safe, collision-free stem for a clip path ("cmu/01_01.bvh" → "cmu_01_01.bvh-1a2b3c4d").
 std::string slug_of(const std::string& path);
 
+// What the player's files carry besides the original motion. The default carries every method's
+// rebuild under its own curve and under the other one (the player's curves switch); a large
+// library can carry fewer, and only play/ shrinks: pages, strips, tables and curves stay.
+struct PlayerOptions {
+  std::optional<std::vector<std::string>> methods;  // nullopt: every method; empty: the original only
+  bool other_curves = true;                         // also each rebuild under the other kind of curve
+  bool carries(const std::string& method) const;
+  // The methods of `page` whose rebuilds its player carries, in the page's order.
+  std::vector<std::string> carried(const ClipPage& page) const;
+  // Whether `page`'s player is the default one (every method of the clip, both curves).
+  bool full_for(const ClipPage& page) const;
+};
+
 struct WriteOptions {
   int threads = 0;           // 0: all cores
   double playback_fps = 30;  // the player's frames per second at most (samples of the file's frames)
-  bool force = false;        // write into a folder that holds other files (never over one of them)
+  PlayerOptions player;
+  bool force = false;  // write into a folder that holds other files (never over one of them)
   // Clips whose assets are read from the index at a time. A few batches are in memory at once
   // (one being read, the others rendered), so memory does not grow with the library.
   int batch = 16;

@@ -133,11 +133,18 @@ void write_if_changed(const fs::path& path, std::string_view text) {
   if (!same_content(path, text)) write_file(path, text);
 }
 
-// What the playback data depends on: the source file's identity and the sampling.
-std::string playback_key(const ClipPage& page, double fps) {
+// What the playback data depends on: the source file's identity, the sampling and, for a
+// lighter player than the default, which of the clip's rebuilds it carries (the default adds
+// nothing, so its keys stay those of a site written before the player had options).
+std::string playback_key(const ClipPage& page, const WriteOptions& options) {
   std::ostringstream k;
   k << kLayoutVersion << '|' << page.source.string() << '|' << page.detail.size << '|' << page.detail.mtime_ns << '|'
-    << page.detail.indexed_at << '|' << fps;
+    << page.detail.indexed_at << '|' << options.playback_fps;
+  if (!options.player.full_for(page)) {
+    k << "|player";
+    for (const std::string& m : options.player.carried(page)) k << '|' << m;
+    k << (options.player.other_curves ? "|both" : "|own");
+  }
   return hash_hex(k.str());
 }
 
@@ -215,12 +222,12 @@ PageResult write_page(const ClipPage& page, const SiteModel& model, const fs::pa
   std::optional<report::Camera> camera_cache;  // from every stored pose: only when something is drawn
   auto camera = [&] { return camera_cache ? *camera_cache : *(camera_cache = clip_camera(page)); };
   if (page.source_state == SourceState::Available) {
-    const std::string key = playback_key(page, options.playback_fps);
+    const std::string key = playback_key(page, options);
     if (previous.entry(page.slug, "play") == key && fs::exists(play_path, ec)) {
       playable = true;
     } else {
       try {
-        write_file(play_path, playback_js(page, options.playback_fps, camera()));
+        write_file(play_path, playback_js(page, options.playback_fps, camera(), options.player));
         playable = true;
       } catch (const std::exception& e) {
         r.error = page.detail.clip.path + ": " + e.what();
@@ -243,7 +250,7 @@ PageResult write_page(const ClipPage& page, const SiteModel& model, const fs::pa
     return r;
   }
   r.rendered = true;
-  const std::string html = clip_page_html(page, model, playable, note);
+  const std::string html = clip_page_html(page, model, playable, note, options.player);
   const std::string thumb = thumbnail_svg(page, model);
   r.page_hash = hash_hex(html, thumb);
   if (previous.entry(page.slug, "page") == r.page_hash && fs::exists(html_path, ec) && fs::exists(thumb_path, ec))
@@ -288,7 +295,7 @@ std::vector<PageResult> write_pages(const SiteModel& model, db::IndexReader& rea
       // The source files whose playback will be made: the kernel reads them while the workers
       // render the batches before (a first run from a cold cache waited for the disk).
       if (page.source_state == SourceState::Available &&
-          previous.entry(page.slug, "play") != playback_key(page, options.playback_fps)) {
+          previous.entry(page.slug, "play") != playback_key(page, options)) {
         io::prefetch_file(page.source);
         if (!page.asf.empty()) io::prefetch_file(page.asf);
       }

@@ -56,7 +56,7 @@ async function visit(browser, url, errors) {
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-let browser, site, siteMoved, clips, summary, clipDetail, siteBytes;
+let browser, site, siteMoved, siteLight, siteBare, clips, summary, clipDetail, siteBytes;
 const fileUrl = (dir, rel) => "file://" + path.join(dir, rel);
 
 test("library page lists every indexed clip; per-type counts match query --summary", async () => {
@@ -226,6 +226,48 @@ test("clip page: K stick figures per method strip; player advances on play and s
   await page.close();
 });
 
+// Plays, scrubs and returns the page (the frame counter and the canvas change).
+async function checkPlays(page) {
+  await page.waitForSelector("#player[data-ready=true]");
+  const frameOf = () => page.$eval("#frame", (e) => Number(e.dataset.frame));
+  const pixels = () => page.$eval("#stage", (c) => c.toDataURL());
+  const f0 = await frameOf(), p0 = await pixels();
+  await page.click("#play");
+  await new Promise((r) => setTimeout(r, 700));
+  await page.click("#play");  // pause
+  assert.notEqual(await frameOf(), f0, "frame counter advanced on play");
+  assert.notEqual(await pixels(), p0, "canvas changed on play");
+  const f1 = await frameOf();
+  await page.$eval("#scrub", (s) => { s.value = String(Math.floor(Number(s.max) / 2)); s.dispatchEvent(new Event("input")); });
+  assert.notEqual(await frameOf(), f1, "frame counter moved on scrub");
+}
+
+test("a light player (--player-methods budget --player-curves own): one method, no curves switch, plays", async () => {
+  const errors = [];
+  const page = await checkClipPage("file://" + siteLight, errors, true);
+  await checkPlays(page);
+  assert.deepEqual(await page.$$eval("#method option", (os) => os.map((o) => o.value)), ["budget"]);
+  assert.equal(await page.$("#interp"), null, "no curves switch");
+  assert.match(await page.$eval("#error", (e) => e.textContent), /error \d+\.\d+ %/);
+  assert.match(await page.$eval("#player-scope", (e) => e.textContent), /carries the rebuilds of budget only/);
+  // The strips and the methods table still show every method.
+  assert.equal(await page.$$eval(".strip", (ss) => ss.length), clipDetail.methods.length);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
+test("a bare player (--player-methods none): the original alone, no method menu, plays", async () => {
+  const errors = [];
+  const page = await checkClipPage("file://" + siteBare, errors, true);
+  await checkPlays(page);
+  assert.equal(await page.$("#method"), null);
+  assert.equal(await page.$("#interp"), null);
+  assert.equal(await page.$eval("#error", (e) => e.textContent), "");
+  assert.match(await page.$eval("#player-scope", (e) => e.textContent), /original motion only/);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test("two clips of one trial differ by their file; the summary keeps the method order; 1400 px needs no sideways scroll", async () => {
   const errors = [];
   const page = await visit(browser, fileUrl(site, "index.html"), errors);
@@ -344,6 +386,11 @@ test("a source file changed since indexing is flagged, and not played", async ()
     const lib = fs.readFileSync(path.join(site, "data", "library.js"), "utf8");
     const data = JSON.parse(lib.replace(/^window\.MKF_LIBRARY = /, "").replace(/;\s*$/, ""));
     clipDetail.slug = data.clips.find((r) => r[6] === target.path)[0];
+    siteLight = path.join(work, "site-light");
+    const light = json(["browse", "--db", db, "--out", siteLight, "--player-methods", "budget", "--player-curves", "own"]);
+    assert.ok(light.parts.play < again.parts.play / 3, `play/ ${light.parts.play} against ${again.parts.play}`);
+    siteBare = path.join(work, "site-bare");
+    mocapkf(["browse", "--db", db, "--out", siteBare, "--player-methods", "none"]);
     fs.renameSync(library, library + "-moved");
     siteMoved = path.join(work, "site-moved");
     // Sources not found: the site is still written, and browse exits 1 naming each missing file.

@@ -84,3 +84,30 @@ TEST(ExitCodes, ABadCommandLineIsTwo) {
   EXPECT_EQ(run_cli({"export", "01_01", "--db", "x.sqlite"}).exit_code, 2);  // neither --keyframes nor --reconstructed
   EXPECT_EQ(run_cli({"nosuchcommand"}).exit_code, 2);
 }
+
+// browse's player options: a method the index does not hold is a bad command line (2), named
+// with its option and the valid methods, and nothing is written; good ones are echoed by --json.
+TEST(ExitCodes, ABrowsePlayerMethodTheIndexDoesNotHoldIsTwoAndListsTheValidOnes) {
+  TempDir dir;
+  fs::create_directories(dir / "lib");
+  dir.copy(kData / "other" / "sinusoidal.bvh", "lib/sinusoidal.bvh");
+  const std::string db = (dir / "i.sqlite").string();
+  ASSERT_EQ(run_cli({"index", (dir / "lib").string(), "--db", db, "--methods", "amplitude,budget"}).exit_code, 0);
+  const std::string out = (dir / "site").string();
+  const CliResult unknown = run_cli({"browse", "--db", db, "--out", out, "--player-methods", "budget,nearopt"});
+  expect_failure(unknown, 2, "browse", "--player-methods: 'nearopt' is not a method of this index");
+  EXPECT_NE(unknown.err.find("the index's methods are amplitude, budget; or none"), std::string::npos) << unknown.err;
+  const CliResult mixed = run_cli({"browse", "--db", db, "--out", out, "--player-methods", "none,budget"});
+  expect_failure(mixed, 2, "browse", "--player-methods: none cannot be combined with methods");
+  EXPECT_EQ(run_cli({"browse", "--db", db, "--out", out, "--player-curves", "other"}).exit_code, 2);
+  EXPECT_FALSE(fs::exists(dir / "site"));
+  const CliResult ok =
+      run_cli({"browse", "--db", db, "--out", out, "--player-methods", "budget", "--player-curves", "own", "--json"});
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  const nlohmann::json j = nlohmann::json::parse(ok.out);
+  EXPECT_EQ(j["player_methods"], nlohmann::json({"budget"}));
+  EXPECT_EQ(j["player_curves"], "own");
+  const nlohmann::json all = nlohmann::json::parse(run_cli({"browse", "--db", db, "--out", out, "--json"}).out);
+  EXPECT_EQ(all["player_methods"], nlohmann::json({"amplitude", "budget"}));
+  EXPECT_EQ(all["player_curves"], "both");
+}

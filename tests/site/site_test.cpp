@@ -359,6 +359,122 @@ TEST_F(SiteFromIndex, ThePlayerHoldsEachMethodsOwnRebuildAndTheOtherCurveAtTheSa
   }
 }
 
+// The MKF_PLAY object of a play/<slug>.js text.
+nlohmann::json play_object(const std::string& js) {
+  const std::string prefix = "window.MKF_PLAY = ";
+  EXPECT_EQ(js.rfind(prefix, 0), 0u);
+  return nlohmann::json::parse(js.substr(prefix.size(), js.size() - prefix.size() - 2));
+}
+
+std::vector<std::string> keys_of(const nlohmann::json& object) {
+  std::vector<std::string> out;
+  for (const auto& [key, value] : object.items()) out.push_back(key);
+  return out;
+}
+
+TEST_F(SiteFromIndex, ALighterPlayerHoldsExactlyTheChosenStreamsAndTheSameMotion) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  const auto stored = reader.all_assets();
+  const site::ClipPage page = full_page(model, reader, 0, &stored.at(model.clips[0].detail.clip.id));
+  const report::Camera camera = site::clip_camera(page);
+  const nlohmann::json full = play_object(site::playback_js(page, 30, camera));
+  ASSERT_EQ(keys_of(full["rebuilt"]), (std::vector<std::string>{"amplitude", "budget", "nearopt", "uniform"}));
+  const std::size_t width = 3 * full["parents"].size(), n = full["frames"].get<std::size_t>() * width;
+  const std::vector<std::int16_t> original = site::unpack_positions(full["original"].get<std::string>(), n, width);
+  auto stream = [&](const nlohmann::json& play, const char* kind, const std::string& method) {
+    const std::string ref = play["refs"][kind][method].get<std::string>();
+    std::vector<std::int16_t> own;
+    if (ref == "rebuilt")
+      own = site::unpack_positions(play["rebuilt"][method].get<std::string>(), n, width,
+                                   play["refs"]["rebuilt"][method] == "none" ? nullptr : &original);
+    return site::unpack_positions(play[kind][method].get<std::string>(), n, width,
+                                  ref == "none"      ? nullptr
+                                  : ref == "rebuilt" ? &own
+                                                     : &original);
+  };
+  site::PlayerOptions budget_own;
+  budget_own.methods = std::vector<std::string>{"budget"};
+  budget_own.other_curves = false;
+  const nlohmann::json light = play_object(site::playback_js(page, 30, camera, budget_own));
+  EXPECT_EQ(keys_of(light["rebuilt"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(keys_of(light["keys"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(keys_of(light["refs"]), std::vector<std::string>{"rebuilt"});
+  EXPECT_FALSE(light.contains("other"));
+  EXPECT_FALSE(light.contains("other_interp"));
+  EXPECT_EQ(light["original"], full["original"]);
+  EXPECT_EQ(stream(light, "rebuilt", "budget"), stream(full, "rebuilt", "budget"));
+  // Two methods with both curves: those two, each under both, the same motion as the full player's.
+  site::PlayerOptions two;
+  two.methods = std::vector<std::string>{"uniform", "amplitude"};
+  const nlohmann::json pair = play_object(site::playback_js(page, 30, camera, two));
+  EXPECT_EQ(keys_of(pair["rebuilt"]), (std::vector<std::string>{"amplitude", "uniform"}));
+  EXPECT_EQ(keys_of(pair["other"]), (std::vector<std::string>{"amplitude", "uniform"}));
+  for (const std::string m : {"amplitude", "uniform"}) {
+    EXPECT_EQ(stream(pair, "rebuilt", m), stream(full, "rebuilt", m)) << m;
+    EXPECT_EQ(stream(pair, "other", m), stream(full, "other", m)) << m;
+  }
+  site::PlayerOptions none;
+  none.methods = std::vector<std::string>{};
+  const nlohmann::json bare = play_object(site::playback_js(page, 30, camera, none));
+  EXPECT_TRUE(bare["rebuilt"].empty());
+  EXPECT_TRUE(bare["other"].empty());
+  EXPECT_EQ(bare["original"], full["original"]);
+  // The page: a one-method menu, no curves switch, and it says what the player leaves out.
+  const std::string html = site::clip_page_html(page, model, true, "", budget_own);
+  const std::size_t menu = html.find("<select id=\"method\">");
+  ASSERT_NE(menu, std::string::npos);
+  EXPECT_EQ(count_of(html.substr(menu, html.find("</select>", menu) - menu), "<option"), 1u);
+  EXPECT_NE(html.find("<option value=\"budget\">"), std::string::npos);
+  EXPECT_EQ(html.find("id=\"interp\""), std::string::npos);
+  EXPECT_NE(html.find("carries the rebuilds of budget only"), std::string::npos);
+  EXPECT_NE(html.find("amplitude, nearopt and uniform are in the tables"), std::string::npos);
+  EXPECT_NE(html.find("--player-curves own"), std::string::npos);
+  const std::string bare_html = site::clip_page_html(page, model, true, "", none);
+  EXPECT_EQ(bare_html.find("id=\"method\""), std::string::npos);
+  EXPECT_NE(bare_html.find("shows the original motion only"), std::string::npos);
+  // The default player says nothing of the kind.
+  const std::string default_html = site::clip_page_html(page, model, true, "");
+  EXPECT_EQ(default_html.find("player-scope"), std::string::npos);
+  EXPECT_NE(default_html.find("id=\"interp\""), std::string::npos);
+}
+
+TEST_F(SiteFromIndex, ChangingThePlayerOptionsRewritesThePlayFileAndTheSameOptionsWriteNothing) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  const std::filesystem::path out = dir / "site";
+  const std::filesystem::path play = out / "play" / (model.clips[0].slug + ".js");
+  ASSERT_EQ(site::write_site(model, reader, out, {}).written, 1);
+  const std::string full = testing::read_file(play), state = testing::read_file(out / "site-state.json");
+  site::WriteOptions light;
+  light.player.methods = std::vector<std::string>{"budget"};
+  light.player.other_curves = false;
+  const site::WriteReport lighter = site::write_site(model, reader, out, light);
+  EXPECT_EQ(lighter.rendered, 1);
+  EXPECT_EQ(lighter.written, 1);  // the page's menu and note changed too
+  const std::string budget_only = testing::read_file(play);
+  EXPECT_LT(budget_only.size(), full.size() / 2);
+  EXPECT_EQ(keys_of(play_object(budget_only)["rebuilt"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(lighter.parts.at("play"), budget_only.size());
+  // The same options again: nothing rendered, nothing written.
+  const site::WriteReport again = site::write_site(model, reader, out, light);
+  EXPECT_EQ(again.rendered, 0);
+  EXPECT_EQ(again.written, 0);
+  EXPECT_EQ(testing::read_file(play), budget_only);
+  // Only the curves changed: the play file again, with both curves of budget.
+  light.player.other_curves = true;
+  EXPECT_EQ(site::write_site(model, reader, out, light).rendered, 1);
+  EXPECT_EQ(keys_of(play_object(testing::read_file(play))["other"]), std::vector<std::string>{"budget"});
+  // Back to the default: the files and the state of the first run, byte for byte; naming every
+  // method of the clip with both curves is the default player, so it renders nothing.
+  EXPECT_EQ(site::write_site(model, reader, out, {}).rendered, 1);
+  EXPECT_EQ(testing::read_file(play), full);
+  EXPECT_EQ(testing::read_file(out / "site-state.json"), state);
+  site::WriteOptions every;
+  every.player.methods = std::vector<std::string>{"budget", "nearopt", "uniform", "amplitude"};
+  EXPECT_EQ(site::write_site(model, reader, out, every).rendered, 0);
+}
+
 TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
   db::IndexReader reader(db_path);
   const site::SiteModel model = site::build_model(reader, db_path, {});

@@ -355,6 +355,7 @@
     var canvas = document.getElementById("stage"), stage = makeStage(P, canvas, original), ctx = stage.ctx;
     var playButton = document.getElementById("play"), scrub = document.getElementById("scrub");
     var counter = document.getElementById("frame"), errorText = document.getElementById("error");
+    // No method menu when the site's player carries the original only (--player-methods none).
     var methodSelect = document.getElementById("method"), speedSelect = document.getElementById("speed");
     var interpSelect = document.getElementById("interp");
     var overlay = document.getElementById("overlay"), timeline = document.getElementById("timeline");
@@ -368,6 +369,7 @@
 
     // The rebuild shown: the method's own interpolation, or the other one at the same keys.
     function shown() {
+      if (!methodSelect) return { method: "", data: null, interp: "" };
       var method = methodSelect.value, own = (P.interp || {})[method] || "linear";
       var useOther = interpSelect && interpSelect.value === "other" && streams.other[method];
       return { method: method, data: useOther ? streams.other[method] : streams.rebuilt[method],
@@ -390,7 +392,7 @@
         ctx.fillStyle = "#6b7280";
         ctx.font = "13px system-ui, sans-serif";
         ctx.fillText("original", 16, 22);
-        ctx.fillText(s.method + " (rebuilt from key frames, " + s.interp + ")", half + 16, 22);
+        if (d) ctx.fillText(s.method + " (rebuilt from key frames, " + s.interp + ")", half + 16, 22);
       }
       var fileFrame = P.first_frame + frame * P.step;
       counter.textContent = "frame " + fileFrame + " · " + (fileFrame / (P.fps * P.step)).toFixed(2) + " s";
@@ -436,17 +438,23 @@
       if (playing) window.requestAnimationFrame(tick);
     });
     scrub.addEventListener("input", function () { frame = Number(scrub.value); position = frame; draw(); });
-    methodSelect.addEventListener("change", function () {
+    function selectMethod() {
       var method = methodSelect.value;
       drawTimeline(P, timeline, P.keys[method] || [], colours[method] || "#d62728");
       fillInterp(method);
       document.getElementById("rebuilt-swatch").style.background = colours[method] || "#d62728";
       document.getElementById("rebuilt-name").textContent = method + " rebuilt";
       draw();
-    });
+    }
     if (interpSelect) interpSelect.addEventListener("change", draw);
     overlay.addEventListener("change", draw);
-    methodSelect.dispatchEvent(new Event("change"));
+    if (methodSelect) {
+      methodSelect.addEventListener("change", selectMethod);
+      selectMethod();
+    } else {
+      drawTimeline(P, timeline, [], "#d62728");
+      draw();
+    }
     root.setAttribute("data-ready", "true");
   }
 })();
