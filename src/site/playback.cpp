@@ -186,7 +186,15 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
       const std::optional<eval::Interpolation> interp = interpolation_of(m);
       if (!interp) continue;
       std::optional<eval::KeyValues>& values = key_values[static_cast<std::size_t>(*interp)];
-      if (!values) values.emplace(clip, *interp);
+      if (!values) {
+        // The unwrapped values once per clip: a second interpolation takes them from the first.
+        const auto made =
+            std::find_if(key_values.begin(), key_values.end(), [](const auto& v) { return v.has_value(); });
+        if (made != key_values.end())
+          values.emplace(clip, *interp, **made);
+        else
+          values.emplace(clip, *interp);
+      }
       std::vector<std::int16_t> positions;
       const SampledRebuild rebuilt = sampled_rebuild(clip, m.frames, step, *values);
       if (rebuilt.quaternion_joints.empty()) {
