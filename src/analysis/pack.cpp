@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cstring>
+#include <memory>
 #include <stdexcept>
 
 namespace mocapkf::analysis {
@@ -123,20 +124,26 @@ std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t 
   // pack_values(values − reference, Linear) without its int64 copies and per-value branches: the
   // differences lie within ±65535, so a Linear residual within ±4·65535 and its zigzag in 19 bits.
   const std::size_t n = values.size();
-  std::vector<std::int32_t> x(n);
-  if (reference)
-    for (std::size_t i = 0; i < n; ++i) x[i] = std::int32_t{values[i]} - (*reference)[i];
-  else
-    for (std::size_t i = 0; i < n; ++i) x[i] = values[i];
-  std::vector<std::uint32_t> zig(n);
-  auto put = [&](std::size_t i, std::int32_t r) {
-    zig[i] = (static_cast<std::uint32_t>(r) << 1) ^ static_cast<std::uint32_t>(r >> 31);
+  // The residuals straight from the values (no copy of the differences), into a buffer that is
+  // written before it is read (not zeroed first).
+  const std::unique_ptr<std::uint32_t[]> zig(new std::uint32_t[n]);
+  auto residuals = [&](auto x) {
+    auto put = [&](std::size_t i, std::int32_t r) {
+      zig[i] = (static_cast<std::uint32_t>(r) << 1) ^ static_cast<std::uint32_t>(r >> 31);
+    };
+    const std::size_t first = std::min(n, width), second = std::min(n, 2 * width);
+    for (std::size_t i = 0; i < first; ++i) put(i, x(i));
+    for (std::size_t i = first; i < second; ++i) put(i, x(i) - x(i - width));
+    for (std::size_t i = second; i < n; ++i) put(i, x(i) - 2 * x(i - width) + x(i - 2 * width));
   };
-  const std::size_t first = std::min(n, width), second = std::min(n, 2 * width);
-  for (std::size_t i = 0; i < first; ++i) put(i, x[i]);
-  for (std::size_t i = first; i < second; ++i) put(i, x[i] - x[i - width]);
-  for (std::size_t i = second; i < n; ++i) put(i, x[i] - 2 * x[i - width] + x[i - 2 * width]);
-  return pack_zigzags(zig.data(), n, 19);
+  const std::int16_t* v = values.data();
+  if (reference) {
+    const std::int16_t* r = reference->data();
+    residuals([v, r](std::size_t i) { return std::int32_t{v[i]} - r[i]; });
+  } else {
+    residuals([v](std::size_t i) { return std::int32_t{v[i]}; });
+  }
+  return pack_zigzags(zig.get(), n, 19);
 }
 
 std::vector<std::int16_t> unpack_positions(std::string_view bytes, std::size_t count, std::size_t width,

@@ -175,6 +175,9 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   if (player.other_curves) refs["other"] = json::object();
   std::array<std::optional<eval::KeyValues>, 4> key_values;       // per interpolation, shared by the methods
   std::map<std::string, std::vector<std::int16_t>> own_rebuilds;  // the "other" streams may be coded against them
+  // FK from the cubic rebuilds' quaternions: one per clip (its workspace made once), not one per stream.
+  std::optional<motion::ForwardKinematics> quaternion_fk;
+  std::vector<int> quaternion_fk_joints;
   // One packed rebuild per method, as the object `name` holds them: {"method":"stream",...},
   // each coded alone or as its difference from the original (or, for the other curve, from the
   // method's own rebuild), whichever packs smallest; refs.<name>.<method> says which.
@@ -200,9 +203,12 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
       if (rebuilt.quaternion_joints.empty()) {
         quantised_positions(fk, rebuilt.values, nullptr, unit, ox, oz, positions);
       } else {
-        motion::ForwardKinematics from_quaternions(clip.skeleton, rebuilt.quaternion_joints,
-                                                   static_cast<std::size_t>(rebuilt.quaternions.cols()));
-        quantised_positions(from_quaternions, rebuilt.values, &rebuilt.quaternions, unit, ox, oz, positions);
+        if (!quaternion_fk || quaternion_fk_joints != rebuilt.quaternion_joints) {
+          quaternion_fk.emplace(clip.skeleton, rebuilt.quaternion_joints,
+                                static_cast<std::size_t>(rebuilt.quaternions.cols()));
+          quaternion_fk_joints = rebuilt.quaternion_joints;
+        }
+        quantised_positions(*quaternion_fk, rebuilt.values, &rebuilt.quaternions, unit, ox, oz, positions);
       }
       const std::vector<std::int16_t>* best = &original;
       std::string ref = "original";
