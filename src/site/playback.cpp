@@ -92,12 +92,25 @@ SampledRebuild sampled_rebuild(const motion::Clip& clip, const std::vector<int>&
   return out;
 }
 
-// About the bits pack_positions spends on `values` (minus `reference`, when given): the sum
-// of its linear-prediction residuals' bit widths, so that a reference is chosen without packing
-// each candidate. Every fourth row from the third on (each predicted from the two rows before
-// it): an estimate, a quarter of the work.
-std::uint64_t residual_bits(const std::vector<std::int16_t>& values, std::size_t width,
-                            const std::vector<std::int16_t>* reference) {
+// The residuals of pack_positions's linear prediction (x[t] − 2·x[t−1] + x[t−2]) at every fourth
+// row from the third on: what residual_bits estimates a stream's bits from. A stream minus a
+// reference has the difference of the two's residuals, so each stream's are made once and a
+// reference's (the original's, a method's own rebuild) serve every stream coded against it.
+std::vector<std::int32_t> sampled_residuals(const std::vector<std::int16_t>& values, std::size_t width) {
+  const std::size_t rows = values.size() / width, sampled = rows > 2 ? (rows - 3) / 4 + 1 : 0;
+  std::vector<std::int32_t> out(sampled * width);
+  std::int32_t* o = out.data();
+  for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width, o += width) {
+    const std::int16_t* v = values.data() + row;
+    for (std::size_t i = 0; i < width; ++i) o[i] = v[i] - 2 * v[i - width] + v[i - 2 * width];
+  }
+  return out;
+}
+
+// About the bits pack_positions spends on a stream (minus `reference`, when given), from their
+// sampled_residuals: the sum of the residuals' bit widths, so that a reference is chosen without
+// packing each candidate (a quarter of the rows: an estimate).
+std::uint64_t residual_bits(const std::vector<std::int32_t>& residuals, const std::vector<std::int32_t>* reference) {
   std::uint64_t bits = 0;
   auto add = [&](std::int32_t e) {
     const std::uint64_t zigzag = (static_cast<std::uint32_t>(e) << 1) ^ static_cast<std::uint32_t>(e >> 31);
@@ -105,16 +118,10 @@ std::uint64_t residual_bits(const std::vector<std::int16_t>& values, std::size_t
     // residual is common and unpredictable).
     bits += static_cast<std::uint64_t>(std::bit_width((zigzag << 1) | 1) - 1);
   };
-  for (std::size_t row = 2 * width; row + width <= values.size(); row += 4 * width) {
-    const std::int16_t* v = values.data() + row;
-    if (reference) {
-      const std::int16_t* r = reference->data() + row;
-      for (std::size_t i = 0; i < width; ++i)
-        add((v[i] - r[i]) - 2 * (v[i - width] - r[i - width]) + (v[i - 2 * width] - r[i - 2 * width]));
-    } else {
-      for (std::size_t i = 0; i < width; ++i) add(v[i] - 2 * v[i - width] + v[i - 2 * width]);
-    }
-  }
+  if (reference)
+    for (std::size_t i = 0; i < residuals.size(); ++i) add(residuals[i] - (*reference)[i]);
+  else
+    for (const std::int32_t e : residuals) add(e);
   return bits;
 }
 
@@ -173,8 +180,10 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   text.append(",\"original\":\"").append(pack_positions(original, width)).append("\"");
   json interps = json::object(), other_interps = json::object(), refs = {{"rebuilt", json::object()}};
   if (player.other_curves) refs["other"] = json::object();
-  std::array<std::optional<eval::KeyValues>, 4> key_values;       // per interpolation, shared by the methods
-  std::map<std::string, std::vector<std::int16_t>> own_rebuilds;  // the "other" streams may be coded against them
+  std::array<std::optional<eval::KeyValues>, 4> key_values;        // per interpolation, shared by the methods
+  std::map<std::string, std::vector<std::int16_t>> own_rebuilds;   // the "other" streams may be coded against them
+  std::map<std::string, std::vector<std::int32_t>> own_residuals;  // their sampled_residuals
+  const std::vector<std::int32_t> original_residuals = sampled_residuals(original, width);
   // FK from the cubic rebuilds' quaternions: one per clip (its workspace made once), not one per stream.
   std::optional<motion::ForwardKinematics> quaternion_fk;
   std::vector<int> quaternion_fk_joints;
@@ -212,14 +221,16 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
       }
       const std::vector<std::int16_t>* best = &original;
       std::string ref = "original";
-      std::uint64_t best_bits = residual_bits(positions, width, best);
-      auto consider = [&](const std::vector<std::int16_t>* reference, const char* label) {
-        if (const std::uint64_t bits = residual_bits(positions, width, reference); bits < best_bits)
+      std::vector<std::int32_t> residuals = sampled_residuals(positions, width);
+      std::uint64_t best_bits = residual_bits(residuals, &original_residuals);
+      auto consider = [&](const std::vector<std::int16_t>* reference, const std::vector<std::int32_t>* of_reference,
+                          const char* label) {
+        if (const std::uint64_t bits = residual_bits(residuals, of_reference); bits < best_bits)
           best_bits = bits, best = reference, ref = label;
       };
-      consider(nullptr, "none");
+      consider(nullptr, nullptr, "none");
       const auto own = own_rebuilds.find(m.method);
-      if (own != own_rebuilds.end()) consider(&own->second, "rebuilt");
+      if (own != own_rebuilds.end()) consider(&own->second, &own_residuals.at(m.method), "rebuilt");
       refs[name][m.method] = ref;
       if (!first) text += ',';
       text.append(text::json_text(json(m.method)))
@@ -227,7 +238,10 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
           .append(pack_positions(positions, width, best))
           .append("\"");
       first = false;
-      if (std::string_view(name) == "rebuilt") own_rebuilds[m.method] = std::move(positions);
+      if (std::string_view(name) == "rebuilt") {
+        own_rebuilds[m.method] = std::move(positions);
+        own_residuals[m.method] = std::move(residuals);
+      }
     }
     text += '}';
   };
