@@ -12,6 +12,9 @@ file(GLOB MOCAPKF_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/gltf/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/text/*.cpp)
 add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
+# Its selects on floating-point values vectorise only when the compiler may evaluate both arms
+# (no value changes: traps are never enabled).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/euler_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
 mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
 # The labelling tables (see src/labels/data/README.md).
 mocapkf_embed(mocapkf_core cmu_index ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/cmu-mocap-index.tsv)

@@ -20,6 +20,22 @@ inline double wrap_degrees(double degrees) {
   return degrees - 360.0 * n;
 }
 
+// std::round(x) (ties away from zero), inline, where std::round is a library call on this target
+// (most of a cubic frame's rebuild is these and the Euler angles). Ties must go as std::round's:
+// a value exactly half a turn from its reference (170 → −170 through 180) keeps the file's branch.
+// One expression of selects, so loops over it vectorise.
+inline double round_near(double x) {
+  constexpr double kShift = 6755399441055744.0;  // 1.5 · 2^52: adding it leaves no fraction bits
+  const double nearest = (x + kShift) - kShift;  // ties to even; exact for |x| < 2^51
+  const double rounded = std::abs(x - nearest) == 0.5 ? x + std::copysign(0.5, x) : nearest;
+  return std::abs(x) < 0x1p51 ? rounded : x;
+}
+
+// `degrees` moved by whole turns to the value nearest `reference`.
+inline double nearest_turn(double degrees, double reference) {
+  return degrees + 360.0 * round_near((reference - degrees) / 360.0);
+}
+
 // std::atan2(y, x) to within about 2 ulp (a rational approximation on reduced arguments, no
 // libm call and no table), for the Euler angles of every rebuilt frame: libm's atan2 was most of
 // a cubic rebuild's angles. Signed zeros and the quadrants as std::atan2; not for NaN or infinities.
@@ -35,9 +51,12 @@ inline double atan2_fast(double y, double x) {
   const bool swapped = ay > ax;
   const double small = swapped ? ax : ay;
   const double large = swapped ? ay : ax;
-  const double t = large > 0.0 ? small / large : 0.0;
+  // Selects around the divisions, not divisions in a branch, so that loops over this vectorise
+  // (x / 1 = x exactly).
+  const bool nonzero = large > 0.0;
+  const double t = (nonzero ? small : 0.0) / (nonzero ? large : 1.0);
   const bool high = t > 0.66;
-  const double u = high ? (t - 1.0) / (t + 1.0) : t;
+  const double u = (high ? t - 1.0 : t) / (high ? t + 1.0 : 1.0);
   const double z = u * u;
   const double p =
       (((-8.750608600031904122785e-1 * z - 1.615753718733365076637e1) * z - 7.500855792314704667340e1) * z -
@@ -49,11 +68,13 @@ inline double atan2_fast(double y, double x) {
        4.853903996359136964868e2) *
           z +
       1.945506571482613964425e2;
-  double r = u * (z * p / q) + u;
-  if (high) r = (r + 0.5 * kMoreBits) + kPi / 4;
-  if (swapped) r = (kMoreBits - r) + kPi / 2;
-  if (x < 0.0 || (x == 0.0 && std::signbit(x))) r = (2.0 * kMoreBits - r) + kPi;
-  return std::copysign(r, y);
+  const double r0 = u * (z * p / q) + u;
+  const double r1 = high ? (r0 + 0.5 * kMoreBits) + kPi / 4 : r0;
+  const double r2 = swapped ? (kMoreBits - r1) + kPi / 2 : r1;
+  const bool negative_x =
+      (x < 0.0) | ((x == 0.0) & (std::copysign(1.0, x) < 0.0));  // no branch, no signbit: vectorises
+  const double r3 = negative_x ? (2.0 * kMoreBits - r2) + kPi : r2;
+  return std::copysign(r3, y);
 }
 
 // The Euler angles (radians) of the unit quaternion with coefficients `xyzw` (Eigen's coeffs()

@@ -4,26 +4,12 @@
 #include <cmath>
 
 #include "eval/angles.hpp"
+#include "eval/euler_batch.hpp"
 #include "motion/target_clones.hpp"
 
 namespace mocapkf::eval {
 
 namespace {
-
-// std::round(x) (ties away from zero), inline, where std::round is a library call on this target
-// (most of a cubic frame's rebuild is these and the Euler angles). Ties must go as std::round's:
-// a value exactly half a turn from its reference (170 → −170 through 180) keeps the file's branch.
-double round_near(double x) {
-  constexpr double kShift = 6755399441055744.0;  // 1.5 · 2^52: adding it leaves no fraction bits
-  if (!(std::abs(x) < 0x1p51)) return x;
-  const double nearest = (x + kShift) - kShift;  // ties to even; exact for |x| < 2^51
-  return std::abs(x - nearest) == 0.5 ? x + std::copysign(0.5, x) : nearest;
-}
-
-// `degrees` moved by whole turns to the value nearest `reference`.
-double nearest_turn(double degrees, double reference) {
-  return degrees + 360.0 * round_near((reference - degrees) / 360.0);
-}
 
 // The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
 // them (the channels' own curves). Every rotation has a second Euler triple: (t0 + π, π − t1,
@@ -380,6 +366,46 @@ void Interpolator::frame(int t, double* out, double* quaternions, bool with_angl
   std::copy(rotations, rotations + rotations_->cols(), quaternions);
 }
 
+void Interpolator::frame_with_estimates(int t, double* out, double* quaternions) const {
+  if (interpolation_ == Interpolation::Cubic && t != a_ && t != b_)
+    cubic_frame(t, out, nullptr, quaternions, false, true);
+  else
+    frame(t, out, quaternions);
+}
+
+void Interpolator::set_euler_angles(const motion::ChannelMatrix& quaternions, motion::ChannelMatrix& out) const {
+  const auto rows = static_cast<std::size_t>(out.rows());
+  if (interpolation_ != Interpolation::Cubic || rows == 0) return;
+  // One track at a time: its rows' components and estimates gathered into runs, converted, and
+  // the angles scattered back.
+  std::vector<double> buffer(14 * rows);
+  double* q = buffer.data();             // x, y, z, w: 4 runs
+  double* radians = q + 4 * rows;        // 3 runs
+  double* degrees = radians + 3 * rows;  // 3 runs: estimates in, angles out
+  double* scratch = degrees + 3 * rows;  // 2 runs
+  const auto q_stride = static_cast<std::size_t>(quaternions.cols());
+  const auto out_stride = static_cast<std::size_t>(out.cols());
+  for (const RotationTrack& track : tracks_) {
+    if (track.kind != RotationTrack::Kind::Quaternion) continue;
+    const double* from = quaternions.data() + track.first;
+    for (std::size_t t = 0; t < rows; ++t, from += q_stride)
+      for (std::size_t i = 0; i < 4; ++i) q[i * rows + t] = from[i];
+    const std::array<std::size_t, 3> columns{static_cast<std::size_t>(track.columns[0]),
+                                             static_cast<std::size_t>(track.columns[1]),
+                                             static_cast<std::size_t>(track.columns[2])};
+    const double* row = out.data();
+    for (std::size_t t = 0; t < rows; ++t, row += out_stride)
+      for (std::size_t i = 0; i < 3; ++i) degrees[i * rows + t] = row[columns[i]];
+    quaternions_to_euler_fast(track.order, rows, q, q + rows, q + 2 * rows, q + 3 * rows, radians, radians + rows,
+                              radians + 2 * rows, scratch);
+    nearest_euler_triples(track.order.axes[0] == track.order.axes[2], rows, radians, radians + rows, radians + 2 * rows,
+                          degrees, degrees + rows, degrees + 2 * rows);
+    double* to = out.data();
+    for (std::size_t t = 0; t < rows; ++t, to += out_stride)
+      for (std::size_t i = 0; i < 3; ++i) to[columns[i]] = degrees[i * rows + t];
+  }
+}
+
 std::vector<int> Interpolator::quaternion_joints(std::size_t joints) const {
   if (interpolation_ != Interpolation::Cubic) return std::vector<int>(joints, -1);
   return quaternion_columns(tracks_, joints);
@@ -400,14 +426,15 @@ void Interpolator::frame_of_joints(int t, double* out, const char* joints) const
 }
 
 MOCAPKF_AVX2_CLONES
-void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const {
+void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles,
+                               bool estimates) const {
   const std::size_t channels = channel_m0_.size();
   const double s = static_cast<double>(t - a_) / static_cast<double>(b_ - a_);
   const HermiteBasis h = hermite_basis(s);
   const double* ra = values_->row(a_).data();
   const double* rb = values_->row(b_).data();
   auto flagged = [&](std::size_t c) { return joints == nullptr || joints[channel_joint_[c]] != 0; };
-  if (quaternions != nullptr && !with_angles) {
+  if (quaternions != nullptr && !with_angles && !estimates) {
     // A quaternion track's channels would only pick its Euler triple: not needed here.
     for (const int c : angle_free_channels_)
       if (flagged(static_cast<std::size_t>(c))) out[c] = hermite(h, ra[c], channel_m0_[c], rb[c], channel_m1_[c]);

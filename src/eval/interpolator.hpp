@@ -60,6 +60,14 @@ class Interpolator {
   // `with_angles`: `out` gets those angles as well, as frame(t, out) gives them. Other
   // interpolations: frame(t, out), `quaternions` untouched.
   void frame(int t, double* out, double* quaternions, bool with_angles = false) const;
+  // Cubic: frame(t, out, quaternions, true) without the last step: a quaternion track's channels
+  // in `out` hold their own curves, the estimates by which set_euler_angles then picks each
+  // rotation's Euler triple (so that a whole clip's are converted at once).
+  void frame_with_estimates(int t, double* out, double* quaternions) const;
+  // Cubic: every row's quaternion tracks from `quaternions` (rows of rotations()'s width) as Euler
+  // angles into the rows of `out`, picked by the estimates those hold: frame_with_estimates then
+  // this give frame(t, out)'s values bit for bit, in loops over the rows that vectorise.
+  void set_euler_angles(const motion::ChannelMatrix& quaternions, motion::ChannelMatrix& out) const;
   // The same values as frame() for the channels of the joints with joints[j] != 0 (the others
   // are left unfinished): cubic rebuilds a rotation track only for its joint, the dearest part of
   // a frame, so a check of one joint's chain pays for that chain alone.
@@ -106,8 +114,10 @@ class Interpolator {
   // The estimate's columns for `joints` (as estimate_segment); false when they are the last call's.
   bool select_estimate_columns(const char* joints, bool for_quaternions);
   // `joints`: as frame_of_joints (nullptr: all); `quaternions`: as frame(t, out, quaternions,
-  // with_angles) (nullptr: Euler angles into `out`).
-  void cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles) const;
+  // with_angles) (nullptr: Euler angles into `out`); `estimates` (with quaternions, without
+  // angles): every channel's own curve as well, as frame_with_estimates.
+  void cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles,
+                   bool estimates = false) const;
 
   Interpolation interpolation_;
   std::optional<KeyValues> owned_;          // when no shared KeyValues fits

@@ -49,16 +49,33 @@ motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<in
     quaternions->resize(unwrapped.rows(), interpolator.rotations().cols());
     for (const int key : keys) quaternions->row(key) = interpolator.rotations().row(key);
   }
+  if (interpolation == Interpolation::Cubic) {
+    // Every frame's curves and quaternions, then all their Euler angles at once (the same values
+    // as frame(t, out) one by one, in loops that vectorise); the keys' rows are converted too
+    // and then set back to the stored values.
+    motion::ChannelMatrix own;
+    motion::ChannelMatrix& rotations = quaternions != nullptr ? *quaternions : own;
+    if (quaternions == nullptr) {
+      rotations.resize(unwrapped.rows(), interpolator.rotations().cols());
+      for (const int key : keys) rotations.row(key) = interpolator.rotations().row(key);
+    }
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+      const int a = keys[i - 1];
+      const int b = keys[i];
+      if (b - a < 2) continue;
+      interpolator.set_segment(a, b);
+      for (int t = a + 1; t < b; ++t) interpolator.frame_with_estimates(t, out.row(t).data(), rotations.row(t).data());
+    }
+    interpolator.set_euler_angles(rotations, out);
+    for (const int key : keys) out.row(key) = unwrapped.row(key);
+    return out;
+  }
   for (std::size_t i = 1; i < keys.size(); ++i) {
     const int a = keys[i - 1];
     const int b = keys[i];
     if (b - a < 2) continue;
     interpolator.set_segment(a, b);
-    for (int t = a + 1; t < b; ++t)
-      if (quaternions != nullptr)
-        interpolator.frame(t, out.row(t).data(), quaternions->row(t).data(), true);
-      else
-        interpolator.frame(t, out.row(t).data());
+    for (int t = a + 1; t < b; ++t) interpolator.frame(t, out.row(t).data());
   }
   return out;
 }
