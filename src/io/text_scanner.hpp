@@ -2,10 +2,8 @@
 // Hand-written scanning over a text buffer in memory: a cursor that knows its line and column (for
 // error messages), whitespace skipping, whitespace-delimited words and finite numbers. The number
 // and whitespace helpers are inline because motion readers call them once per value.
-#include <bit>
 #include <charconv>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <string_view>
 #include <system_error>
@@ -27,34 +25,6 @@ constexpr bool is_space(char c) { return is_inline_space(c) || is_line_break(c);
 // path: up to 15 digits form an exact integer m < 2^53 and the value is m / 10^k, one correctly
 // rounded IEEE division of two exact doubles (Clinger's fast path) — bit for bit what from_chars
 // returns. Anything else (exponents, longer mantissas) goes to std::from_chars.
-//
-// With 17 bytes or more left, the digits before and after the '.' are found and summed eight bytes
-// at a time (no branch per digit, whose mispredictions at each number's end were most of the
-// cost): the same mantissa and power of ten, so the same bits.
-namespace number_detail {
-inline std::uint64_t load8(const char* p) {
-  std::uint64_t v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-// How many of the eight bytes at the start of `v` (memory order, little-endian) are ASCII digits
-// before the first that is not. Exact for the first non-digit: the bytes before it are digits, so
-// no carry or borrow reaches it.
-inline int leading_digits(std::uint64_t v) {
-  const std::uint64_t non_digit = ((v + 0x4646464646464646ull) | (v - 0x3030303030303030ull)) & 0x8080808080808080ull;
-  return non_digit ? std::countr_zero(non_digit) / 8 : 8;
-}
-// The value of the first `k` (1 … 7) bytes of `v`, all digits: shifted up to the last k of eight
-// digits with leading zeros, then summed in pairs, fours and eights.
-inline std::uint64_t digits_value(std::uint64_t v, int k) {
-  v = (v - 0x3030303030303030ull) << (8 * (8 - k));
-  v = v * 10 + (v >> 8);
-  return (((v & 0x000000FF000000FFull) * (100 + (1000000ull << 32))) +
-          (((v >> 16) & 0x000000FF000000FFull) * (1 + (10000ull << 32)))) >>
-         32;
-}
-}  // namespace number_detail
-
 inline bool parse_finite_number(const char*& p, const char* end, double& out) {
   const char* first = p;
   if (first != end && *first == '+') ++first;  // from_chars does not take a leading '+'
@@ -65,37 +35,6 @@ inline bool parse_finite_number(const char*& p, const char* end, double& out) {
 
   static constexpr double kPowersOfTen[16] = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                               1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
-  if constexpr (std::endian::native == std::endian::little) {
-    if (end - digit >= 17) {  // both eight-byte loads and the byte after them are in the text
-      using namespace number_detail;
-      static constexpr std::uint64_t kIntPowersOfTen[8] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
-      const std::uint64_t head = load8(digit);
-      const int whole = leading_digits(head);
-      if (whole < 8) {
-        const char after = digit[whole];
-        int fraction = 0;
-        std::uint64_t mantissa = whole ? digits_value(head, whole) : 0;
-        const char* stop = digit + whole;
-        if (after == '.') {
-          const std::uint64_t tail = load8(digit + whole + 1);
-          fraction = leading_digits(tail);
-          if (fraction < 8) {
-            mantissa = mantissa * kIntPowersOfTen[fraction] + (fraction ? digits_value(tail, fraction) : 0);
-            stop = digit + whole + 1 + fraction;
-          } else {
-            stop = nullptr;  // eight or more fraction digits: the loop below
-          }
-        }
-        // At most 7 + 7 digits: an exact mantissa and power of ten, as below.
-        if (stop && whole + fraction > 0 && is_space(*stop)) {
-          const double magnitude = static_cast<double>(mantissa) / kPowersOfTen[fraction];
-          out = negative ? -magnitude : magnitude;
-          p = stop;
-          return true;
-        }
-      }
-    }
-  }
   const char* q = digit;
   std::uint64_t mantissa = 0;
   int digits = 0;

@@ -68,67 +68,6 @@ TEST(NumberParser, PlainDecimalsMatchFromCharsBitForBit) {
   }
 }
 
-// The same with the token inside a longer text (what a motion line is): the eight-bytes-at-a-time
-// path, which needs 17 bytes after the digits' start, and its hand-over to the loop and to
-// from_chars (eight or more digits on a side, exponents, junk after the digits).
-void expect_same_in_line(const std::string& token, const std::string& rest) {
-  const std::string text = token + rest;
-  const char* p = text.data();
-  const char* end = text.data() + text.size();
-  double fast = 0;
-  const bool ok = parse_finite_number(p, end, fast);
-  const char* first = text.data() + (text[0] == '+' ? 1 : 0);
-  double reference = 0;
-  const auto [next, ec] = std::from_chars(first, end, reference);
-  const bool reference_ok = ec == std::errc() && mocapkf::io::is_space(*next);
-  ASSERT_EQ(ok, reference_ok) << '"' << text << '"';
-  if (!ok) return;
-  EXPECT_EQ(std::memcmp(&fast, &reference, sizeof fast), 0) << text << ": " << fast << " vs " << reference;
-  EXPECT_EQ(p, next) << text;
-}
-
-TEST(NumberParser, NumbersInALongLineMatchFromCharsBitForBit) {
-  const std::string line = "0.0000 -17.0000 3.6252 16.9432 -51.3335\n";
-  for (const char* t : {"0",
-                        "-0",
-                        "-0.0000",
-                        "5.",
-                        ".5",
-                        "+5.25",
-                        "-17",
-                        "1234567",
-                        "12345678",
-                        "1234567.1234567",
-                        "1234567.12345678",
-                        "0.1234567",
-                        "0.12345678",
-                        "00000000.5",
-                        "9.9999999",
-                        "1e3",
-                        "-2.5E-1",
-                        "3.6252e2",
-                        "1.5abc",
-                        "1,5",
-                        "12.34.56",
-                        "7\t",
-                        "-.",
-                        "."})
-    for (const std::string& rest : {" " + line, "\n" + line, "\r\n" + line, "\t" + line, "x" + line})
-      expect_same_in_line(t, rest);
-  std::mt19937_64 rng(11);
-  std::uniform_int_distribution<int> count(0, 9), digit(0, 9), sign(0, 2), tail(0, 4);
-  for (int n = 0; n < 200000; ++n) {
-    std::string t = sign(rng) == 0 ? "-" : "";
-    const int a = count(rng), b = count(rng);
-    for (int i = 0; i < a; ++i) t += static_cast<char>('0' + digit(rng));
-    if (b > 0 || a == 0) t += '.';
-    for (int i = 0; i < b; ++i) t += static_cast<char>('0' + digit(rng));
-    const int k = tail(rng);
-    expect_same_in_line(t, (k == 0 ? " " : k == 1 ? "\n" : k == 2 ? "e1 " : k == 3 ? "\r\n" : "; ") + line);
-    if (HasFailure()) return;
-  }
-}
-
 TEST(NumberParser, RejectsWhatIsNotAFiniteNumber) {
   for (const char* t :
        {"nan", "inf", "-inf", "infinity", ".", "-", "+", "1.5abc", "1,5", "0x10", "--1", "1e999", "abc"}) {
