@@ -299,9 +299,8 @@ void player_scope_html(std::ostream& h, const ClipPage& page, const PlayerOption
     h << "This site's player shows the original motion only (<code>--player-methods none</code>).";
   else if (!left_out.empty())
     h << "This site's player carries the rebuilds of " << html_escape(listed(carried))
-      << " only (<code>--player-methods"
-      << "</code>); " << html_escape(listed(left_out)) << (left_out.size() == 1 ? " is" : " are")
-      << " in the tables, strips and curve above.";
+      << " only (<code>--player-methods</code>); " << html_escape(listed(left_out))
+      << (left_out.size() == 1 ? " is" : " are") << " in the tables, strips and curve above.";
   if (!carried.empty() && !player.other_curves)
     h << (left_out.empty() ? "" : " ")
       << "Each rebuild is shown with its own curve only (<code>--player-curves own</code>): no curves switch.";
