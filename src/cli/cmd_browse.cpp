@@ -23,29 +23,31 @@ struct BrowseOptions {
   std::string out;
   std::optional<std::string> library;
   int threads = 0;
-  double playback_fps = 30;
-  std::optional<std::string> player_methods;  // "a,b", "none"; unset: every method of the index
+  double playback_fps = site::kDefaultPlaybackFps;
+  std::optional<std::string> player_methods;  // "a,b", "all", "none"; unset: site::default_player
   std::string player_curves = "both";
   bool force = false;
   bool json = false;
 };
 
-// --player-methods as the site's PlayerOptions: "none" is the original only; any other name
-// must be a method of the index. An error names the option, the method and the valid ones.
+// --player-methods as the site's PlayerOptions' methods: unset is the default player's one method
+// (site::default_player), "all" every method, "none" the original only; any other name must be a
+// method of the index. An error names the option, the method and the valid ones.
 std::optional<std::vector<std::string>> player_methods(const BrowseOptions& o, const site::SiteModel& model,
                                                        std::string& error) {
-  if (!o.player_methods) return std::nullopt;
+  if (!o.player_methods) return site::default_player(model).methods;
   const std::vector<std::string> names = split_methods(*o.player_methods);
   std::string valid;
   for (const std::string& m : model.methods) valid += (valid.empty() ? "" : ", ") + m;
-  valid = "the index's methods are " + (valid.empty() ? std::string("none") : valid) + "; or none";
+  valid = "the index's methods are " + (valid.empty() ? std::string("none") : valid) + "; or all, or none";
   if (names.size() == 1 && names[0] == "none") return std::vector<std::string>{};
+  if (names.size() == 1 && names[0] == "all") return std::nullopt;
   if (names.empty()) error = "--player-methods: no method given (" + valid + ")";
   for (const std::string& m : names)
     if (error.empty() && std::find(model.methods.begin(), model.methods.end(), m) == model.methods.end())
       error = "--player-methods: " +
-              (m == "none" ? std::string("none cannot be combined with methods")
-                           : "'" + m + "' is not a method of this index") +
+              (m == "none" || m == "all" ? m + " cannot be combined with methods"
+                                         : "'" + m + "' is not a method of this index") +
               " (" + valid + ")";
   return names;
 }
@@ -110,6 +112,7 @@ int run_browse(const BrowseOptions& o) {
                      {"player_methods", write_options.player.methods ? nlohmann::json(*write_options.player.methods)
                                                                      : nlohmann::json(model.methods)},
                      {"player_curves", o.player_curves},
+                     {"playback_fps", o.playback_fps},
                      {"bytes", r.bytes},
                      {"bytes_per_clip", r.pages ? r.bytes / static_cast<std::uintmax_t>(r.pages) : 0},
                      {"parts", r.parts},
@@ -136,13 +139,15 @@ void add_browse_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--threads", o->threads, "Worker threads (0: all cores)")
       ->check(CLI::Range(0, 4096))
       ->capture_default_str();
-  cmd->add_option("--playback-fps", o->playback_fps, "The player's frame rate at most (frames are sampled)")
+  cmd->add_option("--playback-fps", o->playback_fps,
+                  "The player's frame rate at most (frames are sampled; 30 for the full player's rate)")
       ->check(CLI::Range(1.0, 1000.0))
       ->capture_default_str();
   cmd->add_option("--player-methods", o->player_methods,
-                  "The methods whose rebuilds the player carries, comma-separated (default: every method of the "
-                  "index; none: the original motion only). Only play/ shrinks: pages, strips and tables keep every "
-                  "method");
+                  "The methods whose rebuilds the player carries, comma-separated (default: budget's alone when "
+                  "the index holds it, else amplitude's, else the first method's; all: every method; none: the "
+                  "original motion only). Only play/ shrinks: pages, strips and tables keep every method, and a "
+                  "page says what its player leaves out");
   cmd->add_option("--player-curves", o->player_curves,
                   "both: each rebuild under its own curve and the other (linear/cubic switch); own: its own only")
       ->check(CLI::IsMember({"both", "own"}))

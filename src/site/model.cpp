@@ -39,6 +39,19 @@ bool PlayerOptions::full_for(const ClipPage& page) const {
   return other_curves && carried(page).size() == page.detail.clip.methods.size();
 }
 
+std::string default_player_method(const SiteModel& model) {
+  for (const char* preferred : {"budget", "amplitude"})
+    if (std::find(model.methods.begin(), model.methods.end(), preferred) != model.methods.end()) return preferred;
+  return model.methods.empty() ? "" : model.methods.front();
+}
+
+PlayerOptions default_player(const SiteModel& model) {
+  PlayerOptions player;
+  const std::string method = default_player_method(model);
+  player.methods = method.empty() ? std::vector<std::string>{} : std::vector<std::string>{method};
+  return player;
+}
+
 namespace {
 
 // What only a clip's page shows, left out of the model's copy (write_site reads it again).

@@ -286,8 +286,8 @@ std::string listed(const std::vector<std::string>& names) {
   return out;
 }
 
-// What a lighter player leaves out (`browse --player-methods`, `--player-curves own`), said
-// under it: the rest of the page still shows every method.
+// What a player lighter than the full one leaves out (`browse`'s default, `--player-methods`,
+// `--player-curves own`), said under it: the rest of the page still shows every method.
 void player_scope_html(std::ostream& h, const ClipPage& page, const PlayerOptions& player) {
   if (player.full_for(page)) return;
   const std::vector<std::string> carried = player.carried(page);
@@ -295,11 +295,15 @@ void player_scope_html(std::ostream& h, const ClipPage& page, const PlayerOption
   for (const db::MethodStats& m : page.detail.clip.methods)
     if (!player.carries(m.method)) left_out.push_back(m.method);
   h << "<p class=\"muted\" id=\"player-scope\">";
-  if (carried.empty())
+  if (player.methods && player.methods->empty())
     h << "This site's player shows the original motion only (<code>--player-methods none</code>).";
+  else if (carried.empty())
+    h << "This site's player carries the rebuilds of " << html_escape(listed(*player.methods))
+      << ", which this clip does not have: it shows the original motion only (<code>--player-methods all</code> "
+         "carries every method).";
   else if (!left_out.empty())
     h << "This site's player carries the rebuilds of " << html_escape(listed(carried))
-      << " only (<code>--player-methods</code>); " << html_escape(listed(left_out))
+      << " only (<code>--player-methods all</code> carries every method); " << html_escape(listed(left_out))
       << (left_out.size() == 1 ? " is" : " are") << " in the tables, strips and curve above.";
   if (!carried.empty() && !player.other_curves)
     h << (left_out.empty() ? "" : " ")

@@ -137,6 +137,10 @@ std::vector<std::int16_t> unpack_positions(std::string_view text, std::size_t co
   return analysis::unpack_positions(analysis::decode_base64(text), count, width, reference);
 }
 
+int playback_step(double fps, double max_fps) {
+  return std::max(1, static_cast<int>(std::ceil(fps / std::max(1.0, max_fps) * (1 - 1e-3))));
+}
+
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera,
                         const PlayerOptions& player) {
   using nlohmann::json;
@@ -146,7 +150,7 @@ std::string playback_js(const ClipPage& page, double max_fps, const report::Came
   const motion::Clip& clip = reopened.analysed;
   const int first_frame = reopened.first_frame;
   const double fps = clip.fps() > 0 ? clip.fps() : 1.0;
-  const int step = std::max(1, static_cast<int>(std::ceil(fps / std::max(1.0, max_fps) - 1e-9)));
+  const int step = playback_step(fps, max_fps);
   const double height = motion::skeleton_height(clip.skeleton);
   const double unit = height > 0 ? height / analysis::kPoseUnitsPerHeight : 1.0;
   motion::ForwardKinematics fk(clip.skeleton);

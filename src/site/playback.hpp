@@ -17,6 +17,12 @@ namespace mocapkf::site {
 std::string playback_js(const ClipPage& page, double max_fps, const report::Camera& camera,
                         const PlayerOptions& player = {});
 
+// Every how many frames the player keeps one, for a file of `fps` frames a second and a player of
+// at most `max_fps`: the fewest that keep the rate within max_fps, read to 0.1 %, because a
+// file's frame time is printed rounded (CMU's 0.00833333 s is 120.00005 fps, which would
+// otherwise give every 5th frame at 30 fps, and every 9th at 15).
+int playback_step(double fps, double max_fps);
+
 // The player's encoding of quantised positions: analysis::pack_positions (Linear prediction,
 // minus `reference` when given) as base64 text, which clip.js decodes (MKF_UNPACK).
 std::string pack_positions(const std::vector<std::int16_t>& values, std::size_t width,

@@ -63,24 +63,36 @@ SiteModel build_model(db::IndexReader& reader, const std::filesystem::path& db_p
 // A file-name-safe, collision-free stem for a clip path ("cmu/01_01.bvh" → "cmu_01_01.bvh-1a2b3c4d").
 std::string slug_of(const std::string& path);
 
-// What the player's files carry besides the original motion. The default carries every method's
-// rebuild under its own curve and under the other one (the player's curves switch); a large
-// library can carry fewer, and only play/ shrinks: pages, strips, tables and curves stay.
+// What the player's files carry besides the original motion. A default-constructed one is the
+// full player: every method's rebuild under its own curve and under the other one (the player's
+// curves switch). default_player() is lighter, and only play/ shrinks: pages, strips, tables and
+// curves keep every method.
 struct PlayerOptions {
   std::optional<std::vector<std::string>> methods;  // nullopt: every method; empty: the original only
   bool other_curves = true;                         // also each rebuild under the other kind of curve
   bool carries(const std::string& method) const;
   // The methods of `page` whose rebuilds its player carries, in the page's order.
   std::vector<std::string> carried(const ClipPage& page) const;
-  // Whether `page`'s player is the default one (every method of the clip, both curves).
+  // Whether `page`'s player is the full one (every method of the clip, both curves).
   bool full_for(const ClipPage& page) const;
 };
 
+// The one method the default player carries: `budget` when the index holds it (the key frames
+// the index keeps for users), else `amplitude` (the paper's), else the index's first method;
+// "" for an index without methods.
+std::string default_player_method(const SiteModel& model);
+// `browse`'s default player: that method's rebuild under both curves (so the linear/cubic switch
+// stays), about a third of the full player's bytes.
+PlayerOptions default_player(const SiteModel& model);
+// `browse`'s default --playback-fps: of 30, 24, 20 and 15 the one that keeps the default site
+// near 100 KB a clip on the CMU-sized library (96.9 KB there; docs/browse.md).
+inline constexpr double kDefaultPlaybackFps = 15;
+
 struct WriteOptions {
-  int threads = 0;           // 0: all cores
-  double playback_fps = 30;  // the player's frames per second at most (samples of the file's frames)
-  PlayerOptions player;
-  bool force = false;  // write into a folder that holds other files (never over one of them)
+  int threads = 0;                            // 0: all cores
+  double playback_fps = kDefaultPlaybackFps;  // the player's frames per second at most (samples of the file's frames)
+  PlayerOptions player;                       // the full player unless told (browse passes default_player)
+  bool force = false;                         // write into a folder that holds other files (never over one of them)
   // Clips whose assets are read from the index at a time. A few batches are in memory at once
   // (one being read, the others rendered), so memory does not grow with the library.
   int batch = 16;

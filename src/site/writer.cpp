@@ -133,13 +133,14 @@ void write_if_changed(const fs::path& path, std::string_view text) {
   if (!same_content(path, text)) write_file(path, text);
 }
 
-// What the playback data depends on: the source file's identity, the sampling and, for a
-// lighter player than the default, which of the clip's rebuilds it carries (the default adds
-// nothing, so its keys stay those of a site written before the player had options).
+// What the playback data depends on: the source file's identity, the sampling (the option and
+// the step it gives the clip) and, for a player lighter than the full one, which of the clip's
+// rebuilds it carries.
 std::string playback_key(const ClipPage& page, const WriteOptions& options) {
   std::ostringstream k;
   k << kLayoutVersion << '|' << page.source.string() << '|' << page.detail.size << '|' << page.detail.mtime_ns << '|'
-    << page.detail.indexed_at << '|' << options.playback_fps;
+    << page.detail.indexed_at << '|' << options.playback_fps << "|step "
+    << playback_step(page.detail.clip.fps, options.playback_fps);
   if (!options.player.full_for(page)) {
     k << "|player";
     for (const std::string& m : options.player.carried(page)) k << '|' << m;

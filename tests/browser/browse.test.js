@@ -56,7 +56,7 @@ async function visit(browser, url, errors) {
 const tests = [];
 const test = (name, fn) => tests.push({ name, fn });
 
-let browser, site, siteMoved, siteLight, siteBare, clips, summary, clipDetail, siteBytes;
+let browser, site, siteDefault, siteMoved, siteLight, siteBare, clips, summary, clipDetail, siteBytes;
 const fileUrl = (dir, rel) => "file://" + path.join(dir, rel);
 
 test("library page lists every indexed clip; per-type counts match query --summary", async () => {
@@ -242,6 +242,29 @@ async function checkPlays(page) {
   assert.notEqual(await frameOf(), f1, "frame counter moved on scrub");
 }
 
+test("the default player: budget alone, with the curves switch; plays; no console error", async () => {
+  const errors = [];
+  const page = await checkClipPage("file://" + siteDefault, errors, true);
+  await checkPlays(page);
+  assert.deepEqual(await page.$$eval("#method option", (os) => os.map((o) => o.value)), ["budget"]);
+  const own = clipDetail.methods.find((m) => m.method === "budget").params.interp || "linear";
+  assert.deepEqual(await page.$$eval("#interp option", (os) => os.map((o) => [o.value, o.textContent])),
+                   [["own", `${own} (as indexed)`], ["other", own === "cubic" ? "linear" : "cubic"]]);
+  const pixels = () => page.$eval("#stage", (c) => c.toDataURL());
+  const ownError = await page.$eval("#error", (e) => e.textContent), p0 = await pixels();
+  assert.match(ownError, /error \d+\.\d+ %/);
+  await page.select("#interp", "other");
+  assert.notEqual(await page.$eval("#error", (e) => e.textContent), ownError, "the other curve's error at this frame");
+  assert.notEqual(await pixels(), p0, "the other curve is drawn");
+  await page.select("#interp", "own");
+  assert.equal(await page.$eval("#error", (e) => e.textContent), ownError);
+  assert.match(await page.$eval("#player-scope", (e) => e.textContent),
+               /carries the rebuilds of budget only \(--player-methods all carries every method\)/);
+  assert.equal(await page.$$eval(".strip", (ss) => ss.length), clipDetail.methods.length);
+  assert.deepEqual(errors, []);
+  await page.close();
+});
+
 test("a light player (--player-methods budget --player-curves own): one method, no curves switch, plays", async () => {
   const errors = [];
   const page = await checkClipPage("file://" + siteLight, errors, true);
@@ -378,14 +401,21 @@ test("a source file changed since indexing is flagged, and not played", async ()
     clipDetail = json(["show", target.path, "--db", db]);
     if (Array.isArray(clipDetail)) clipDetail = clipDetail[0];
     site = path.join(work, "site");
-    const report = JSON.parse(mocapkf(["browse", "--db", db, "--out", site, "--json"]));
+    // The full player (every method, both curves) for the checks that switch methods.
+    const full = ["--player-methods", "all", "--playback-fps", "30"];
+    const report = JSON.parse(mocapkf(["browse", "--db", db, "--out", site, ...full, "--json"]));
     assert.equal(report.pages, clips.length);
-    const again = JSON.parse(mocapkf(["browse", "--db", db, "--out", site, "--json"]));
+    const again = JSON.parse(mocapkf(["browse", "--db", db, "--out", site, ...full, "--json"]));
     assert.equal(again.written, 0, "a re-run rewrites no unchanged page");
     siteBytes = again;
     const lib = fs.readFileSync(path.join(site, "data", "library.js"), "utf8");
     const data = JSON.parse(lib.replace(/^window\.MKF_LIBRARY = /, "").replace(/;\s*$/, ""));
     clipDetail.slug = data.clips.find((r) => r[6] === target.path)[0];
+    siteDefault = path.join(work, "site-default");
+    const byDefault = json(["browse", "--db", db, "--out", siteDefault]);
+    assert.deepEqual(byDefault.player_methods, ["budget"]);
+    assert.ok(byDefault.parts.play < again.parts.play / 2, `play/ ${byDefault.parts.play} against ${again.parts.play}`);
+    assert.equal(json(["browse", "--db", db, "--out", siteDefault]).written, 0, "a re-run of the default writes nothing");
     siteLight = path.join(work, "site-light");
     const light = json(["browse", "--db", db, "--out", siteLight, "--player-methods", "budget", "--player-curves", "own"]);
     assert.ok(light.parts.play < again.parts.play / 3, `play/ ${light.parts.play} against ${again.parts.play}`);

@@ -87,6 +87,8 @@ TEST(ExitCodes, ABadCommandLineIsTwo) {
 
 // browse's player options: a method the index does not hold is a bad command line (2), named
 // with its option and the valid methods, and nothing is written; good ones are echoed by --json.
+// Without the option the player carries budget's rebuilds alone (amplitude's in an index without
+// budget), at 15 samples a second; `all` carries every method.
 TEST(ExitCodes, ABrowsePlayerMethodTheIndexDoesNotHoldIsTwoAndListsTheValidOnes) {
   TempDir dir;
   fs::create_directories(dir / "lib");
@@ -96,9 +98,12 @@ TEST(ExitCodes, ABrowsePlayerMethodTheIndexDoesNotHoldIsTwoAndListsTheValidOnes)
   const std::string out = (dir / "site").string();
   const CliResult unknown = run_cli({"browse", "--db", db, "--out", out, "--player-methods", "budget,nearopt"});
   expect_failure(unknown, 2, "browse", "--player-methods: 'nearopt' is not a method of this index");
-  EXPECT_NE(unknown.err.find("the index's methods are amplitude, budget; or none"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("the index's methods are amplitude, budget; or all, or none"), std::string::npos)
+      << unknown.err;
   const CliResult mixed = run_cli({"browse", "--db", db, "--out", out, "--player-methods", "none,budget"});
   expect_failure(mixed, 2, "browse", "--player-methods: none cannot be combined with methods");
+  const CliResult all_and = run_cli({"browse", "--db", db, "--out", out, "--player-methods", "budget,all"});
+  expect_failure(all_and, 2, "browse", "--player-methods: all cannot be combined with methods");
   EXPECT_EQ(run_cli({"browse", "--db", db, "--out", out, "--player-curves", "other"}).exit_code, 2);
   EXPECT_FALSE(fs::exists(dir / "site"));
   const CliResult ok =
@@ -107,7 +112,21 @@ TEST(ExitCodes, ABrowsePlayerMethodTheIndexDoesNotHoldIsTwoAndListsTheValidOnes)
   const nlohmann::json j = nlohmann::json::parse(ok.out);
   EXPECT_EQ(j["player_methods"], nlohmann::json({"budget"}));
   EXPECT_EQ(j["player_curves"], "own");
-  const nlohmann::json all = nlohmann::json::parse(run_cli({"browse", "--db", db, "--out", out, "--json"}).out);
+  const nlohmann::json light = nlohmann::json::parse(run_cli({"browse", "--db", db, "--out", out, "--json"}).out);
+  EXPECT_EQ(light["player_methods"], nlohmann::json({"budget"}));
+  EXPECT_EQ(light["player_curves"], "both");
+  EXPECT_EQ(light["playback_fps"], 15);
+  const nlohmann::json all = nlohmann::json::parse(
+      run_cli({"browse", "--db", db, "--out", out, "--player-methods", "all", "--playback-fps", "30", "--json"}).out);
   EXPECT_EQ(all["player_methods"], nlohmann::json({"amplitude", "budget"}));
   EXPECT_EQ(all["player_curves"], "both");
+  EXPECT_EQ(all["playback_fps"], 30);
+  EXPECT_EQ(all["rendered"], 1);  // a different player: its play file and page again
+  // An index without budget: the paper's method is the default player's.
+  const std::string paper_db = (dir / "paper.sqlite").string();
+  ASSERT_EQ(run_cli({"index", (dir / "lib").string(), "--db", paper_db, "--methods", "uniform,amplitude"}).exit_code,
+            0);
+  const nlohmann::json paper =
+      nlohmann::json::parse(run_cli({"browse", "--db", paper_db, "--out", (dir / "paper").string(), "--json"}).out);
+  EXPECT_EQ(paper["player_methods"], nlohmann::json({"amplitude"}));
 }

@@ -117,6 +117,21 @@ TEST(Playback, PackingIsLosslessOverTheWholeInt16Range) {
   EXPECT_LT(site::pack_positions(walk, 60).size(), analysis::encode_int16(walk).size() / 3);
 }
 
+TEST(Playback, TheStepKeepsTheRateAskedForWhenTheFrameTimeIsRounded) {
+  // CMU's frame time 0.00833333 s is 120.00005 fps: still every 4th frame at 30, every 8th at 15.
+  EXPECT_EQ(site::playback_step(1 / 0.00833333, 30), 4);
+  EXPECT_EQ(site::playback_step(1 / 0.00833333, 15), 8);
+  EXPECT_EQ(site::playback_step(120.00048, 15), 8);  // the synthetic library's rate
+  EXPECT_EQ(site::playback_step(1 / 0.0333333, 30), 1);
+  EXPECT_EQ(site::playback_step(120, 24), 5);
+  EXPECT_EQ(site::playback_step(120, 20), 6);
+  // At most the rate asked for: 100 fps at 30 keeps every 4th frame (25 fps), not every 3rd (33).
+  EXPECT_EQ(site::playback_step(100, 30), 4);
+  EXPECT_EQ(site::playback_step(121, 30), 5);  // 0.8 % over: not a rounded 120
+  EXPECT_EQ(site::playback_step(24, 30), 1);
+  EXPECT_EQ(site::playback_step(0, 30), 1);
+}
+
 TEST(Svg, SideCameraLooksAcrossTheDirectionOfTravel) {
   std::vector<report::Pose> walk;
   for (int t = 0; t < 5; ++t) walk.push_back({t, 0.0, {0.01 * (t % 2), 0.5, 0.4 * t, 0.0, 1.0, 0.4 * t}});
@@ -127,8 +142,10 @@ TEST(Svg, SideCameraLooksAcrossTheDirectionOfTravel) {
   EXPECT_EQ(count_of(svg, "class=\"pose\""), 5u);
 }
 
-// The row `index` writes for the BVH file `file` at library path `path`, analysed with the defaults.
-analysis::ClipRecord analysed_record(const std::filesystem::path& file, const std::string& path) {
+// The row `index` writes for the BVH file `file` at library path `path`, analysed with the
+// defaults (or with other methods).
+analysis::ClipRecord analysed_record(const std::filesystem::path& file, const std::string& path,
+                                     const std::vector<std::string>& methods = analysis::AnalysisOptions{}.methods) {
   const motion::Clip clip = io::load_clip(file);
   analysis::ClipRecord r;
   r.meta.path = path;
@@ -139,7 +156,9 @@ analysis::ClipRecord analysed_record(const std::filesystem::path& file, const st
   r.meta.frames = clip.frames();
   r.meta.fps = clip.fps();
   r.params_key = "{}";
-  r.analysis = analysis::analyse_clip(clip, analysis::AnalysisOptions{});
+  analysis::AnalysisOptions options;
+  options.methods = methods;
+  r.analysis = analysis::analyse_clip(clip, options);
   return r;
 }
 
@@ -473,6 +492,109 @@ TEST_F(SiteFromIndex, ChangingThePlayerOptionsRewritesThePlayFileAndTheSameOptio
   site::WriteOptions every;
   every.player.methods = std::vector<std::string>{"budget", "nearopt", "uniform", "amplitude"};
   EXPECT_EQ(site::write_site(model, reader, out, every).rendered, 0);
+}
+
+// browse's default player: budget's rebuild alone, under its own curve (cubic) and the other one
+// (linear), the same streams as the full player's; an upgrade from the full player rewrites the
+// play file and the page once.
+TEST_F(SiteFromIndex, TheDefaultPlayerCarriesExactlyBudgetsTwoStreams) {
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  ASSERT_EQ(model.methods, (std::vector<std::string>{"amplitude", "budget", "uniform", "nearopt"}));
+  EXPECT_EQ(site::default_player_method(model), "budget");
+  const site::PlayerOptions light = site::default_player(model);
+  EXPECT_EQ(light.methods, std::vector<std::string>{"budget"});
+  EXPECT_TRUE(light.other_curves);
+  const std::filesystem::path out = dir / "site";
+  const std::filesystem::path play = out / "play" / (model.clips[0].slug + ".js");
+  const std::filesystem::path html = out / "clips" / (model.clips[0].slug + ".html");
+  site::WriteOptions full;  // the full player at 30 samples a second: the default before
+  full.playback_fps = 30;
+  ASSERT_EQ(site::write_site(model, reader, out, full).written, 1);
+  const nlohmann::json every = play_object(testing::read_file(play));
+  site::WriteOptions fallback;
+  fallback.playback_fps = 30;
+  fallback.player = light;
+  EXPECT_EQ(site::write_site(model, reader, out, fallback).rendered, 1);  // the upgrade: once
+  EXPECT_EQ(site::write_site(model, reader, out, fallback).rendered, 0);
+  const nlohmann::json one = play_object(testing::read_file(play));
+  EXPECT_EQ(keys_of(one["rebuilt"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(keys_of(one["other"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(keys_of(one["keys"]), std::vector<std::string>{"budget"});
+  EXPECT_EQ(one["interp"]["budget"], "cubic");
+  EXPECT_EQ(one["other_interp"]["budget"], "linear");
+  EXPECT_EQ(one["original"], every["original"]);
+  EXPECT_EQ(one["keys"]["budget"], every["keys"]["budget"]);
+  // The same motion as the full player's, stream by stream (decoded: the references may differ).
+  const std::size_t width = 3 * every["parents"].size(), n = every["frames"].get<std::size_t>() * width;
+  const std::vector<std::int16_t> original = site::unpack_positions(every["original"].get<std::string>(), n, width);
+  auto decoded = [&](const nlohmann::json& p, const char* kind) {
+    auto ref_of = [&](const char* k) { return p["refs"][k]["budget"].get<std::string>(); };
+    const std::vector<std::int16_t> own = site::unpack_positions(p["rebuilt"]["budget"].get<std::string>(), n, width,
+                                                                 ref_of("rebuilt") == "none" ? nullptr : &original);
+    if (std::string(kind) == "rebuilt") return own;
+    const std::string ref = ref_of("other");
+    return site::unpack_positions(p["other"]["budget"].get<std::string>(), n, width,
+                                  ref == "none"      ? nullptr
+                                  : ref == "rebuilt" ? &own
+                                                     : &original);
+  };
+  EXPECT_EQ(decoded(one, "rebuilt"), decoded(every, "rebuilt"));
+  EXPECT_EQ(decoded(one, "other"), decoded(every, "other"));
+  EXPECT_NE(decoded(one, "rebuilt"), decoded(one, "other"));
+  // The page: a one-method menu, the curves switch, and what the player leaves out.
+  const std::string page = testing::read_file(html);
+  const std::size_t menu = page.find("<select id=\"method\">");
+  ASSERT_NE(menu, std::string::npos);
+  EXPECT_EQ(count_of(page.substr(menu, page.find("</select>", menu) - menu), "<option"), 1u);
+  EXPECT_NE(page.find("<option value=\"budget\">"), std::string::npos);
+  EXPECT_NE(page.find("id=\"interp\""), std::string::npos);
+  EXPECT_NE(page.find("carries the rebuilds of budget only (<code>--player-methods all</code> carries every method); "
+                      "amplitude, nearopt and uniform are in the tables"),
+            std::string::npos);
+  EXPECT_EQ(count_of(page, "class=\"strip\""), 4u);  // the strips keep every method
+  // The sampling is part of the key too: the default 15 samples a second rewrites it once more.
+  site::WriteOptions by_default;
+  by_default.player = light;
+  EXPECT_EQ(by_default.playback_fps, site::kDefaultPlaybackFps);
+  EXPECT_EQ(site::write_site(model, reader, out, by_default).rendered, 1);
+  const nlohmann::json sampled = play_object(testing::read_file(play));
+  EXPECT_EQ(sampled["step"].get<int>(), 120 / 15);                                // the clip is 120 fps
+  EXPECT_EQ(sampled["frames"].get<int>(), (every["frames"].get<int>() + 1) / 2);  // ⌈⌈F/4⌉/2⌉ = ⌈F/8⌉
+}
+
+// An index without budget: the default player carries the paper's method, amplitude, alone.
+TEST(Site, WithoutBudgetTheDefaultPlayerCarriesAmplitudesTwoStreams) {
+  TempDir dir{"mocapkf_site_paper"};
+  std::filesystem::create_directories(dir / "lib");
+  const std::filesystem::path file =
+      dir.copy(std::filesystem::path(MOCAPKF_TEST_DATA) / "cmu_daz" / "09_06.bvh", "lib/clip.bvh");
+  const std::filesystem::path db_path = dir / "i.sqlite";
+  {
+    db::IndexWriter writer(db_path);
+    writer.begin_run({{"dir", (dir / "lib").string()}}, 1);
+    writer.write(analysed_record(file, "clip.bvh", {"uniform", "amplitude", "nearopt"}));
+    writer.finish_run({1, 1, 0, 0});
+  }
+  db::IndexReader reader(db_path);
+  const site::SiteModel model = site::build_model(reader, db_path, {});
+  ASSERT_EQ(model.methods, (std::vector<std::string>{"amplitude", "uniform", "nearopt"}));
+  EXPECT_EQ(site::default_player_method(model), "amplitude");
+  site::WriteOptions options;
+  options.player = site::default_player(model);
+  ASSERT_EQ(site::write_site(model, reader, dir / "site", options).written, 1);
+  const nlohmann::json play = play_object(testing::read_file(dir / "site" / "play" / (model.clips[0].slug + ".js")));
+  EXPECT_EQ(keys_of(play["rebuilt"]), std::vector<std::string>{"amplitude"});
+  EXPECT_EQ(keys_of(play["other"]), std::vector<std::string>{"amplitude"});
+  EXPECT_EQ(play["interp"]["amplitude"], "linear");
+  EXPECT_EQ(play["other_interp"]["amplitude"], "cubic");
+  // Neither: the index's first method; no method at all: the original only.
+  site::SiteModel other;
+  other.methods = {"nearopt", "uniform"};
+  EXPECT_EQ(site::default_player_method(other), "nearopt");
+  other.methods.clear();
+  EXPECT_EQ(site::default_player_method(other), "");
+  EXPECT_EQ(site::default_player(other).methods, std::vector<std::string>{});
 }
 
 TEST_F(SiteFromIndex, AForeignFolderIsRefusedAndEveryFileInItKept) {
