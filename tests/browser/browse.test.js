@@ -258,6 +258,18 @@ test("the default player: budget alone, with the curves switch; plays; no consol
   assert.notEqual(await pixels(), p0, "the other curve is drawn");
   await page.select("#interp", "own");
   assert.equal(await page.$eval("#error", (e) => e.textContent), ownError);
+  // Between two samples the figures are drawn at linearly interpolated positions; the counter
+  // and the error stay the earlier sample's.
+  const at = (t) => page.evaluate((t) => {
+    window.MKF_PLAYER.seek(t);
+    return [document.getElementById("stage").toDataURL(), document.getElementById("frame").dataset.frame,
+            document.getElementById("error").textContent];
+  }, t);
+  const [p5, f5, e5] = await at(5), [p6] = await at(6), [p55, f55, e55] = await at(5.5);
+  assert.equal(f55, f5);
+  assert.equal(e55, e5);
+  assert.notEqual(p55, p5, "half way to the next sample the figures have moved");
+  assert.notEqual(p55, p6, "but not all the way");
   assert.match(await page.$eval("#player-scope", (e) => e.textContent),
                /carries the rebuilds of budget only \(--player-methods all carries every method\)/);
   assert.equal(await page.$$eval(".strip", (ss) => ss.length), clipDetail.methods.length);

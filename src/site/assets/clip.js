@@ -288,14 +288,21 @@
   }
 
   // The canvas and how a pose is drawn on it: one scale for the whole clip (the tallest extent
-  // above the lowest point fills 80 %), seen from the clip's camera.
+  // above the lowest point fills 80 %), seen from the clip's camera. A pose is drawn at a
+  // position t between two stored samples (playing faster than the samples come) by linear
+  // interpolation of the joint positions, so a player of few samples a second moves smoothly.
   function makeStage(P, canvas, original) {
-    var J = P.parents.length, W = 3 * J, ax = P.camera[0], az = P.camera[1], ctx = canvas.getContext("2d");
+    var J = P.parents.length, W = 3 * J, N = P.frames, ax = P.camera[0], az = P.camera[1], ctx = canvas.getContext("2d");
     var lo = Infinity, hi = -Infinity;
     for (var i = 1; i < original.length; i += 3) { lo = Math.min(lo, original[i]); hi = Math.max(hi, original[i]); }
     var scale = canvas.height * 0.8 / Math.max(P.units_per_height, hi - lo);
     var floorY = canvas.height - 30;
-    function sx(d, t, j) { return ax * d[t * W + 3 * j] + az * d[t * W + 3 * j + 2]; }
+    function at(d, t, k) {  // coordinate k of sample position t (the last sample is not blended into the first)
+      var a = Math.floor(t), w = t - a;
+      if (w <= 0 || a + 1 >= N) return d[a * W + k];
+      return d[a * W + k] + w * (d[(a + 1) * W + k] - d[a * W + k]);
+    }
+    function sx(d, t, j) { return ax * at(d, t, 3 * j) + az * at(d, t, 3 * j + 2); }
     function figure(d, t, cx, centre, colour) {
       ctx.strokeStyle = colour;
       ctx.lineWidth = 3;
@@ -304,8 +311,8 @@
       for (var j = 0; j < J; j++) {
         var p = P.parents[j];
         if (p < 0) continue;
-        ctx.moveTo(cx + (sx(d, t, p) - centre) * scale, floorY - (d[t * W + 3 * p + 1] - lo) * scale);
-        ctx.lineTo(cx + (sx(d, t, j) - centre) * scale, floorY - (d[t * W + 3 * j + 1] - lo) * scale);
+        ctx.moveTo(cx + (sx(d, t, p) - centre) * scale, floorY - (at(d, t, 3 * p + 1) - lo) * scale);
+        ctx.lineTo(cx + (sx(d, t, j) - centre) * scale, floorY - (at(d, t, 3 * j + 1) - lo) * scale);
       }
       ctx.stroke();
     }
@@ -375,20 +382,22 @@
       return { method: method, data: useOther ? streams.other[method] : streams.rebuilt[method],
                interp: useOther ? P.other_interp[method] : own };
     }
+    // Draws the poses at `position` (a sample, or between two while playing); the counter, the
+    // error and the slider show the sample at or before it.
     function draw() {
       var s = shown(), d = s.data, colour = colours[s.method] || "#d62728";
       ctx.clearRect(0, 0, canvas.width, canvas.height);
-      var centre = stage.sx(original, frame, 0);
+      var centre = stage.sx(original, position, 0);
       if (overlay.checked) {
         stage.ground(0, canvas.width, centre, canvas.width / 2);
-        stage.figure(original, frame, canvas.width / 2, centre, "rgba(51,51,51,0.85)");
-        if (d) stage.figure(d, frame, canvas.width / 2, centre, colour);
+        stage.figure(original, position, canvas.width / 2, centre, "rgba(51,51,51,0.85)");
+        if (d) stage.figure(d, position, canvas.width / 2, centre, colour);
       } else {
         var half = canvas.width / 2;
         stage.ground(10, half - 10, centre, half / 2);
         stage.ground(half + 10, canvas.width - 10, centre, half + half / 2);
-        stage.figure(original, frame, half / 2, centre, "#333");
-        if (d) stage.figure(d, frame, half + half / 2, centre, colour);
+        stage.figure(original, position, half / 2, centre, "#333");
+        if (d) stage.figure(d, position, half + half / 2, centre, colour);
         ctx.fillStyle = "#6b7280";
         ctx.font = "13px system-ui, sans-serif";
         ctx.fillText("original", 16, 22);
@@ -455,6 +464,8 @@
       drawTimeline(P, timeline, [], "#d62728");
       draw();
     }
+    // For the browser tests: show the poses at a sample position, as playing does.
+    window.MKF_PLAYER = { seek: function (t) { position = Math.max(0, Math.min(N - 1, t)); frame = Math.floor(position); draw(); } };
     root.setAttribute("data-ready", "true");
   }
 })();
