@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "eval/angles.hpp"
 #include "eval/euler_batch.hpp"
@@ -112,6 +113,10 @@ Interpolator::Interpolator(const motion::Clip& clip, Interpolation interpolation
       if (!in_quaternion[c]) angle_free_channels_.push_back(static_cast<int>(c));
     angle_free_.assign(channels, 0);
     for (const int c : angle_free_channels_) angle_free_[static_cast<std::size_t>(c)] = 1;
+    while (leading_quaternions_ < tracks_.size() &&
+           tracks_[leading_quaternions_].kind == RotationTrack::Kind::Quaternion &&
+           tracks_[leading_quaternions_].first == static_cast<int>(4 * leading_quaternions_))
+      ++leading_quaternions_;
     joint_count_ = clip.skeleton.joints.size();
     channel_joint_.assign(channels, 0);
     for (std::size_t j = 0; j < joint_count_; ++j) {
@@ -425,6 +430,24 @@ void Interpolator::frame_of_joints(int t, double* out, const char* joints) const
     frame(t, out);
 }
 
+namespace {
+
+// One quaternion's components as a vector (an AVX2 register, two SSE2 ones in the baseline
+// clone), so that scaling a run of quaternions is one multiply each. The helpers always inline,
+// so a Quad never crosses a call: the ABI note GCC gives for a 32-byte vector in the baseline
+// clone does not apply. (To the end of the file: GCC reports it where the translation unit ends.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+using Quad = double __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline Quad load_quad(const double* p) {
+  Quad v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store_quad(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
+[[gnu::always_inline]] inline Quad splat_quad(double x) { return Quad{x, x, x, x}; }
+
+}  // namespace
+
 MOCAPKF_AVX2_CLONES
 void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles,
                                bool estimates) const {
@@ -489,11 +512,42 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
     }
     return;
   }
-  // Every track: the curves of a run of whole tracks' components in one loop (it vectorises; the
-  // tracks' components lie one after another), then each track of the run.
+  // Quaternions without angles: the leading quaternion tracks straight into `quaternions`, each
+  // step (curves, norms, the chord where a curve passes through zero, inverses, scaling) one loop
+  // over the tracks, which vectorises. The same operations in the same order as finish() per
+  // track, so the same bits.
+  std::size_t done = 0;
+  if (quaternions != nullptr && !with_angles) {
+    done = leading_quaternions_;
+    for (std::size_t k = 0; k < 4 * done; ++k) quaternions[k] = hermite(h, p0[k], m0[k], p1[k], m1[k]);
+    constexpr std::size_t kChunk = 32;
+    std::array<double, kChunk> norm, inverse;
+    for (std::size_t first = 0; first < done; first += kChunk) {
+      const std::size_t count = std::min(kChunk, done - first);
+      double* q = quaternions + 4 * first;
+      for (std::size_t i = 0; i < count; ++i)
+        norm[i] = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] +
+                  q[4 * i + 3] * q[4 * i + 3];
+      int degenerate = 0;
+      for (std::size_t i = 0; i < count; ++i) degenerate |= !(norm[i] > 1e-24);
+      for (std::size_t i = 0; i < count && degenerate != 0; ++i)
+        if (!(norm[i] > 1e-24)) {
+          norm[i] = 0.0;
+          for (std::size_t c = 0; c < 4; ++c) {
+            const std::size_t k = 4 * (first + i) + c;
+            q[4 * i + c] = (1.0 - s) * p0[k] + s * p1[k];
+            norm[i] += q[4 * i + c] * q[4 * i + c];
+          }
+        }
+      for (std::size_t i = 0; i < count; ++i) inverse[i] = 1.0 / std::sqrt(norm[i]);
+      for (std::size_t i = 0; i < count; ++i) store_quad(q + 4 * i, load_quad(q + 4 * i) * splat_quad(inverse[i]));
+    }
+  }
+  // Every other track: the curves of a run of whole tracks' components in one loop (it
+  // vectorises; the tracks' components lie one after another), then each track of the run.
   constexpr std::size_t kRun = 128;
   std::array<double, kRun> curve;
-  for (std::size_t i = 0; i < tracks_.size();) {
+  for (std::size_t i = done; i < tracks_.size();) {
     const auto begin = static_cast<std::size_t>(tracks_[i].first);
     std::size_t next = i;
     while (next < tracks_.size() &&

@@ -146,6 +146,9 @@ class Interpolator {
   std::vector<char> angle_free_;          // per channel: in angle_free_channels_
   std::vector<int> channel_joint_;        // per channel, its joint
   std::size_t joint_count_ = 0;
+  // Cubic: how many tracks from the first are quaternion tracks whose components are 4i … 4i + 3
+  // (all of them: rotation_tracks puts them first), normalised together in cubic_frame.
+  std::size_t leading_quaternions_ = 0;
   // estimate_segment's flags (empty: all joints), their channels, their tracks' components (in
   // rows of rotations()) and their tracks (indices into tracks_).
   std::vector<char> estimate_joints_;

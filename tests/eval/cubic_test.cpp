@@ -476,3 +476,66 @@ TEST(CubicRebuild, EstimatedChainsForQuaternionsGiveTheSameBits) {
   EXPECT_GT(compared, 1000);
   EXPECT_LT(worst, 1e-8);
 }
+
+TEST(CubicRebuild, QuaternionFramesGiveTheTrackByTrackBits) {
+  // frame(t, out, quaternions) normalises the leading quaternion tracks all at once; the chain
+  // rebuild (frame_of_joints, every joint flagged) and frame(t, out, quaternions, true) go track by
+  // track. Every quaternion component, every angle-free channel and every single-axis angle must
+  // agree bit for bit: the checker accepts on the first and measure() reports through both.
+  const motion::Clip cmu = cmu_like_clip(400, 17);
+  // An ASF-like skeleton: quaternion tracks around single-axis ones and a root with positions.
+  motion::ChannelMatrix v(150, 12);
+  for (int t = 0; t < 150; ++t)
+    v.row(t) << 3.0 * std::sin(0.05 * t), 90.0 + t, -2.0 * t, 170.0 * std::sin(0.07 * t), 35.0 * std::cos(0.11 * t),
+        -20.0 + 0.5 * t, 120.0 * std::sin(0.13 * t), 10.0 * std::cos(0.3 * t), 45.0 * std::sin(0.09 * t),
+        -60.0 * std::cos(0.05 * t), 80.0 * std::sin(0.21 * t), 15.0 * std::sin(0.4 * t);
+  const motion::Clip asf =
+      clip({joint("root", -1, {0, 0, 0},
+                  {CK::Xposition, CK::Yposition, CK::Zposition, CK::Zrotation, CK::Yrotation, CK::Xrotation}),
+            joint("elbow", 0, {0, 10, 0}, {CK::Xrotation}),
+            joint("wrist", 1, {0, 8, 0}, {CK::Yrotation, CK::Xrotation, CK::Zrotation}),
+            joint("knee", 0, {0, -9, 0}, {CK::Xrotation, CK::Zrotation}), joint("tip", 2, {0, 4, 0}, {}),
+            joint("toe", 3, {0, -4, 0}, {})},
+           v, 1.0);
+  for (const motion::Clip* c : {&cmu, &asf}) {
+    const std::size_t joints = c->skeleton.joints.size();
+    const std::vector<eval::RotationTrack> tracks = eval::rotation_tracks(c->skeleton, true);
+    eval::Interpolator interpolator(*c, Interpolation::Cubic);
+    const auto width = static_cast<std::size_t>(interpolator.rotations().cols());
+    const auto channels = static_cast<std::size_t>(c->channels());
+    std::vector<double> x(channels), y(channels), z(channels), qx(width), qy(width), qz(width);
+    const std::vector<char> all(joints, 1);
+    const std::vector<int> quaternion_first = interpolator.quaternion_joints(joints);
+    std::vector<char> from_track(channels, 0);  // quaternion channels: only an estimate in x and y
+    for (const eval::RotationTrack& track : tracks)
+      if (track.kind == eval::RotationTrack::Kind::Quaternion)
+        for (const int column : track.columns) from_track[static_cast<std::size_t>(column)] = 1;
+    int compared = 0;
+    for (int a = 0, length = 2; a + length < c->frames(); a += length, length = length % 37 + 3) {
+      interpolator.set_segment(a, a + length);
+      for (int t = a + 1; t < a + length; ++t) {
+        interpolator.frame(t, x.data(), qx.data());
+        interpolator.frame_of_joints(t, y.data(), qy.data(), all.data());
+        interpolator.frame(t, z.data(), qz.data(), true);
+        for (const eval::RotationTrack& track : tracks) {
+          if (track.kind != eval::RotationTrack::Kind::Quaternion) {
+            EXPECT_EQ(x[static_cast<std::size_t>(track.columns[0])], y[static_cast<std::size_t>(track.columns[0])]);
+            continue;
+          }
+          for (int k = track.first; k < track.first + 4; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            EXPECT_EQ(qx[i], qy[i]) << "frame " << t << " component " << k;
+            EXPECT_EQ(qx[i], qz[i]) << "frame " << t << " component " << k;
+            ++compared;
+          }
+        }
+        for (std::size_t i = 0; i < channels; ++i)
+          if (!from_track[i]) {
+            EXPECT_EQ(x[i], z[i]) << "frame " << t << " channel " << i;
+          }
+      }
+    }
+    EXPECT_GT(compared, 4 * c->frames());
+    EXPECT_GE(std::count_if(quaternion_first.begin(), quaternion_first.end(), [](int f) { return f >= 0; }), 2);
+  }
+}
