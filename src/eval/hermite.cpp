@@ -8,12 +8,13 @@ HermiteBasis hermite_basis(double s) {
   return {2.0 * s3 - 3.0 * s2 + 1.0, s3 - 2.0 * s2 + s, -2.0 * s3 + 3.0 * s2, s3 - s2};
 }
 
-void TangentWeights::set_length(int n) {
-  if (n == n_) return;
+void TangentWeights::set_length(int n, bool keep_weights) {
+  if (n == n_ && (kept_ || !keep_weights)) return;
   n_ = n;
+  kept_ = keep_weights;
   const std::size_t interior = n > 1 ? static_cast<std::size_t>(n - 1) : 0;
-  w0_.assign(interior, 0.0);
-  w1_.assign(interior, 0.0);
+  w0_.assign(keep_weights ? interior : 0, 0.0);
+  w1_.assign(keep_weights ? interior : 0, 0.0);
   sum_w0_ = sum_w1_ = sum_ws0_ = sum_ws1_ = 0.0;
   poly0_ = poly1_ = {};
   if (interior == 0) return;  // n = 1: the chord
@@ -45,17 +46,22 @@ void TangentWeights::set_length(int n) {
   for (std::size_t i = 0; i < interior; ++i) {
     const double s = static_cast<double>(i + 1) / n;
     const HermiteBasis h = hermite_basis(s);
+    double w0, w1;
     if (interior == 1) {  // rank 1 (det = 0): the least-norm solution, (h10, h11)·e / (h10² + h11²)
-      w0_[i] = h.h10 / (a + c);
-      w1_[i] = h.h11 / (a + c);
+      w0 = h.h10 / (a + c);
+      w1 = h.h11 / (a + c);
     } else {  // the inverse of the normal matrix times (h10, h11)
-      w0_[i] = (c * h.h10 - b * h.h11) / det;
-      w1_[i] = (a * h.h11 - b * h.h10) / det;
+      w0 = (c * h.h10 - b * h.h11) / det;
+      w1 = (a * h.h11 - b * h.h10) / det;
     }
-    sum_w0_ += w0_[i];
-    sum_w1_ += w1_[i];
-    sum_ws0_ += w0_[i] * s;
-    sum_ws1_ += w1_[i] * s;
+    if (keep_weights) {
+      w0_[i] = w0;
+      w1_[i] = w1;
+    }
+    sum_w0_ += w0;
+    sum_w1_ += w1;
+    sum_ws0_ += w0 * s;
+    sum_ws1_ += w1 * s;
   }
 }
 

@@ -33,7 +33,9 @@ inline double hermite(const HermiteBasis& h, double p0, double m0, double p1, do
 class TangentWeights {
  public:
   // Makes the weights for segments of n ≥ 1 frames (O(n); nothing when n is the current length).
-  void set_length(int n);
+  // `keep_weights` false: only what tangents(), poly0() and poly1() read, w0() and w1() left
+  // empty (the same values: each weight is still computed, just not stored).
+  void set_length(int n, bool keep_weights = true);
   int length() const { return n_; }
   // Interior frame i (1 ≤ i < n) is entry i − 1.
   const double* w0() const { return w0_.data(); }
@@ -52,6 +54,7 @@ class TangentWeights {
 
  private:
   int n_ = 0;
+  bool kept_ = false;  // w0_ and w1_ hold n_'s weights
   std::vector<double> w0_, w1_;
   std::array<double, 3> poly0_{}, poly1_{};
   double sum_w0_ = 0.0, sum_w1_ = 0.0, sum_ws0_ = 0.0, sum_ws1_ = 0.0;

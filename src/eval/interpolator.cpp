@@ -12,6 +12,20 @@ namespace mocapkf::eval {
 
 namespace {
 
+// Four doubles as a vector (an AVX2 register, two SSE2 ones in the baseline clone): one
+// quaternion's components, or one column's four moments, updated in one operation. The helpers always inline,
+// so a Quad never crosses a call: the ABI note GCC gives for a 32-byte vector in the baseline
+// clone does not apply. (To the end of the file: GCC reports it where the translation unit ends.)
+#pragma GCC diagnostic ignored "-Wpsabi"
+using Quad = double __attribute__((vector_size(32)));
+[[gnu::always_inline]] inline Quad load_quad(const double* p) {
+  Quad v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+[[gnu::always_inline]] inline void store_quad(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
+[[gnu::always_inline]] inline Quad splat_quad(double x) { return Quad{x, x, x, x}; }
+
 // The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
 // them (the channels' own curves). Every rotation has a second Euler triple: (t0 + π, π − t1,
 // t2 + π) for Tait-Bryan orders, (t0 + π, −t1, t2 + π) for proper ones. Of the two, in whole
@@ -133,6 +147,13 @@ TangentWeights& Interpolator::weights(int length) {
   return w;
 }
 
+const TangentWeights& Interpolator::estimate_weights(int length) {
+  if (estimate_weight_cache_.empty()) estimate_weight_cache_.resize(kEstimateWeightSlots);
+  TangentWeights& w = estimate_weight_cache_[static_cast<std::size_t>(length) % kEstimateWeightSlots];
+  w.set_length(length, false);
+  return w;
+}
+
 void Interpolator::set_segment(int a, int b) {
   a_ = a;
   b_ = b;
@@ -233,41 +254,29 @@ bool Interpolator::select_estimate_columns(const char* joints, bool for_quaterni
   return true;
 }
 
+MOCAPKF_AVX2_CLONES
 void Interpolator::move_moments(int from, int to, double sign) {
   const std::size_t channels = channel_m0_.size();
-  const std::size_t width = channels + rotation_m0_.size();
-  double* m0 = moments_.data();
-  double* m1 = m0 + width;
-  double* m2 = m1 + width;
-  double* m3 = m2 + width;
+  double* m = moments_.data();
   for (int t = from; t <= to; ++t) {
     const double p = t - estimate_a_;
-    const double w[4] = {sign, sign * p, sign * p * p, sign * p * p * p};
+    const Quad w{sign, sign * p, sign * p * p, sign * p * p * p};
     const double* v = values_->row(t).data();
     for (const int c : estimate_channels_) {
-      m0[c] += w[0] * v[c];
-      m1[c] += w[1] * v[c];
-      m2[c] += w[2] * v[c];
-      m3[c] += w[3] * v[c];
+      double* k = m + 4 * static_cast<std::size_t>(c);
+      store_quad(k, load_quad(k) + w * splat_quad(v[c]));
     }
     const double* r = rotations_->row(t).data();
     for (const int i : estimate_components_) {
-      const std::size_t k = channels + static_cast<std::size_t>(i);
-      m0[k] += w[0] * r[i];
-      m1[k] += w[1] * r[i];
-      m2[k] += w[2] * r[i];
-      m3[k] += w[3] * r[i];
+      double* k = m + 4 * (channels + static_cast<std::size_t>(i));
+      store_quad(k, load_quad(k) + w * splat_quad(r[i]));
     }
   }
 }
 
 void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_quaternions) {
   const std::size_t channels = channel_m0_.size();
-  const std::size_t width = channels + rotation_m0_.size();
-  double* m0 = moments_.data();
-  double* m1 = m0 + width;
-  double* m2 = m1 + width;
-  double* m3 = m2 + width;
+  double* m = moments_.data();
   // Only the columns the caller reads: most of a cubic check's quick rejection is one joint's chain.
   const bool new_columns = select_estimate_columns(joints, for_quaternions);
   // Carried over while that moves fewer frames than summing afresh, and at most 64 times in a
@@ -275,7 +284,10 @@ void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_q
   const bool carry = !new_columns && estimate_a_ >= 0 && estimate_a_ < estimate_b_ &&
                      std::abs(a - estimate_a_) + std::abs(b - estimate_b_) < b - a && estimate_updates_ < 64;
   if (!carry) {
-    std::fill(moments_.begin(), moments_.end(), 0.0);
+    // Only the estimate's columns: no other is read until they are chosen and zeroed here.
+    for (const int c : estimate_channels_) store_quad(m + 4 * static_cast<std::size_t>(c), splat_quad(0.0));
+    for (const int i : estimate_components_)
+      store_quad(m + 4 * (channels + static_cast<std::size_t>(i)), splat_quad(0.0));
     estimate_a_ = a;
     estimate_b_ = a + 1;  // no interior frame
     estimate_updates_ = 0;
@@ -286,10 +298,11 @@ void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_q
     // About the new anchor: t − a = (t − estimate_a_) + d.
     const double d = estimate_a_ - a;
     auto shift = [&](std::size_t k) {
-      const double j0 = m0[k], j1 = m1[k], j2 = m2[k];
-      m3[k] += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
-      m2[k] += 2.0 * d * j1 + d * d * j0;
-      m1[k] += d * j0;
+      double* j = m + 4 * k;
+      const double j0 = j[0], j1 = j[1], j2 = j[2];
+      j[3] += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
+      j[2] += 2.0 * d * j1 + d * d * j0;
+      j[1] += d * j0;
     };
     for (const int c : estimate_channels_) shift(static_cast<std::size_t>(c));
     for (const int i : estimate_components_) shift(channels + static_cast<std::size_t>(i));
@@ -304,12 +317,13 @@ void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_q
   if (b - 1 < old_last) move_moments(std::max(b, old_first), old_last, -1.0);
   a_ = a;
   b_ = b;
-  weights_ = &weights(b - a);
+  weights_ = &estimate_weights(b - a);
   const std::array<double, 3>& p0 = weights_->poly0();
   const std::array<double, 3>& p1 = weights_->poly1();
   auto sums = [&](std::size_t k, double& y0, double& y1) {
-    y0 = p0[0] * m1[k] + p0[1] * m2[k] + p0[2] * m3[k];
-    y1 = p1[0] * m1[k] + p1[1] * m2[k] + p1[2] * m3[k];
+    const double* j = m + 4 * k;
+    y0 = p0[0] * j[1] + p0[1] * j[2] + p0[2] * j[3];
+    y1 = p1[0] * j[1] + p1[1] * j[2] + p1[2] * j[3];
   };
   for (const int c : estimate_channels_)
     sums(static_cast<std::size_t>(c), channel_m0_[static_cast<std::size_t>(c)],
@@ -429,24 +443,6 @@ void Interpolator::frame_of_joints(int t, double* out, const char* joints) const
   else
     frame(t, out);
 }
-
-namespace {
-
-// One quaternion's components as a vector (an AVX2 register, two SSE2 ones in the baseline
-// clone), so that scaling a run of quaternions is one multiply each. The helpers always inline,
-// so a Quad never crosses a call: the ABI note GCC gives for a 32-byte vector in the baseline
-// clone does not apply. (To the end of the file: GCC reports it where the translation unit ends.)
-#pragma GCC diagnostic ignored "-Wpsabi"
-using Quad = double __attribute__((vector_size(32)));
-[[gnu::always_inline]] inline Quad load_quad(const double* p) {
-  Quad v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store_quad(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline Quad splat_quad(double x) { return Quad{x, x, x, x}; }
-
-}  // namespace
 
 MOCAPKF_AVX2_CLONES
 void Interpolator::cubic_frame(int t, double* out, const char* joints, double* quaternions, bool with_angles,

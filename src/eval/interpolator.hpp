@@ -132,7 +132,12 @@ class Interpolator {
   std::vector<double> arc_, arc_sin_;
   // Cubic: the least-squares weights of the current length, the channels' tangents (C each) and
   // the rotation tracks' key components and tangents (R each).
-  TangentWeights& weights(int length);       // the cache's weights for this length, made if not held
+  TangentWeights& weights(int length);  // the cache's weights for this length, made if not held
+  // The same for estimate_segment, which reads only the sums and polynomials: many more lengths
+  // held (its probes range over many), each a few doubles, the slots made on first use.
+  const TangentWeights& estimate_weights(int length);
+  static constexpr std::size_t kEstimateWeightSlots = 1024;
+  std::vector<TangentWeights> estimate_weight_cache_;
   const TangentWeights* weights_ = nullptr;  // the current segment's
   // Weights by length, direct-mapped: budget's checks come back to the same few lengths, and
   // making them is O(length).
@@ -140,7 +145,9 @@ class Interpolator {
   std::vector<double> channel_m0_, channel_m1_;
   std::vector<double> rotation_p0_, rotation_p1_, rotation_m0_, rotation_m1_;
   // estimate_segment: the moments Σ (t − estimate_a_)^j · y_t (j = 0 … 3) of frames
-  // estimate_a_ + 1 … estimate_b_ − 1, per value column then rotation component (4 · (C + R)).
+  // estimate_a_ + 1 … estimate_b_ − 1, per value column then rotation component, a column's four
+  // side by side (column k at 4k … 4k + 3, k ≥ C for component k − C), so each frame moves them
+  // in one vector operation per column.
   std::vector<double> moments_;
   std::vector<int> angle_free_channels_;  // cubic: the channels no quaternion track holds
   std::vector<char> angle_free_;          // per channel: in angle_free_channels_

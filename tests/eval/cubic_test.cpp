@@ -328,6 +328,31 @@ TEST(Hermite, WeightPolynomialsAreTheWeights) {
   }
 }
 
+TEST(Hermite, WeightsNotKeptGiveTheSameTangentsAndPolynomials) {
+  // estimate_segment's cache keeps no weights, only what the tangents and the polynomials read:
+  // those must be the kept weights' bits, and asking for the weights afterwards must make them.
+  for (int n : {1, 2, 3, 7, 40, 333}) {
+    eval::TangentWeights kept, lean;
+    kept.set_length(n);
+    lean.set_length(n, false);
+    EXPECT_EQ(lean.length(), n);
+    EXPECT_EQ(lean.poly0(), kept.poly0()) << n;
+    EXPECT_EQ(lean.poly1(), kept.poly1()) << n;
+    for (const auto& [p0, p1, y0, y1] : {std::array<double, 4>{0.3, -1.7, 2.25, -0.5}, {-12.0, 40.0, 7.0, 3.5}}) {
+      double km0 = 0.0, km1 = 0.0, lm0 = 1.0, lm1 = 1.0;
+      kept.tangents(p0, p1, y0, y1, km0, km1);
+      lean.tangents(p0, p1, y0, y1, lm0, lm1);
+      EXPECT_EQ(lm0, km0) << n;
+      EXPECT_EQ(lm1, km1) << n;
+    }
+    lean.set_length(n);  // now with the weights
+    for (int i = 1; i < n; ++i) {
+      EXPECT_EQ(lean.w0()[i - 1], kept.w0()[i - 1]) << n << " " << i;
+      EXPECT_EQ(lean.w1()[i - 1], kept.w1()[i - 1]) << n << " " << i;
+    }
+  }
+}
+
 TEST(CubicRebuild, EstimatedSegmentsEqualTheFitUpToRounding) {
   // The checker's quick rejection: moments carried from one segment to the next, as budget's
   // gallop, bisection and look-ahead move them, against the fit summed afresh.
