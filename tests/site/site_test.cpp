@@ -452,7 +452,15 @@ TEST_F(SiteFromIndex, ALighterPlayerHoldsExactlyTheChosenStreamsAndTheSameMotion
   const std::string bare_html = site::clip_page_html(page, model, true, "", none);
   EXPECT_EQ(bare_html.find("id=\"method\""), std::string::npos);
   EXPECT_NE(bare_html.find("shows the original motion only"), std::string::npos);
-  // The default player says nothing of the kind.
+  // A site whose player methods this clip does not have (a merged index): no menu, and it says so.
+  site::PlayerOptions absent;
+  absent.methods = std::vector<std::string>{"saliency"};
+  const std::string absent_html = site::clip_page_html(page, model, true, "", absent);
+  EXPECT_EQ(absent_html.find("id=\"method\""), std::string::npos);
+  EXPECT_NE(absent_html.find("carries the rebuilds of saliency, which this clip does not have: it shows the original "
+                             "motion only (<code>--player-methods all</code> carries every method)."),
+            std::string::npos);
+  // The full player says nothing of the kind.
   const std::string default_html = site::clip_page_html(page, model, true, "");
   EXPECT_EQ(default_html.find("player-scope"), std::string::npos);
   EXPECT_NE(default_html.find("id=\"interp\""), std::string::npos);
