@@ -81,6 +81,8 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
     for (int r = 0; r < p.rotations; ++r) slot_column_.push_back(p.rotation_column[static_cast<std::size_t>(r)]);
   }
   slot_quaternion_.assign(slot_column_.size(), 0);
+  for (std::size_t k = 0; k < slot_column_.size(); ++k) every_slot_.push_back(k);
+  angle_slots_ = every_slot_;
 }
 
 ForwardKinematics::ForwardKinematics(const Skeleton& skeleton, const std::vector<int>& quaternion_first,
@@ -94,6 +96,9 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton, const std::vector
     p.quaternion = quaternion_first[j];
     for (int r = 0; r < p.rotations; ++r) slot_quaternion_[static_cast<std::size_t>(slot_of_joint_[j] + r)] = 1;
   }
+  angle_slots_.clear();
+  for (const std::size_t k : every_slot_)
+    if (!slot_quaternion_[k]) angle_slots_.push_back(k);
 }
 
 Eigen::Vector3d ForwardKinematics::joint_position(const double* frame_values, int joint) {
@@ -202,14 +207,13 @@ template <std::size_t B>
   const std::size_t filled = (frames + kQuad - 1) / kQuad * kQuad;
 
   // Every angle of the block at once: one vectorised sincos pass (none for a joint given as a quaternion).
-  for (std::size_t k = 0; k < slot_column_.size(); ++k) {
-    if (quaternions != nullptr && slot_quaternion_[k]) continue;
+  const std::vector<std::size_t>& slots = quaternions != nullptr ? angle_slots_ : every_slot_;
+  for (const std::size_t k : slots) {
     for (std::size_t i = 0; i < frames; ++i)
       ws.angle[k * B + i] = rows[i * columns + static_cast<std::size_t>(slot_column_[k])];
     for (std::size_t i = frames; i < filled; ++i) ws.angle[k * B + i] = 0.0;
   }
-  for (std::size_t k = 0; k < slot_column_.size(); ++k) {
-    if (quaternions != nullptr && slot_quaternion_[k]) continue;
+  for (const std::size_t k : slots) {
     for (std::size_t i = 0; i < filled; ++i) {
       const std::size_t u = k * B + i;
       sincos_degrees(ws.angle[u], ws.sin[u], ws.cos[u]);

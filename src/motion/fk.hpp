@@ -92,14 +92,16 @@ class ForwardKinematics {
   const Skeleton* skeleton_;
   std::size_t channels_;  // values per frame
   std::vector<JointPlan> plan_;
-  std::vector<Eigen::Matrix3d> global_;  // workspace of frame(): world rotation of each joint
-  std::vector<int> chain_;               // workspace of joint_position(): the joint and its ancestors
-  std::vector<int> slot_of_joint_;       // first rotation slot of each joint
-  std::vector<int> slot_column_;         // channel column of each rotation slot
-  std::vector<char> slot_quaternion_;    // per rotation slot: its joint's rotation may come as a quaternion
-  std::size_t quaternion_width_ = 0;     // values per row of quaternions
-  BlockWorkspace clip_workspace_;        // kBlock frames wide, sized on first use
-  BlockWorkspace lanes_workspace_;       // kLanes frames wide
+  std::vector<Eigen::Matrix3d> global_;   // workspace of frame(): world rotation of each joint
+  std::vector<int> chain_;                // workspace of joint_position(): the joint and its ancestors
+  std::vector<int> slot_of_joint_;        // first rotation slot of each joint
+  std::vector<int> slot_column_;          // channel column of each rotation slot
+  std::vector<char> slot_quaternion_;     // per rotation slot: its joint's rotation may come as a quaternion
+  std::vector<std::size_t> every_slot_;   // 0 … slots − 1: the angles FK from angles reads
+  std::vector<std::size_t> angle_slots_;  // the slots not given as quaternions: the angles FK with quaternions reads
+  std::size_t quaternion_width_ = 0;      // values per row of quaternions
+  BlockWorkspace clip_workspace_;         // kBlock frames wide, sized on first use
+  BlockWorkspace lanes_workspace_;        // kLanes frames wide
 };
 
 ClipPositions forward_kinematics(const Clip& clip);

@@ -463,6 +463,10 @@ TEST(ForwardKinematicsClip, QuaternionJointsGiveTheAnglesPositionsAndLanesTheirB
   ClipPositions from_scrambled;
   fk.clip(scrambled, quaternions, from_scrambled);
   EXPECT_EQ(from_scrambled, from_quaternions);
+  // Without quaternion rows the same object reads every angle again: the angles' bits.
+  ClipPositions angles_again;
+  fk.clip(values, angles_again);
+  EXPECT_EQ(angles_again, from_angles);
 
   const int lanes = ForwardKinematics::kLanes;
   const auto channels = static_cast<std::size_t>(s.channel_count());
