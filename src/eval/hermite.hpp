@@ -45,9 +45,11 @@ class TangentWeights {
   const std::array<double, 3>& poly0() const { return poly0_; }
   const std::array<double, 3>& poly1() const { return poly1_; }
   // The fitted tangents from the key values and the interior frames' weighted sums
-  // y0 = Σ w0[i]·y_i, y1 = Σ w1[i]·y_i.
-  void tangents(double p0, double p1, double y0, double y1, double& m0, double& m1) const {
-    const double c = p1 - p0;
+  // y0 = Σ w0[i]·y_i, y1 = Σ w1[i]·y_i. T: double, or a vector of doubles (GCC's vector
+  // extension), each element as a double alone.
+  template <class T>
+  void tangents(T p0, T p1, T y0, T y1, T& m0, T& m1) const {
+    const T c = p1 - p0;
     m0 = c + (y0 - p0 * sum_w0_ - c * sum_ws0_);
     m1 = c + (y1 - p0 * sum_w1_ - c * sum_ws1_);
   }

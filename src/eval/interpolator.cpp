@@ -218,6 +218,17 @@ void Interpolator::finish_cubic_segment(bool estimated) {
     double dot = 0.0;
     for (int i = 0; i < track.size(); ++i) dot += ra[track.first + i] * rb[track.first + i];
     const double sign = dot < 0.0 ? -1.0 : 1.0;
+    if (track.kind == RotationTrack::Kind::Quaternion) {  // the same per component, as vectors
+      const auto k = static_cast<std::size_t>(track.first);
+      const Quad p0 = load_quad(ra + k), p1 = sign * load_quad(rb + k);
+      Quad m0, m1;
+      weights_->tangents(p0, p1, load_quad(rotation_m0_.data() + k), load_quad(rotation_m1_.data() + k), m0, m1);
+      store_quad(rotation_p0_.data() + k, p0);
+      store_quad(rotation_p1_.data() + k, p1);
+      store_quad(rotation_m0_.data() + k, m0);
+      store_quad(rotation_m1_.data() + k, m1);
+      continue;
+    }
     for (int i = 0; i < track.size(); ++i) {
       const auto k = static_cast<std::size_t>(track.first + i);
       rotation_p0_[k] = ra[k];

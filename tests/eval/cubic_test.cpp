@@ -564,3 +564,40 @@ TEST(CubicRebuild, QuaternionFramesGiveTheTrackByTrackBits) {
     EXPECT_GE(std::count_if(quaternion_first.begin(), quaternion_first.end(), [](int f) { return f >= 0; }), 2);
   }
 }
+
+TEST(CubicRebuild, RotationTangentsAreTheScalarFitOfEachComponent) {
+  // The fit takes a quaternion track's four components as one vector: each must be the scalar
+  // least-squares fit of that component alone, to the bit, and the second key on the first's side.
+  const motion::Clip c = cmu_like_clip(300, 23);
+  eval::Interpolator interpolator(c, Interpolation::Cubic);
+  const motion::ChannelMatrix& r = interpolator.rotations();
+  const std::vector<eval::RotationTrack>& tracks = interpolator.tracks();
+  int compared = 0;
+  for (const auto& [a, b] : std::vector<std::pair<int, int>>{{0, 1}, {3, 5}, {10, 47}, {47, 299}, {100, 180}}) {
+    interpolator.set_segment(a, b);
+    const eval::Interpolator::CubicSegment segment = interpolator.cubic_segment();
+    eval::TangentWeights w;
+    w.set_length(b - a);
+    for (const eval::RotationTrack& track : tracks) {
+      double dot = 0.0;
+      for (int i = 0; i < track.size(); ++i) dot += r(a, track.first + i) * r(b, track.first + i);
+      for (int k = track.first; k < track.first + track.size(); ++k) {
+        double y0 = 0.0, y1 = 0.0;
+        for (int t = a + 1; t < b; ++t) {
+          y0 += w.w0()[t - a - 1] * r(t, k);
+          y1 += w.w1()[t - a - 1] * r(t, k);
+        }
+        const double p1 = (dot < 0.0 ? -1.0 : 1.0) * r(b, k);
+        double m0 = 0.0, m1 = 0.0;
+        w.tangents(r(a, k), p1, y0, y1, m0, m1);
+        const auto i = static_cast<std::size_t>(k);
+        EXPECT_EQ(segment.rotation_p0[i], r(a, k));
+        EXPECT_EQ(segment.rotation_p1[i], p1);
+        EXPECT_EQ(segment.rotation_m0[i], m0) << a << "-" << b << " component " << k;
+        EXPECT_EQ(segment.rotation_m1[i], m1) << a << "-" << b << " component " << k;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 400);
+}
