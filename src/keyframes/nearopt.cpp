@@ -22,13 +22,13 @@
 #include "eval/interpolator.hpp"
 #include "keyframes/frame_sets.hpp"
 #include "keyframes/hermite_cost.hpp"
+#include "motion/target_clones.hpp"
 
 namespace mocapkf::keyframes::nearopt {
 
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
-using Row = Eigen::Map<const Eigen::ArrayXd>;
 
 // The grid 0, s, 2s, …, T − 1 (the last step may be shorter) and its segment costs for segments
 // of at most `window` grid steps, computed once: O(M · window) costs.
@@ -154,6 +154,58 @@ std::vector<int> lagrangian_dp(const Cost& cost, const Grid& g, int k) {
     best.erase(best.begin() + static_cast<std::ptrdiff_t>(drop));
   }
   return best;
+}
+
+// One segment's rows of the prefix sums, and the scalars of its closed form (SegmentCosts).
+struct SegmentRows {
+  const double* xa;      // x(a, ·)
+  const double* xb;      // x(b, ·)
+  const double* sum_a;   // Σ_{s ≤ a} x(s, ·)
+  const double* sum_b;   // Σ_{s < b} x(s, ·)
+  const double* tsum_a;  // Σ_{s ≤ a} s · x(s, ·)
+  const double* tsum_b;  // Σ_{s < b} s · x(s, ·)
+  double a;
+  double inverse_length;  // 1 / (b − a)
+  double n;               // inner frames
+  double tau1;            // Σ τ over them
+  double tau2;            // Σ τ²
+};
+
+// Channel c's share of a segment's cost less its Σ x_t² (SegmentCosts::operator()).
+inline double cross_term(const SegmentRows& r, int c) {
+  const double s0 = r.sum_b[c] - r.sum_a[c];
+  const double s1 = (r.tsum_b[c] - r.tsum_a[c]) - r.a * s0;
+  const double beta = (r.xb[c] - r.xa[c]) * r.inverse_length;
+  return r.xa[c] * (r.n * r.xa[c] - 2.0 * s0 + (2.0 * r.tau1) * beta) + beta * (r.tau2 * beta - 2.0 * s1);
+}
+
+// Σ_c cross_term in one fixed order whatever the vector width, so the AVX2 and baseline clones
+// give the same bits: four interleaved partial sums (channel c into sum c mod 4, the first four
+// starting them), then (sum 0 + sum 2) and (sum 1 + sum 3), each taking one more channel when
+// two are left over, added together, then a last odd channel. (The order of the two-wide sum
+// the costs were computed with before, so the keys stay the same bits.)
+MOCAPKF_AVX2_CLONES
+double cross_terms(const SegmentRows& r, int channels) {
+  if (channels < 2) return channels == 1 ? cross_term(r, 0) : 0.0;
+  double total = 0.0;
+  if (channels >= 4) {
+    double lane[4];
+    for (int l = 0; l < 4; ++l) lane[l] = cross_term(r, l);
+    const int whole = channels / 4 * 4;
+    for (int c = 4; c < whole; c += 4)
+      for (int l = 0; l < 4; ++l) lane[l] += cross_term(r, c + l);
+    double even = lane[0] + lane[2];
+    double odd = lane[1] + lane[3];
+    if (channels - whole >= 2) {
+      even += cross_term(r, whole);
+      odd += cross_term(r, whole + 1);
+    }
+    total = even + odd;
+  } else {
+    total = cross_term(r, 0) + cross_term(r, 1);
+  }
+  if (channels % 2 == 1) total += cross_term(r, channels - 1);
+  return total;
 }
 
 template <class Cost>
@@ -307,21 +359,20 @@ SegmentCosts::SegmentCosts(const motion::ChannelMatrix& values, const std::vecto
 double SegmentCosts::operator()(int a, int b) const {
   const int inside = b - a - 1;
   if (inside <= 0) return 0.0;
-  // With τ = t − a, d = x(b) − x(a) and β = d / (b − a), per channel
-  // Σ (x_t − x_a − β τ)² = Σ x_t² − 2 x_a Σ x_t − 2 β Σ τ x_t + n x_a² + 2 x_a β Σ τ + β² Σ τ².
-  const Eigen::Index channels = x_.cols();
   const double n = inside;
-  const double tau1 = n * (n + 1.0) / 2.0;
-  const double tau2 = n * (n + 1.0) * (2.0 * n + 1.0) / 6.0;
-  const Row xa(x_.row(a).data(), channels);
-  const Row xb(x_.row(b).data(), channels);
-  const auto s0 = Row(sum_x_.row(b).data(), channels) - Row(sum_x_.row(a + 1).data(), channels);
-  const auto s1 =
-      (Row(sum_tx_.row(b).data(), channels) - Row(sum_tx_.row(a + 1).data(), channels)) - static_cast<double>(a) * s0;
-  const auto beta = (xb - xa) * (1.0 / (b - a));
-  const double cross = (xa * (n * xa - 2.0 * s0 + (2.0 * tau1) * beta) + beta * (tau2 * beta - 2.0 * s1)).sum();
   const double squares = sum_xx_[static_cast<std::size_t>(b)] - sum_xx_[static_cast<std::size_t>(a) + 1];
-  return std::max(0.0, squares + cross);
+  const SegmentRows rows{x_.row(a).data(),
+                         x_.row(b).data(),
+                         sum_x_.row(a + 1).data(),
+                         sum_x_.row(b).data(),
+                         sum_tx_.row(a + 1).data(),
+                         sum_tx_.row(b).data(),
+                         static_cast<double>(a),
+                         1.0 / (b - a),
+                         n,
+                         n * (n + 1.0) / 2.0,
+                         n * (n + 1.0) * (2.0 * n + 1.0) / 6.0};
+  return std::max(0.0, squares + cross_terms(rows, static_cast<int>(x_.cols())));
 }
 
 double total_cost(const SegmentCosts& cost, const std::vector<int>& keys) { return sum_of_segments(cost, keys); }
