@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
+#include <string>
 
 #include "eval/angles.hpp"
 #include "eval/euler_batch.hpp"
@@ -404,7 +406,14 @@ void Interpolator::frame_with_estimates(int t, double* out, double* quaternions)
 }
 
 void Interpolator::set_euler_angles(const motion::ChannelMatrix& quaternions, motion::ChannelMatrix& out) const {
-  const auto rows = static_cast<std::size_t>(out.rows());
+  if (quaternions.rows() != out.rows() || quaternions.cols() != rotations_->cols() || out.cols() != values_->cols())
+    throw std::invalid_argument("set_euler_angles: " + std::to_string(quaternions.rows()) + " × " +
+                                std::to_string(quaternions.cols()) + " quaternion values for " +
+                                std::to_string(out.rows()) + " × " + std::to_string(out.cols()) + " values");
+  set_euler_angles(quaternions.data(), out.data(), static_cast<std::size_t>(out.rows()));
+}
+
+void Interpolator::set_euler_angles(const double* quaternions, double* out, std::size_t rows) const {
   if (interpolation_ != Interpolation::Cubic || rows == 0) return;
   // One track at a time: its rows' components and estimates gathered into runs, converted, and
   // the angles scattered back.
@@ -413,24 +422,24 @@ void Interpolator::set_euler_angles(const motion::ChannelMatrix& quaternions, mo
   double* radians = q + 4 * rows;        // 3 runs
   double* degrees = radians + 3 * rows;  // 3 runs: estimates in, angles out
   double* scratch = degrees + 3 * rows;  // 2 runs
-  const auto q_stride = static_cast<std::size_t>(quaternions.cols());
-  const auto out_stride = static_cast<std::size_t>(out.cols());
+  const auto q_stride = static_cast<std::size_t>(rotations_->cols());
+  const auto out_stride = static_cast<std::size_t>(values_->cols());
   for (const RotationTrack& track : tracks_) {
     if (track.kind != RotationTrack::Kind::Quaternion) continue;
-    const double* from = quaternions.data() + track.first;
+    const double* from = quaternions + track.first;
     for (std::size_t t = 0; t < rows; ++t, from += q_stride)
       for (std::size_t i = 0; i < 4; ++i) q[i * rows + t] = from[i];
     const std::array<std::size_t, 3> columns{static_cast<std::size_t>(track.columns[0]),
                                              static_cast<std::size_t>(track.columns[1]),
                                              static_cast<std::size_t>(track.columns[2])};
-    const double* row = out.data();
+    const double* row = out;
     for (std::size_t t = 0; t < rows; ++t, row += out_stride)
       for (std::size_t i = 0; i < 3; ++i) degrees[i * rows + t] = row[columns[i]];
     quaternions_to_euler_fast(track.order, rows, q, q + rows, q + 2 * rows, q + 3 * rows, radians, radians + rows,
                               radians + 2 * rows, scratch);
     nearest_euler_triples(track.order.axes[0] == track.order.axes[2], rows, radians, radians + rows, radians + 2 * rows,
                           degrees, degrees + rows, degrees + 2 * rows);
-    double* to = out.data();
+    double* to = out;
     for (std::size_t t = 0; t < rows; ++t, to += out_stride)
       for (std::size_t i = 0; i < 3; ++i) to[columns[i]] = degrees[i * rows + t];
   }

@@ -68,6 +68,9 @@ class Interpolator {
   // angles into the rows of `out`, picked by the estimates those hold: frame_with_estimates then
   // this give frame(t, out)'s values bit for bit, in loops over the rows that vectorise.
   void set_euler_angles(const motion::ChannelMatrix& quaternions, motion::ChannelMatrix& out) const;
+  // The same for `rows` rows from `quaternions` (rows of rotations()'s width) into `out` (rows of
+  // C values), each row on its own: a clip's rows may go in blocks, to the same bits.
+  void set_euler_angles(const double* quaternions, double* out, std::size_t rows) const;
   // The same values as frame() for the channels of the joints with joints[j] != 0 (the others
   // are left unfinished): cubic rebuilds a rotation track only for its joint, the dearest part of
   // a frame, so a check of one joint's chain pays for that chain alone.

@@ -1,5 +1,7 @@
 #include "eval/reconstruct.hpp"
 
+#include <algorithm>
+
 #include "eval/interpolator.hpp"
 #include "eval/keys.hpp"
 
@@ -50,23 +52,38 @@ motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<in
     for (const int key : keys) quaternions->row(key) = interpolator.rotations().row(key);
   }
   if (interpolation == Interpolation::Cubic) {
-    // Every frame's curves and quaternions, then all their Euler angles at once (the same values
-    // as frame(t, out) one by one, in loops that vectorise); the keys' rows are converted too
-    // and then set back to the stored values.
-    motion::ChannelMatrix own;
-    motion::ChannelMatrix& rotations = quaternions != nullptr ? *quaternions : own;
-    if (quaternions == nullptr) {
-      rotations.resize(unwrapped.rows(), interpolator.rotations().cols());
-      for (const int key : keys) rotations.row(key) = interpolator.rotations().row(key);
+    // Every frame's curves and quaternions, then their Euler angles a block of frames at once
+    // (the same values as frame(t, out) one by one, in loops that vectorise); the keys' rows are
+    // converted too and then set back to the stored values. Only a caller that keeps the
+    // quaternions holds every frame's; otherwise a block's are made, converted and reused.
+    const Eigen::Index frames = unwrapped.rows();
+    const Eigen::Index width = interpolator.rotations().cols();
+    constexpr Eigen::Index kBlock = 256;
+    motion::ChannelMatrix block;
+    if (quaternions == nullptr) block.resize(std::min(kBlock, frames), width);
+    Eigen::Index first = 0;   // the block's first frame
+    std::size_t segment = 0;  // keys[segment] ≤ t ≤ keys[segment + 1]
+    bool segment_set = false;
+    for (Eigen::Index t = 0; t < frames; ++t) {
+      double* q = quaternions != nullptr ? quaternions->row(t).data() : block.row(t - first).data();
+      while (segment + 1 < keys.size() && keys[segment + 1] < t) {
+        ++segment;
+        segment_set = false;
+      }
+      if (t == keys[segment] || segment + 1 == keys.size() || t == keys[segment + 1]) {
+        const double* stored = interpolator.rotations().row(t).data();
+        std::copy(stored, stored + width, q);
+      } else {
+        if (!segment_set) interpolator.set_segment(keys[segment], keys[segment + 1]);
+        segment_set = true;
+        interpolator.frame_with_estimates(static_cast<int>(t), out.row(t).data(), q);
+      }
+      if (quaternions == nullptr && (t + 1 - first == kBlock || t + 1 == frames)) {
+        interpolator.set_euler_angles(block.data(), out.row(first).data(), static_cast<std::size_t>(t + 1 - first));
+        first = t + 1;
+      }
     }
-    for (std::size_t i = 1; i < keys.size(); ++i) {
-      const int a = keys[i - 1];
-      const int b = keys[i];
-      if (b - a < 2) continue;
-      interpolator.set_segment(a, b);
-      for (int t = a + 1; t < b; ++t) interpolator.frame_with_estimates(t, out.row(t).data(), rotations.row(t).data());
-    }
-    interpolator.set_euler_angles(rotations, out);
+    if (quaternions != nullptr) interpolator.set_euler_angles(*quaternions, out);
     for (const int key : keys) out.row(key) = unwrapped.row(key);
     return out;
   }

@@ -601,3 +601,28 @@ TEST(CubicRebuild, RotationTangentsAreTheScalarFitOfEachComponent) {
   }
   EXPECT_GT(compared, 400);
 }
+
+TEST(CubicRebuild, BlocksOfFramesGiveTheFrameByFrameBits) {
+  // reconstruct() converts a block of frames' quaternions to angles at a time unless the caller
+  // keeps them all: both, and frame(t, out) one frame at a time, must agree to the bit, with
+  // segments across the blocks' edges, a one-frame segment and a long one.
+  const motion::Clip c = cmu_like_clip(700, 29);
+  const std::vector<int> keys{0, 1, 40, 250, 258, 259, 511, 513, 699};
+  motion::ChannelMatrix q;
+  const motion::ChannelMatrix blocked = eval::reconstruct(c, keys, Interpolation::Cubic);
+  const motion::ChannelMatrix whole = eval::reconstruct(c, keys, Interpolation::Cubic, nullptr, &q);
+  EXPECT_EQ(blocked, whole);
+  eval::Interpolator interpolator(c, Interpolation::Cubic);
+  std::vector<double> row(static_cast<std::size_t>(c.channels()));
+  for (std::size_t k = 1; k < keys.size(); ++k) {
+    interpolator.set_segment(keys[k - 1], keys[k]);
+    for (int t = keys[k - 1] + 1; t < keys[k]; ++t) {
+      interpolator.frame(t, row.data());
+      for (Eigen::Index col = 0; col < c.values.cols(); ++col)
+        ASSERT_EQ(blocked(t, col), row[static_cast<std::size_t>(col)]) << "frame " << t << " channel " << col;
+    }
+  }
+  // A clip of one frame: its one key.
+  const motion::Clip one = cmu_like_clip(1, 2);
+  EXPECT_EQ(eval::reconstruct(one, {0}, Interpolation::Cubic), eval::KeyValues(one, Interpolation::Cubic).values);
+}
