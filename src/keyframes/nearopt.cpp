@@ -156,6 +156,27 @@ std::vector<int> lagrangian_dp(const Cost& cost, const Grid& g, int k) {
   return best;
 }
 
+// Per channel, the running sum, least and greatest value with one more row added.
+MOCAPKF_AVX2_CLONES
+void add_to_range(const double* row, Eigen::Index channels, double* __restrict sum, double* __restrict lo,
+                  double* __restrict hi) {
+  for (Eigen::Index c = 0; c < channels; ++c) {
+    sum[c] += row[c];
+    lo[c] = std::min(lo[c], row[c]);
+    hi[c] = std::max(hi[c], row[c]);
+  }
+}
+
+// The next rows of the prefix sums of x and t · x, from the previous ones and row t of x.
+MOCAPKF_AVX2_CLONES
+void add_prefix_row(const double* x, Eigen::Index channels, double time, const double* sum, const double* time_sum,
+                    double* __restrict next_sum, double* __restrict next_time_sum) {
+  for (Eigen::Index c = 0; c < channels; ++c) {
+    next_sum[c] = sum[c] + x[c];
+    next_time_sum[c] = time_sum[c] + time * x[c];
+  }
+}
+
 // One segment's rows of the prefix sums, and the scalars of its closed form (SegmentCosts).
 struct SegmentRows {
   const double* xa;      // x(a, ·)
@@ -215,8 +236,18 @@ double sum_of_segments(const Cost& cost, const std::vector<int>& keys) {
   return total;
 }
 
+// The segment costs one band pass computed, kept for the next: between passes most keys stay
+// where they were, so most pairs of positions come again. Segment i (key i − 1 to key i) keeps
+// the positions each end could take and the cost of every pair; NaN for a pair never computed
+// (a cost is never NaN).
+struct BandMemo {
+  int choices = 0;
+  std::vector<int> left, right;  // [i · choices + q]: positions of key i − 1 / key i (−1: none)
+  std::vector<double> costs;     // [(i · choices + j) · choices + q]: cost(left q, right j)
+};
+
 template <class Cost>
-bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int stride) {
+bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int stride, BandMemo* memo = nullptr) {
   const int count = static_cast<int>(keys.size());
   const int frames = cost.frames();
   if (count < 3 || stride < 1 || radius < stride) return false;
@@ -236,6 +267,35 @@ bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int strid
     }
   position[static_cast<std::size_t>(count - 1) * width + steps] = keys.back();
 
+  // This pass's costs, [(i · choices + j) · choices + q], NaN until computed; taken from the
+  // previous pass's where both positions come again.
+  constexpr double kUnknown = std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> table(static_cast<std::size_t>(count) * width * width, kUnknown);
+  const bool reuse = memo && memo->choices > 0 && memo->left.size() == static_cast<std::size_t>(count) * memo->choices;
+  for (int i = 1; reuse && i < count; ++i) {
+    const auto old_width = static_cast<std::size_t>(memo->choices);
+    const int* old_left = memo->left.data() + static_cast<std::size_t>(i) * old_width;
+    const int* old_right = memo->right.data() + static_cast<std::size_t>(i) * old_width;
+    const std::size_t here = static_cast<std::size_t>(i) * width;
+    for (int j = 0; j < choices; ++j) {
+      const int p = position[here + j];
+      const int* oj = p < 0 ? old_right + old_width : std::find(old_right, old_right + old_width, p);
+      if (oj == old_right + old_width) continue;
+      for (int q = 0; q < choices; ++q) {
+        const int pq = position[here - width + q];
+        const int* oq = pq < 0 ? old_left + old_width : std::find(old_left, old_left + old_width, pq);
+        if (oq == old_left + old_width) continue;
+        table[(here + j) * width + q] =
+            memo->costs[((static_cast<std::size_t>(i) * old_width + (oj - old_right)) * old_width) + (oq - old_left)];
+      }
+    }
+  }
+  auto segment = [&](int i, int j, int q, int from, int to) {
+    double& c = table[(static_cast<std::size_t>(i) * width + j) * width + q];
+    if (std::isnan(c)) c = cost(from, to);
+    return c;
+  };
+
   for (int i = 1; i < count; ++i) {
     const std::size_t here = static_cast<std::size_t>(i) * width;
     const std::size_t before = here - width;
@@ -248,7 +308,7 @@ bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int strid
         const int pq = position[before + q];
         const double fq = f[before + q];
         if (pq < 0 || pq >= p || !(fq < kInf)) continue;
-        const double v = fq + cost(pq, p);
+        const double v = fq + segment(i, j, q, pq, p);
         if (v < best) {
           best = v;
           from = q;
@@ -258,9 +318,23 @@ bool refine_band(const Cost& cost, std::vector<int>& keys, int radius, int strid
       parent[here + j] = from;
     }
   }
+  // The current set's cost, segment by segment: each is its pair of current positions.
+  double current = 0.0;
+  for (int i = 1; i < count; ++i)
+    current += segment(i, steps, steps, keys[static_cast<std::size_t>(i) - 1], keys[static_cast<std::size_t>(i)]);
+  if (memo) {
+    memo->choices = choices;
+    memo->left.assign(static_cast<std::size_t>(count) * width, -1);
+    memo->right.assign(memo->left.size(), -1);
+    for (int i = 1; i < count; ++i)
+      for (int j = 0; j < choices; ++j) {
+        memo->left[static_cast<std::size_t>(i) * width + j] = position[static_cast<std::size_t>(i - 1) * width + j];
+        memo->right[static_cast<std::size_t>(i) * width + j] = position[static_cast<std::size_t>(i) * width + j];
+      }
+    memo->costs.swap(table);
+  }
   const std::size_t last = static_cast<std::size_t>(count - 1) * width + steps;
   // Accept only a real gain, so rounding cannot make keys wander back and forth.
-  const double current = sum_of_segments(cost, keys);
   if (!(f[last] < current - 1e-12 * std::max(1.0, current))) return false;
   int j = steps;
   for (int i = count - 1; i >= 1; --i) {
@@ -285,8 +359,9 @@ std::vector<int> select_keys(const Cost& cost, int k) {
   // penalised one does the same job in O(M · window) per penalty tried.
   const bool layered = static_cast<double>(k) * grid.points * grid.window <= 200.0 * frames;
   std::vector<int> keys = layered ? layered_dp(grid, k) : lagrangian_dp(cost, grid, k);
-  for (int g = stride / 2; g >= 1; g /= 2) refine_band(cost, keys, 2 * g, g);
-  for (int sweep = 0; sweep < 4 && refine_band(cost, keys, 2, 1); ++sweep) {
+  BandMemo memo;
+  for (int g = stride / 2; g >= 1; g /= 2) refine_band(cost, keys, 2 * g, g, &memo);
+  for (int sweep = 0; sweep < 4 && refine_band(cost, keys, 2, 1, &memo); ++sweep) {
   }
   return keys;
 }
@@ -311,13 +386,7 @@ SegmentCosts::SegmentCosts(const motion::ChannelMatrix& values, const std::vecto
   std::vector<double> lo(values.row(0).begin(), values.row(0).end()), hi = lo,
                                                                       mean(static_cast<std::size_t>(channels), 0.0);
   for (Eigen::Index t = 0; t < frames; ++t)
-    for (Eigen::Index c = 0; c < channels; ++c) {
-      const auto i = static_cast<std::size_t>(c);
-      const double v = values(t, c);
-      mean[i] += v;
-      lo[i] = std::min(lo[i], v);
-      hi[i] = std::max(hi[i], v);
-    }
+    add_to_range(values.row(t).data(), channels, mean.data(), lo.data(), hi.data());
   std::vector<Eigen::Index> kept;
   std::vector<double> scale;
   for (Eigen::Index c = 0; c < channels; ++c) {
@@ -342,16 +411,14 @@ SegmentCosts::SegmentCosts(const motion::ChannelMatrix& values, const std::vecto
     const double* s1 = sum_tx_.row(t).data();
     double* n0 = sum_x_.row(t + 1).data();
     double* n1 = sum_tx_.row(t + 1).data();
-    const double time = static_cast<double>(t);
-    double squares = 0.0;
+    double squares = 0.0;  // in channel order, one sum
     for (Eigen::Index c = 0; c < used; ++c) {
       const auto i = static_cast<std::size_t>(c);
       const double v = (in[kept[i]] - mean[i]) * scale[i];
       x[c] = v;
-      n0[c] = s0[c] + v;
-      n1[c] = s1[c] + time * v;
       squares += v * v;
     }
+    add_prefix_row(x, used, static_cast<double>(t), s0, s1, n0, n1);
     sum_xx_[static_cast<std::size_t>(t) + 1] = sum_xx_[static_cast<std::size_t>(t)] + squares;
   }
 }
