@@ -8,25 +8,21 @@
 
 #include "eval/angles.hpp"
 #include "eval/euler_batch.hpp"
+#include "motion/quad.hpp"
 #include "motion/target_clones.hpp"
 
 namespace mocapkf::eval {
 
 namespace {
 
-// Four doubles as a vector (an AVX2 register, two SSE2 ones in the baseline clone): one
-// quaternion's components, or one column's four moments, updated in one operation. The helpers always inline,
-// so a Quad never crosses a call: the ABI note GCC gives for a 32-byte vector in the baseline
-// clone does not apply. (To the end of the file: GCC reports it where the translation unit ends.)
+// Quads (motion/quad.hpp) hold one quaternion's components, or one column's four moments,
+// updated in one operation. GCC reports its ABI note for a 32-byte vector in the baseline clone
+// where the translation unit ends; it does not apply, since a Quad never crosses a call.
 #pragma GCC diagnostic ignored "-Wpsabi"
-using Quad = double __attribute__((vector_size(32)));
-[[gnu::always_inline]] inline Quad load_quad(const double* p) {
-  Quad v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store_quad(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline Quad splat_quad(double x) { return Quad{x, x, x, x}; }
+using motion::load_quad;
+using motion::Quad;
+using motion::splat_quad;
+using motion::store_quad;
 
 // The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
 // them (the channels' own curves). Every rotation has a second Euler triple: (t0 + π, π − t1,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "motion/fast_trig.hpp"
+#include "motion/quad.hpp"
 #include "motion/target_clones.hpp"
 
 namespace mocapkf::motion {
@@ -170,41 +171,22 @@ void ForwardKinematics::BlockWorkspace::resize(std::size_t joints, std::size_t s
   cos.resize(slots * width);
 }
 
-namespace {
-
-// The helpers below always inline, so a Quad never crosses a call: the ABI note GCC gives for a
-// 32-byte vector in the baseline clone does not apply. (To the end of the file: GCC reports it
-// where the translation unit ends.)
+// The block kernel below is written on Quads (motion/quad.hpp), so 4-wide lanes() and 64-wide
+// clip() agree to the bit. GCC reports its ABI note for a 32-byte vector in the baseline clone
+// where the translation unit ends; it does not apply, since a Quad never crosses a call.
 #pragma GCC diagnostic ignored "-Wpsabi"
-
-// Four frames' worth of one component: an AVX2 register (two SSE2 registers in the baseline
-// clone). The block kernel is written on these so that every lane goes through the same
-// instructions whatever the block width: 4-wide lanes() and 64-wide clip() agree to the bit, and
-// the compiler no longer turns a 4-frame loop into scalar code.
-using Quad = double __attribute__((vector_size(32)));
-constexpr std::size_t kQuad = 4;
-
-[[gnu::always_inline]] inline Quad load(const double* p) {
-  Quad v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-[[gnu::always_inline]] inline void store(double* p, const Quad& v) { std::memcpy(p, &v, sizeof v); }
-[[gnu::always_inline]] inline Quad splat(double x) { return Quad{x, x, x, x}; }
-
-}  // namespace
 
 template <std::size_t B>
 [[gnu::always_inline]] inline void ForwardKinematics::block(const double* rows, std::size_t columns,
                                                             const double* quaternions, int n, BlockWorkspace& ws,
                                                             double* out) {
-  static_assert(B % kQuad == 0, "a block is whole quads of frames");
+  static_assert(B % kQuadLanes == 0, "a block is whole quads of frames");
   // Rotation element (row a, column b) of joint j for block frame i: rotation[(j·9 + 3b + a)·B + i].
   double* const rotation = ws.rotation.data();
   double* const position = ws.position.data();
   // Frames n … filled − 1 pad the last quad: angle 0 and the offsets, computed and ignored.
   const std::size_t frames = static_cast<std::size_t>(n);
-  const std::size_t filled = (frames + kQuad - 1) / kQuad * kQuad;
+  const std::size_t filled = (frames + kQuadLanes - 1) / kQuadLanes * kQuadLanes;
 
   // Every angle of the block at once: one vectorised sincos pass (none for a joint given as a quaternion).
   const std::vector<std::size_t>& slots = quaternions != nullptr ? angle_slots_ : every_slot_;
@@ -235,32 +217,35 @@ template <std::size_t B>
     if (p.parent < 0) {
       for (std::size_t a = 0; a < 3; ++a)
 #pragma GCC unroll 4
-        for (std::size_t i = 0; i < filled; i += kQuad) store(x + a * B + i, load(&translation[a][i]));
+        for (std::size_t i = 0; i < filled; i += kQuadLanes) store_quad(x + a * B + i, load_quad(&translation[a][i]));
       for (std::size_t e = 0; e < 9; ++e) {
         const double value = p.has_axis ? p.axis(static_cast<Eigen::Index>(e % 3), static_cast<Eigen::Index>(e / 3))
                                         : (e % 4 == 0 ? 1.0 : 0.0);
 #pragma GCC unroll 4
-        for (std::size_t i = 0; i < filled; i += kQuad) store(g + e * B + i, splat(value));
+        for (std::size_t i = 0; i < filled; i += kQuadLanes) store_quad(g + e * B + i, splat_quad(value));
       }
     } else {
       const double* pg = rotation + static_cast<std::size_t>(p.parent) * 9 * B;
       const double* px = position + static_cast<std::size_t>(p.parent) * 3 * B;
       for (std::size_t a = 0; a < 3; ++a)
 #pragma GCC unroll 4
-        for (std::size_t i = 0; i < filled; i += kQuad)
-          store(x + a * B + i, load(px + a * B + i) + load(pg + a * B + i) * load(&translation[0][i]) +
-                                   load(pg + (3 + a) * B + i) * load(&translation[1][i]) +
-                                   load(pg + (6 + a) * B + i) * load(&translation[2][i]));
+        for (std::size_t i = 0; i < filled; i += kQuadLanes)
+          store_quad(x + a * B + i, load_quad(px + a * B + i) +
+                                        load_quad(pg + a * B + i) * load_quad(&translation[0][i]) +
+                                        load_quad(pg + (3 + a) * B + i) * load_quad(&translation[1][i]) +
+                                        load_quad(pg + (6 + a) * B + i) * load_quad(&translation[2][i]));
       if (p.leaf) continue;  // end sites and other leaves: only their position matters
       if (p.has_axis) {      // g = parent · C
         for (std::size_t b = 0; b < 3; ++b)
           for (std::size_t a = 0; a < 3; ++a) {
             const auto column = static_cast<Eigen::Index>(b);
-            const Quad c0 = splat(p.axis(0, column)), c1 = splat(p.axis(1, column)), c2 = splat(p.axis(2, column));
+            const Quad c0 = splat_quad(p.axis(0, column)), c1 = splat_quad(p.axis(1, column)),
+                       c2 = splat_quad(p.axis(2, column));
 #pragma GCC unroll 4
-            for (std::size_t i = 0; i < filled; i += kQuad)
-              store(g + (3 * b + a) * B + i,
-                    load(pg + a * B + i) * c0 + load(pg + (3 + a) * B + i) * c1 + load(pg + (6 + a) * B + i) * c2);
+            for (std::size_t i = 0; i < filled; i += kQuadLanes)
+              store_quad(g + (3 * b + a) * B + i, load_quad(pg + a * B + i) * c0 +
+                                                      load_quad(pg + (3 + a) * B + i) * c1 +
+                                                      load_quad(pg + (6 + a) * B + i) * c2);
           }
       }
     }
@@ -280,18 +265,18 @@ template <std::size_t B>
         q[3][i] = 1.0;
       }
 #pragma GCC unroll 4
-      for (std::size_t i = 0; i < filled; i += kQuad) {
-        const Quad x = load(&q[0][i]), y = load(&q[1][i]), z = load(&q[2][i]), w = load(&q[3][i]);
-        const Quad one = splat(1.0), two = splat(2.0);
+      for (std::size_t i = 0; i < filled; i += kQuadLanes) {
+        const Quad x = load_quad(&q[0][i]), y = load_quad(&q[1][i]), z = load_quad(&q[2][i]), w = load_quad(&q[3][i]);
+        const Quad one = splat_quad(1.0), two = splat_quad(2.0);
         // M(row, column), column-major as the workspace stores rotations.
         const Quad m[9] = {one - two * (y * y + z * z), two * (x * y + z * w),       two * (x * z - y * w),
                            two * (x * y - z * w),       one - two * (x * x + z * z), two * (y * z + x * w),
                            two * (x * z + y * w),       two * (y * z - x * w),       one - two * (x * x + y * y)};
         Quad f[9];
-        for (std::size_t e = 0; e < 9; ++e) f[e] = load(source + e * B + i);
+        for (std::size_t e = 0; e < 9; ++e) f[e] = load_quad(source + e * B + i);
         for (std::size_t b = 0; b < 3; ++b)
           for (std::size_t a = 0; a < 3; ++a)
-            store(g + (3 * b + a) * B + i, f[a] * m[3 * b] + f[3 + a] * m[3 * b + 1] + f[6 + a] * m[3 * b + 2]);
+            store_quad(g + (3 * b + a) * B + i, f[a] * m[3 * b] + f[3 + a] * m[3 * b + 1] + f[6 + a] * m[3 * b + 2]);
       }
     } else if (source != g && p.rotations == 0) {
       std::copy(source, source + 9 * B, g);
@@ -306,7 +291,7 @@ template <std::size_t B>
       const double* from = r == 0 ? source : g;
       if (r == 0 && from != g) {
         const std::size_t kept = 3 * static_cast<std::size_t>(axis) * B;
-        for (std::size_t e = 0; e < 3 * B; e += kQuad) store(g + kept + e, load(from + kept + e));
+        for (std::size_t e = 0; e < 3 * B; e += kQuadLanes) store_quad(g + kept + e, load_quad(from + kept + e));
       }
       for (std::size_t a = 0; a < 3; ++a) {
         const double* fi = from + (3 * ci + a) * B;
@@ -314,22 +299,23 @@ template <std::size_t B>
         double* gi = g + (3 * ci + a) * B;
         double* gj = g + (3 * cj + a) * B;
 #pragma GCC unroll 4
-        for (std::size_t i = 0; i < filled; i += kQuad) {
-          const Quad vi = load(fi + i), vj = load(fj + i), ci4 = load(c + i), si4 = load(s + i);
-          store(gi + i, ci4 * vi + si4 * vj);
-          store(gj + i, ci4 * vj - si4 * vi);
+        for (std::size_t i = 0; i < filled; i += kQuadLanes) {
+          const Quad vi = load_quad(fi + i), vj = load_quad(fj + i), ci4 = load_quad(c + i), si4 = load_quad(s + i);
+          store_quad(gi + i, ci4 * vi + si4 * vj);
+          store_quad(gj + i, ci4 * vj - si4 * vi);
         }
       }
     }
     if (p.has_axis) {  // g ← g · Cᵀ
 #pragma GCC unroll 4
-      for (std::size_t i = 0; i < filled; i += kQuad) {
+      for (std::size_t i = 0; i < filled; i += kQuadLanes) {
         Quad m[9];
-        for (std::size_t e = 0; e < 9; ++e) m[e] = load(g + e * B + i);
+        for (std::size_t e = 0; e < 9; ++e) m[e] = load_quad(g + e * B + i);
         for (std::size_t b = 0; b < 3; ++b) {
           const auto row = static_cast<Eigen::Index>(b);
-          const Quad c0 = splat(p.axis(row, 0)), c1 = splat(p.axis(row, 1)), c2 = splat(p.axis(row, 2));
-          for (std::size_t a = 0; a < 3; ++a) store(g + (3 * b + a) * B + i, m[a] * c0 + m[3 + a] * c1 + m[6 + a] * c2);
+          const Quad c0 = splat_quad(p.axis(row, 0)), c1 = splat_quad(p.axis(row, 1)), c2 = splat_quad(p.axis(row, 2));
+          for (std::size_t a = 0; a < 3; ++a)
+            store_quad(g + (3 * b + a) * B + i, m[a] * c0 + m[3 + a] * c1 + m[6 + a] * c2);
         }
       }
     }
