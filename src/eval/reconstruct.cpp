@@ -47,10 +47,7 @@ motion::ChannelMatrix reconstruct(const motion::Clip& clip, const std::vector<in
   const motion::ChannelMatrix& unwrapped = interpolator.unwrapped();
   motion::ChannelMatrix out(unwrapped.rows(), unwrapped.cols());
   for (const int key : keys) out.row(key) = unwrapped.row(key);
-  if (quaternions != nullptr) {
-    quaternions->resize(unwrapped.rows(), interpolator.rotations().cols());
-    for (const int key : keys) quaternions->row(key) = interpolator.rotations().row(key);
-  }
+  if (quaternions != nullptr) quaternions->resize(unwrapped.rows(), interpolator.rotations().cols());
   if (interpolation == Interpolation::Cubic) {
     // Every frame's curves and quaternions, then their Euler angles a block of frames at once
     // (the same values as frame(t, out) one by one, in loops that vectorise); the keys' rows are

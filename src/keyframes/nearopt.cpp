@@ -192,7 +192,9 @@ struct SegmentRows {
   double tau2;            // Σ τ²
 };
 
-// Channel c's share of a segment's cost less its Σ x_t² (SegmentCosts::operator()).
+// Channel c's share of a segment's cost less its Σ x_t² (SegmentCosts::operator()). With
+// τ = t − a and β = (x_b − x_a) / (b − a), Σ (x_t − x_a − β τ)² over the inner frames is
+// Σ x_t² − 2 x_a Σ x_t − 2 β Σ τ x_t + n x_a² + 2 x_a β Σ τ + β² Σ τ².
 inline double cross_term(const SegmentRows& r, int c) {
   const double s0 = r.sum_b[c] - r.sum_a[c];
   const double s1 = (r.tsum_b[c] - r.tsum_a[c]) - r.a * s0;
