@@ -15,8 +15,9 @@ add_library(mocapkf_core STATIC ${MOCAPKF_CORE_SOURCES})
 # Its selects on floating-point values vectorise only when the compiler may evaluate both arms
 # (no value changes: traps are never enabled).
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/euler_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
-# Its square roots vectorise only without errno (no value changes: every argument is positive).
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/interpolator.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# Their square roots vectorise only without errno (no value changes: every argument is positive).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/eval/interpolator.cpp ${CMAKE_CURRENT_SOURCE_DIR}/eval/position_error.cpp
+                            PROPERTIES COMPILE_OPTIONS -fno-math-errno)
 mocapkf_embed(mocapkf_core role_table ${CMAKE_CURRENT_SOURCE_DIR}/features/roles.tsv)
 # The labelling tables (see src/labels/data/README.md).
 mocapkf_embed(mocapkf_core cmu_index ${CMAKE_CURRENT_SOURCE_DIR}/labels/data/cmu-mocap-index.tsv)
