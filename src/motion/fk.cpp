@@ -256,17 +256,17 @@ template <std::size_t B>
     if (quaternions != nullptr && p.quaternion >= 0) {
       // g ← source · M(q), M the rotation matrix of the unit quaternion (x, y, z, w); padding
       // frames take the identity.
-      double q[4][B];
-      for (std::size_t i = 0; i < frames; ++i)
-        for (std::size_t k = 0; k < 4; ++k)
-          q[k][i] = quaternions[i * quaternion_width_ + static_cast<std::size_t>(p.quaternion) + k];
-      for (std::size_t i = frames; i < filled; ++i) {
-        q[0][i] = q[1][i] = q[2][i] = 0.0;
-        q[3][i] = 1.0;
-      }
+      // Each frame's (x, y, z, w) is one quad; four frames' transposed give a quad per component.
+      const double* const first = quaternions + static_cast<std::size_t>(p.quaternion);
+      const Quad identity{0.0, 0.0, 0.0, 1.0};
+      auto frame_quaternion = [&](std::size_t i) {
+        return i < frames ? load_quad(first + i * quaternion_width_) : identity;
+      };
 #pragma GCC unroll 4
       for (std::size_t i = 0; i < filled; i += kQuadLanes) {
-        const Quad x = load_quad(&q[0][i]), y = load_quad(&q[1][i]), z = load_quad(&q[2][i]), w = load_quad(&q[3][i]);
+        Quad x, y, z, w;
+        transpose_quads(frame_quaternion(i), frame_quaternion(i + 1), frame_quaternion(i + 2), frame_quaternion(i + 3),
+                        x, y, z, w);
         const Quad one = splat_quad(1.0), two = splat_quad(2.0);
         // M(row, column), column-major as the workspace stores rotations.
         const Quad m[9] = {one - two * (y * y + z * z), two * (x * y + z * w),       two * (x * z - y * w),
@@ -320,11 +320,24 @@ template <std::size_t B>
       }
     }
   }
+  // The positions (3J rows of B frames) transposed into `out` (a row of 3J per frame), in 4 × 4
+  // tiles, then the last rows of fewer than 4 one by one.
   const std::size_t out_columns = 3 * plan_.size();
-  for (std::size_t i = 0; i < frames; ++i) {
-    double* row = out + i * out_columns;
-    for (std::size_t j = 0; j < plan_.size(); ++j)
-      for (std::size_t a = 0; a < 3; ++a) row[3 * j + a] = position[(j * 3 + a) * B + i];
+  const std::size_t tiled = out_columns / 4 * 4;
+  for (std::size_t i = 0; i < frames; i += kQuadLanes) {
+    const std::size_t lanes = std::min(kQuadLanes, frames - i);
+    for (std::size_t e = 0; e < tiled; e += 4) {
+      Quad o0, o1, o2, o3;
+      transpose_quads(load_quad(position + e * B + i), load_quad(position + (e + 1) * B + i),
+                      load_quad(position + (e + 2) * B + i), load_quad(position + (e + 3) * B + i), o0, o1, o2, o3);
+      double* row = out + i * out_columns + e;
+      store_quad(row, o0);
+      if (lanes > 1) store_quad(row + out_columns, o1);
+      if (lanes > 2) store_quad(row + 2 * out_columns, o2);
+      if (lanes > 3) store_quad(row + 3 * out_columns, o3);
+    }
+    for (std::size_t k = 0; k < lanes; ++k)
+      for (std::size_t e = tiled; e < out_columns; ++e) out[(i + k) * out_columns + e] = position[e * B + i + k];
   }
 }
 
