@@ -60,8 +60,10 @@ bool SegmentChecker::feasible(int a, int b) {
     if (in_unit(d) > tolerance_ + (cubic ? 1e-6 : 1e-9) * (1.0 + tolerance_)) return false;
     if (cubic) interpolator_.set_segment(a, b);
   }
-  // Checking order: the frame that broke the last check, frames spread evenly over the segment
-  // (an interpolation error peaks away from the keys), then the rest in time order.
+  // Checking order: the frame that broke the last check, then the segment's middle, its quarters,
+  // eighths and so on down to every frame (an interpolation error peaks away from the keys, and
+  // a frame next to a checked one seldom breaks where it did not): a rejected check stops sooner
+  // than in time order.
   frames_.clear();
   auto queue = [&](int t) {
     if (t <= a || t >= b || queued_[static_cast<std::size_t>(t)]) return;
@@ -70,9 +72,8 @@ bool SegmentChecker::feasible(int a, int b) {
   };
   queue(last_failure_);
   const int length = b - a;
-  if (length - 1 > kLanes)
-    for (int k = 1; k < kLanes && static_cast<int>(frames_.size()) < kLanes; ++k)
-      queue(a + static_cast<int>((static_cast<long long>(k) * length) / kLanes));
+  for (long long parts = 2; parts < 2LL * length; parts *= 2)
+    for (long long k = 1; k < parts; k += 2) queue(a + static_cast<int>((k * length) / parts));
   for (int t = a + 1; t < b; ++t) queue(t);
   for (const int t : frames_) queued_[static_cast<std::size_t>(t)] = 0;
   for (std::size_t from = 0; from < frames_.size(); from += kLanes)

@@ -19,8 +19,8 @@ class SegmentChecker {
   SegmentChecker(const SelectionInput& input, eval::Interpolation interpolation, double tolerance,
                  eval::SegmentErrors* record_into = nullptr);
 
-  // Stops at the first block of frames with one over the tolerance; the first block holds the
-  // frame that broke the last check and frames spread over the segment, the likeliest to break.
+  // Stops at the first block of frames with one over the tolerance; the frame that broke the last
+  // check comes first, then frames spread ever more finely over the segment, the likeliest to break.
   bool feasible(int a, int b);
   long long frames_checked() const { return frames_checked_; }
 
