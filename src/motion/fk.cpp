@@ -71,6 +71,7 @@ ForwardKinematics::ForwardKinematics(const Skeleton& skeleton)
       p.rotation_axis[static_cast<std::size_t>(p.rotations)] = axis_of(joint.channels[index]);
       ++p.rotations;
     }
+    p.translates = p.position_column[0] >= 0 || p.position_column[1] >= 0 || p.position_column[2] >= 0;
     p.has_axis = has_bone_axis(joint);
     p.axis = joint.axis.toRotationMatrix();
   }
@@ -207,13 +208,15 @@ template <std::size_t B>
     const JointPlan& p = plan_[j];
     double* g = rotation + j * 9 * B;
     double* x = position + j * 3 * B;
-    for (int a = 0; a < 3; ++a) {
-      const int column = p.position_column[static_cast<std::size_t>(a)];
-      std::size_t i = 0;
-      if (column >= 0)
-        for (; i < frames; ++i) translation[a][i] = rows[i * columns + static_cast<std::size_t>(column)];
-      for (; i < filled; ++i) translation[a][i] = p.offset[a];
-    }
+    // A joint without position channels (most) is moved by its offset alone: splatted below.
+    if (p.translates || p.parent < 0)
+      for (int a = 0; a < 3; ++a) {
+        const int column = p.position_column[static_cast<std::size_t>(a)];
+        std::size_t i = 0;
+        if (column >= 0)
+          for (; i < frames; ++i) translation[a][i] = rows[i * columns + static_cast<std::size_t>(column)];
+        for (; i < filled; ++i) translation[a][i] = p.offset[a];
+      }
     if (p.parent < 0) {
       for (std::size_t a = 0; a < 3; ++a)
 #pragma GCC unroll 4
@@ -227,13 +230,22 @@ template <std::size_t B>
     } else {
       const double* pg = rotation + static_cast<std::size_t>(p.parent) * 9 * B;
       const double* px = position + static_cast<std::size_t>(p.parent) * 3 * B;
-      for (std::size_t a = 0; a < 3; ++a)
+      if (p.translates) {
+        for (std::size_t a = 0; a < 3; ++a)
 #pragma GCC unroll 4
-        for (std::size_t i = 0; i < filled; i += kQuadLanes)
-          store_quad(x + a * B + i, load_quad(px + a * B + i) +
-                                        load_quad(pg + a * B + i) * load_quad(&translation[0][i]) +
-                                        load_quad(pg + (3 + a) * B + i) * load_quad(&translation[1][i]) +
-                                        load_quad(pg + (6 + a) * B + i) * load_quad(&translation[2][i]));
+          for (std::size_t i = 0; i < filled; i += kQuadLanes)
+            store_quad(x + a * B + i, load_quad(px + a * B + i) +
+                                          load_quad(pg + a * B + i) * load_quad(&translation[0][i]) +
+                                          load_quad(pg + (3 + a) * B + i) * load_quad(&translation[1][i]) +
+                                          load_quad(pg + (6 + a) * B + i) * load_quad(&translation[2][i]));
+      } else {  // the same sum with the offset in every lane
+        const Quad o0 = splat_quad(p.offset[0]), o1 = splat_quad(p.offset[1]), o2 = splat_quad(p.offset[2]);
+        for (std::size_t a = 0; a < 3; ++a)
+#pragma GCC unroll 4
+          for (std::size_t i = 0; i < filled; i += kQuadLanes)
+            store_quad(x + a * B + i, load_quad(px + a * B + i) + load_quad(pg + a * B + i) * o0 +
+                                          load_quad(pg + (3 + a) * B + i) * o1 + load_quad(pg + (6 + a) * B + i) * o2);
+      }
       if (p.leaf) continue;  // end sites and other leaves: only their position matters
       if (p.has_axis) {      // g = parent · C
         for (std::size_t b = 0; b < 3; ++b)

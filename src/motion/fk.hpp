@@ -61,6 +61,7 @@ class ForwardKinematics {
     int parent = -1;
     Eigen::Vector3d offset = Eigen::Vector3d::Zero();
     std::array<int, 3> position_column{-1, -1, -1};  // per axis; -1 keeps the offset
+    bool translates = false;                         // some position_column ≥ 0
     int rotations = 0;
     std::array<int, 3> rotation_column{};  // in composition order
     std::array<Axis, 3> rotation_axis{};
