@@ -260,6 +260,17 @@ bool Interpolator::select_estimate_columns(const char* joints, bool for_quaterni
       estimate_tracks_.push_back(static_cast<int>(i));
       for (int k = 0; k < tracks_[i].size(); ++k) estimate_components_.push_back(tracks_[i].first + k);
     }
+  // The same columns as runs of consecutive ones, which move_moments walks without an index each.
+  auto runs = [](const std::vector<int>& columns, std::vector<ColumnRun>& out) {
+    out.clear();
+    for (const int c : columns)
+      if (!out.empty() && out.back().first + out.back().count == c)
+        ++out.back().count;
+      else
+        out.push_back({c, 1});
+  };
+  runs(estimate_channels_, estimate_channel_runs_);
+  runs(estimate_components_, estimate_component_runs_);
   return true;
 }
 
@@ -270,16 +281,16 @@ void Interpolator::move_moments(int from, int to, double sign) {
   for (int t = from; t <= to; ++t) {
     const double p = t - estimate_a_;
     const Quad w{sign, sign * p, sign * p * p, sign * p * p * p};
-    const double* v = values_->row(t).data();
-    for (const int c : estimate_channels_) {
-      double* k = m + 4 * static_cast<std::size_t>(c);
-      store_quad(k, load_quad(k) + w * splat_quad(v[c]));
-    }
-    const double* r = rotations_->row(t).data();
-    for (const int i : estimate_components_) {
-      double* k = m + 4 * (channels + static_cast<std::size_t>(i));
-      store_quad(k, load_quad(k) + w * splat_quad(r[i]));
-    }
+    // Column c's four moments (at 4c) += w · its value, run by run.
+    auto move = [&](const std::vector<ColumnRun>& runs, const double* values, std::size_t offset) {
+      for (const ColumnRun& run : runs) {
+        const double* x = values + run.first;
+        double* k = m + 4 * (offset + static_cast<std::size_t>(run.first));
+        for (int n = 0; n < run.count; ++n, k += 4) store_quad(k, load_quad(k) + w * splat_quad(x[n]));
+      }
+    };
+    move(estimate_channel_runs_, values_->row(t).data(), 0);
+    move(estimate_component_runs_, rotations_->row(t).data(), channels);
   }
 }
 

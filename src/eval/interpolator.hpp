@@ -163,9 +163,14 @@ class Interpolator {
   // rows of rotations()) and their tracks (indices into tracks_).
   std::vector<char> estimate_joints_;
   std::vector<int> estimate_channels_, estimate_components_, estimate_tracks_;
-  bool estimate_all_ = false;              // estimate_joints_ meant every joint
-  bool estimate_for_quaternions_ = false;  // and no channel a quaternion track holds
-  bool estimate_selected_ = false;         // the columns above were chosen at least once
+  struct ColumnRun {
+    int first;  // a channel, or a component in a row of rotations()
+    int count;  // consecutive ones from it
+  };
+  std::vector<ColumnRun> estimate_channel_runs_, estimate_component_runs_;  // the two lists above, as runs
+  bool estimate_all_ = false;                                               // estimate_joints_ meant every joint
+  bool estimate_for_quaternions_ = false;                                   // and no channel a quaternion track holds
+  bool estimate_selected_ = false;  // the columns above were chosen at least once
   int estimate_a_ = -1;
   int estimate_b_ = -1;
   int estimate_updates_ = 0;  // since the moments were last summed afresh
