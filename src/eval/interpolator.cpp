@@ -23,6 +23,7 @@ using motion::load_quad;
 using motion::Quad;
 using motion::splat_quad;
 using motion::store_quad;
+using motion::transpose_quads;
 
 // The Euler angles of `q` (unit) into the track's columns of `out`, which hold an estimate of
 // them (the channels' own curves). Every rotation has a second Euler triple: (t0 + π, π − t1,
@@ -294,6 +295,7 @@ void Interpolator::move_moments(int from, int to, double sign) {
   }
 }
 
+MOCAPKF_AVX2_CLONES
 void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_quaternions) {
   const std::size_t channels = channel_m0_.size();
   double* m = moments_.data();
@@ -314,18 +316,37 @@ void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_q
   } else {
     ++estimate_updates_;
   }
+  // Four consecutive columns' moments (16 values from 4k) transposed are one quad per power
+  // across the columns: the per-column formulas below then run on the four at once, each lane
+  // through the same operations as one column alone, and the quads are transposed back.
   if (a != estimate_a_) {
     // About the new anchor: t − a = (t − estimate_a_) + d.
     const double d = estimate_a_ - a;
-    auto shift = [&](std::size_t k) {
-      double* j = m + 4 * k;
-      const double j0 = j[0], j1 = j[1], j2 = j[2];
-      j[3] += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
-      j[2] += 2.0 * d * j1 + d * d * j0;
-      j[1] += d * j0;
+    auto shift = [&](auto& j0, auto& j1, auto& j2, auto& j3) {
+      j3 += 3.0 * d * j2 + 3.0 * d * d * j1 + d * d * d * j0;
+      j2 += 2.0 * d * j1 + d * d * j0;
+      j1 += d * j0;
     };
-    for (const int c : estimate_channels_) shift(static_cast<std::size_t>(c));
-    for (const int i : estimate_components_) shift(channels + static_cast<std::size_t>(i));
+    auto shift_runs = [&](const std::vector<ColumnRun>& runs, std::size_t offset) {
+      for (const ColumnRun& run : runs) {
+        double* j = m + 4 * (offset + static_cast<std::size_t>(run.first));
+        int n = 0;
+        for (; n + 4 <= run.count; n += 4, j += 16) {
+          Quad j0, j1, j2, j3;
+          transpose_quads(load_quad(j), load_quad(j + 4), load_quad(j + 8), load_quad(j + 12), j0, j1, j2, j3);
+          shift(j0, j1, j2, j3);
+          Quad c0, c1, c2, c3;
+          transpose_quads(j0, j1, j2, j3, c0, c1, c2, c3);
+          store_quad(j, c0);
+          store_quad(j + 4, c1);
+          store_quad(j + 8, c2);
+          store_quad(j + 12, c3);
+        }
+        for (; n < run.count; ++n, j += 4) shift(j[0], j[1], j[2], j[3]);
+      }
+    };
+    shift_runs(estimate_channel_runs_, 0);
+    shift_runs(estimate_component_runs_, channels);
   }
   const int old_first = estimate_a_ + 1, old_last = estimate_b_ - 1;
   estimate_a_ = a;
@@ -340,17 +361,28 @@ void Interpolator::estimate_segment(int a, int b, const char* joints, bool for_q
   weights_ = &estimate_weights(b - a);
   const std::array<double, 3>& p0 = weights_->poly0();
   const std::array<double, 3>& p1 = weights_->poly1();
-  auto sums = [&](std::size_t k, double& y0, double& y1) {
-    const double* j = m + 4 * k;
-    y0 = p0[0] * j[1] + p0[1] * j[2] + p0[2] * j[3];
-    y1 = p1[0] * j[1] + p1[1] * j[2] + p1[2] * j[3];
+  auto sums = [&](const auto& j1, const auto& j2, const auto& j3, auto& y0, auto& y1) {
+    y0 = p0[0] * j1 + p0[1] * j2 + p0[2] * j3;
+    y1 = p1[0] * j1 + p1[1] * j2 + p1[2] * j3;
   };
-  for (const int c : estimate_channels_)
-    sums(static_cast<std::size_t>(c), channel_m0_[static_cast<std::size_t>(c)],
-         channel_m1_[static_cast<std::size_t>(c)]);
-  for (const int i : estimate_components_)
-    sums(channels + static_cast<std::size_t>(i), rotation_m0_[static_cast<std::size_t>(i)],
-         rotation_m1_[static_cast<std::size_t>(i)]);
+  auto sum_runs = [&](const std::vector<ColumnRun>& runs, std::size_t offset, double* m0, double* m1) {
+    for (const ColumnRun& run : runs) {
+      const auto first = static_cast<std::size_t>(run.first);
+      const double* j = m + 4 * (offset + first);
+      int n = 0;
+      for (; n + 4 <= run.count; n += 4, j += 16) {
+        Quad j0, j1, j2, j3, y0, y1;
+        transpose_quads(load_quad(j), load_quad(j + 4), load_quad(j + 8), load_quad(j + 12), j0, j1, j2, j3);
+        sums(j1, j2, j3, y0, y1);
+        store_quad(m0 + first + static_cast<std::size_t>(n), y0);
+        store_quad(m1 + first + static_cast<std::size_t>(n), y1);
+      }
+      for (; n < run.count; ++n, j += 4)
+        sums(j[1], j[2], j[3], m0[first + static_cast<std::size_t>(n)], m1[first + static_cast<std::size_t>(n)]);
+    }
+  };
+  sum_runs(estimate_channel_runs_, 0, channel_m0_.data(), channel_m1_.data());
+  sum_runs(estimate_component_runs_, channels, rotation_m0_.data(), rotation_m1_.data());
   finish_cubic_segment(true);
 }
 
