@@ -580,7 +580,16 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
     for (std::size_t first = 0; first < done; first += kChunk) {
       const std::size_t count = std::min(kChunk, done - first);
       double* q = quaternions + 4 * first;
-      for (std::size_t i = 0; i < count; ++i)
+      // Squared norms four tracks at a time: their quads transposed to one per component, then
+      // ((x² + y²) + z²) + w² in each lane, as one track alone; the last few one by one.
+      std::size_t i = 0;
+      for (; i + 4 <= count; i += 4) {
+        Quad x, y, z, w;
+        transpose_quads(load_quad(q + 4 * i), load_quad(q + 4 * i + 4), load_quad(q + 4 * i + 8),
+                        load_quad(q + 4 * i + 12), x, y, z, w);
+        store_quad(norm.data() + i, x * x + y * y + z * z + w * w);
+      }
+      for (; i < count; ++i)
         norm[i] = q[4 * i] * q[4 * i] + q[4 * i + 1] * q[4 * i + 1] + q[4 * i + 2] * q[4 * i + 2] +
                   q[4 * i + 3] * q[4 * i + 3];
       int degenerate = 0;
