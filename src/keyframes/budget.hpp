@@ -13,12 +13,13 @@ inline constexpr double kDefaultBudget = 1.0;
 
 struct Budget {
   // Revision 2: the reach steps over up to two infeasible lengths (budget.cpp); 3: answers of few
-  // keys repaired by a bounded shortest path (budget_repair.hpp). Cubic by default (its
+  // keys repaired by a bounded shortest path (budget_repair.hpp); 4: the reach found by a walk
+  // down from the first infeasible length, a shorter look-ahead. Cubic by default (its
   // interpolation is in the params key on its own).
   static constexpr MethodInfo info{
       "budget",   "the fewest key frames keeping every joint within --budget (greedy reach; cubic)",
       KUse::None, Role::Ours,
-      3,          eval::Interpolation::Cubic};
+      4,          eval::Interpolation::Cubic};
   struct Settings {
     std::optional<double> budget =
         kDefaultBudget;  // max joint-position error: cm when the unit is known, else % of height

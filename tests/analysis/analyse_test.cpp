@@ -163,7 +163,7 @@ TEST(ParamsKey, StaysByteIdenticalForTheDefaultsAndForChangedCurveOptions) {
   analysis::AnalysisOptions options;
   EXPECT_EQ(analysis::params_key(options),
             R"({"interp":"linear","k":null,"keep_tpose":false,"lowess_min_span":5,"lowess_span_fraction":0.05,)"
-            R"("methods":["amplitude","uniform","nearopt","budget"],"revisions":{"budget":3},)"
+            R"("methods":["amplitude","uniform","nearopt","budget"],"revisions":{"budget":4},)"
             R"("settings":{"amplitude":{"k":null,"min_gap_s":0.05,"s":1.0,"tau":0.5},)"
             R"("budget":{"budget":1.0,"interp":"cubic"},"nearopt":{"k":null,"position_cost":false},)"
             R"("uniform":{"k":null}}})");

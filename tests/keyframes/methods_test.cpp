@@ -131,7 +131,7 @@ TEST(ParamsKey, ChangesWithEveryFieldOfEveryMethod) {
 
 TEST(ParamsKey, HoldsTheRevisionOfEveryChangedMethod) {
   // A method at revision 1 adds nothing (keys written before revisions existed stay valid);
-  // budget is at revision 3 (its repair), so an index from before re-analyses budget's clips.
+  // budget is at revision 4 (its walk-down search), so an index from before re-analyses budget's clips.
   analysis::AnalysisOptions a;
   a.methods = {"amplitude", "uniform"};
   EXPECT_EQ(nlohmann::json::parse(analysis::params_key(a)).count("revisions"), 0u);
@@ -139,7 +139,7 @@ TEST(ParamsKey, HoldsTheRevisionOfEveryChangedMethod) {
   const nlohmann::json key = nlohmann::json::parse(analysis::params_key(a));
   ASSERT_EQ(key.count("revisions"), 1u);
   EXPECT_EQ(key["revisions"], (nlohmann::json{{"budget", Budget::info.revision}}));
-  EXPECT_EQ(Budget::info.revision, 3);
+  EXPECT_EQ(Budget::info.revision, 4);
 }
 
 TEST(ParamsKey, HoldsTheSettingsOfTheMethodsThatDecide) {
