@@ -556,8 +556,22 @@ void Interpolator::cubic_frame(int t, double* out, const char* joints, double* q
     set_euler(track, rotation, out);
   };
   if (joints != nullptr) {
+    // A quaternion track wanted as a quaternion (the checker's quick rejection): its curve as one
+    // quad, then finish()'s norm, inverse and scaling, the same operations.
+    const bool as_quaternions = quaternions != nullptr && !with_angles && !estimates;
+    const Quad h00 = splat_quad(h.h00), h10 = splat_quad(h.h10), h01 = splat_quad(h.h01), h11 = splat_quad(h.h11);
     for (const RotationTrack& track : tracks_) {
       if (joints[track.joint] == 0) continue;
+      if (as_quaternions && track.kind == RotationTrack::Kind::Quaternion) {
+        const auto k = static_cast<std::size_t>(track.first);
+        const Quad c =
+            h00 * load_quad(p0 + k) + h10 * load_quad(m0 + k) + h01 * load_quad(p1 + k) + h11 * load_quad(m1 + k);
+        const double norm = c[0] * c[0] + c[1] * c[1] + c[2] * c[2] + c[3] * c[3];
+        if (norm > 1e-24) {
+          store_quad(quaternions + k, c * splat_quad(1.0 / std::sqrt(norm)));
+          continue;
+        }
+      }
       std::array<double, 4> q{};
       for (int i = 0; i < track.size(); ++i) {
         const auto k = static_cast<std::size_t>(track.first + i);
