@@ -32,7 +32,7 @@ on_exit() {
   local rc=$?
   stop_daemons
   if [ "$rc" -ne 0 ] && [ "$rc" -ne 77 ]; then
-    for log in "$work"/*.log "$work"/lib.shards/logs/* "$work"/run*.txt; do
+    for log in "$work"/*.log "$work"/*.shards/logs/* "$work"/run*.txt; do
       [ -f "$log" ] && { echo "---- $log"; tail -n 20 "$log"; }
     done
   fi
