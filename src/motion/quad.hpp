@@ -27,15 +27,15 @@ inline constexpr std::size_t kQuadLanes = 4;
 // The 4 × 4 transpose of quads r0 … r3 (rows) into o0 … o3 (columns): moves, no arithmetic.
 [[gnu::always_inline]] inline void transpose_quads(const Quad& r0, const Quad& r1, const Quad& r2, const Quad& r3,
                                                    Quad& o0, Quad& o1, Quad& o2, Quad& o3) {
-  using Mask = long long __attribute__((vector_size(32)));
-  const Quad t0 = __builtin_shuffle(r0, r1, Mask{0, 4, 2, 6});
-  const Quad t1 = __builtin_shuffle(r0, r1, Mask{1, 5, 3, 7});
-  const Quad t2 = __builtin_shuffle(r2, r3, Mask{0, 4, 2, 6});
-  const Quad t3 = __builtin_shuffle(r2, r3, Mask{1, 5, 3, 7});
-  o0 = __builtin_shuffle(t0, t2, Mask{0, 1, 4, 5});
-  o1 = __builtin_shuffle(t1, t3, Mask{0, 1, 4, 5});
-  o2 = __builtin_shuffle(t0, t2, Mask{2, 3, 6, 7});
-  o3 = __builtin_shuffle(t1, t3, Mask{2, 3, 6, 7});
+  // __builtin_shufflevector: GCC 12 and clang both have it (GCC's __builtin_shuffle is GCC's alone).
+  const Quad t0 = __builtin_shufflevector(r0, r1, 0, 4, 2, 6);
+  const Quad t1 = __builtin_shufflevector(r0, r1, 1, 5, 3, 7);
+  const Quad t2 = __builtin_shufflevector(r2, r3, 0, 4, 2, 6);
+  const Quad t3 = __builtin_shufflevector(r2, r3, 1, 5, 3, 7);
+  o0 = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+  o1 = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+  o2 = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+  o3 = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
 }
 
 #pragma GCC diagnostic pop
