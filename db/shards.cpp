@@ -6,7 +6,6 @@
 
 #include "db/columns.hpp"
 #include "db/schema.hpp"
-#include "db/transaction.hpp"
 
 namespace mocapkf::db {
 
@@ -80,23 +79,24 @@ std::optional<std::string> index_target_problem(const fs::path& path, const Inde
   return std::nullopt;
 }
 
+void record_shard(const fs::path& path, const ShardInfo& info) {
+  Connection connection(path, Connection::Mode::ReadWriteCreate);
+  configure(connection, true);
+  Statement shard(
+      connection,
+      "INSERT INTO shard(id, shard_index, shard_count, params_key, tool_version) VALUES (1, ?1, ?2, ?3, ?4) "
+      "ON CONFLICT(id) DO UPDATE SET shard_index = excluded.shard_index, shard_count = excluded.shard_count, "
+      "params_key = excluded.params_key, tool_version = excluded.tool_version");
+  shard.bind(1, static_cast<std::int64_t>(info.index)).bind(2, static_cast<std::int64_t>(info.count));
+  shard.bind(3, info.params_key).bind(4, info.tool_version).run();
+}
+
 void begin_shard_run(const fs::path& path, const ShardInfo& info, std::int64_t run_id, const std::string& host) {
   Connection connection(path, Connection::Mode::ReadWriteCreate);
   configure(connection, true);
-  Transaction transaction(connection);
-  {
-    Statement shard(
-        connection,
-        "INSERT INTO shard(id, shard_index, shard_count, params_key, tool_version) VALUES (1, ?1, ?2, ?3, ?4) "
-        "ON CONFLICT(id) DO UPDATE SET shard_index = excluded.shard_index, shard_count = excluded.shard_count, "
-        "params_key = excluded.params_key, tool_version = excluded.tool_version");
-    shard.bind(1, static_cast<std::int64_t>(info.index)).bind(2, static_cast<std::int64_t>(info.count));
-    shard.bind(3, info.params_key).bind(4, info.tool_version).run();
-    Statement run(connection, "INSERT INTO shard_runs(run_id, shard_index, shard_count, host) VALUES (?1, ?2, ?3, ?4)");
-    run.bind(1, run_id).bind(2, static_cast<std::int64_t>(info.index)).bind(3, static_cast<std::int64_t>(info.count));
-    run.bind(4, host).run();
-  }
-  transaction.commit();
+  Statement run(connection, "INSERT INTO shard_runs(run_id, shard_index, shard_count, host) VALUES (?1, ?2, ?3, ?4)");
+  run.bind(1, run_id).bind(2, static_cast<std::int64_t>(info.index)).bind(3, static_cast<std::int64_t>(info.count));
+  run.bind(4, host).run();
 }
 
 void complete_shard_run(const fs::path& path, std::int64_t run_id) {

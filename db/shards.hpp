@@ -45,8 +45,12 @@ std::optional<std::string> index_target_problem(const std::filesystem::path& pat
 // The shard's one row, or nullopt when the connection's database is not a shard.
 std::optional<ShardInfo> read_shard_info(Connection& connection);
 
-// Records that `run_id` of the index at `path` is shard `info` running on `host` (complete = 0),
-// and sets the shard row to `info`. One transaction.
+// Sets the shard row of the index at `path` to `info` (one transaction). A run calls it before it
+// writes its own run row: a shard run killed at any point then leaves a file that holds no rows or
+// says which shard it is, and never one that index_target_problem takes for a one-machine index.
+void record_shard(const std::filesystem::path& path, const ShardInfo& info);
+
+// Records that `run_id` of the index at `path` is shard `info` running on `host` (complete = 0).
 void begin_shard_run(const std::filesystem::path& path, const ShardInfo& info, std::int64_t run_id,
                      const std::string& host);
 // Marks the run complete (it saw every file of its shard: not interrupted, not killed).

@@ -62,6 +62,9 @@ class WriterStore : public batch::IndexStore {
   void commit() override { writer_.commit(); }
   analysis::Fingerprints fingerprints() override { return writer_.fingerprints(); }
   void begin_run(const nlohmann::json& params, int threads) override {
+    // The shard row before the run row (db/shards.hpp): a task killed between the two stays
+    // re-runnable as the same shard.
+    if (shard_) db::record_shard(writer_.path(), *shard_);
     run_ = writer_.begin_run(params, threads);
     if (shard_) db::begin_shard_run(writer_.path(), *shard_, run_, db::host_name());
   }

@@ -284,6 +284,46 @@ TEST(Schema, Migration5AdoptsTheShardTablesOfASchema4Shard) {
   EXPECT_FALSE(plain_state.merged);
 }
 
+// A shard task killed right after its run began (scancel, a node lost) must stay re-runnable as
+// the same shard. Its run row alone would make the file look like a one-machine index, which a
+// shard run refuses (exit 4); so the shard row goes in first (cmd_index's WriterStore).
+TEST(Shards, AShardKilledRightAfterItsRunBeganIsReRunAsTheSameShard) {
+  TempDir dir("db_test_shard_kill");
+  const db::ShardInfo info{2, 4, "key", "0.1.0"};
+  const auto file = dir / "shard-2-of-4.sqlite";
+  {
+    db::IndexWriter w(file);
+    db::record_shard(file, info);
+    w.begin_run({{"k", 1}}, 2);  // killed here, before begin_shard_run
+  }
+  const db::IndexFileState state = db::inspect_index_file(file);
+  EXPECT_TRUE(state.has_rows);
+  ASSERT_TRUE(state.shard.has_value());
+  EXPECT_EQ(state.shard->index, 2u);
+  EXPECT_EQ(state.shard->count, 4u);
+  EXPECT_EQ(db::index_target_problem(file, state, info), std::nullopt);
+  // The re-run records its own run as the shard's.
+  {
+    db::IndexWriter w(file);
+    db::record_shard(file, info);
+    const db::RunId run = w.begin_run({{"k", 1}}, 2);
+    db::begin_shard_run(file, info, run, "node7");
+    db::complete_shard_run(file, run);
+  }
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM shard_runs WHERE shard_index = 2 AND complete = 1"), 1);
+  EXPECT_EQ(scalar(file, "SELECT COUNT(*) FROM runs"), 2);
+
+  // The order matters: the run row without the shard row is what a one-machine index holds.
+  const auto other = dir / "run-first.sqlite";
+  {
+    db::IndexWriter w(other);
+    w.begin_run({{"k", 1}}, 2);
+  }
+  const auto problem = db::index_target_problem(other, db::inspect_index_file(other), info);
+  ASSERT_TRUE(problem.has_value());
+  EXPECT_NE(problem->find("made without --shard"), std::string::npos) << *problem;
+}
+
 // An index as the schema-5 build wrote it: clip_assets as base64 and JSON text. Readers read it
 // as it is; opening it for writing rewrites every row packed (BLOBs), and every asset decodes as
 // before: the poses and frame lists exactly, the curve within its quantisation step.
