@@ -5,7 +5,8 @@
 // FK). reach(a), the farthest feasible end from a, is found by lengths growing by half up to an
 // infeasible one, a walk down from it to the first feasible one, and then probes of up to two
 // lengths past the first infeasible one. From the last key k, the next key is the frame a at or
-// below reach(k) with the largest reach(a), looked for downwards from reach(k) (plain greedy).
+// below reach(k) with the largest reach(a): reach(k) itself first (plain greedy), then the frames
+// below it, downwards while a frame's segment to one past the best reach so far is feasible.
 // When every segment inside a feasible one is feasible too, plain greedy reach is the exact
 // minimum; real motion is close to that, and docs/evaluation.md gives the measured gap. Every
 // segment used was checked frame by frame, so the tolerance always holds (worst case: every frame
